@@ -1,0 +1,52 @@
+"""The ``olisipo`` command line.
+
+Each subcommand lives in its own module of this package and defines
+``ORDER`` (its place in ``--help``) and ``register(subparsers)``, which adds a
+parser whose ``func(args) -> int`` runs it.  :func:`main` catches
+:class:`~olisipo_pgm.errors.OlisipoError`, prints its one line to stderr and
+returns 2; any other exception is a bug and propagates.
+"""
+
+from __future__ import annotations
+
+import argparse
+import importlib
+import pkgutil
+import sys
+
+from .. import __version__
+from ..errors import OlisipoError
+
+__all__ = ["main", "build_parser"]
+
+
+def build_parser() -> argparse.ArgumentParser:
+    """Return the argument parser with every subcommand module registered."""
+    parser = argparse.ArgumentParser(
+        prog="olisipo",
+        description="Execute PDDL 2.1 temporal plans robustly under uncertainty (OLISIPO, TIME 2021).")
+    parser.add_argument("--version", action="version", version=f"olisipo_pgm {__version__}")
+    sub = parser.add_subparsers(dest="command", metavar="COMMAND")
+    sub.required = True
+    modules = []
+    for info in pkgutil.iter_modules(__path__):
+        if info.name.startswith("_") or info.name == "common":
+            continue
+        mod = importlib.import_module(f"{__name__}.{info.name}")
+        modules.append(mod)
+    for mod in sorted(modules, key=lambda m: (getattr(m, "ORDER", 100), m.__name__)):
+        mod.register(sub)
+    return parser
+
+
+def main(argv: list[str] | None = None) -> int:
+    """Run the command line; return the exit status (0 success, 1 a failed run, 2 bad input)."""
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    try:
+        return int(args.func(args) or 0)
+    except OlisipoError as exc:
+        print(str(exc), file=sys.stderr)
+        return 2
+    except BrokenPipeError:  # output piped into head and the like
+        return 0

@@ -1,0 +1,416 @@
+"""The probability model of MODEL.md sections 2 and 6, and its two file formats.
+
+A :class:`ProbabilityModel` answers ``success(a)``, ``effect(a, f)``,
+``appear(f)``, ``disappear(f)`` and ``belief(f)`` for one ground problem.  It is
+read from YAML (the project's format) or from the original experiments' text
+format; both are validated against the problem, and every error names the file,
+the line and the key.
+
+Examples
+--------
+>>> from olisipo_pgm.data import bundled
+>>> from olisipo_pgm.pddl import load_problem
+>>> b = bundled("sf3/p1")
+>>> problem = load_problem(*b.pddl_paths())
+>>> m = load_model(b.model, problem)
+>>> m.success("(go_maintain_machine m1)"), m.effect("(go_maintain_machine m1)", "(machine_is_maintained m1)")
+(0.75, 0.85)
+>>> m.disappear("(machine_is_working m3)"), m.appear("(machine_is_working m3)")
+(0.08, 0.0)
+>>> m.belief("(machine_is_working m1)"), m.belief("(machine_is_maintained m1)")
+(1.0, 0.0)
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Iterable, Mapping
+from dataclasses import dataclass, field
+from pathlib import Path
+from types import MappingProxyType
+from typing import Any
+
+import yaml
+
+from .errors import ModelError
+from .pddl import GroundProblem, parse_fact
+
+__all__ = ["ProbabilityModel", "load_model", "parse_model_text", "parse_model_yaml", "dump_model_yaml"]
+
+
+@dataclass(frozen=True, slots=True)
+class ProbabilityModel:
+    """Ground probabilities for one problem; anything not given takes MODEL.md's default.
+
+    Attributes
+    ----------
+    successes : Mapping[str, float]
+        ``success(a)`` by ground action (default 1).
+    effects : Mapping[tuple[str, str], float]
+        ``effect(a, f)`` by (ground action, fact) (default 1).
+    appears, disappears : Mapping[str, float]
+        Spontaneous change per layer by fact (default 0).
+    initial : Mapping[str, float]
+        Overrides of the layer-0 belief (default: 1 for a fact in ``:init``, else 0).
+    init : frozenset of str
+        The problem's ``:init``.
+    source : str or None
+        The file it was read from.
+    """
+
+    successes: Mapping[str, float] = field(default_factory=dict)
+    effects: Mapping[tuple[str, str], float] = field(default_factory=dict)
+    appears: Mapping[str, float] = field(default_factory=dict)
+    disappears: Mapping[str, float] = field(default_factory=dict)
+    initial: Mapping[str, float] = field(default_factory=dict)
+    init: frozenset[str] = frozenset()
+    source: str | None = None
+
+    @classmethod
+    def default(cls, problem: GroundProblem) -> ProbabilityModel:
+        """The deterministic model: every happening and effect succeeds, nothing changes on its own."""
+        return cls(init=problem.init)
+
+    def success(self, action: str) -> float:
+        """Probability that a start (or instantaneous action) succeeds when its conditions hold."""
+        return self.successes.get(action, 1.0)
+
+    def effect(self, action: str, fact: str) -> float:
+        """Probability that an effect of ``action`` on ``fact`` takes place, given the happening succeeded."""
+        return self.effects.get((action, fact), 1.0)
+
+    def appear(self, fact: str) -> float:
+        """Probability that ``fact`` goes false -> true in one layer on its own."""
+        return self.appears.get(fact, 0.0)
+
+    def disappear(self, fact: str) -> float:
+        """Probability that ``fact`` goes true -> false in one layer on its own."""
+        return self.disappears.get(fact, 0.0)
+
+    def belief(self, fact: str) -> float:
+        """Probability that ``fact`` is true at layer 0 of a plan made from ``:init``."""
+        if fact in self.initial:
+            return self.initial[fact]
+        return 1.0 if fact in self.init else 0.0
+
+    def initial_belief(self, facts: Iterable[str]) -> dict[str, float]:
+        """The layer-0 belief of every fact in ``facts`` (for a plan made from ``:init``)."""
+        return {f: self.belief(f) for f in facts}
+
+    def is_deterministic(self) -> bool:
+        """Return whether every probability is 0 or 1 (then the DBN is the deterministic semantics)."""
+        vals = [*self.successes.values(), *self.effects.values(), *self.appears.values(),
+                *self.disappears.values(), *self.initial.values()]
+        return all(v in (0.0, 1.0) for v in vals)
+
+
+def belief_from_state(state: Iterable[str], facts: Iterable[str]) -> dict[str, float]:
+    """The certain belief of a fully observed state: 1 for a true fact, 0 otherwise."""
+    true = set(state)
+    return {f: 1.0 if f in true else 0.0 for f in facts}
+
+
+__all__.append("belief_from_state")
+
+
+# ------------------------------------------------------------------------------------------------
+# Resolution of predicate / schema entries to ground entries
+# ------------------------------------------------------------------------------------------------
+
+
+class _Builder:
+    """Accumulate entries, with ground entries overriding predicate / schema ones field by field."""
+
+    def __init__(self, problem: GroundProblem, path: str):
+        self.problem = problem
+        self.path = path
+        self.fact_general: dict[str, dict[str, float]] = {}
+        self.fact_ground: dict[str, dict[str, float]] = {}
+        self.act_general: dict[str, dict[str, Any]] = {}
+        self.act_ground: dict[str, dict[str, Any]] = {}
+        self.initial: dict[str, float] = {}
+
+    def error(self, msg: str, line: int | None = None, col: int | None = None) -> ModelError:
+        return ModelError(msg, self.path, line, col)
+
+    def prob(self, value: Any, what: str, line: int | None, col: int | None = None) -> float:
+        if isinstance(value, bool) or not isinstance(value, (int, float)):
+            try:
+                value = float(value)
+            except (TypeError, ValueError):
+                raise self.error(f"{what}: expected a probability in [0, 1], found {value!r}",
+                                 line, col) from None
+        v = float(value)
+        if not (0.0 <= v <= 1.0) or math.isnan(v):
+            raise self.error(f"{what}: expected a probability in [0, 1], found {value!r}", line, col)
+        return v
+
+    def fact_key(self, key: str, line: int | None, col: int | None = None) -> tuple[str, bool]:
+        """Return (canonical key, is_ground) for a predicate name or a fact."""
+        k = str(key).strip()
+        if "(" in k or "#" in k:
+            try:
+                f = parse_fact(k)
+            except ValueError:
+                raise self.error(f"expected a predicate or a fact, found {key!r}", line, col) from None
+            if f not in self.problem.fact_index:
+                raise self.error(f"unknown fact {f} (key {key!r})", line, col)
+            return f, True
+        if k.lower() not in self.problem.predicates:
+            raise self.error(f"unknown predicate {key!r}; the domain has "
+                             + ", ".join(sorted(self.problem.predicates)), line, col)
+        return k.lower(), False
+
+    def action_key(self, key: str, line: int | None, col: int | None = None) -> tuple[str, bool]:
+        k = str(key).strip()
+        if "(" in k or "#" in k:
+            try:
+                a = parse_fact(k)
+            except ValueError:
+                raise self.error(f"expected an action schema or a ground action, found {key!r}",
+                                 line, col) from None
+            if a not in self.problem.actions:
+                raise self.error(f"unknown action {a} (key {key!r})", line, col)
+            return a, True
+        if k.lower() not in self.problem.schemas:
+            raise self.error(f"unknown action {key!r}; the domain has "
+                             + ", ".join(sorted(self.problem.schemas)), line, col)
+        return k.lower(), False
+
+    def effect_key(self, action_key: str, ground: bool, key: str, line: int | None,
+                   col: int | None = None) -> str:
+        k, is_fact = self.fact_key(key, line, col)
+        acts = [self.problem.actions[action_key]] if ground else [
+            a for a in self.problem.actions.values() if a.schema == action_key]
+        affected = {lit.fact for a in acts for lit in (*a.start_effects, *a.end_effects)}
+        if is_fact:
+            ok = k in affected
+        else:
+            ok = any(f == f"({k})" or f.startswith(f"({k} ") for f in affected)
+        if not ok:
+            raise self.error(f"action {action_key} has no effect on {k!r}", line, col)
+        return k
+
+    def build(self) -> ProbabilityModel:
+        p = self.problem
+        appears: dict[str, float] = {}
+        disappears: dict[str, float] = {}
+        for f in p.facts:
+            pred = f[1:-1].split(" ", 1)[0]
+            entry = {**self.fact_general.get(pred, {}), **self.fact_ground.get(f, {})}
+            if entry.get("appear", 0.0) != 0.0:
+                appears[f] = entry["appear"]
+            if entry.get("disappear", 0.0) != 0.0:
+                disappears[f] = entry["disappear"]
+        successes: dict[str, float] = {}
+        effects: dict[tuple[str, str], float] = {}
+        for a in p.actions.values():
+            gen = self.act_general.get(a.schema, {})
+            gnd = self.act_ground.get(a.name, {})
+            if "success" in gnd or "success" in gen:
+                s = gnd.get("success", gen.get("success"))
+                if s != 1.0:
+                    successes[a.name] = s
+            gnd_e, gen_e = gnd.get("effects", {}), gen.get("effects", {})
+            if gnd_e or gen_e:
+                for lit in (*a.start_effects, *a.end_effects):
+                    pred = lit.fact[1:-1].split(" ", 1)[0]
+                    # Ground action over schema; within one entry, a fact key over a predicate key.
+                    for table, key in ((gnd_e, lit.fact), (gnd_e, pred), (gen_e, lit.fact), (gen_e, pred)):
+                        if key in table:
+                            if table[key] != 1.0:
+                                effects[(a.name, lit.fact)] = table[key]
+                            break
+        return ProbabilityModel(
+            successes=MappingProxyType(successes),
+            effects=MappingProxyType(effects),
+            appears=MappingProxyType(appears),
+            disappears=MappingProxyType(disappears),
+            initial=MappingProxyType(dict(self.initial)),
+            init=p.init,
+            source=self.path,
+        )
+
+
+# ------------------------------------------------------------------------------------------------
+# YAML
+# ------------------------------------------------------------------------------------------------
+
+
+def _mark(node) -> tuple[int, int]:
+    return node.start_mark.line + 1, node.start_mark.column + 1
+
+
+def _mapping(b: _Builder, node, what: str) -> list[tuple[Any, Any]]:
+    if isinstance(node, yaml.ScalarNode) and node.value in ("", "~", "null"):
+        return []
+    if not isinstance(node, yaml.MappingNode):
+        raise b.error(f"{what}: expected a mapping, found {node.id}", *_mark(node))
+    return node.value
+
+
+def _scalar(b: _Builder, node, what: str) -> Any:
+    if not isinstance(node, yaml.ScalarNode):
+        raise b.error(f"{what}: expected a number, found a {node.id}", *_mark(node))
+    return yaml.safe_load(node.value) if node.value else None
+
+
+def parse_model_yaml(text: str, problem: GroundProblem, path: str = "<yaml>") -> ProbabilityModel:
+    """Read a probability model in the YAML format of MODEL.md section 6."""
+    b = _Builder(problem, path)
+    try:
+        root = yaml.compose(text)
+    except yaml.YAMLError as exc:
+        mark = getattr(exc, "problem_mark", None)
+        raise ModelError(f"YAML syntax error: {getattr(exc, 'problem', exc)}", path,
+                         mark.line + 1 if mark else None, mark.column + 1 if mark else None) from None
+    if root is None:
+        return b.build()
+    for knode, vnode in _mapping(b, root, "the file"):
+        section = knode.value
+        if section == "facts":
+            for fk, fv in _mapping(b, vnode, "facts"):
+                key, ground = b.fact_key(fk.value, *_mark(fk))
+                entry: dict[str, float] = {}
+                for ek, ev in _mapping(b, fv, f"facts.{fk.value}"):
+                    if ek.value not in ("appear", "disappear"):
+                        raise b.error(f"facts.{fk.value}: unknown field {ek.value!r}, expected appear or"
+                                      " disappear", *_mark(ek))
+                    entry[ek.value] = b.prob(_scalar(b, ev, ek.value), f"facts.{fk.value}.{ek.value}",
+                                             *_mark(ev))
+                target = b.fact_ground if ground else b.fact_general
+                target.setdefault(key, {}).update(entry)
+        elif section == "actions":
+            for ak, av in _mapping(b, vnode, "actions"):
+                key, ground = b.action_key(ak.value, *_mark(ak))
+                entry = {}
+                for ek, ev in _mapping(b, av, f"actions.{ak.value}"):
+                    if ek.value == "success":
+                        entry["success"] = b.prob(_scalar(b, ev, "success"),
+                                                  f"actions.{ak.value}.success", *_mark(ev))
+                    elif ek.value == "effects":
+                        effs = {}
+                        for xk, xv in _mapping(b, ev, f"actions.{ak.value}.effects"):
+                            fkey = b.effect_key(key, ground, xk.value, *_mark(xk))
+                            effs[fkey] = b.prob(_scalar(b, xv, "effect"),
+                                                f"actions.{ak.value}.effects.{xk.value}", *_mark(xv))
+                        entry["effects"] = effs
+                    else:
+                        raise b.error(f"actions.{ak.value}: unknown field {ek.value!r}, expected success or"
+                                      " effects", *_mark(ek))
+                target = b.act_ground if ground else b.act_general
+                old = target.setdefault(key, {})
+                old.update({k: v for k, v in entry.items() if k != "effects"})
+                old.setdefault("effects", {}).update(entry.get("effects", {}))
+        elif section == "initial":
+            for fk, fv in _mapping(b, vnode, "initial"):
+                key, ground = b.fact_key(fk.value, *_mark(fk))
+                if not ground:
+                    raise b.error(f"initial: expected a fact such as (pred a1), found {fk.value!r}",
+                                  *_mark(fk))
+                b.initial[key] = b.prob(_scalar(b, fv, "belief"), f"initial.{fk.value}", *_mark(fv))
+        else:
+            raise b.error(f"unknown section {section!r}, expected facts, actions or initial", *_mark(knode))
+    return b.build()
+
+
+# ------------------------------------------------------------------------------------------------
+# The original experiments' text format
+# ------------------------------------------------------------------------------------------------
+
+
+def parse_model_text(text: str, problem: GroundProblem, path: str = "<text>") -> ProbabilityModel:
+    """Read the original format: ``pred#a1 P(F->T) P(T->F)`` lines, ``-``, then action lines.
+
+    Action lines are ``act#a1#a2 P(success) pred%P(effect) ...``; effects are keyed by predicate.
+    """
+    b = _Builder(problem, path)
+    in_actions = False
+    for n, raw in enumerate(text.splitlines(), 1):
+        line = raw.split(";", 1)[0].strip()
+        if not line:
+            continue
+        if line == "-":
+            if in_actions:
+                raise b.error("a second '-' separator: expected one between facts and actions", n, 1)
+            in_actions = True
+            continue
+        toks = line.split()
+        if not in_actions:
+            if len(toks) != 3:
+                raise b.error(f"expected 'pred#arg1#arg2 P(F->T) P(T->F)', found {line!r}", n, 1)
+            key, ground = b.fact_key(toks[0], n, 1)
+            entry = {"appear": b.prob(toks[1], f"{toks[0]} P(F->T)", n, raw.find(toks[1]) + 1),
+                     "disappear": b.prob(toks[2], f"{toks[0]} P(T->F)", n, raw.rfind(toks[2]) + 1)}
+            (b.fact_ground if ground else b.fact_general).setdefault(key, {}).update(entry)
+        else:
+            if len(toks) < 2:
+                raise b.error(f"expected 'action#arg1 P(success) pred%P(effect) ...', found {line!r}", n, 1)
+            key, ground = b.action_key(toks[0], n, 1)
+            entry = {"success": b.prob(toks[1], f"{toks[0]} P(success)", n, raw.find(toks[1]) + 1),
+                     "effects": {}}
+            for tok in toks[2:]:
+                col = raw.find(tok) + 1
+                if tok.count("%") != 1:
+                    raise b.error(f"expected 'pred%P(effect)', found {tok!r}", n, col)
+                pred, val = tok.split("%")
+                fkey = b.effect_key(key, ground, pred, n, col)
+                entry["effects"][fkey] = b.prob(val, f"{toks[0]} {pred}", n, col)
+            target = b.act_ground if ground else b.act_general
+            old = target.setdefault(key, {})
+            old["success"] = entry["success"]
+            old.setdefault("effects", {}).update(entry["effects"])
+    return b.build()
+
+
+def load_model(path: str | Path, problem: GroundProblem) -> ProbabilityModel:
+    """Read a probability file, choosing the format by its content.
+
+    Parameters
+    ----------
+    path : str or Path
+        A ``.yaml``/``.yml`` file, or a file in the original text format.
+    problem : GroundProblem
+        The problem whose facts and actions the file must name.
+
+    Raises
+    ------
+    ModelError
+        With the file, line and key of the first problem found.
+    """
+    path = str(path)
+    try:
+        text = Path(path).read_text()
+    except FileNotFoundError:
+        raise ModelError("no such file: expected a probability file (YAML or the original text format)",
+                         path) from None
+    except (IsADirectoryError, UnicodeDecodeError) as exc:
+        raise ModelError(f"cannot read the probability file: {exc}", path) from None
+    if _looks_like_text_format(path, text):
+        return parse_model_text(text, problem, path)
+    return parse_model_yaml(text, problem, path)
+
+
+def _looks_like_text_format(path: str, text: str) -> bool:
+    if path.endswith((".yaml", ".yml")):
+        return False
+    first = next((ln.strip() for ln in text.splitlines() if ln.strip() and not ln.startswith(("#", ";"))), "")
+    return "#" in first.split(" ", 1)[0] or first == "-"
+
+
+def dump_model_yaml(model: ProbabilityModel) -> str:
+    """Write a model as ground YAML entries (the inverse of :func:`parse_model_yaml`)."""
+    facts: dict[str, dict[str, float]] = {}
+    for f, v in model.appears.items():
+        facts.setdefault(f, {})["appear"] = v
+    for f, v in model.disappears.items():
+        facts.setdefault(f, {})["disappear"] = v
+    actions: dict[str, dict[str, Any]] = {}
+    for a, v in model.successes.items():
+        actions.setdefault(a, {})["success"] = v
+    for (a, f), v in model.effects.items():
+        actions.setdefault(a, {}).setdefault("effects", {})[f] = v
+    doc: dict[str, Any] = {"facts": dict(sorted(facts.items())), "actions": dict(sorted(actions.items()))}
+    if model.initial:
+        doc["initial"] = dict(sorted(model.initial.items()))
+    return yaml.safe_dump(doc, sort_keys=False, default_flow_style=None)

@@ -1,0 +1,734 @@
+"""Ground, immutable PDDL 2.1 problems read with unified-planning.
+
+unified-planning's PDDL reader parses the files; this module grounds the
+result into the project's own representation (MODEL.md section 1): facts,
+ground actions with at-start / over-all / at-end conditions and at-start /
+at-end effects, happenings, the initial state and the goal, all printed in the
+canonical strings ``(pred a1 a2)``, ``start (name a1 a2)``, ``end (name a1
+a2)`` and ``(name a1 a2)``.
+
+It also holds the deterministic semantics of happenings (every effect takes
+place, nothing changes on its own), which the offline phase, the search and
+the plan validator share.
+
+Examples
+--------
+>>> from olisipo_pgm.data import bundled
+>>> problem = load_problem(*bundled("sf3").pddl_paths())
+>>> len(problem.facts), len(problem.actions)
+(6, 3)
+>>> start = Happening.parse("start (go_maintain_machine m1)")
+>>> [str(lit) for lit in problem.conditions(start)]
+['(machine_is_working m1)']
+>>> sorted(problem.successor(problem.init, start) - problem.init)
+[]
+"""
+
+from __future__ import annotations
+
+import enum
+import itertools
+import re
+from collections.abc import Iterable, Mapping
+from dataclasses import dataclass, field
+from pathlib import Path
+from types import MappingProxyType
+from typing import Any
+
+from .errors import InputError, PDDLError, UnsupportedFeatureError
+
+__all__ = [
+    "Literal",
+    "HappeningKind",
+    "Happening",
+    "Action",
+    "GroundProblem",
+    "OrderCheck",
+    "load_problem",
+    "canonical_fact",
+    "parse_fact",
+    "parse_literal",
+]
+
+_TOKEN = re.compile(r"[^\s()]+")
+
+
+def canonical_fact(predicate: str, args: Iterable[str] = ()) -> str:
+    """Return the canonical string of a ground atom, e.g. ``(robot_at r1 wp2)``."""
+    return "(" + " ".join([predicate.lower(), *(a.lower() for a in args)]) + ")"
+
+
+def _tokens(text: str) -> list[str]:
+    return _TOKEN.findall(text.lower())
+
+
+def parse_fact(text: str) -> str:
+    """Normalise a fact written ``(pred a b)``, ``pred(a, b)`` or ``pred#a#b``.
+
+    >>> parse_fact("  ( Robot_At  r1 wp2 ) ")
+    '(robot_at r1 wp2)'
+    >>> parse_fact("machine_is_working#m1")
+    '(machine_is_working m1)'
+    """
+    body = text.strip()
+    if "#" in body and "(" not in body:
+        toks = body.lower().split("#")
+    else:
+        toks = _tokens(body.replace(",", " "))
+    if not toks or not all(toks):
+        raise ValueError(f"expected a fact such as (pred a1 a2), found {text!r}")
+    return canonical_fact(toks[0], toks[1:])
+
+
+@dataclass(frozen=True, slots=True, order=True)
+class Literal:
+    """A fact or its negation.
+
+    >>> str(Literal("(door_is_open d1)", False))
+    '(not (door_is_open d1))'
+    """
+
+    fact: str
+    positive: bool = True
+
+    def __str__(self) -> str:
+        return self.fact if self.positive else f"(not {self.fact})"
+
+    def holds(self, state: frozenset[str] | set[str]) -> bool:
+        """Return whether the literal is true in a state given as its set of true facts."""
+        return (self.fact in state) == self.positive
+
+    def negated(self) -> Literal:
+        """Return the complementary literal."""
+        return Literal(self.fact, not self.positive)
+
+
+def parse_literal(text: str) -> Literal:
+    """Parse ``(pred a)`` or ``(not (pred a))`` into a :class:`Literal`.
+
+    >>> parse_literal("(not (p a))")
+    Literal(fact='(p a)', positive=False)
+    """
+    toks = _tokens(text)
+    if toks[:1] == ["not"]:
+        inner = text.strip()
+        inner = inner[inner.lower().index("not") + 3:].strip()
+        if inner.endswith(")"):
+            inner = inner[:-1]
+        return Literal(parse_fact(inner), False)
+    return Literal(parse_fact(text), True)
+
+
+class HappeningKind(str, enum.Enum):
+    """The three kinds of happening of MODEL.md section 1."""
+
+    START = "start"
+    END = "end"
+    INSTANT = "instant"
+
+
+@dataclass(frozen=True, slots=True, order=True)
+class Happening:
+    """The unit of dispatch: the start or end of a durative action, or an instantaneous action.
+
+    >>> h = Happening.parse("END  (Go_To_Machine m1 m2)")
+    >>> str(h), h.kind.value, h.action
+    ('end (go_to_machine m1 m2)', 'end', '(go_to_machine m1 m2)')
+    """
+
+    kind: HappeningKind
+    action: str
+
+    def __str__(self) -> str:
+        if self.kind is HappeningKind.INSTANT:
+            return self.action
+        return f"{self.kind.value} {self.action}"
+
+    @classmethod
+    def parse(cls, text: str) -> Happening:
+        """Parse a canonical happening string (case and spacing are normalised)."""
+        body = text.strip()
+        low = body.lower()
+        for kind in (HappeningKind.START, HappeningKind.END):
+            if low.startswith(kind.value) and body[len(kind.value):].lstrip().startswith("("):
+                return cls(kind, parse_fact(body[len(kind.value):]))
+        if not body.startswith("("):
+            raise ValueError(
+                f"expected a happening 'start (a ...)', 'end (a ...)' or '(a ...)', found {text!r}")
+        return cls(HappeningKind.INSTANT, parse_fact(body))
+
+    @property
+    def is_start(self) -> bool:
+        return self.kind is HappeningKind.START
+
+    @property
+    def is_end(self) -> bool:
+        return self.kind is HappeningKind.END
+
+
+@dataclass(frozen=True, slots=True)
+class Action:
+    """A ground action.
+
+    For an instantaneous action the precondition is ``start_conditions`` and
+    the effect ``start_effects``; its other fields are empty.  Effect tuples
+    are normalised: when a happening both adds and deletes a fact, only the
+    add is kept (MODEL.md section 3, "the add wins").
+    """
+
+    name: str
+    schema: str
+    arguments: tuple[str, ...]
+    durative: bool
+    duration: tuple[float, float]
+    start_conditions: tuple[Literal, ...]
+    overall_conditions: tuple[Literal, ...]
+    end_conditions: tuple[Literal, ...]
+    start_effects: tuple[Literal, ...]
+    end_effects: tuple[Literal, ...]
+
+    @property
+    def start(self) -> Happening:
+        return Happening(HappeningKind.START if self.durative else HappeningKind.INSTANT, self.name)
+
+    @property
+    def end(self) -> Happening:
+        if not self.durative:
+            raise ValueError(f"{self.name} is instantaneous and has no end")
+        return Happening(HappeningKind.END, self.name)
+
+    def happenings(self) -> tuple[Happening, ...]:
+        """Return ``(start, end)`` for a durative action, ``(action,)`` otherwise."""
+        return (self.start, self.end) if self.durative else (self.start,)
+
+
+@dataclass(frozen=True, slots=True)
+class OrderCheck:
+    """Outcome of running happenings under the deterministic semantics."""
+
+    valid: bool
+    state: frozenset[str]
+    executing: frozenset[str]
+    failed_at: int | None = None
+    reason: str | None = None
+
+
+@dataclass(frozen=True, slots=True)
+class GroundProblem:
+    """A ground PDDL 2.1 problem without numeric change.
+
+    Attributes
+    ----------
+    name, domain_name : str
+        The problem's and the domain's names.
+    facts : tuple of str
+        Every ground atom of every predicate over the typed objects, sorted.
+    actions : Mapping[str, Action]
+        Every ground action instance by canonical name.
+    init : frozenset of str
+        The facts true in ``:init``.
+    goal : tuple of Literal
+        The goal, a conjunction of literals.
+    predicates, schemas : Mapping[str, tuple of str]
+        Parameter types of each predicate and action schema.
+    objects : Mapping[str, str]
+        Type of each object.
+    domain_path, problem_path : str
+        Where the problem was read from.
+    up_problem : unified_planning.model.Problem
+        The parsed problem, kept for planners and validators.
+    """
+
+    name: str
+    domain_name: str
+    facts: tuple[str, ...]
+    actions: Mapping[str, Action]
+    init: frozenset[str]
+    goal: tuple[Literal, ...]
+    predicates: Mapping[str, tuple[str, ...]]
+    schemas: Mapping[str, tuple[str, ...]]
+    objects: Mapping[str, str]
+    domain_path: str
+    problem_path: str
+    up_problem: Any = field(compare=False, repr=False)
+    fact_index: Mapping[str, int] = field(init=False, compare=False, repr=False)
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "fact_index",
+                           MappingProxyType({f: i for i, f in enumerate(self.facts)}))
+
+    # -- vocabulary ---------------------------------------------------------------------------
+
+    def action(self, name: str) -> Action:
+        """Return the ground action named ``name`` (canonical or loosely written)."""
+        key = parse_fact(name)
+        try:
+            return self.actions[key]
+        except KeyError:
+            raise KeyError(f"unknown action {key}") from None
+
+    def happening(self, text: str | Happening) -> Happening:
+        """Parse and check a happening of this problem.
+
+        Raises
+        ------
+        ValueError
+            If the string is malformed, names an unknown action, or the kind does
+            not match the action (``start`` of an instantaneous action).
+        """
+        h = text if isinstance(text, Happening) else Happening.parse(text)
+        if h.action not in self.actions:
+            raise ValueError(f"unknown action {h.action} in happening {str(h)!r}")
+        if self.actions[h.action].durative == (h.kind is HappeningKind.INSTANT):
+            raise ValueError(f"{h.action} is {'durative' if h.kind is HappeningKind.INSTANT else 'instantaneous'}:"
+                             f" {str(h)!r} is not one of its happenings")
+        return h
+
+    def fact(self, text: str) -> str:
+        """Return the canonical fact for ``text``, raising ``ValueError`` if the problem lacks it."""
+        f = parse_fact(text)
+        if f not in self.fact_index:
+            raise ValueError(f"unknown fact {f}")
+        return f
+
+    def facts_of(self, predicate: str) -> tuple[str, ...]:
+        """Return every fact of ``predicate``."""
+        head = "(" + predicate.lower()
+        return tuple(f for f in self.facts if f == head + ")" or f.startswith(head + " "))
+
+    # -- happenings ---------------------------------------------------------------------------
+
+    def conditions(self, h: Happening) -> tuple[Literal, ...]:
+        """At-start conditions of a start, at-end of an end, the precondition of an instantaneous action."""
+        a = self.actions[h.action]
+        return a.end_conditions if h.kind is HappeningKind.END else a.start_conditions
+
+    def effects(self, h: Happening) -> tuple[Literal, ...]:
+        """The (normalised) effects of a happening."""
+        a = self.actions[h.action]
+        return a.end_effects if h.kind is HappeningKind.END else a.start_effects
+
+    def invariants(self, action: str) -> tuple[Literal, ...]:
+        """The over-all conditions of an action (empty for an instantaneous one)."""
+        return self.actions[action].overall_conditions
+
+    # -- deterministic semantics --------------------------------------------------------------
+
+    def goal_holds(self, state: frozenset[str] | set[str]) -> bool:
+        """Return whether every goal literal holds in ``state``."""
+        return all(lit.holds(state) for lit in self.goal)
+
+    def successor(self, state: frozenset[str], h: Happening) -> frozenset[str]:
+        """Return the state after ``h`` with every effect taking place."""
+        effs = self.effects(h)
+        if not effs:
+            return state
+        dels = {lit.fact for lit in effs if not lit.positive}
+        adds = {lit.fact for lit in effs if lit.positive}
+        return frozenset((state - dels) | adds)
+
+    def run(self, order: Iterable[Happening], state: frozenset[str] | None = None,
+            executing: Iterable[str] = (), require_goal: bool = True) -> OrderCheck:
+        """Run happenings in order under the deterministic semantics.
+
+        A start needs its at-start conditions and its action not executing; an
+        end needs its action executing and its at-end conditions; after every
+        happening the over-all conditions of every executing action must hold.
+        With ``require_goal`` the run is valid only if at the end the goal
+        holds and nothing is executing.
+
+        Parameters
+        ----------
+        order : iterable of Happening
+        state : frozenset of str, optional
+            Initial state; defaults to ``init``.
+        executing : iterable of str
+            Actions already executing.
+        require_goal : bool
+
+        Returns
+        -------
+        OrderCheck
+        """
+        s = self.init if state is None else frozenset(state)
+        ex = set(executing)
+        for i, h in enumerate(order):
+            name = h.action
+            if h.kind is HappeningKind.START and name in ex:
+                return OrderCheck(False, s, frozenset(ex), i, f"{h}: {name} is already executing")
+            if h.kind is HappeningKind.END and name not in ex:
+                return OrderCheck(False, s, frozenset(ex), i, f"{h}: {name} is not executing")
+            for lit in self.conditions(h):
+                if not lit.holds(s):
+                    return OrderCheck(False, s, frozenset(ex), i, f"{h}: condition {lit} does not hold")
+            s = self.successor(s, h)
+            if h.kind is HappeningKind.START:
+                ex.add(name)
+            elif h.kind is HappeningKind.END:
+                ex.discard(name)
+            for other in sorted(ex):
+                for lit in self.invariants(other):
+                    if not lit.holds(s):
+                        return OrderCheck(False, s, frozenset(ex), i,
+                                          f"{h}: breaks over-all condition {lit} of {other}")
+        if require_goal:
+            unmet = [str(lit) for lit in self.goal if not lit.holds(s)]
+            if unmet:
+                return OrderCheck(False, s, frozenset(ex), None, "goal not reached: " + " ".join(unmet))
+            if ex:
+                return OrderCheck(False, s, frozenset(ex), None,
+                                  "actions still executing at the end: " + " ".join(sorted(ex)))
+        return OrderCheck(True, s, frozenset(ex))
+
+    def check_state(self, facts: Iterable[str], source: str | None = None) -> frozenset[str]:
+        """Canonicalise an observed state (its true facts), refusing unknown facts."""
+        out = set()
+        for text in facts:
+            try:
+                out.add(self.fact(text))
+            except ValueError as exc:
+                raise InputError(f"{exc}: expected a fact of problem {self.name}", source) from None
+        return frozenset(out)
+
+
+# ------------------------------------------------------------------------------------------------
+# Reading PDDL with unified-planning
+# ------------------------------------------------------------------------------------------------
+
+_FEATURE_TOKENS = {
+    "disjunctive conditions (or)": r"\(\s*or\b",
+    "implications (imply)": r"\(\s*imply\b",
+    "quantified conditions (exists)": r"\(\s*exists\b",
+    "quantified formulas (forall)": r"\(\s*forall\b",
+    "conditional effects (when)": r"\(\s*when\b",
+    "numeric change (increase)": r"\(\s*increase\b",
+    "numeric change (decrease)": r"\(\s*decrease\b",
+    "numeric change (assign)": r"\(\s*assign\b",
+    "numeric change (scale-up)": r"\(\s*scale-up\b",
+    "numeric change (scale-down)": r"\(\s*scale-down\b",
+    "timed initial literals": r"\(\s*at\s+[0-9.]+",
+    "derived predicates": r"\(\s*:derived\b",
+    "duration inequalities": r"[<>]=?\s*\?duration",
+    "equality": r"\(\s*=\s*\?[a-z]",
+}
+
+
+def _find_line(paths: Iterable[str], pattern: str | None) -> tuple[str, int | None, int | None]:
+    """Locate the first match of ``pattern`` in ``paths`` (for errors on features UP accepts)."""
+    paths = list(paths)
+    if pattern:
+        rx = re.compile(pattern, re.IGNORECASE)
+        for p in paths:
+            try:
+                lines = Path(p).read_text(errors="replace").splitlines()
+            except OSError:
+                continue
+            for n, line in enumerate(lines, 1):
+                code = line.split(";", 1)[0]
+                m = rx.search(code)
+                if m:
+                    return p, n, m.start() + 1
+    return paths[0], None, None
+
+
+def _unsupported(feature: str, paths: Iterable[str]) -> UnsupportedFeatureError:
+    path, line, col = _find_line(paths, _FEATURE_TOKENS.get(feature))
+    return UnsupportedFeatureError(
+        f"unsupported PDDL feature: {feature} (olisipo_pgm supports PDDL 2.1 level 3 without numeric"
+        " change: typing, negative conditions, conjunctions of literals, durative and instantaneous"
+        " actions, constant or static durations)", path, line, col)
+
+
+def _read_up(domain: str, problem: str):
+    from unified_planning.io import PDDLReader
+
+    for p in (domain, problem):
+        if not Path(p).is_file():
+            raise PDDLError("no such file: expected a PDDL file", p)
+    reader = PDDLReader()
+    # Parse separately first so that a syntax error names the right file.
+    import pyparsing
+
+    for path, kind in ((domain, "domain"), (problem, "problem")):
+        text = Path(path).read_text(errors="replace")
+        try:
+            grammar = reader._pp_domain if kind == "domain" else reader._pp_problem
+            grammar.parse_string(text, parse_all=True)
+        except pyparsing.ParseBaseException as exc:
+            raise PDDLError(f"PDDL syntax error in the {kind}: {exc.msg}, found"
+                            f" {_snippet(exc.line, exc.col)!r}", path, exc.lineno, exc.col) from None
+        except AttributeError:  # a reader without the grammar attributes: rely on the full parse
+            break
+    try:
+        return reader.parse_problem(domain, problem)
+    except pyparsing.ParseBaseException as exc:
+        raise PDDLError(f"PDDL syntax error: {exc.msg}", domain, exc.lineno, exc.col) from None
+    except SyntaxError as exc:
+        raise PDDLError(f"PDDL error: {exc.msg}", exc.filename or domain, exc.lineno, exc.offset) from None
+    except Exception as exc:  # unified-planning raises its own exceptions for semantic errors
+        from unified_planning.exceptions import UPException
+
+        if isinstance(exc, (UPException, KeyError, ValueError, NotImplementedError)):
+            raise PDDLError(f"cannot read the PDDL: {exc}", problem) from None
+        raise
+
+
+def _snippet(line: str, col: int) -> str:
+    return line[max(col - 1, 0):max(col - 1, 0) + 20].strip() or "end of input"
+
+
+class _Grounder:
+    """Turn a unified-planning problem into templates, then into ground actions."""
+
+    def __init__(self, up_problem, paths: tuple[str, str]):
+        self.p = up_problem
+        self.paths = paths
+        env = up_problem.environment
+        self.env = env
+        self.static_values: dict[tuple[str, tuple[str, ...]], float] = {}
+        for fl, val in up_problem.initial_values.items():
+            if not fl.fluent().type.is_bool_type() and (val.is_int_constant() or val.is_real_constant()):
+                key = (fl.fluent().name.lower(), tuple(str(a).lower() for a in fl.args))
+                self.static_values[key] = float(val.constant_value())
+
+    # expressions ---------------------------------------------------------------------------
+
+    def literals(self, expr, out: list) -> None:
+        """Flatten a condition into literal templates ``(pred, args, positive)``."""
+        if expr.is_and():
+            for arg in expr.args:
+                self.literals(arg, out)
+        elif expr.is_true():
+            return
+        elif expr.is_not() and expr.arg(0).is_fluent_exp():
+            out.append(self.atom(expr.arg(0)) + (False,))
+        elif expr.is_fluent_exp() and expr.fluent().type.is_bool_type():
+            out.append(self.atom(expr) + (True,))
+        elif expr.is_or():
+            raise _unsupported("disjunctive conditions (or)", self.paths)
+        elif expr.is_implies():
+            raise _unsupported("implications (imply)", self.paths)
+        elif expr.is_exists():
+            raise _unsupported("quantified conditions (exists)", self.paths)
+        elif expr.is_forall():
+            raise _unsupported("quantified formulas (forall)", self.paths)
+        elif expr.is_equals():
+            raise _unsupported("equality", self.paths)
+        elif expr.is_false():
+            out.append(("<false>", (), True))
+        else:
+            raise _unsupported(f"numeric or complex condition {expr}", self.paths)
+
+    def atom(self, expr) -> tuple[str, tuple]:
+        args = []
+        for a in expr.args:
+            if a.is_parameter_exp():
+                args.append(("p", a.parameter().name))
+            elif a.is_object_exp():
+                args.append(("o", a.object().name.lower()))
+            else:
+                raise _unsupported(f"nested term {a}", self.paths)
+        return (expr.fluent().name.lower(), tuple(args))
+
+    def effects(self, effs) -> list:
+        out = []
+        for e in effs:
+            if e.is_conditional():
+                raise _unsupported("conditional effects (when)", self.paths)
+            if getattr(e, "is_forall", lambda: False)():
+                raise _unsupported("quantified formulas (forall)", self.paths)
+            if e.is_increase():
+                raise _unsupported("numeric change (increase)", self.paths)
+            if e.is_decrease():
+                raise _unsupported("numeric change (decrease)", self.paths)
+            if not e.fluent.fluent().type.is_bool_type():
+                raise _unsupported("numeric change (assign)", self.paths)
+            if not e.value.is_bool_constant():
+                raise _unsupported(f"non-constant effect {e}", self.paths)
+            out.append(self.atom(e.fluent) + (e.value.bool_constant_value(),))
+        return out
+
+    def duration_template(self, expr):
+        if expr.is_int_constant() or expr.is_real_constant():
+            return ("c", float(expr.constant_value()))
+        if expr.is_fluent_exp() and not expr.fluent().type.is_bool_type():
+            return ("f",) + self.atom(expr)
+        raise _unsupported(f"duration expression {expr} (expected a constant or a static fluent)",
+                           self.paths)
+
+    # grounding -----------------------------------------------------------------------------
+
+    @staticmethod
+    def _inst(tpl, binding) -> tuple[str, tuple[str, ...]]:
+        pred, args = tpl[0], tpl[1]
+        return pred, tuple(binding[v] if k == "p" else v for k, v in args)
+
+    def _lits(self, tpls, binding) -> tuple[Literal, ...] | None:
+        out = []
+        for t in tpls:
+            if t[0] == "<false>":
+                return None
+            pred, args = self._inst(t, binding)
+            out.append(Literal(canonical_fact(pred, args), t[2]))
+        return tuple(dict.fromkeys(out))
+
+    @staticmethod
+    def _normalise_effects(lits: tuple[Literal, ...]) -> tuple[Literal, ...]:
+        adds = {lit.fact for lit in lits if lit.positive}
+        return tuple(lit for lit in lits if lit.positive or lit.fact not in adds)
+
+    def _duration(self, tpl, binding) -> float | None:
+        """Return the ground duration bound, or None where a static fluent is undefined."""
+        if tpl[0] == "c":
+            return tpl[1]
+        return self.static_values.get(self._inst(tpl[1:], binding))
+
+    def ground(self) -> dict[str, Action]:
+        from unified_planning.model import DurativeAction, InstantaneousAction
+
+        p = self.p
+        numeric_changed = set()
+        actions: dict[str, Action] = {}
+        for act in p.actions:
+            params = [prm.name for prm in act.parameters]
+            domains = [[o.name.lower() for o in p.objects(prm.type)] for prm in act.parameters]
+            if isinstance(act, DurativeAction):
+                conds = {"start": [], "overall": [], "end": []}
+                for interval, exprs in act.conditions.items():
+                    lo, hi = interval.lower, interval.upper
+                    if lo.delay != 0 or hi.delay != 0:
+                        raise _unsupported("conditions at delayed time points", self.paths)
+                    if lo.is_from_start() and hi.is_from_start():
+                        slot = "start"
+                    elif lo.is_from_end() and hi.is_from_end():
+                        slot = "end"
+                    elif lo.is_from_start() and hi.is_from_end():
+                        slot = "overall"
+                    else:
+                        raise _unsupported(f"condition interval {interval}", self.paths)
+                    for e in exprs:
+                        self.literals(e, conds[slot])
+                effs = {"start": [], "end": []}
+                for timing, elist in act.effects.items():
+                    if timing.delay != 0:
+                        raise _unsupported("effects at delayed time points", self.paths)
+                    effs["start" if timing.is_from_start() else "end"].extend(self.effects(elist))
+                dur = act.duration
+                lo_t = self.duration_template(dur.lower)
+                hi_t = self.duration_template(dur.upper)
+                for e in itertools.chain(*(act.effects.values())):
+                    if not e.fluent.fluent().type.is_bool_type():
+                        numeric_changed.add(e.fluent.fluent().name)
+            elif isinstance(act, InstantaneousAction):
+                conds = {"start": [], "overall": [], "end": []}
+                for e in act.preconditions:
+                    self.literals(e, conds["start"])
+                effs = {"start": self.effects(act.effects), "end": []}
+                lo_t = hi_t = ("c", 0.0)
+            else:
+                raise _unsupported(f"action kind {type(act).__name__}", self.paths)
+
+            for combo in itertools.product(*domains):
+                binding = dict(zip(params, combo))
+                name = canonical_fact(act.name, combo)
+                sc = self._lits(conds["start"], binding)
+                oc = self._lits(conds["overall"], binding)
+                ec = self._lits(conds["end"], binding)
+                if sc is None or oc is None or ec is None:
+                    continue  # statically impossible
+                durative = isinstance(act, DurativeAction)
+                lo_d, hi_d = self._duration(lo_t, binding), self._duration(hi_t, binding)
+                if lo_d is None or hi_d is None:
+                    continue  # an undefined duration makes the instance inapplicable, as in PDDL 2.1
+                actions[name] = Action(
+                    name=name,
+                    schema=act.name.lower(),
+                    arguments=tuple(combo),
+                    durative=durative,
+                    duration=(lo_d, hi_d),
+                    start_conditions=sc,
+                    overall_conditions=oc,
+                    end_conditions=ec,
+                    start_effects=self._normalise_effects(self._lits(effs["start"], binding)),
+                    end_effects=self._normalise_effects(self._lits(effs["end"], binding)),
+                )
+        return actions
+
+
+def load_problem(domain: str | Path, problem: str | Path) -> GroundProblem:
+    """Read a PDDL 2.1 domain and problem and ground them.
+
+    Parameters
+    ----------
+    domain, problem : str or Path
+        Paths of the PDDL files.
+
+    Returns
+    -------
+    GroundProblem
+
+    Raises
+    ------
+    PDDLError
+        A missing file or a syntax error (with file, line and column).
+    UnsupportedFeatureError
+        A feature outside MODEL.md section 1, naming the feature and the file.
+    """
+    domain, problem = str(domain), str(problem)
+    paths = (domain, problem)
+    upp = _read_up(domain, problem)
+    if upp.timed_effects:
+        raise _unsupported("timed initial literals", (problem, domain))
+    if getattr(upp, "timed_goals", None):
+        raise _unsupported("timed goals", paths)
+    if getattr(upp, "trajectory_constraints", None):
+        raise _unsupported("trajectory constraints (preferences / constraints)", paths)
+
+    grounder = _Grounder(upp, paths)
+    actions = grounder.ground()
+
+    predicates: dict[str, tuple[str, ...]] = {}
+    facts: list[str] = []
+    for fl in upp.fluents:
+        if not fl.type.is_bool_type():
+            continue
+        types = [prm.type for prm in fl.signature]
+        predicates[fl.name.lower()] = tuple(str(t).lower() for t in types)
+        doms = [[o.name.lower() for o in upp.objects(t)] for t in types]
+        for combo in itertools.product(*doms):
+            facts.append(canonical_fact(fl.name, combo))
+
+    init = set()
+    for fl, val in upp.initial_values.items():
+        if fl.fluent().type.is_bool_type() and val.is_true():
+            init.add(canonical_fact(fl.fluent().name, (str(a) for a in fl.args)))
+
+    goal_t: list = []
+    for g in upp.goals:
+        grounder.literals(g, goal_t)
+    goal = tuple(dict.fromkeys(Literal(canonical_fact(pred, (v for _, v in args)), pos)
+                               for pred, args, pos in goal_t if pred != "<false>"))
+    if any(t[0] == "<false>" for t in goal_t):
+        raise PDDLError("the goal is statically false", problem)
+
+    schemas = {a.name.lower(): tuple(str(prm.type).lower() for prm in a.parameters) for a in upp.actions}
+    objects = {o.name.lower(): str(o.type).lower() for o in upp.all_objects}
+    return GroundProblem(
+        name=upp.name,
+        domain_name=_domain_name(domain),
+        facts=tuple(sorted(facts)),
+        actions=MappingProxyType(dict(sorted(actions.items()))),
+        init=frozenset(init),
+        goal=goal,
+        predicates=MappingProxyType(predicates),
+        schemas=MappingProxyType(schemas),
+        objects=MappingProxyType(objects),
+        domain_path=domain,
+        problem_path=problem,
+        up_problem=upp,
+    )
+
+
+def _domain_name(path: str) -> str:
+    m = re.search(r"\(\s*domain\s+([^\s()]+)", Path(path).read_text(errors="replace"), re.IGNORECASE)
+    return m.group(1).lower() if m else Path(path).stem
