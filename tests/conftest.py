@@ -1,0 +1,45 @@
+"""Shared fixtures and the Hypothesis profiles.
+
+The ``ci`` profile (derandomised, no deadline) is loaded when the ``CI``
+environment variable is set, so CI runs are reproducible.
+"""
+
+from __future__ import annotations
+
+import os
+
+import pytest
+from hypothesis import HealthCheck, settings
+
+settings.register_profile("ci", derandomize=True, deadline=None, print_blob=True,
+                          suppress_health_check=[HealthCheck.too_slow])
+settings.register_profile("dev", deadline=None, suppress_health_check=[HealthCheck.too_slow])
+settings.load_profile("ci" if os.environ.get("CI") else "dev")
+
+
+@pytest.fixture(scope="session")
+def load_bundled():
+    """Return a cached loader ``load_bundled(name) -> GroundProblem`` for bundled problems."""
+    from olisipo_pgm.data import bundled
+    from olisipo_pgm.pddl import load_problem
+
+    cache: dict[str, object] = {}
+
+    def load(name: str):
+        b = bundled(name)
+        key = b.pddl_paths()
+        if key not in cache:
+            cache[key] = load_problem(*key)
+        return cache[key]
+
+    return load
+
+
+@pytest.fixture(scope="session")
+def sf3(load_bundled):
+    return load_bundled("sf3")
+
+
+@pytest.fixture(scope="session")
+def af3(load_bundled):
+    return load_bundled("af3")
