@@ -455,8 +455,12 @@ def _read_up(domain: str, problem: str):
             grammar = reader._pp_domain if kind == "domain" else reader._pp_problem
             grammar.parse_string(text, parse_all=True)
         except pyparsing.ParseBaseException as exc:
-            raise PDDLError(f"PDDL syntax error in the {kind}: {exc.msg}, found"
-                            f" {_snippet(exc.line, exc.col)!r}", path, exc.lineno, exc.col) from None
+            found = _snippet(exc.line, exc.col)
+            hint = ""
+            if found.startswith("(:predicates") and "(:functions" in text.split(found, 1)[0]:
+                hint = " (PDDL requires (:predicates ...) before (:functions ...))"
+            raise PDDLError(f"PDDL syntax error in the {kind}: {exc.msg}, found {found!r}{hint}",
+                            path, exc.lineno, exc.col) from None
         except AttributeError:  # a reader without the grammar attributes: rely on the full parse
             break
     try:
@@ -468,7 +472,10 @@ def _read_up(domain: str, problem: str):
     except Exception as exc:  # unified-planning raises its own exceptions for semantic errors
         from unified_planning.exceptions import UPException
 
-        if isinstance(exc, (UPException, KeyError, ValueError, NotImplementedError)):
+        if isinstance(exc, KeyError):
+            raise PDDLError(f"the problem uses {exc}, which its domain does not declare"
+                            " (is it a problem of this domain?)", problem) from None
+        if isinstance(exc, (UPException, ValueError, NotImplementedError)):
             raise PDDLError(f"cannot read the PDDL: {exc}", problem) from None
         raise
 
