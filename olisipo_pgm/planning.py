@@ -596,7 +596,10 @@ class LPGPlanner:
                 raise PlannerError(f"planner lpg cannot run: {exc.strerror}") from None
             out = os.path.join(tmp, "plan")
             if not os.path.isfile(out):
-                if proc.returncode not in (0,) and "no solution" not in proc.stdout.lower():
+                # LPG-td 1.4 dies on a signal (a segmentation fault) on some unsolvable problems,
+                # e.g. a replan from a state where an abandoned move left a robot nowhere:
+                # like "no solution", that is no plan.
+                if proc.returncode > 0 and "no solution" not in proc.stdout.lower():
                     tail = (proc.stderr or proc.stdout).strip().splitlines()[-1:] or ["no output"]
                     raise PlannerError(f"planner lpg failed on {problem.problem_path} (status"
                                        f" {proc.returncode}): {tail[0]}")

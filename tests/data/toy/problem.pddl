@@ -1,0 +1,4 @@
+(define (problem toy1)
+(:domain toy)
+(:init (r))
+(:goal (and (s) (q))))

@@ -1,0 +1,395 @@
+"""Time-triggered plans: engines, LPG, plan files, commands, validation, replanning, caching."""
+
+from __future__ import annotations
+
+import shlex
+import sys
+from pathlib import Path
+
+import pytest
+
+from olisipo_pgm.errors import PlanError, PlannerError
+from olisipo_pgm.pddl import Happening, load_problem
+from olisipo_pgm.planning import (CachedPlanner, CommandPlanner, LPGPlanner, PlanFilePlanner, PlanStep,
+                                  TimedPlan, UPPlanner, available_engines, lpg_binary, make_planner,
+                                  parse_plan_text, problem_from_state, read_plan_file, validate_plan)
+
+DATA = Path(__file__).parent / "data"
+needs_lpg = pytest.mark.skipif(lpg_binary() is None, reason="up-lpg (the lpg extra) is not installed")
+needs_aries = pytest.mark.skipif("aries" not in available_engines(), reason="up-aries is not installed")
+
+AF3_PLAN = """\
+; a hand-written AF3 plan
+0.000: (maintain_machine m1) [1.000]
+1.010: (go_to_machine m1 m2) [1.000]
+2.020: (maintain_machine m2) [1.000]
+3.030: (go_to_machine m2 m3) [1.000]
+4.040: (maintain_machine m3) [1.000]
+"""
+
+
+@pytest.fixture(scope="module")
+def toy():
+    return load_problem(DATA / "toy" / "domain.pddl", DATA / "toy" / "problem.pddl")
+
+
+def H(text: str) -> Happening:
+    return Happening.parse(text)
+
+
+# -- TimedPlan -----------------------------------------------------------------------------------
+
+
+def test_timed_happenings_ties_ends_before_starts_then_plan_order(sf3):
+    plan = TimedPlan((PlanStep(1.0, "(go_maintain_machine m3)", 1.0),
+                      PlanStep(0.0, "(go_maintain_machine m2)", 1.0),
+                      PlanStep(1.0, "(go_maintain_machine m1)", 1.0)), "t")
+    got = [(t, str(h)) for t, h in plan.timed_happenings(sf3)]
+    assert got == [(0.0, "start (go_maintain_machine m2)"),
+                   (1.0, "end (go_maintain_machine m2)"),
+                   (1.0, "start (go_maintain_machine m3)"),
+                   (1.0, "start (go_maintain_machine m1)"),
+                   (2.0, "end (go_maintain_machine m3)"),
+                   (2.0, "end (go_maintain_machine m1)")]
+    assert plan.order(sf3) == tuple(h for _, h in plan.timed_happenings(sf3))
+    assert plan.makespan(sf3) == 2.0
+
+
+def test_end_times_are_exact_decimals(toy):
+    # 0.1 + 0.2 != 0.3 in binary floating point; the plan's decimals must still tie.
+    plan = parse_plan_text("0.1: (slow) [2.2]\n2.3: (use_p)", toy)
+    order = [str(h) for h in plan.order(toy)]
+    assert order == ["start (slow)", "end (slow)", "(use_p)"]
+
+
+def test_instantaneous_actions_in_the_order(toy):
+    plan = parse_plan_text("0: (add_p) [1]\n1.5: (use_p)\n", toy)
+    assert [str(h) for h in plan.order(toy)] == ["start (add_p)", "end (add_p)", "(use_p)"]
+    assert plan.steps[1].duration is None
+    assert plan.to_json() == [{"time": 0.0, "action": "(add_p)", "duration": 1.0},
+                              {"time": 1.5, "action": "(use_p)", "duration": None}]
+
+
+# -- engines ---------------------------------------------------------------------------------------
+
+
+@pytest.mark.parametrize("name", ["sf3", "af3"])
+def test_tamer_plans_and_validates(load_bundled, name):
+    problem = load_bundled(name)
+    plan = make_planner("tamer").plan(problem)
+    assert plan is not None and plan.source == "tamer"
+    assert problem.run(plan.order(problem)).valid
+    assert validate_plan(plan, problem) is plan
+
+
+def test_default_planner_is_tamer():
+    assert isinstance(make_planner(), UPPlanner) and make_planner().name == "tamer"
+
+
+def test_tamer_replans_from_a_state(af3):
+    state = frozenset({"(robot_at m2)", "(machine_is_working m1)", "(machine_is_working m2)",
+                       "(machine_is_working m3)", "(machine_is_maintained m1)"})
+    plan = make_planner("tamer").plan(af3, state)
+    assert plan is not None
+    assert af3.run(plan.order(af3), state=state).valid
+    # from :init, robot_at m1 holds and m1 is not maintained: the replanned plan must not solve it
+    assert not af3.run(plan.order(af3)).valid
+    actions = {s.action for s in plan.steps}
+    assert "(maintain_machine m1)" not in actions
+
+
+def test_no_plan_returns_none(af3):
+    # nothing works: no machine can be maintained
+    assert make_planner("tamer").plan(af3, frozenset({"(robot_at m1)"})) is None
+
+
+def test_replan_refuses_unknown_facts(af3):
+    with pytest.raises(Exception, match="unknown fact"):
+        make_planner("tamer").plan(af3, frozenset({"(robot_at m9)"}))
+
+
+def test_problem_from_state_sets_every_boolean_fluent(af3):
+    state = frozenset({"(robot_at m3)"})
+    upp = problem_from_state(af3, state)
+    true = {str(k) for k, v in upp.initial_values.items() if v.is_true()}
+    assert true == {"robot_at(m3)"}
+    # the original is untouched
+    assert any(str(k) == "robot_at(m1)" and v.is_true() for k, v in af3.up_problem.initial_values.items())
+
+
+def test_unknown_engine():
+    with pytest.raises(PlannerError, match="unknown planner 'nope'"):
+        make_planner("nope")
+
+
+def test_one_source_only():
+    with pytest.raises(PlannerError, match="one plan source"):
+        make_planner("tamer", plan_file="x.plan")
+
+
+def test_tamer_refuses_delivery_types(load_bundled):
+    problem = load_bundled("delivery/w4_m3_g2")
+    with pytest.raises(PlannerError, match="tamer"):
+        make_planner("tamer").plan(problem)
+
+
+@needs_aries
+def test_aries_plans_af3(af3):
+    plan = make_planner("aries").plan(af3)
+    assert plan is not None and af3.run(plan.order(af3)).valid
+
+
+@needs_lpg
+@pytest.mark.parametrize("name", ["af3", "delivery/w4_m3_g2"])
+def test_lpg_plans(load_bundled, name):
+    problem = load_bundled(name)
+    planner = make_planner("lpg")
+    assert isinstance(planner, LPGPlanner)
+    plan = planner.plan(problem)
+    assert plan is not None and plan.source == "lpg"
+    assert problem.run(plan.order(problem)).valid
+    # the fixed seed makes LPG repeatable
+    assert planner.plan(problem) == plan
+
+
+@needs_lpg
+def test_lpg_replans_delivery(load_bundled):
+    problem = load_bundled("delivery/w4_m3_g2")
+    plan = make_planner("lpg").plan(problem)
+    order = plan.order(problem)
+    # the first prefix after which nothing is executing: its state is a fair place to replan from
+    k = next(k for k in range(1, len(order)) if not problem.run(order[:k], require_goal=False).executing)
+    state = problem.run(order[:k], require_goal=False).state
+    replan = make_planner("lpg").plan(problem, state)
+    assert replan is not None
+    assert problem.run(replan.order(problem), state=state).valid
+    assert len(replan.steps) < len(plan.steps)
+
+
+@needs_lpg
+def test_lpg_crash_on_a_hopeless_state_is_no_plan(load_bundled):
+    problem = load_bundled("delivery/w4_m3_g2")
+    # every robot abandoned mid-move: no robot is anywhere (LPG-td dies on a signal here)
+    state = frozenset(f for f in problem.init if not f.startswith("(robot_at"))
+    assert make_planner("lpg").plan(problem, state) is None
+
+
+# -- plan files ------------------------------------------------------------------------------------
+
+
+def test_parse_plan_file_format(af3):
+    plan = parse_plan_text(AF3_PLAN, af3, "af3.plan")
+    assert [s.action for s in plan.steps][:2] == ["(maintain_machine m1)", "(go_to_machine m1 m2)"]
+    assert plan.steps[0] == PlanStep(0.0, "(maintain_machine m1)", 1.0)
+    assert [s.line for s in plan.steps] == [2, 3, 4, 5, 6]
+    assert validate_plan(plan, af3) is plan
+
+
+def test_parse_accepts_case_comments_and_lpg_stray_paren(af3):
+    text = ("; LPG-td output\n\n0.0002:   (MAINTAIN_MACHINE M1) [1.0000])\n"
+            "1.0008:   (GO_TO_MACHINE M1 M2) [1.0000]) ; moving\n")
+    plan = parse_plan_text(text, af3)
+    assert [(s.time, s.action, s.duration) for s in plan.steps] == [
+        (0.0002, "(maintain_machine m1)", 1.0), (1.0008, "(go_to_machine m1 m2)", 1.0)]
+
+
+def test_duration_optional(toy):
+    plan = parse_plan_text("0: (add_p)\n1.01: (use_p)\n", toy)
+    assert plan.steps[0].duration == 1.0  # fixed duration taken from the domain
+    assert plan.steps[1].duration is None
+    with pytest.raises(PlanError, match=r"expected a duration \[d\] for \(slow\)") as e:
+        parse_plan_text("0: (slow)", toy, "s.plan")
+    assert e.value.path == "s.plan" and e.value.line == 1
+
+
+def test_variable_duration_in_bounds(toy):
+    assert parse_plan_text("0: (slow) [3.5]", toy).steps[0].duration == 3.5
+    with pytest.raises(PlanError, match=r"duration 7 of \(slow\): expected in \[2, 5\]") as e:
+        parse_plan_text("\n0: (slow) [7]", toy, "s.plan")
+    assert e.value.line == 2
+
+
+@pytest.mark.parametrize("text, line, what", [
+    ("0: (add_p) [1]\nbanana\n", 2, "malformed plan line"),
+    ("0: (add_p) [1]\n\n; c\n1 (add_p) [1]\n", 4, "malformed plan line"),
+    ("0: add_p [1]\n", 1, "malformed plan line"),
+    ("0: (add_p) [x]\n", 1, "malformed plan line"),
+    ("0: () [1]\n", 1, "expected an action"),
+    ("0: (add_p) [1]\n1: (fly_away) [1]\n", 2, "unknown action (fly_away)"),
+    ("0: (add_p extra) [1]\n", 1, "action schema add_p has no instance (add_p extra)"),
+    ("-1: (add_p) [1]\n", 1, "negative start time"),
+])
+def test_malformed_plan_lines(toy, text, line, what):
+    with pytest.raises(PlanError) as e:
+        parse_plan_text(text, toy, "bad.plan")
+    assert what in str(e.value)
+    assert e.value.path == "bad.plan" and e.value.line == line
+    assert str(e.value).startswith(f"bad.plan:{line}:")
+
+
+def test_missing_plan_file(af3, tmp_path):
+    missing = tmp_path / "none.plan"
+    with pytest.raises(PlanError, match="no such file") as e:
+        read_plan_file(missing, af3)
+    assert e.value.path == str(missing)
+
+
+def test_plan_file_planner(af3, tmp_path):
+    f = tmp_path / "af3.plan"
+    f.write_text(AF3_PLAN)
+    planner = make_planner(plan_file=f)
+    assert isinstance(planner, PlanFilePlanner)
+    plan = planner.plan(af3)
+    assert plan.source == str(f) and len(plan.steps) == 5
+    with pytest.raises(PlannerError, match="cannot replan from an observed state"):
+        planner.plan(af3, af3.init)
+
+
+# -- validation ------------------------------------------------------------------------------------
+
+
+def test_plan_that_misses_the_goal(af3, tmp_path):
+    f = tmp_path / "short.plan"
+    f.write_text("\n".join(AF3_PLAN.splitlines()[:3]) + "\n")
+    with pytest.raises(PlanError, match=r"invalid plan: goal not reached: \(machine_is_maintained m2\)"
+                       r" \(machine_is_maintained m3\)") as e:
+        make_planner(plan_file=f).plan(af3)
+    assert e.value.path == str(f)
+
+
+def test_plan_with_a_failing_happening_names_it_and_its_line(af3, tmp_path):
+    f = tmp_path / "bad.plan"
+    # maintaining m2 before going there
+    f.write_text("0: (maintain_machine m1) [1]\n1.01: (maintain_machine m2) [1]\n")
+    with pytest.raises(PlanError) as e:
+        make_planner(plan_file=f).plan(af3)
+    msg = str(e.value)
+    assert msg.startswith(f"{f}:2: invalid plan: happening 3 at time 1.01 fails:")
+    assert "start (maintain_machine m2): condition (robot_at m2) does not hold" in msg
+
+
+def test_plan_breaking_an_over_all_condition(toy):
+    plan = parse_plan_text("0: (add_p) [1]\n1.01: (over_p) [1]\n1.5: (del_p) [1]\n", toy, "o.plan")
+    with pytest.raises(PlanError, match=r"breaks over-all condition \(p\) of \(over_p\)") as e:
+        validate_plan(plan, toy)
+    assert e.value.line == 3
+
+
+def test_simultaneous_dependent_happenings_refused_by_pddl21_timing(af3):
+    # the deterministic order is fine, but PDDL 2.1 needs an epsilon between dependent happenings
+    text = AF3_PLAN.replace("1.010", "1.000").replace("2.020", "2.000")
+    plan = parse_plan_text(text, af3, "tie.plan")
+    assert af3.run(plan.order(af3)).valid
+    with pytest.raises(PlanError, match="PDDL 2.1 timing") as e:
+        validate_plan(plan, af3)
+    assert e.value.line == 4
+
+
+def test_validate_from_a_state(af3):
+    state = frozenset({"(robot_at m3)", "(machine_is_working m3)", "(machine_is_maintained m1)",
+                       "(machine_is_maintained m2)"})
+    plan = parse_plan_text("0: (maintain_machine m3) [1]", af3, "one.plan")
+    assert validate_plan(plan, af3, state) is plan
+    with pytest.raises(PlanError, match=r"condition \(robot_at m3\) does not hold"):
+        validate_plan(plan, af3)
+
+
+# -- commands --------------------------------------------------------------------------------------
+
+
+def _fake_planner(tmp_path: Path, body: str) -> str:
+    script = tmp_path / "fake_planner.py"
+    script.write_text(body)
+    return f"{shlex.quote(sys.executable)} {shlex.quote(str(script))}"
+
+
+def test_command_planner_reads_the_last_plan_on_stdout(af3, tmp_path):
+    # an anytime planner printing a worse plan first, with noise around
+    body = ("import sys\n"
+            "d, p = sys.argv[1:3]\n"
+            "assert d.endswith('domain.pddl') and p.endswith('.pddl')\n"
+            "print('Parsing...')\n"
+            "print('; Plan found with metric 9')\n"
+            "print('0.0: (go_to_machine m1 m2) [1.0]')\n"
+            "print('; Plan found with metric 5')\n"
+            f"print({AF3_PLAN!r})\n"
+            "print('; done')\n")
+    cmd = _fake_planner(tmp_path, body) + " {domain} {problem}"
+    planner = make_planner(command=cmd)
+    assert isinstance(planner, CommandPlanner)
+    plan = planner.plan(af3)
+    assert len(plan.steps) == 5 and plan.source == cmd
+
+
+def test_command_planner_with_plan_file_and_replanning(af3, tmp_path):
+    # the fake planner reads the (re-initialised) problem it is given and plans for where the robot is
+    body = ("import re, sys\n"
+            "d, p, out = sys.argv[1:4]\n"
+            "text = open(p).read().lower()\n"
+            "m = re.search(r'\\(robot_at (m\\d)\\)', text)\n"
+            "here = m.group(1)\n"
+            "open(out, 'w').write(f'0: (maintain_machine {here}) [1]\\n')\n")
+    cmd = _fake_planner(tmp_path, body) + " {domain} {problem} {plan}"
+    state = frozenset({"(robot_at m2)", "(machine_is_working m2)", "(machine_is_maintained m1)",
+                       "(machine_is_maintained m3)"})
+    plan = make_planner(command=cmd).plan(af3, state)
+    assert [s.action for s in plan.steps] == ["(maintain_machine m2)"]
+    # from :init the same planner's plan does not reach the goal: refused
+    with pytest.raises(PlanError, match="goal not reached"):
+        make_planner(command=cmd).plan(af3)
+
+
+def test_command_planner_no_plan_and_failure(af3, tmp_path):
+    quiet = _fake_planner(tmp_path, "print('no solution')\n") + " {domain} {problem}"
+    assert make_planner(command=quiet).plan(af3) is None
+    crash = _fake_planner(tmp_path, "import sys\nsys.stderr.write('boom\\n')\nsys.exit(3)\n")
+    with pytest.raises(PlannerError, match="failed with status 3: boom"):
+        make_planner(command=crash + " {domain} {problem}").plan(af3)
+
+
+def test_command_template_needs_fields():
+    with pytest.raises(PlannerError, match=r"expected a \{problem\} field"):
+        make_planner(command="popf {domain}")
+    with pytest.raises(PlannerError, match="bad template"):
+        make_planner(command="popf {domain} {problem} {nope}")
+
+
+@needs_lpg
+def test_command_planner_runs_lpg(load_bundled):
+    problem = load_bundled("delivery/w4_m3_g2")
+    cmd = shlex.quote(lpg_binary()) + " -o {domain} -f {problem} -n 1 -seed 1 -out {plan}"
+    plan = make_planner(command=cmd).plan(problem)
+    assert plan is not None and problem.run(plan.order(problem)).valid
+
+
+# -- cache -----------------------------------------------------------------------------------------
+
+
+class _Counting:
+    name = "counting"
+
+    def __init__(self, inner):
+        self.inner = inner
+        self.n = 0
+
+    def plan(self, problem, state=None):
+        self.n += 1
+        return self.inner.plan(problem, state)
+
+
+def test_cached_planner(af3, sf3):
+    inner = _Counting(make_planner("tamer"))
+    cached = CachedPlanner(inner)
+    p1 = cached.plan(af3)
+    assert cached.plan(af3) is p1
+    state = frozenset({"(robot_at m2)", "(machine_is_working m2)", "(machine_is_working m3)",
+                       "(machine_is_maintained m1)"})
+    p2 = cached.plan(af3, set(state))  # any iterable of facts, keyed as a frozenset
+    assert cached.plan(af3, state) is p2 and p2 is not p1
+    cached.plan(sf3)
+    assert (cached.calls, cached.hits, cached.misses, inner.n) == (5, 2, 3, 3)
+    assert cached.name == "counting"
+    # "no plan" is cached too
+    none_state = frozenset({"(robot_at m1)"})
+    assert cached.plan(af3, none_state) is None and cached.plan(af3, none_state) is None
+    assert inner.n == 4
