@@ -1,0 +1,491 @@
+"""The fast incremental evaluator of a total order of happenings (MODEL.md section 3).
+
+After the three pruning rules, the probability of a total order is the product
+of the ``success`` factors of its starts and instantaneous actions and, for
+every fact, the probability that the fact's two-state chain takes the values it
+is required to take (conditions, over-all literals of open actions, the goal).
+Given that every happening succeeds, facts are independent at layer 0 and
+evolve independently, so each fact is tracked on its own:
+
+- its distribution ``q = P(f = T | requirements so far)`` at the layer it was
+  last *touched* (the mass of the requirements goes into one running scalar,
+  ``P(A)``);
+- an untouched fact is advanced lazily with the closed-form power of its
+  spontaneous-change matrix ``M = [[1-a, a], [d, 1-d]]``:
+  ``q_k = pi + (1-a-d)^k (q_0 - pi)`` with ``pi = a / (a+d)`` (``M^k = I`` when
+  ``a + d = 0``; the formula is exact for ``a + d = 2`` as well);
+- a requirement ``f = v`` multiplies ``P(A)`` by ``q_v`` and sets ``q`` to ``v``;
+- an effect under ``H = T`` replaces ``q`` by ``effect(a, f)`` for an add and
+  by ``1 - effect(a, f)`` for a delete (MODEL.md's fix of the original);
+- an over-all literal ``f = v`` of an open action is a *hold*: while it lasts
+  the fact keeps ``v`` and loses ``stay_v = P(v -> v)`` per layer.  The product
+  of ``stay_v`` over held facts is kept as one number, so a layer costs one
+  multiplication whatever the number of invariants (an action executing at
+  layer 0 holds from layer 0, MODEL.md section 3).
+
+Every push is O(conditions + effects + invariants of the happening) and is
+undone by :meth:`IncrementalEvaluator.pop` from a log.
+
+For a prefix that leaves actions open, ``P(A)`` also requires the over-all
+literals of the open actions to have held at every layer so far (the end of an
+open action will require it anyway).  On a complete order it is exactly
+``P(H1 = ... = HN = T)`` of MODEL.md; on a prefix it is the tighter bound the
+search prunes with, and still never increases as happenings are appended
+(Proposition 2).  :mod:`olisipo_pgm.dbn` builds the same quantity explicitly
+through its over-all chain nodes.
+
+Examples
+--------
+>>> from olisipo_pgm.data import bundled
+>>> from olisipo_pgm.pddl import load_problem, Happening
+>>> from olisipo_pgm.model import load_model
+>>> b = bundled("sf3/p1")
+>>> problem = load_problem(*b.pddl_paths())
+>>> model = load_model(b.model, problem)
+>>> ev = IncrementalEvaluator(problem, model)
+>>> ev.p_actions, round(ev.p_success(), 12)
+(1.0, 0.0)
+>>> round(ev.push(Happening.parse("start (go_maintain_machine m1)")), 6)  # 0.75 * (1 - 0.02): over-all in S1
+0.735
+>>> round(ev.push(Happening.parse("end (go_maintain_machine m1)")), 6)  # at-end in S1: already required
+0.735
+>>> ev.pop(); len(ev.order)
+1
+"""
+
+from __future__ import annotations
+
+from collections.abc import Hashable, Iterable, Mapping, Sequence
+from dataclasses import dataclass
+
+from .model import ProbabilityModel
+from .pddl import GroundProblem, Happening, HappeningKind, Literal
+
+__all__ = ["IncrementalEvaluator", "Evaluation", "evaluate_order", "required_literals", "resolve_belief"]
+
+#: Digits kept of each fact's distribution in :meth:`IncrementalEvaluator.key`, so that two
+#: prefixes reaching the same distributions along different float paths share a key.
+KEY_DIGITS = 12
+
+
+@dataclass(frozen=True, slots=True)
+class Evaluation:
+    """``P(A)`` and ``P(A ∩ G)`` of a total order."""
+
+    p_actions: float
+    p_success: float
+
+
+def resolve_belief(problem: GroundProblem, model: ProbabilityModel,
+                   belief: Mapping[str, float] | None = None) -> dict[str, float]:
+    """Return the layer-0 belief of every fact.
+
+    ``None`` means the model's belief for a plan made from ``:init``; a mapping
+    overrides it fact by fact (a fact it does not name keeps the model's belief).
+
+    Raises
+    ------
+    ValueError
+        If the mapping names a fact the problem lacks or a value outside [0, 1].
+
+    >>> from olisipo_pgm.data import bundled
+    >>> from olisipo_pgm.pddl import load_problem
+    >>> p = load_problem(*bundled("sf3").pddl_paths())
+    >>> resolve_belief(p, ProbabilityModel.default(p), {"(machine_is_working m1)": 0.5})["(machine_is_working m1)"]
+    0.5
+    """
+    out = model.initial_belief(problem.facts)
+    if belief is not None:
+        for f, v in belief.items():
+            if f not in problem.fact_index:
+                raise ValueError(f"belief names unknown fact {f}")
+            v = float(v)
+            if not 0.0 <= v <= 1.0:
+                raise ValueError(f"belief of {f} must be in [0, 1], found {v}")
+            out[f] = v
+    return out
+
+
+def _check_executing(problem: GroundProblem, executing: Iterable[str]) -> tuple[str, ...]:
+    out = []
+    for a in executing:
+        if a not in problem.actions:
+            raise ValueError(f"unknown executing action {a}")
+        if not problem.actions[a].durative:
+            raise ValueError(f"executing action {a} is instantaneous")
+        out.append(a)
+    return tuple(sorted(set(out)))
+
+
+@dataclass(frozen=True, slots=True)
+class _Compiled:
+    """A happening in fact indices: (fact, value) pairs and (fact, P(f=T) after the effect)."""
+
+    kind: HappeningKind
+    action: str
+    success: float
+    conditions: tuple[tuple[int, bool], ...]
+    effects: tuple[tuple[int, float], ...]
+    invariants: tuple[tuple[int, bool], ...]
+
+
+class IncrementalEvaluator:
+    """``P(A)`` and ``P(A ∩ G)`` of a growing prefix of happenings, with push / pop.
+
+    Parameters
+    ----------
+    problem : GroundProblem
+    model : ProbabilityModel
+    belief : Mapping[str, float], optional
+        Layer-0 belief; ``None`` is the model's belief from ``:init``
+        (see :func:`resolve_belief`).
+    executing : iterable of str
+        The actions already executing at layer 0 (their over-all literals hold
+        from layer 0 on, and their ends may be pushed without a start).
+
+    Raises
+    ------
+    ValueError
+        On an unknown fact or action, or an instantaneous executing action.
+    """
+
+    __slots__ = ("problem", "model", "_q", "_last", "_hold_t", "_hold_f", "_a", "_d", "_pi",
+                 "_lam", "_p", "_r_prod", "_r_zero", "_open", "_order", "_log", "_compiled",
+                 "_goal", "_executing")
+
+    def __init__(self, problem: GroundProblem, model: ProbabilityModel,
+                 belief: Mapping[str, float] | None = None, executing: Iterable[str] = ()):
+        self.problem = problem
+        self.model = model
+        b = resolve_belief(problem, model, belief)
+        facts = problem.facts
+        self._q = [b[f] for f in facts]
+        self._last = [0] * len(facts)
+        self._hold_t = [0] * len(facts)
+        self._hold_f = [0] * len(facts)
+        self._a = [model.appear(f) for f in facts]
+        self._d = [model.disappear(f) for f in facts]
+        self._pi = []
+        self._lam = []
+        for a, d in zip(self._a, self._d):
+            s = a + d
+            self._pi.append(a / s if s > 0.0 else 0.0)
+            self._lam.append(1.0 - s)
+        self._p = 1.0
+        self._r_prod = 1.0   # product of stay_v over held facts with stay_v > 0
+        self._r_zero = 0     # held facts whose stay is 0 (or held both ways)
+        self._open: dict[str, int] = {}
+        self._order: list[Happening] = []
+        self._log: list[tuple] = []
+        self._compiled: dict[Happening, _Compiled] = {}
+        idx = problem.fact_index
+        groups: dict[int, list[bool]] = {}
+        for lit in problem.goal:
+            groups.setdefault(idx[lit.fact], []).append(lit.positive)
+        self._goal = tuple((f, vals[0] if len(set(vals)) == 1 else None) for f, vals in groups.items())
+        self._executing = _check_executing(problem, executing)
+        for a in self._executing:
+            self._open[a] = 0
+            for f, v in self._invariants(a):
+                self._require(f, v)
+                self._add_hold(f, v)
+
+    # -- compilation -----------------------------------------------------------------------
+
+    def _invariants(self, action: str) -> tuple[tuple[int, bool], ...]:
+        idx = self.problem.fact_index
+        return tuple((idx[lit.fact], lit.positive) for lit in self.problem.invariants(action))
+
+    def _compile(self, h: Happening) -> _Compiled:
+        c = self._compiled.get(h)
+        if c is None:
+            p = self.problem
+            h = p.happening(h)
+            idx = p.fact_index
+            a = h.action
+            effects = []
+            for lit in p.effects(h):
+                e = self.model.effect(a, lit.fact)
+                effects.append((idx[lit.fact], e if lit.positive else 1.0 - e))
+            c = _Compiled(
+                kind=h.kind,
+                action=a,
+                success=1.0 if h.kind is HappeningKind.END else self.model.success(a),
+                conditions=tuple((idx[lit.fact], lit.positive) for lit in p.conditions(h)),
+                effects=tuple(effects),
+                invariants=self._invariants(a) if h.kind is not HappeningKind.INSTANT else (),
+            )
+            self._compiled[h] = c
+        return c
+
+    # -- per-fact chain operations (callers log the fact first) ----------------------------
+
+    def _advance(self, f: int, layer: int) -> None:
+        """Bring fact ``f`` to ``layer``; a held fact's decay is already in ``_p``."""
+        k = layer - self._last[f]
+        if k > 0:
+            if not (self._hold_t[f] or self._hold_f[f]):
+                lam = self._lam[f]
+                if lam != 1.0:
+                    pi = self._pi[f]
+                    self._q[f] = pi + lam ** k * (self._q[f] - pi)
+            self._last[f] = layer
+
+    def _require(self, f: int, value: bool) -> None:
+        """Multiply by ``P(f = value)`` at the fact's current layer and fix it to ``value``."""
+        q = self._q[f]
+        self._p *= q if value else 1.0 - q
+        self._q[f] = 1.0 if value else 0.0
+
+    def _stay(self, f: int) -> float | None:
+        """Per-layer factor of a held fact, or None if the fact is not held."""
+        t, fl = self._hold_t[f], self._hold_f[f]
+        if t and fl:
+            return 0.0
+        if t:
+            return 1.0 - self._d[f]
+        if fl:
+            return 1.0 - self._a[f]
+        return None
+
+    def _r_remove(self, f: int) -> None:
+        s = self._stay(f)
+        if s is not None:
+            if s == 0.0:
+                self._r_zero -= 1
+            else:
+                self._r_prod /= s
+
+    def _r_add(self, f: int) -> None:
+        s = self._stay(f)
+        if s is not None:
+            if s == 0.0:
+                self._r_zero += 1
+            else:
+                self._r_prod *= s
+
+    def _add_hold(self, f: int, value: bool) -> None:
+        self._r_remove(f)
+        if value:
+            self._hold_t[f] += 1
+        else:
+            self._hold_f[f] += 1
+        self._r_add(f)
+
+    def _release_hold(self, f: int, value: bool) -> None:
+        self._r_remove(f)
+        if value:
+            self._hold_t[f] -= 1
+        else:
+            self._hold_f[f] -= 1
+        self._r_add(f)
+
+    def _held_value(self, f: int) -> bool | None:
+        t, fl = self._hold_t[f], self._hold_f[f]
+        if t and fl:
+            return None
+        return bool(t)
+
+    # -- the public interface --------------------------------------------------------------
+
+    def push(self, h: Happening) -> float:
+        """Append happening ``h`` as a new layer and return ``P(A)`` of the prefix.
+
+        Raises
+        ------
+        ValueError
+            If ``h`` is not a happening of the problem, is the start of an open
+            action or the end of an action that is not open.
+        """
+        c = self._compile(h)
+        q, last, ht, hf = self._q, self._last, self._hold_t, self._hold_f
+        n = len(self._order)
+        i = n + 1
+        if c.kind is HappeningKind.END:
+            if c.action not in self._open:
+                raise ValueError(f"{h}: {c.action} is not open")
+        elif c.kind is HappeningKind.START and c.action in self._open:
+            raise ValueError(f"{h}: {c.action} is already open")
+        facts_log: list[tuple[int, float, int, int, int]] = []
+        log = facts_log.append
+        self._log.append((self._p, self._r_prod, self._r_zero, facts_log,
+                          self._open.get(c.action)))
+        # Conditions are required in S(i-1) (rule 2 fixes them).
+        for f, v in c.conditions:
+            log((f, q[f], last[f], ht[f], hf[f]))
+            self._advance(f, n)
+            self._require(f, v)
+        if c.kind is HappeningKind.END:
+            # The end's over-all literals were held over S_k .. S_(i-1): release them there.
+            for f, v in c.invariants:
+                log((f, q[f], last[f], ht[f], hf[f]))
+                self._advance(f, n)
+                self._release_hold(f, v)
+            del self._open[c.action]
+        else:
+            self._p *= c.success
+        # A held fact with an effect in this layer follows the effect, not its stay factor.
+        for f, _ in c.effects:
+            log((f, q[f], last[f], ht[f], hf[f]))
+            if ht[f] or hf[f]:
+                self._advance(f, n)
+                self._r_remove(f)
+        self._p *= 0.0 if self._r_zero else self._r_prod   # held facts through layer i
+        for f, pt in c.effects:
+            q[f] = pt       # rule 3: the effect replaces the fact's value under H = T
+            last[f] = i
+            if ht[f] or hf[f]:
+                self._r_add(f)
+                v = self._held_value(f)
+                if v is None:
+                    self._p = 0.0
+                else:
+                    self._require(f, v)
+        if c.kind is HappeningKind.START:
+            for f, v in c.invariants:
+                log((f, q[f], last[f], ht[f], hf[f]))
+                self._advance(f, i)
+                self._require(f, v)
+                self._add_hold(f, v)
+            self._open[c.action] = i
+        self._order.append(h)
+        return self._p
+
+    def pop(self) -> None:
+        """Remove the last happening, restoring the state before its push exactly.
+
+        Raises
+        ------
+        IndexError
+            If the prefix is empty.
+        """
+        if not self._order:
+            raise IndexError("pop from an empty prefix")
+        h = self._order.pop()
+        p, r_prod, r_zero, facts_log, was_open = self._log.pop()
+        self._p, self._r_prod, self._r_zero = p, r_prod, r_zero
+        q, last, ht, hf = self._q, self._last, self._hold_t, self._hold_f
+        for f, qf, lf, tf, ff in reversed(facts_log):
+            q[f], last[f], ht[f], hf[f] = qf, lf, tf, ff
+        if h.kind is HappeningKind.START:
+            del self._open[h.action]
+        elif h.kind is HappeningKind.END:
+            self._open[h.action] = was_open
+
+    @property
+    def p_actions(self) -> float:
+        """``P(A)`` of the current prefix (1.0 for the empty prefix with nothing executing)."""
+        return self._p
+
+    @property
+    def order(self) -> tuple[Happening, ...]:
+        """The current prefix."""
+        return tuple(self._order)
+
+    @property
+    def layer(self) -> int:
+        """The index of the last layer (the length of the prefix)."""
+        return len(self._order)
+
+    @property
+    def open_actions(self) -> frozenset[str]:
+        """The actions open after the prefix (executing at layer 0 or started, not ended)."""
+        return frozenset(self._open)
+
+    def _q_at(self, f: int, layer: int) -> float:
+        k = layer - self._last[f]
+        if k > 0 and not (self._hold_t[f] or self._hold_f[f]):
+            lam = self._lam[f]
+            if lam != 1.0:
+                pi = self._pi[f]
+                return pi + lam ** k * (self._q[f] - pi)
+        return self._q[f]
+
+    def p_fact(self, fact: str) -> float:
+        """``P(fact = T | every requirement so far)`` at the last layer."""
+        return self._q_at(self.problem.fact_index[fact], len(self._order))
+
+    def p_success(self) -> float:
+        """``P(A ∩ G)`` of the current prefix: ``P(A)`` times the goal at the last layer."""
+        p = self._p
+        n = len(self._order)
+        for f, v in self._goal:
+            if v is None:
+                return 0.0
+            q = self._q_at(f, n)
+            p *= q if v else 1.0 - q
+        return p
+
+    def key(self) -> Hashable:
+        """Return a hashable of the per-fact distributions at the last layer and the open actions.
+
+        Two prefixes with the same key have the same future: any continuation
+        multiplies their ``P(A)`` by the same factor.  Distributions are
+        rounded to ``KEY_DIGITS`` digits.
+        """
+        n = len(self._order)
+        return (tuple(round(self._q_at(f, n), KEY_DIGITS) for f in range(len(self._q))),
+                frozenset(self._open))
+
+
+def evaluate_order(problem: GroundProblem, model: ProbabilityModel, order: Iterable[Happening],
+                   belief: Mapping[str, float] | None = None,
+                   executing: Iterable[str] = ()) -> Evaluation:
+    """Return ``P(A)`` and ``P(A ∩ G)`` of a total order of happenings.
+
+    >>> from olisipo_pgm.data import bundled
+    >>> from olisipo_pgm.pddl import load_problem
+    >>> p = load_problem(*bundled("sf3").pddl_paths())
+    >>> order = [p.happening(t) for t in ("start (go_maintain_machine m1)", "end (go_maintain_machine m1)")]
+    >>> evaluate_order(p, ProbabilityModel.default(p), order)
+    Evaluation(p_actions=1.0, p_success=0.0)
+    """
+    ev = IncrementalEvaluator(problem, model, belief, executing)
+    for h in order:
+        ev.push(h)
+    return Evaluation(ev.p_actions, ev.p_success())
+
+
+def required_literals(problem: GroundProblem, order: Sequence[Happening],
+                      executing: Iterable[str] = ()) -> tuple[frozenset[Literal], ...]:
+    """Return ``R_0 .. R_N``: the literals the pruned DBN requires from layer ``i`` on (MODEL.md §5).
+
+    ``R_i`` holds every literal required at a layer ``j >= i`` (a condition of
+    ``h(j+1)``, an over-all literal of an action open at layer ``j``, the goal
+    at layer ``N``) whose fact no happening ``h(i+1) .. hj`` has an effect on.
+
+    >>> from olisipo_pgm.data import bundled
+    >>> from olisipo_pgm.pddl import load_problem
+    >>> p = load_problem(*bundled("sf3").pddl_paths())
+    >>> order = [p.happening(t) for t in ("start (go_maintain_machine m1)", "end (go_maintain_machine m1)")]
+    >>> [sorted(map(str, r)) for r in required_literals(p, order)][1]
+    ['(machine_is_maintained m2)', '(machine_is_maintained m3)', '(machine_is_working m1)']
+    """
+    order = list(order)
+    n = len(order)
+    required: list[set[Literal]] = [set() for _ in range(n + 1)]
+    open_since: dict[str, int] = {a: 0 for a in _check_executing(problem, executing)}
+    for i, h in enumerate(order, 1):
+        required[i - 1].update(problem.conditions(h))
+        if h.kind is HappeningKind.END:
+            k = open_since.pop(h.action, None)
+            if k is None:
+                raise ValueError(f"{h}: {h.action} is not open")
+            for j in range(k, i):
+                required[j].update(problem.invariants(h.action))
+        elif h.kind is HappeningKind.START:
+            if h.action in open_since:
+                raise ValueError(f"{h}: {h.action} is already open")
+            open_since[h.action] = i
+    for a, k in open_since.items():
+        for j in range(k, n + 1):
+            required[j].update(problem.invariants(a))
+    required[n].update(problem.goal)
+    out: list[frozenset[Literal]] = [frozenset()] * (n + 1)
+    acc = set(required[n])
+    out[n] = frozenset(acc)
+    for i in range(n - 1, -1, -1):
+        touched = {lit.fact for lit in problem.effects(order[i])}   # h(i+1) is order[i]
+        acc = {lit for lit in acc if lit.fact not in touched} | required[i]
+        out[i] = frozenset(acc)
+    return tuple(out)
