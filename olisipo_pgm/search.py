@@ -1,0 +1,600 @@
+"""PGen: branch and bound over the happenings of Π^f (paper section 2.2, MODEL.md section 5).
+
+From an observed state and the set of executing actions, PGen looks for the
+total order Γ of happenings of the relaxed plan graph Π^f that maximises
+``P(A ∩ G)`` (every happening succeeds and the goal holds at the end) in the
+plan DBN whose layer-0 belief is the observed state (0/1).
+
+The candidates, exactly as MODEL.md section 5 (with its fixes to the original):
+
+* each node of Π^f at most once per candidate; nodes dispatched earlier in the
+  run may be chosen again (they are nodes like any other);
+* a start of an action that is open (executing, or started earlier in the
+  prefix and not yet ended) is excluded; an end only while its action is open;
+* a happening is applicable when its conditions hold in the deterministic
+  successor state (every effect assumed to take place) and, after its effects,
+  no over-all literal of an open action is broken (the semantics of
+  :meth:`olisipo_pgm.pddl.GroundProblem.run`);
+* the prefix must be temporally consistent with the bounds of Π^f's edges
+  (:class:`olisipo_pgm.partial_order.IncrementalSTN`), not merely ordered;
+* a candidate is a solution when the goal holds in its state and nothing is
+  open; its value is ``P(A ∩ G)``, which must be positive.
+
+The search is a depth-first branch and bound driving the incremental
+evaluator with push / pop.  A prefix is pruned when the STN rejects it, when
+nothing is applicable, or when its ``P(A)`` is at most the best solution found
+so far: by propositions 2 and 3 of the paper, ``P(A)`` never increases as
+happenings are appended and bounds ``P(A ∩ G)``, so no extension can do better.
+The best solution is returned (the original code returned the last one).
+
+Exact improvements over the paper's search:
+
+* incumbents from cheap orders before the search: the plan's own order (and
+  any order the caller hints, such as the rest of the previous Γ), kept when
+  valid;
+* children are expanded in decreasing ``P(A)``, so the first dive is the
+  greedy order by ``P(A)`` and good incumbents come early;
+* a solution found among the children raises the bound before their siblings
+  are expanded;
+* transposition detection: two prefixes with the same set of used nodes, the
+  same deterministic state, the same open actions and the same evaluator key
+  (per-fact chain states) are the same subproblem *when the temporal
+  constraints of the rest do not depend on the prefix's order*.  That holds
+  exactly when no unused node is tied to a used node by an edge with a finite
+  upper bound (a used start whose end is pending) or by an edge pointing into
+  the prefix that a later node could still satisfy: then every constraint
+  from the prefix on the rest is a lower bound, which the rest satisfies by
+  being scheduled late enough, so its feasibility is the same whatever the
+  prefix's order.  Elsewhere (an action started in the prefix is still open)
+  the STN's projection on the prefix depends on the order, and no
+  transposition is claimed.  A subproblem met again with a ``P(A)`` no larger
+  than when it was explored cannot improve the incumbent (its values scale
+  with the prefix's ``P(A)``), so it is skipped;
+* an optional budget (seconds or expanded nodes): the best order found so far
+  is returned with ``optimal=False``.
+
+Examples
+--------
+>>> from olisipo_pgm.data import bundled
+>>> from olisipo_pgm.pddl import load_problem
+>>> from olisipo_pgm.model import load_model
+>>> from olisipo_pgm.planning import parse_plan_text
+>>> from olisipo_pgm.partial_order import build_plan_graph, relax
+>>> b = bundled("sf3/p1")
+>>> problem = load_problem(*b.pddl_paths())
+>>> model = load_model(b.model, problem)
+>>> plan = parse_plan_text('''
+... 0.0: (go_maintain_machine m1) [1.0]
+... 1.01: (go_maintain_machine m2) [1.0]
+... 2.02: (go_maintain_machine m3) [1.0]
+... ''', problem, "sf3.plan")
+>>> pif = relax(build_plan_graph(problem, plan))
+>>> result = pgen(problem, model, pif)
+>>> result.found, result.optimal, len(result.order)
+(True, True, 6)
+>>> [str(h) for h in result.order[:2]]
+['start (go_maintain_machine m3)', 'end (go_maintain_machine m3)']
+>>> round(result.p_success, 4) == round(exhaustive_search(problem, model, pif).p_success, 4)
+True
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Iterable, Iterator, Sequence
+from dataclasses import dataclass, field
+
+from .evaluator import IncrementalEvaluator, evaluate_order
+from .model import ProbabilityModel, belief_from_state
+from .partial_order import IncrementalSTN, PlanGraph, is_consistent
+from .pddl import GroundProblem, Happening, HappeningKind
+
+__all__ = ["SearchStats", "SearchResult", "PGen", "pgen", "enumerate_orders", "exhaustive_search"]
+
+_START, _END, _INSTANT = 0, 1, 2
+_INF = float("inf")
+
+
+@dataclass(frozen=True, slots=True)
+class SearchStats:
+    """What one PGen call did.
+
+    Attributes
+    ----------
+    expanded : int
+        Prefixes whose children were generated.
+    pruned_bound : int
+        Children cut because their ``P(A)`` was at most the best solution.
+    pruned_temporal : int
+        Children rejected by the STN of Π^f.
+    pruned_inapplicable : int
+        Prefixes that are not solutions and have no applicable happening.
+    solutions : int
+        Solution candidates evaluated (``P(A ∩ G)`` computed), incumbents included.
+    transpositions : int
+        Subproblems skipped because they had been explored already.
+    seconds : float
+        Wall-clock time of the call.
+    """
+
+    expanded: int = 0
+    pruned_bound: int = 0
+    pruned_temporal: int = 0
+    pruned_inapplicable: int = 0
+    solutions: int = 0
+    transpositions: int = 0
+    seconds: float = 0.0
+
+    def to_json(self) -> dict:
+        return {k: getattr(self, k) for k in self.__slots__}
+
+
+@dataclass(frozen=True, slots=True)
+class SearchResult:
+    """The best order PGen found.
+
+    Attributes
+    ----------
+    order : tuple of Happening
+        Γ; empty when nothing was found (see :attr:`found`) -- or when the
+        goal already holds with nothing executing, which :attr:`found` tells apart.
+    nodes : tuple of int
+        The nodes of Π^f that make Γ, in order.
+    p_success : float
+        ``P(A ∩ G)`` of Γ (0 when nothing was found).
+    p_actions : float
+        ``P(A)`` of Γ (0 when nothing was found).
+    optimal : bool
+        Whether Γ is proven optimal (the search finished within its budget).
+        With nothing found and ``optimal`` true, no valid order has a positive value.
+    stats : SearchStats
+    """
+
+    order: tuple[Happening, ...]
+    nodes: tuple[int, ...]
+    p_success: float
+    p_actions: float
+    optimal: bool
+    stats: SearchStats = field(default_factory=SearchStats)
+
+    @property
+    def found(self) -> bool:
+        """Whether a solution with a positive ``P(A ∩ G)`` was found."""
+        return self.p_success > 0.0
+
+    def to_json(self) -> dict:
+        """The JSON form printed by ``olisipo search --json``."""
+        return {"order": [str(h) for h in self.order], "nodes": list(self.nodes),
+                "p_success": self.p_success, "p_actions": self.p_actions, "optimal": self.optimal,
+                "found": self.found, "stats": self.stats.to_json()}
+
+
+class _Budget(Exception):
+    """Raised inside the search when the budget is spent."""
+
+
+class PGen:
+    """Branch and bound over one Π^f, precomputed once and searched from many observations.
+
+    Parameters
+    ----------
+    problem : GroundProblem
+    model : ProbabilityModel
+    graph : PlanGraph
+        Π^f (a non-relaxed Π works too; its causal edges then constrain the orders).
+
+    Notes
+    -----
+    Facts, conditions, effects and over-all conditions are turned into integer
+    bit masks once, so that the applicability test of a happening is a few
+    integer operations.
+    """
+
+    def __init__(self, problem: GroundProblem, model: ProbabilityModel, graph: PlanGraph):
+        self.problem = problem
+        self.model = model
+        self.graph = graph
+        fidx = problem.fact_index
+        self._node_ids: tuple[int, ...] = tuple(graph.nodes())
+        haps = [graph.happening(n) for n in self._node_ids]
+        self._haps: tuple[Happening, ...] = tuple(haps)
+        self._act_bit: dict[str, int] = {}
+        for h in haps:
+            self._bit_of(h.action)
+        kinds, actbits, cpos, cneg, adds, dels = [], [], [], [], [], []
+        for h in haps:
+            kinds.append(_START if h.kind is HappeningKind.START else
+                         _END if h.kind is HappeningKind.END else _INSTANT)
+            actbits.append(self._act_bit[h.action])
+            p = n = 0
+            for lit in problem.conditions(h):
+                if lit.positive:
+                    p |= 1 << fidx[lit.fact]
+                else:
+                    n |= 1 << fidx[lit.fact]
+            cpos.append(p)
+            cneg.append(n)
+            a = d = 0
+            for lit in problem.effects(h):
+                if lit.positive:
+                    a |= 1 << fidx[lit.fact]
+                else:
+                    d |= 1 << fidx[lit.fact]
+            adds.append(a)
+            dels.append(d & ~a)  # the add wins (already normalised by pddl.py; kept for safety)
+        self._kind = tuple(kinds)
+        self._actbit = tuple(actbits)
+        self._cpos, self._cneg = tuple(cpos), tuple(cneg)
+        self._add, self._del = tuple(adds), tuple(dels)
+        gp = gn = 0
+        for lit in problem.goal:
+            if lit.positive:
+                gp |= 1 << fidx[lit.fact]
+            else:
+                gn |= 1 << fidx[lit.fact]
+        self._goal_pos, self._goal_neg = gp, gn
+        self._inv_cache: dict[int, tuple[int, int]] = {0: (0, 0)}
+        self._couple = self._coupling()
+
+    # -- precomputation -----------------------------------------------------------------------
+
+    def _bit_of(self, action: str) -> int:
+        bit = self._act_bit.get(action)
+        if bit is None:
+            bit = 1 << len(self._act_bit)
+            self._act_bit[action] = bit
+        return bit
+
+    def _invariants(self, open_mask: int) -> tuple[int, int]:
+        """Combined over-all masks of the open actions (cached by open set)."""
+        got = self._inv_cache.get(open_mask)
+        if got is None:
+            fidx = self.problem.fact_index
+            p = n = 0
+            for name, bit in self._act_bit.items():
+                if open_mask & bit:
+                    for lit in self.problem.invariants(name):
+                        if lit.positive:
+                            p |= 1 << fidx[lit.fact]
+                        else:
+                            n |= 1 << fidx[lit.fact]
+            got = (p, n)
+            self._inv_cache[open_mask] = got
+        return got
+
+    def _coupling(self) -> tuple[int, ...]:
+        """For each node, the nodes whose relative schedule with it may depend on a prefix's order.
+
+        Node ``u`` (used) and node ``v`` (unused, so scheduled after every used node)
+        are coupled by an edge ``u -> v`` with a finite upper bound, or by an edge
+        ``v -> u`` whose bounds admit ``t(u) - t(v) <= 0`` (otherwise ``v`` can never
+        follow ``u``, whatever the prefix's order).  The relation is kept symmetric.
+        """
+        pos = {n: k for k, n in enumerate(self._node_ids)}
+        couple = [0] * len(self._node_ids)
+        for a, b, data in self.graph.graph.edges(data=True):
+            if a not in pos or b not in pos:
+                continue
+            lower = float(data.get("lower", 0.0))
+            upper = float(data.get("upper", _INF))
+            strict = bool(data.get("strict", False))
+            # a used and b unused: coupled when the upper bound is finite.
+            # b used and a unused: t(b) - t(a) <= 0 must be admitted by (lower, upper).
+            reverse_possible = lower < 0 or (lower == 0 and not strict)
+            if upper != _INF or reverse_possible:
+                ka, kb = pos[a], pos[b]
+                couple[ka] |= 1 << kb
+                couple[kb] |= 1 << ka
+        return tuple(couple)
+
+    # -- the search ---------------------------------------------------------------------------
+
+    def _start_masks(self, state: frozenset[str], executing: frozenset[str]) -> tuple[int, int]:
+        fidx = self.problem.fact_index
+        s = 0
+        for f in state:
+            i = fidx.get(f)
+            if i is None:
+                raise ValueError(f"unknown fact {f} in the observed state")
+            s |= 1 << i
+        o = 0
+        for a in executing:
+            if a not in self.problem.actions:
+                raise ValueError(f"unknown executing action {a}")
+            o |= self._bit_of(a)
+        return s, o
+
+    def search(self, state: Iterable[str] | None = None, executing: Iterable[str] = (), *,
+               budget: float | None = None, max_nodes: int | None = None,
+               hints: Iterable[Sequence[int]] | None = None, transpositions: bool = True) -> SearchResult:
+        """Return the best order of Π^f's happenings from ``state`` with ``executing`` open.
+
+        Parameters
+        ----------
+        state : iterable of str, optional
+            The observed state (its true facts); ``None`` means ``:init``.
+        executing : iterable of str
+            Actions executing at the observation.
+        budget : float, optional
+            Seconds; when spent, the best order so far is returned with ``optimal=False``.
+        max_nodes : int, optional
+            A budget in expanded prefixes, likewise.
+        hints : iterable of sequences of int, optional
+            Node orders tried first as incumbents (kept only when valid).  The
+            default is the plan's own order, ``graph.nodes()``.
+        transpositions : bool
+            Whether to detect transpositions (exact; off only to measure them).
+
+        Returns
+        -------
+        SearchResult
+        """
+        t0 = time.perf_counter()
+        problem = self.problem
+        state_set = problem.init if state is None else frozenset(state)
+        ex = frozenset(executing)
+        s0, o0 = self._start_masks(state_set, ex)
+        ev = IncrementalEvaluator(problem, self.model, belief=belief_from_state(state_set, problem.facts),
+                                  executing=ex)
+        stn = IncrementalSTN(self.graph)
+
+        n_nodes = len(self._node_ids)
+        node_ids, haps = self._node_ids, self._haps
+        kind, actbit = self._kind, self._actbit
+        cpos, cneg, add, dele = self._cpos, self._cneg, self._add, self._del
+        gpos, gneg = self._goal_pos, self._goal_neg
+        inv_cache, invariants = self._inv_cache, self._invariants
+        couple = self._couple
+        ev_push, ev_pop, ev_key, ev_succ = ev.push, ev.pop, ev.key, ev.p_success
+        stn_push, stn_pop = stn.push, stn.pop
+        full = (1 << n_nodes) - 1
+        deadline = None if budget is None else t0 + float(budget)
+        node_cap = None if max_nodes is None else int(max_nodes)
+
+        best_p = 0.0
+        best_pa = 0.0
+        best_nodes: tuple[int, ...] | None = None
+        prefix: list[int] = []
+        table: dict[tuple, float] = {}
+        expanded = pruned_bound = pruned_temporal = pruned_inapplicable = solutions = trans = 0
+
+        def step(k: int, s: int, o: int) -> tuple[int, int] | None:
+            """Deterministic successor (state, open) of node k, or None when not applicable."""
+            kd = kind[k]
+            a = actbit[k]
+            if kd == _START:
+                if o & a:
+                    return None
+                no = o | a
+            elif kd == _END:
+                if not o & a:
+                    return None
+                no = o & ~a
+            else:
+                no = o
+            c = cpos[k]
+            if s & c != c or s & cneg[k]:
+                return None
+            ns = (s & ~dele[k]) | add[k]
+            if no:
+                ip, ineg = inv_cache.get(no) or invariants(no)
+                if ns & ip != ip or ns & ineg:
+                    return None
+            return ns, no
+
+        def solution(pa: float) -> None:
+            nonlocal best_p, best_pa, best_nodes, solutions
+            solutions += 1
+            ps = ev_succ()
+            if ps > best_p:
+                best_p, best_pa, best_nodes = ps, pa, tuple(prefix)
+
+        # The empty order: the goal already holds with nothing open.
+        if s0 & gpos == gpos and not s0 & gneg and not o0:
+            solution(ev.p_actions)
+
+        # Incumbents from cheap orders (the plan's own order by default).
+        pos = {n: k for k, n in enumerate(node_ids)}
+        for hint in ((tuple(node_ids),) if hints is None else hints):
+            ks = [pos.get(n) for n in hint]
+            if None in ks or len(set(ks)) != len(ks):
+                continue
+            s, o, depth, pa = s0, o0, 0, ev.p_actions
+            for k in ks:
+                nxt = step(k, s, o)
+                if nxt is None or not stn_push(node_ids[k]):
+                    break
+                pa = ev_push(haps[k])
+                prefix.append(k)
+                depth += 1
+                s, o = nxt
+                if pa <= best_p:
+                    break
+            else:
+                if s & gpos == gpos and not s & gneg and not o:
+                    solution(pa)
+            for _ in range(depth):
+                ev_pop()
+                stn_pop()
+            prefix.clear()
+
+        def eligible(used: int) -> bool:
+            """Whether the rest's temporal feasibility is independent of the prefix's order."""
+            u = used
+            while u:
+                low = u & -u
+                if couple[low.bit_length() - 1] & ~used:
+                    return False
+                u ^= low
+            return True
+
+        def dfs(s: int, o: int, used: int, is_solution: bool) -> None:
+            nonlocal expanded, pruned_bound, pruned_temporal, pruned_inapplicable, trans
+            expanded += 1
+            if (expanded & 63) == 0 and deadline is not None and time.perf_counter() > deadline:
+                raise _Budget
+            if node_cap is not None and expanded > node_cap:
+                raise _Budget
+            children = []
+            applicable = False
+            for k in range(n_nodes):
+                if used >> k & 1:
+                    continue
+                nxt = step(k, s, o)
+                if nxt is None:
+                    continue
+                applicable = True
+                nid = node_ids[k]
+                if not stn_push(nid):
+                    pruned_temporal += 1
+                    continue
+                p = ev_push(haps[k])
+                if p <= best_p:
+                    pruned_bound += 1
+                else:
+                    ns, no = nxt
+                    sol = ns & gpos == gpos and not ns & gneg and not no
+                    if sol:
+                        prefix.append(k)
+                        solution(p)
+                        prefix.pop()
+                    children.append((-p, k, ns, no, sol))
+                ev_pop()
+                stn_pop()
+            if not applicable:
+                if not is_solution:
+                    pruned_inapplicable += 1
+                return
+            children.sort()
+            for negp, k, ns, no, sol in children:
+                p = -negp
+                if p <= best_p:
+                    pruned_bound += 1
+                    continue
+                nused = used | (1 << k)
+                if nused == full:
+                    continue  # nothing left to append; the solution (if any) was recorded above
+                stn_push(node_ids[k])
+                ev_push(haps[k])
+                prefix.append(k)
+                key = None
+                if transpositions and eligible(nused):
+                    key = (nused, ns, no, ev_key())
+                    seen = table.get(key)
+                    if seen is not None and p <= seen:
+                        trans += 1
+                        prefix.pop()
+                        ev_pop()
+                        stn_pop()
+                        continue
+                dfs(ns, no, nused, sol)
+                if key is not None:
+                    seen = table.get(key)
+                    if seen is None or p > seen:
+                        table[key] = p
+                prefix.pop()
+                ev_pop()
+                stn_pop()
+
+        optimal = True
+        try:
+            dfs(s0, o0, 0, s0 & gpos == gpos and not s0 & gneg and not o0)
+        except _Budget:
+            optimal = False
+        stats = SearchStats(expanded, pruned_bound, pruned_temporal, pruned_inapplicable, solutions, trans,
+                            time.perf_counter() - t0)
+        if best_nodes is None:
+            return SearchResult((), (), 0.0, 0.0, optimal, stats)
+        return SearchResult(tuple(haps[k] for k in best_nodes), tuple(node_ids[k] for k in best_nodes),
+                            best_p, best_pa, optimal, stats)
+
+
+def pgen(problem: GroundProblem, model: ProbabilityModel, graph: PlanGraph,
+         state: Iterable[str] | None = None, executing: Iterable[str] = (), **options) -> SearchResult:
+    """Run PGen once; ``options`` are those of :meth:`PGen.search`.
+
+    To search one Π^f from many observations, build a :class:`PGen` once.
+    """
+    return PGen(problem, model, graph).search(state, executing, **options)
+
+
+# ------------------------------------------------------------------------------------------------
+# Exhaustive enumeration (the oracle of the tests), written independently of the bit masks above
+# ------------------------------------------------------------------------------------------------
+
+
+def enumerate_orders(problem: GroundProblem, graph: PlanGraph, state: Iterable[str] | None = None,
+                     executing: Iterable[str] = ()) -> Iterator[tuple[int, ...]]:
+    """Yield every valid candidate of PGen that is a solution, as a tuple of nodes of ``graph``.
+
+    Valid means: each node at most once, the rules of MODEL.md section 5 on
+    starts and ends, conditions and over-all conditions under the
+    deterministic semantics (checked with plain sets, not PGen's bit masks),
+    and temporal consistency (:func:`olisipo_pgm.partial_order.is_consistent`).
+    A solution leaves the goal true with nothing open; its probability is not
+    looked at.  A prefix that breaks a rule is not extended, since every
+    extension would break it too.  The number of orders grows factorially:
+    use this on small graphs only.
+    """
+    nodes = list(graph.nodes())
+    haps = {n: graph.happening(n) for n in nodes}
+    s0 = problem.init if state is None else frozenset(state)
+    prefix: list[int] = []
+
+    def applicable(h: Happening, s: frozenset[str], open_: frozenset[str]):
+        if h.kind is HappeningKind.START and h.action in open_:
+            return None
+        if h.kind is HappeningKind.END and h.action not in open_:
+            return None
+        if not all(lit.holds(s) for lit in problem.conditions(h)):
+            return None
+        ns = problem.successor(s, h)
+        if h.kind is HappeningKind.START:
+            no = open_ | {h.action}
+        elif h.kind is HappeningKind.END:
+            no = open_ - {h.action}
+        else:
+            no = open_
+        for a in no:
+            if not all(lit.holds(ns) for lit in problem.invariants(a)):
+                return None
+        return ns, no
+
+    def rec(s: frozenset[str], open_: frozenset[str], left: list[int]):
+        if problem.goal_holds(s) and not open_:
+            yield tuple(prefix)
+        for n in left:
+            nxt = applicable(haps[n], s, open_)
+            if nxt is None:
+                continue
+            prefix.append(n)
+            if is_consistent(graph, prefix):
+                yield from rec(nxt[0], nxt[1], [m for m in left if m != n])
+            prefix.pop()
+
+    yield from rec(s0, frozenset(executing), nodes)
+
+
+def exhaustive_search(problem: GroundProblem, model: ProbabilityModel, graph: PlanGraph,
+                      state: Iterable[str] | None = None, executing: Iterable[str] = ()) -> SearchResult:
+    """Return the best order by evaluating every valid order (:func:`enumerate_orders`).
+
+    Each order is evaluated from scratch with
+    :func:`olisipo_pgm.evaluator.evaluate_order`; the first order of largest
+    ``P(A ∩ G)`` is returned, with ``optimal=True``.
+    """
+    t0 = time.perf_counter()
+    s0 = problem.init if state is None else frozenset(state)
+    ex = frozenset(executing)
+    belief = belief_from_state(s0, problem.facts)
+    best: tuple[float, float, tuple[int, ...]] | None = None
+    count = 0
+    for nodes in enumerate_orders(problem, graph, s0, ex):
+        count += 1
+        e = evaluate_order(problem, model, [graph.happening(n) for n in nodes], belief=belief, executing=ex)
+        if e.p_success > 0.0 and (best is None or e.p_success > best[0]):
+            best = (e.p_success, e.p_actions, nodes)
+    stats = SearchStats(solutions=count, seconds=time.perf_counter() - t0)
+    if best is None:
+        return SearchResult((), (), 0.0, 0.0, True, stats)
+    return SearchResult(tuple(graph.happening(n) for n in best[2]), best[2], best[0], best[1], True, stats)

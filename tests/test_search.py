@@ -1,0 +1,237 @@
+"""PGen: branch and bound against exhaustive enumeration, budgets, and the rules of MODEL.md section 5."""
+
+from __future__ import annotations
+
+import math
+
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from olisipo_pgm.data import bundled, expand_names
+from olisipo_pgm.evaluator import evaluate_order
+from olisipo_pgm.model import ProbabilityModel, belief_from_state, load_model
+from olisipo_pgm.partial_order import build_plan_graph, is_consistent, relax
+from olisipo_pgm.planning import PlanStep, TimedPlan, parse_plan_text
+from olisipo_pgm.pddl import Happening
+from olisipo_pgm.search import PGen, SearchResult, enumerate_orders, exhaustive_search, pgen
+
+from strategies import models, problems
+
+CONFIGS = expand_names(["sf3/p*", "af3/p*"], with_model=True)
+
+SF3_PLAN = """
+0.0: (go_maintain_machine m1) [1.0]
+0.0: (go_maintain_machine m2) [1.0]
+0.0: (go_maintain_machine m3) [1.0]
+"""
+AF3_PLAN = """
+0.0: (maintain_machine m1) [1.0]
+1.01: (go_to_machine m1 m2) [1.0]
+2.02: (maintain_machine m2) [1.0]
+3.03: (go_to_machine m2 m3) [1.0]
+4.04: (maintain_machine m3) [1.0]
+"""
+
+
+@pytest.fixture(scope="module")
+def factory_graphs(load_bundled):
+    """Π^f of the planner's plan for sf3 and af3 (the bundled planner, as the benchmark uses)."""
+    from olisipo_pgm.planning import make_planner
+
+    out = {}
+    for dom in ("sf3", "af3"):
+        p = load_bundled(dom)
+        out[dom] = (p, relax(build_plan_graph(p, make_planner("tamer").plan(p))))
+    return out
+
+
+def assert_valid(result: SearchResult, problem, model, graph, state=None, executing=()):
+    """The order is a valid candidate and its claimed values are its values."""
+    s0 = problem.init if state is None else frozenset(state)
+    assert len(set(result.nodes)) == len(result.nodes)
+    assert tuple(graph.happening(n) for n in result.nodes) == result.order
+    assert problem.run(result.order, s0, executing).valid
+    assert is_consistent(graph, result.nodes)
+    e = evaluate_order(problem, model, result.order, belief=belief_from_state(s0, problem.facts),
+                       executing=executing)
+    assert math.isclose(e.p_success, result.p_success, rel_tol=1e-9, abs_tol=1e-15)
+    assert math.isclose(e.p_actions, result.p_actions, rel_tol=1e-9, abs_tol=1e-15)
+    assert 0.0 < result.p_success <= result.p_actions <= 1.0
+
+
+@pytest.mark.parametrize("name", CONFIGS)
+def test_branch_and_bound_equals_exhaustive_on_the_paper_configurations(name, factory_graphs):
+    b = bundled(name)
+    problem, graph = factory_graphs[name.split("/")[0]]
+    model = load_model(b.model, problem)
+    best = exhaustive_search(problem, model, graph)
+    got = pgen(problem, model, graph)
+    assert got.found and got.optimal
+    assert math.isclose(got.p_success, best.p_success, rel_tol=1e-9)
+    assert_valid(got, problem, model, graph)
+    # no order of Π^f does better than what B&B returns: the bound pruned nothing better
+    belief = belief_from_state(problem.init, problem.facts)
+    for nodes in enumerate_orders(problem, graph):
+        e = evaluate_order(problem, model, [graph.happening(n) for n in nodes], belief=belief)
+        assert e.p_success <= got.p_success * (1 + 1e-9)
+    nt = PGen(problem, model, graph).search(transpositions=False)
+    assert math.isclose(nt.p_success, got.p_success, rel_tol=1e-9)
+    assert nt.stats.transpositions == 0
+
+
+@pytest.mark.parametrize("name", ["sf3/p1", "sf3/p6", "af3/p3"])
+def test_fixed_plans_from_intermediate_states(name, load_bundled):
+    b = bundled(name)
+    problem = load_bundled(name.split("/")[0])
+    model = load_model(b.model, problem)
+    graph = relax(build_plan_graph(problem, parse_plan_text(SF3_PLAN if name.startswith("sf") else AF3_PLAN,
+                                                            problem)))
+    searcher = PGen(problem, model, graph)
+    if name.startswith("sf"):
+        cases = [(problem.init, ()),
+                 (problem.init | {"(machine_is_maintained m2)"}, ("(go_maintain_machine m1)",)),
+                 (frozenset({"(machine_is_working m1)", "(machine_is_working m3)"}), ()),   # m2 broke
+                 (problem.init | {"(machine_is_maintained m1)", "(machine_is_maintained m2)",
+                                  "(machine_is_maintained m3)"}, ())]
+    else:
+        cases = [(frozenset({"(robot_at m2)", "(machine_is_working m1)", "(machine_is_working m2)",
+                             "(machine_is_working m3)", "(machine_is_maintained m1)"}), ()),
+                 (frozenset({"(machine_is_working m1)", "(machine_is_working m2)", "(machine_is_working m3)",
+                             "(machine_is_maintained m1)"}), ("(go_to_machine m1 m2)",)),
+                 (frozenset({"(robot_at m3)", "(machine_is_working m1)", "(machine_is_working m2)",
+                             "(machine_is_working m3)"}), ())]
+    for state, executing in cases:
+        best = exhaustive_search(problem, model, graph, state, executing)
+        got = searcher.search(state, executing)
+        assert got.optimal
+        assert got.found == best.found
+        if best.found:
+            assert math.isclose(got.p_success, best.p_success, rel_tol=1e-9)
+            assert_valid(got, problem, model, graph, state, executing)
+
+
+def test_goal_already_holding_gives_the_empty_order(sf3):
+    model = ProbabilityModel.default(sf3)
+    graph = relax(build_plan_graph(sf3, parse_plan_text(SF3_PLAN, sf3)))
+    done = sf3.init | {f"(machine_is_maintained m{i})" for i in (1, 2, 3)}
+    r = pgen(sf3, model, graph, done)
+    assert r.found and r.order == () and r.p_success == 1.0 and r.optimal
+
+
+def test_nothing_found(sf3):
+    model = ProbabilityModel.default(sf3)
+    graph = relax(build_plan_graph(sf3, parse_plan_text(SF3_PLAN, sf3)))
+    r = pgen(sf3, model, graph, {"(machine_is_working m1)", "(machine_is_working m2)"})   # m3 broke
+    assert not r.found and r.order == () and r.nodes == () and r.p_success == 0.0 and r.optimal
+    assert r.stats.pruned_inapplicable > 0
+    assert r.to_json()["found"] is False
+
+
+def test_executing_start_is_excluded_and_end_only_while_open(sf3):
+    model = ProbabilityModel.default(sf3)
+    graph = relax(build_plan_graph(sf3, parse_plan_text(SF3_PLAN, sf3)))
+    r = pgen(sf3, model, graph, sf3.init, ["(go_maintain_machine m1)"])
+    starts = [str(h) for h in r.order if h.is_start]
+    assert "start (go_maintain_machine m1)" not in starts
+    assert r.found and [str(h) for h in r.order].count("end (go_maintain_machine m1)") == 1
+    # an end of a non-executing action never comes before its start
+    for h in r.order:
+        if h.is_end and h.action != "(go_maintain_machine m1)":
+            assert r.order.index(Happening.parse(f"start {h.action}")) < r.order.index(h)
+
+
+def test_temporal_bounds_are_checked_not_only_the_order(sf3):
+    # m1's maintenance takes 1; m2's starts 0.5 after m1's start and an interference-free
+    # plan lets them overlap.  A hand-made graph edge "end m1 at most 0.2 after start m2"
+    # forbids starting m2 after m1's end even though no edge is reversed.
+    model = ProbabilityModel.default(sf3)
+    plan = parse_plan_text("0.0: (go_maintain_machine m1) [1.0]\n0.5: (go_maintain_machine m2) [1.0]\n"
+                           "0.5: (go_maintain_machine m3) [1.0]", sf3)
+    g = relax(build_plan_graph(sf3, plan))
+    start2 = g.nodes_of(Happening.parse("start (go_maintain_machine m2)"))[0]
+    end1 = g.nodes_of(Happening.parse("end (go_maintain_machine m1)"))[0]
+    g.graph.add_edge(start2, end1, key="interference", kind="interference", lower=0.0, upper=0.6,
+                     strict=True, facts=())
+    r = pgen(sf3, model, g)
+    assert r.found
+    assert r.nodes.index(start2) < r.nodes.index(end1)
+    orders = list(enumerate_orders(sf3, g))
+    assert orders and all(o.index(start2) < o.index(end1) for o in orders)
+    assert all(is_consistent(g, o) for o in orders)
+
+
+def test_hints_and_budget(factory_graphs):
+    problem, graph = factory_graphs["sf3"]
+    model = load_model(bundled("sf3/p1").model, problem)
+    full = pgen(problem, model, graph)
+    cut = pgen(problem, model, graph, max_nodes=2)
+    assert not cut.optimal
+    # the plan's own order is the first incumbent, so even a tiny budget returns a valid order
+    assert cut.found
+    assert_valid(cut, problem, model, graph)
+    assert cut.p_success <= full.p_success * (1 + 1e-12)
+    # hinting the optimum: the search proves it and returns an order as good
+    hinted = pgen(problem, model, graph, hints=[full.nodes])
+    assert math.isclose(hinted.p_success, full.p_success, rel_tol=1e-12) and hinted.optimal
+    assert hinted.stats.expanded <= full.stats.expanded
+    # invalid hints are ignored
+    bad = pgen(problem, model, graph, hints=[(2, 1), (99,), (1, 1)])
+    assert math.isclose(bad.p_success, full.p_success, rel_tol=1e-12)
+    timed = pgen(problem, model, graph, budget=0.0)
+    assert timed.found  # the plan's order, at least
+
+
+# ------------------------------------------------------------------------------------------------
+# Random small problems
+# ------------------------------------------------------------------------------------------------
+
+
+@st.composite
+def search_cases(draw):
+    problem = draw(problems(max_facts=4, max_durative=2, max_instant=2))
+    model = draw(models(problem))
+    names = sorted(problem.actions)
+    steps = []
+    for _ in range(draw(st.integers(1, 4))):
+        a = draw(st.sampled_from(names))
+        act = problem.actions[a]
+        t = draw(st.sampled_from([0.0, 0.5, 1.0, 1.5, 2.0, 3.0]))
+        steps.append(PlanStep(t, a, act.duration[0] if act.durative else None))
+    graph = build_plan_graph(problem, TimedPlan(tuple(steps), "hypothesis"))
+    if draw(st.booleans()):
+        graph = relax(graph)
+    state = frozenset(draw(st.lists(st.sampled_from(problem.facts), unique=True)))
+    durative = sorted(a for a in names if problem.actions[a].durative)
+    executing = tuple(draw(st.lists(st.sampled_from(durative), unique=True, max_size=1))) if durative else ()
+    return problem, model, graph, state, executing
+
+
+@settings(max_examples=80)
+@given(search_cases())
+def test_branch_and_bound_equals_exhaustive_on_random_problems(case):
+    problem, model, graph, state, executing = case
+    best = exhaustive_search(problem, model, graph, state, executing)
+    got = pgen(problem, model, graph, state, executing)
+    assert got.optimal
+    assert got.found == best.found
+    if best.found:
+        assert math.isclose(got.p_success, best.p_success, rel_tol=1e-9, abs_tol=1e-300)
+        assert_valid(got, problem, model, graph, state, executing)
+    else:
+        assert got.p_success == 0.0 and got.order == ()
+    nt = PGen(problem, model, graph).search(state, executing, transpositions=False, hints=())
+    assert math.isclose(nt.p_success, got.p_success, rel_tol=1e-9, abs_tol=1e-300)
+
+
+@settings(max_examples=40)
+@given(search_cases(), st.integers(1, 6))
+def test_budgeted_answers_are_valid(case, nodes):
+    problem, model, graph, state, executing = case
+    best = exhaustive_search(problem, model, graph, state, executing)
+    got = pgen(problem, model, graph, state, executing, max_nodes=nodes)
+    if got.found:
+        assert_valid(got, problem, model, graph, state, executing)
+        assert got.p_success <= best.p_success * (1 + 1e-9)
+    if got.optimal:
+        assert math.isclose(got.p_success, best.p_success, rel_tol=1e-9, abs_tol=1e-300)
