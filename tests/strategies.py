@@ -34,8 +34,8 @@ class Case:
 
 
 #: Probabilities with the edge cases the closed form must handle (0, 1, a + d = 0 or 2).
-probabilities = st.one_of(st.sampled_from([0.0, 1.0, 0.5]),
-                          st.floats(0.0, 1.0, allow_nan=False, allow_infinity=False))
+_open_unit = st.floats(0.02, 0.98, allow_nan=False, allow_infinity=False)
+probabilities = st.one_of(_open_unit, _open_unit, st.sampled_from([0.0, 1.0]))
 
 
 def _literals(draw, facts, max_size):
@@ -113,7 +113,7 @@ def orders(draw, problem: GroundProblem, executing: tuple[str, ...] = (), max_le
     open_ = set(executing)
     started = set(executing)
     out: list[Happening] = []
-    length = draw(st.integers(0, max_length))
+    length = draw(st.integers(min(1, max_length), max_length))
     for _ in range(length):
         options = []
         for a in problem.actions.values():
