@@ -1,0 +1,1 @@
+(define (problem d1) (:domain disj) (:init (p)) (:goal (r)))

@@ -1,0 +1,1 @@
+(define (problem b1) (:domain broken) (:init (p)) (:goal (q)))

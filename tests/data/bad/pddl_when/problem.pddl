@@ -1,0 +1,1 @@
+(define (problem c1) (:domain cond) (:init (p)) (:goal (q)))
