@@ -431,7 +431,7 @@ class PGen:
         def dfs(s: int, o: int, used: int, is_solution: bool) -> None:
             nonlocal expanded, pruned_bound, pruned_temporal, pruned_inapplicable, trans
             expanded += 1
-            if (expanded & 63) == 0 and deadline is not None and time.perf_counter() > deadline:
+            if deadline is not None and time.perf_counter() > deadline:
                 raise _Budget
             if node_cap is not None and expanded > node_cap:
                 raise _Budget

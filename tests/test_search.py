@@ -235,3 +235,54 @@ def test_budgeted_answers_are_valid(case, nodes):
         assert got.p_success <= best.p_success * (1 + 1e-9)
     if got.optimal:
         assert math.isclose(got.p_success, best.p_success, rel_tol=1e-9, abs_tol=1e-300)
+
+
+# ------------------------------------------------------------------------------------------------
+# The command line
+# ------------------------------------------------------------------------------------------------
+
+
+def test_cli_search_json(capsys, tmp_path):
+    import json
+
+    from olisipo_pgm.cli import main
+
+    assert main(["search", "sf3/p1", "--json"]) == 0
+    out = json.loads(capsys.readouterr().out)
+    assert set(out) >= {"order", "p_success", "p_actions", "optimal", "stats"}
+    assert len(out["order"]) == 6 and out["optimal"] is True and 0 < out["p_success"] <= out["p_actions"]
+    assert out["stats"]["expanded"] > 0
+    state = tmp_path / "state.json"
+    state.write_text('["(machine_is_working m1)", "(machine_is_working m2)", "(machine_is_working m3)",'
+                     ' "(machine_is_maintained m2)"]')
+    assert main(["search", "sf3/p1", "--state", str(state), "--executing", "(go_maintain_machine m1)",
+                 "--json"]) == 0
+    out = json.loads(capsys.readouterr().out)
+    assert "start (go_maintain_machine m1)" not in out["order"]
+    assert out["order"].count("end (go_maintain_machine m1)") == 1
+    assert not any("m2" in h for h in out["order"])   # m2 is maintained already
+    assert main(["search", "sf3", "--model", "sf3/p1", "--exhaustive", "--json"]) == 0
+    ex = json.loads(capsys.readouterr().out)
+    assert math.isclose(ex["p_success"], 0.1575428921068853, rel_tol=1e-9)
+
+
+def test_cli_search_text_and_errors(capsys, tmp_path):
+    from olisipo_pgm.cli import main
+
+    assert main(["search", "af3/p3", "--max-nodes", "3"]) == 0
+    text = capsys.readouterr().out
+    assert "Γ from :init: 10 happenings" in text and "not proven optimal" in text
+    broken = tmp_path / "broken.yaml"
+    broken.write_text("- (machine_is_working m1)\n")   # m2 and m3 broke
+    assert main(["search", "sf3/p1", "--state", str(broken)]) == 1
+    assert "no order of Π^f reaches the goal" in capsys.readouterr().out
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("- (robot_at nowhere)\n")
+    assert main(["search", "sf3/p1", "--state", str(bad)]) == 2
+    assert str(bad) in capsys.readouterr().err
+    notalist = tmp_path / "map.yaml"
+    notalist.write_text("a: 1\n")
+    assert main(["search", "sf3/p1", "--state", str(notalist)]) == 2
+    assert "expected a list of facts" in capsys.readouterr().err
+    assert main(["search", "sf3/p1", "--executing", "(nothing m1)"]) == 2
+    assert "--executing" in capsys.readouterr().err
