@@ -525,6 +525,10 @@ class UPPlanner:
                     raise PlannerError(f"planner {self.name} returned unknown action {name}")
                 steps.append(PlanStep(float(start), name, float(dur) if act.durative and dur is not None
                                       else (act.duration[0] if act.durative else None)))
+            # Engines list simultaneous steps in an order that varies from process to process
+            # (tamer's output follows memory addresses); their order carries no meaning in
+            # PDDL 2.1, so sort them, making plans and every result built on them reproducible.
+            steps.sort(key=lambda st: (_exact(st.time), st.action))
             plan = TimedPlan(tuple(steps), self.name)
             return validate_plan(plan, problem, state, upp)
         if result.status in (S.UNSOLVABLE_PROVEN, S.UNSOLVABLE_INCOMPLETELY, S.TIMEOUT, S.MEMOUT):
