@@ -1,0 +1,239 @@
+"""Exact ``P(A)`` and ``P(A ∩ G)`` of a plan DBN, by variable elimination (pgmpy) or tensor contraction.
+
+Both are *joint* probabilities of evidence.  A pgmpy query given evidence is
+normalised (and silently so when the evidence is impossible), so the
+variable-elimination method never conditions: it appends to a copy of the
+network a deterministic chain of indicator nodes, ``e_1 = [X_1 = x_1]``,
+``e_k = e_(k-1) AND [X_k = x_k]``, one per evidence variable, and a last one
+``g = e_m AND goal``; then ``P(A) = P(e_m = 1)`` and ``P(A ∩ G) = P(e_m = 1,
+g = 1)`` are read from one unconditioned query of the marginal of ``(e_m, g)``
+(which sums to one, so pgmpy's normalisation changes nothing).  The
+elimination order is a greedy min-fill order of the moral graph, computed here.
+
+The second method contracts every CPD table, sliced at the evidence, with
+``opt_einsum`` into one number (no pgmpy inference at all).
+
+Examples
+--------
+>>> from olisipo_pgm.data import bundled
+>>> from olisipo_pgm.pddl import load_problem, Happening
+>>> from olisipo_pgm.model import load_model
+>>> b = bundled("sf3/p1")
+>>> problem = load_problem(*b.pddl_paths())
+>>> model = load_model(b.model, problem)
+>>> order = [Happening.parse(t) for t in ("start (go_maintain_machine m1)", "end (go_maintain_machine m1)")]
+>>> r = evaluate_exact(problem, model, order, pruned=False)
+>>> round(r.p_actions, 12), round(r.p_success, 12)
+(0.735, 0.0)
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable, Mapping, Sequence
+from dataclasses import dataclass
+
+import numpy as np
+
+from .dbn import PlanDBN, build_dbn, build_pruned_dbn, prune
+from .model import ProbabilityModel
+from .pddl import GroundProblem, Happening
+
+__all__ = ["ExactEvaluation", "evaluate_dbn", "evaluate_exact", "joint_probability", "METHODS"]
+
+METHODS = ("ve", "einsum")
+
+
+@dataclass(frozen=True, slots=True)
+class ExactEvaluation:
+    """Exact ``P(A)`` and ``P(A ∩ G)`` and the size of the network they were computed on."""
+
+    p_actions: float
+    p_success: float
+    nodes: int
+    edges: int
+    method: str
+    pruned: bool
+
+
+def _quiet_pgmpy() -> None:
+    from pgmpy import config
+
+    config.set_show_progress(False)
+
+
+def _min_fill_order(scopes: Iterable[Sequence[str]], keep: Iterable[str]) -> list[str]:
+    """A greedy min-fill elimination order of every variable but ``keep`` (ties: fewest neighbours)."""
+    adj: dict[str, set[str]] = {}
+    for scope in scopes:
+        for v in scope:
+            adj.setdefault(v, set())
+        for i, v in enumerate(scope):
+            for w in scope[i + 1:]:
+                if v != w:
+                    adj[v].add(w)
+                    adj[w].add(v)
+    keep = set(keep)
+    todo = [v for v in adj if v not in keep]
+    order: list[str] = []
+    remaining = set(todo)
+
+    def fill(v):
+        nb = list(adj[v])
+        return sum(1 for i, a in enumerate(nb) for b in nb[i + 1:] if b not in adj[a])
+
+    while remaining:
+        best = min(remaining, key=lambda v: (fill(v), len(adj[v]), v))
+        nb = list(adj[best])
+        for i, a in enumerate(nb):
+            for b in nb[i + 1:]:
+                adj[a].add(b)
+                adj[b].add(a)
+        for a in nb:
+            adj[a].discard(best)
+        del adj[best]
+        remaining.discard(best)
+        order.append(best)
+    return order
+
+
+def _joint_ve(dbn: PlanDBN, evidence: Mapping[str, int], goal: str | None) -> tuple[float, float | None]:
+    """``P(evidence)`` and, with ``goal``, ``P(evidence, goal = 1)``, by pgmpy variable elimination."""
+    from pgmpy.factors.discrete import TabularCPD
+    from pgmpy.inference import VariableElimination
+
+    _quiet_pgmpy()
+    net = dbn.network.copy()
+    cpds = []
+    prev = None
+    chain = []
+    for k, (x, v) in enumerate(sorted(evidence.items(), key=lambda kv: dbn.nodes.index(kv[0]))):
+        name = f"__evidence_{k}"
+        if prev is None:
+            t = np.zeros((2, 2))
+            t[1, v] = 1.0
+            t[0, 1 - v] = 1.0
+            cpds.append(TabularCPD(name, 2, t, evidence=[x], evidence_card=[2]))
+            net.add_edge(x, name)
+        else:
+            t = np.zeros((2, 2, 2))   # [e_k, e_(k-1), x]
+            for a in (0, 1):
+                for b in (0, 1):
+                    t[int(a == 1 and b == v), a, b] = 1.0
+            cpds.append(TabularCPD(name, 2, t.reshape(2, 4), evidence=[prev, x], evidence_card=[2, 2]))
+            net.add_edge(prev, name)
+            net.add_edge(x, name)
+        chain.append(name)
+        prev = name
+    if prev is None:   # no evidence at all: an indicator that is always true
+        prev = "__evidence_0"
+        net.add_node(prev)
+        cpds.append(TabularCPD(prev, 2, [[0.0], [1.0]]))
+    query = [prev]
+    if goal is not None:
+        g = "__evidence_goal"
+        t = np.zeros((2, 2, 2))
+        for a in (0, 1):
+            for b in (0, 1):
+                t[int(a == 1 and b == 1), a, b] = 1.0
+        cpds.append(TabularCPD(g, 2, t.reshape(2, 4), evidence=[prev, goal], evidence_card=[2, 2]))
+        net.add_edge(prev, g)
+        net.add_edge(goal, g)
+        query.append(g)
+    net.add_cpds(*cpds)
+    scopes = [cpd.scope() for cpd in net.get_cpds()]
+    order = _min_fill_order(scopes, query)
+    phi = VariableElimination(net).query(variables=query, elimination_order=order,
+                                         joint=True, show_progress=False)
+    vals = phi.values
+    axes = {v: i for i, v in enumerate(phi.variables)}
+    if goal is None:
+        return float(vals[1]), None
+    ia, ig = axes[query[0]], axes[query[1]]
+    p_a = float(np.take(vals, 1, axis=ia).sum())
+    idx = [slice(None)] * vals.ndim
+    idx[ia], idx[ig] = 1, 1
+    return p_a, float(vals[tuple(idx)])
+
+
+def _joint_einsum(dbn: PlanDBN, evidence: Mapping[str, int]) -> float:
+    """``P(evidence)`` by contracting every CPD table, sliced at the evidence, with opt_einsum."""
+    import opt_einsum
+
+    ids: dict[str, int] = {}
+    operands: list = []
+    scalar = 1.0
+    for n in dbn.nodes:
+        scope = (n, *dbn.parents[n])
+        t = dbn.tables[n]
+        idx = tuple(evidence[v] if v in evidence else slice(None) for v in scope)
+        t = t[idx]
+        free = [v for v in scope if v not in evidence]
+        if not free:
+            scalar *= float(t)
+            continue
+        operands.append(np.asarray(t))
+        operands.append([ids.setdefault(v, len(ids)) for v in free])
+    if scalar == 0.0 or not operands:
+        return scalar
+    return scalar * float(opt_einsum.contract(*operands, [], optimize="greedy"))
+
+
+def joint_probability(dbn: PlanDBN, evidence: Mapping[str, int], method: str = "ve") -> float:
+    """Return the joint probability of ``evidence`` (``{node: 0 or 1}``) in the network.
+
+    Raises
+    ------
+    ValueError
+        On an unknown method or a node not in the network.
+    """
+    for x in evidence:
+        if x not in dbn.parents:
+            raise ValueError(f"evidence names node {x!r}, which is not in the network")
+    if method == "ve":
+        return _joint_ve(dbn, evidence, None)[0]
+    if method == "einsum":
+        return _joint_einsum(dbn, evidence)
+    raise ValueError(f"unknown exact method {method!r}; expected one of {', '.join(METHODS)}")
+
+
+def evaluate_dbn(dbn: PlanDBN, method: str = "ve", pruned: bool | None = None) -> ExactEvaluation:
+    """Return ``P(A)`` and ``P(A ∩ G)`` of a plan DBN (pruned or not)."""
+    if method == "ve":
+        p_a, p_g = _joint_ve(dbn, dbn.evidence, dbn.goal)
+    elif method == "einsum":
+        p_a = _joint_einsum(dbn, dbn.evidence)
+        p_g = _joint_einsum(dbn, dbn.evidence_success())
+    else:
+        raise ValueError(f"unknown exact method {method!r}; expected one of {', '.join(METHODS)}")
+    return ExactEvaluation(p_a, p_g, len(dbn.nodes), sum(len(p) for p in dbn.parents.values()),
+                           method, bool(pruned) if pruned is not None else _looks_pruned(dbn))
+
+
+def _looks_pruned(dbn: PlanDBN) -> bool:
+    return not any(dbn.parents[n] for n in dbn.nodes if dbn.kinds[n] == "happening")
+
+
+def evaluate_exact(problem: GroundProblem, model: ProbabilityModel, order: Sequence[Happening],
+                   belief: Mapping[str, float] | None = None, executing: Iterable[str] = (),
+                   pruned: bool = True, method: str = "ve", overall: str = "chain",
+                   direct: bool = True) -> ExactEvaluation:
+    """Build the plan DBN of ``order`` and evaluate it exactly.
+
+    Parameters
+    ----------
+    pruned : bool
+        Evaluate the pruned network (built directly when ``direct``, else by
+        :func:`olisipo_pgm.dbn.prune`) or the unpruned one.
+    method : {"ve", "einsum"}
+        pgmpy variable elimination, or an opt_einsum contraction.
+    overall : {"chain", "direct"}
+        See :mod:`olisipo_pgm.dbn`.
+    """
+    if pruned:
+        if direct:
+            dbn = build_pruned_dbn(problem, model, order, belief, executing, overall)
+        else:
+            dbn = prune(build_dbn(problem, model, order, belief, executing, overall))[0]
+    else:
+        dbn = build_dbn(problem, model, order, belief, executing, overall)
+    return evaluate_dbn(dbn, method, pruned)
