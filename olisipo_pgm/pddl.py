@@ -456,6 +456,7 @@ def _read_up(domain: str, problem: str):
             grammar.parse_string(text, parse_all=True)
         except pyparsing.ParseBaseException as exc:
             found = _snippet(exc.line, exc.col)
+            _refuse_known_constructs(found, text, path, exc.lineno, exc.col)
             hint = ""
             if found.startswith("(:predicates") and "(:functions" in text.split(found, 1)[0]:
                 hint = " (PDDL requires (:predicates ...) before (:functions ...))"
@@ -468,7 +469,14 @@ def _read_up(domain: str, problem: str):
     except pyparsing.ParseBaseException as exc:
         raise PDDLError(f"PDDL syntax error: {exc.msg}", domain, exc.lineno, exc.col) from None
     except SyntaxError as exc:
-        raise PDDLError(f"PDDL error: {exc.msg}", exc.filename or domain, exc.lineno, exc.offset) from None
+        path, line, col = _locate_up_syntax_error(str(exc.msg), domain, problem)
+        msg = re.split(r"[,.]? (?:found at|from) line:", str(exc.msg), maxsplit=1, flags=re.IGNORECASE)[0]
+        for lead in ("Not able to handle: ", "Found invalid expression: "):
+            if msg.startswith(lead):
+                msg = (f"cannot read {msg[len(lead):]!r}: an undeclared predicate, function, object"
+                       " or construct")
+        raise PDDLError(f"PDDL error: {msg}", exc.filename or path, exc.lineno or line,
+                        exc.offset or col) from None
     except Exception as exc:  # unified-planning raises its own exceptions for semantic errors
         from unified_planning.exceptions import UPException
 
@@ -478,6 +486,47 @@ def _read_up(domain: str, problem: str):
         if isinstance(exc, (UPException, ValueError, NotImplementedError)):
             raise PDDLError(f"cannot read the PDDL: {exc}", problem) from None
         raise
+
+
+_UP_REQUIREMENTS = frozenset(
+    ":strips :typing :negative-preconditions :disjunctive-preconditions :equality"
+    " :existential-preconditions :universal-preconditions :quantified-preconditions"
+    " :conditional-effects :fluents :numeric-fluents :adl :durative-actions :duration-inequalities"
+    " :timed-initial-literals :timed-initial-effects :action-costs :hierarchy :method-preconditions"
+    " :constraints :contingent :preferences :time :continuous-effects".split())
+
+
+def _refuse_known_constructs(found: str, text: str, path: str, line: int, col: int) -> None:
+    """Turn a grammar error on a construct we know (derived predicates, a requirement) into a clear one."""
+    low = found.lower()
+    if low.startswith("(:derived"):
+        raise _unsupported("derived predicates", (path,))
+    if low.startswith("(:requirements"):
+        m = re.search(r"\(\s*:requirements([^)]*)\)", text, re.IGNORECASE)
+        flags = m.group(1).lower().split() if m else []
+        unknown = [f for f in flags if f not in _UP_REQUIREMENTS]
+        if ":derived-predicates" in unknown:
+            raise UnsupportedFeatureError(
+                "unsupported PDDL feature: derived predicates (requirement :derived-predicates)",
+                path, line, col)
+        if unknown:
+            raise PDDLError(f"unknown requirement {unknown[0]}: expected PDDL 2.1 requirements such as"
+                            " :strips :typing :negative-preconditions :durative-actions", path, line, col)
+
+
+def _locate_up_syntax_error(msg: str, domain: str, problem: str) -> tuple[str, int | None, int | None]:
+    """Find the file, line and column of unified-planning's "Not able to handle: X found at line: L, col C"."""
+    m = re.search(r"(?:Not able to handle|Found invalid expression): (.*?)[,.]? (?:found at|from) line:"
+                  r" (\d+), col (\d+)", msg, re.DOTALL | re.IGNORECASE)
+    if not m:
+        return problem, None, None
+    what, line, col = m.group(1), int(m.group(2)), int(m.group(3))
+    head = what.strip()[:15]
+    for path in (problem, domain):
+        lines = Path(path).read_text(errors="replace").splitlines()
+        if 0 < line <= len(lines) and lines[line - 1][col - 1:].startswith(head):
+            return path, line, col
+    return problem, line, col
 
 
 def _snippet(line: str, col: int) -> str:
@@ -684,6 +733,7 @@ def load_problem(domain: str | Path, problem: str | Path) -> GroundProblem:
     domain, problem = str(domain), str(problem)
     paths = (domain, problem)
     upp = _read_up(domain, problem)
+    _check_domain_name(domain, problem)
     if upp.timed_effects:
         raise _unsupported("timed initial literals", (problem, domain))
     if getattr(upp, "timed_goals", None):
@@ -734,6 +784,19 @@ def load_problem(domain: str | Path, problem: str | Path) -> GroundProblem:
         problem_path=problem,
         up_problem=upp,
     )
+
+
+def _check_domain_name(domain: str, problem: str) -> None:
+    """Refuse a problem written for another domain (unified-planning does not check the name)."""
+    text = Path(problem).read_text(errors="replace")
+    for n, line in enumerate(text.splitlines(), 1):
+        m = re.search(r"\(\s*:domain\s+([^\s()]+)", line.split(";", 1)[0], re.IGNORECASE)
+        if m:
+            want = _domain_name(domain)
+            if m.group(1).lower() != want:
+                raise PDDLError(f"the problem is for domain {m.group(1).lower()!r}, but {domain} defines"
+                                f" domain {want!r}", problem, n, m.start(1) + 1)
+            return
 
 
 def _domain_name(path: str) -> str:
