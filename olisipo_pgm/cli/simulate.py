@@ -1,0 +1,123 @@
+"""``olisipo simulate``: run the perturbed world, open-loop against the DBN or closed-loop with a dispatcher.
+
+Open-loop (``--open-loop``) dispatches one fixed order (the plan's time order
+by default, or ``--order``) in ``--trials`` fresh worlds and prints how often
+every happening succeeded and the goal held, next to the DBN's ``P(A ∩ G)``
+for that order.  Closed-loop (``--dispatcher NAME``) runs trials of a
+dispatcher exactly as ``olisipo experiment`` does and prints their outcomes.
+"""
+
+from __future__ import annotations
+
+import argparse
+
+from ..errors import InputError
+from .common import (add_json_arg, add_model_arg, add_plan_args, add_problem_args, emit_json,
+                     load_model_from_args, load_problem_from_args, plan_from_args, planner_from_args)
+
+ORDER = 50
+
+
+def register(sub) -> None:
+    p = sub.add_parser("simulate", help="run the perturbed world open-loop (against the DBN) or closed-loop",
+                       description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    add_problem_args(p)
+    add_plan_args(p)
+    add_model_arg(p)
+    mode = p.add_mutually_exclusive_group()
+    mode.add_argument("--open-loop", action="store_true",
+                      help="dispatch one fixed order, whatever happens (default when --dispatcher is absent)")
+    mode.add_argument("--dispatcher", choices=["olisipo", "esterel", "sequential"],
+                      help="run closed-loop trials of this dispatcher")
+    p.add_argument("--order", nargs="+", metavar="H",
+                   help="the happenings of the open-loop order, e.g. 'start (a x)' 'end (a x)'"
+                        " (default: the plan's time order)")
+    p.add_argument("--trials", type=int, default=1000, metavar="N", help="number of trials (default 1000)")
+    p.add_argument("--seed", type=int, default=0, metavar="S", help="master seed (default 0)")
+    p.add_argument("--max-replans", type=int, default=10, help="closed loop: replan budget (default 10)")
+    p.add_argument("--max-happenings", type=int, default=200,
+                   help="closed loop: happening budget (default 200)")
+    add_json_arg(p)
+    p.set_defaults(func=run)
+
+
+def _order(args, spec, problem):
+    if args.order:
+        out = []
+        for text in args.order:
+            try:
+                out.append(problem.happening(text))
+            except ValueError as exc:
+                raise InputError(f"--order: {exc}") from None
+        return tuple(out)
+    plan = plan_from_args(args, spec, problem)
+    if plan is None:
+        raise InputError(f"the planner found no plan for {spec.problem}: give --order or --plan", spec.problem)
+    return tuple(plan.order(problem))
+
+
+def run(args: argparse.Namespace) -> int:
+    if args.trials < 1:
+        raise InputError(f"--trials: expected a positive number, found {args.trials}")
+    spec, problem = load_problem_from_args(args)
+    model = load_model_from_args(args, spec, problem)
+    if args.dispatcher is None:
+        return _open_loop(args, spec, problem, model)
+    if args.order:
+        raise InputError("--order is for --open-loop runs; a dispatcher makes its own order")
+    return _closed_loop(args, spec, problem, model)
+
+
+def _open_loop(args, spec, problem, model) -> int:
+    from ..evaluator import evaluate_order
+    from ..world import simulate_open_loop
+
+    order = _order(args, spec, problem)
+    ev = evaluate_order(problem, model, order)
+    r = simulate_open_loop(problem, model, order, args.trials, seed=args.seed)
+    out = {"order": [str(h) for h in order], "trials": r.trials, "successes": r.successes,
+           "p_success": r.p_success, "p_model": ev.p_success,
+           "all_succeeded": r.all_succeeded, "p_actions": r.p_actions, "p_actions_model": ev.p_actions}
+    if args.json:
+        emit_json(out)
+    else:
+        from ..experiment import wilson_interval
+
+        lo, hi = wilson_interval(r.successes, r.trials, 3.2905)
+        print("order:", " ; ".join(out["order"]))
+        print(f"trials {r.trials}, successes {r.successes}: p_success {r.p_success:.4f}"
+              f" (99.9% Wilson [{lo:.4f}, {hi:.4f}]), DBN P(A ∩ G) {ev.p_success:.4f}")
+        print(f"every happening succeeded in {r.all_succeeded}: {r.p_actions:.4f}, DBN P(A) {ev.p_actions:.4f}")
+    return 0
+
+
+def _closed_loop(args, spec, problem, model) -> int:
+    from ..experiment import make_dispatcher, run_trial, summarise_outcomes, trial_seed
+    from ..planning import CachedPlanner
+
+    planner = CachedPlanner(planner_from_args(args, spec))
+    outcomes = []
+    for k in range(args.trials):
+        o = run_trial(problem, model,
+                      lambda: make_dispatcher(args.dispatcher, problem, model, planner, args.max_replans,
+                                              args.max_happenings),
+                      trial_seed(args.seed, spec.name, k), name=spec.name, trial=k, master_seed=args.seed)
+        outcomes.append(o)
+    s = summarise_outcomes((o.success, o.replans, o.happenings) for o in outcomes)
+    out = {"problem": spec.name, "dispatcher": args.dispatcher, **s.to_json(),
+           "outcomes": [{"trial": o.trial, "success": o.success, "replans": o.replans,
+                         "happenings": o.happenings, "reason": o.reason} for o in outcomes]}
+    if args.json:
+        emit_json(out)
+    else:
+        print(f"{spec.name}, {args.dispatcher}: {s.successes}/{s.trials} successes,"
+              f" Wilson [{s.wilson[0]:.4f}, {s.wilson[1]:.4f}]")
+        fmt = lambda v: "-" if v is None else f"{v:.3f}"  # noqa: E731
+        print(f"mean replans on successes {fmt(s.mean_replans_success)}, happenings on successes"
+              f" {fmt(s.mean_happenings_success)}, on failures {fmt(s.mean_happenings_failure)}")
+        for o in outcomes[:20]:
+            print(f"  trial {o.trial}: {'success' if o.success else 'failure'}, {o.replans} replans,"
+                  f" {o.happenings} happenings" + (f" ({o.reason})" if o.reason else ""))
+        if len(outcomes) > 20:
+            print(f"  ... {len(outcomes) - 20} more (--json lists every trial)")
+    return 0 if s.successes else 1
