@@ -1,0 +1,690 @@
+"""The paper's experiment: trials of dispatchers in the perturbed world, metrics M1-M3.
+
+A *trial* runs one dispatcher (``olisipo``, ``esterel`` or ``sequential``) in a
+fresh :class:`~olisipo_pgm.world.World` until the dispatcher declares success
+or failure (MODEL.md §5).  An *experiment* runs ``N`` trials of every
+dispatcher on every problem configuration and summarises them:
+
+* M1, the success rate with its Wilson score interval (paper Eq. 4, z = 1.9599);
+* M2, replans on successful trials (mean and distribution);
+* M3, happenings dispatched on successful and on failed trials (mean and distribution);
+* the improvement interval of Table 1, ``[lo_O - hi_E, hi_O - lo_E]`` (the
+  difference of the two Wilson intervals, the paper's own formula, which
+  reproduces ``data/results/table1_derived.csv``).
+
+Reproducibility
+---------------
+Trial ``k`` of problem ``name`` uses the random stream
+``SeedSequence(seed, spawn_key=(crc32(name), k))``, whatever the number of
+workers or the order trials finish in.  Every dispatcher gets the same stream
+for the same trial (common random numbers): the initial state and, as long as
+two dispatchers dispatch alike, the same outcomes.
+
+Parallel runs and results
+-------------------------
+Trials are grouped into chunks (one task per chunk, so process overhead is
+small) and run through joblib (``loky`` processes by default, or a Dask cluster
+with ``backend="dask"``).  Each worker process loads a problem once and keeps a
+:class:`~olisipo_pgm.planning.CachedPlanner`: the planners are deterministic, so
+a plan depends only on the observed state and is computed once per state and
+worker.  Every finished chunk is appended to a JSON-lines file and flushed, so
+an interrupt or a failing trial loses nothing already written, and
+:func:`run_experiment` with ``resume=True`` runs only the trials missing from it.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import os
+import threading
+import time
+import zlib
+from collections import Counter
+from collections.abc import Callable, Iterable, Iterator, Mapping, Sequence
+from dataclasses import asdict, dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from .errors import ExecutionError, InputError
+from .model import ProbabilityModel
+from .pddl import GroundProblem
+from .world import World
+
+__all__ = [
+    "Z_PAPER", "DISPATCHERS", "ProblemConfig", "TrialOutcome", "DispatcherSummary", "ProblemSummary",
+    "ExperimentResult", "Timing", "wilson_interval", "improvement_interval", "trial_seed", "run_trial",
+    "make_dispatcher", "summarise", "summarise_outcomes", "run_experiment", "read_outcomes",
+    "bundled_config", "file_config", "chunked",
+]
+
+#: z of the paper's Wilson intervals (Eq. 4).
+Z_PAPER = 1.9599
+
+#: Dispatcher names known to :func:`make_dispatcher`.
+DISPATCHERS = ("olisipo", "esterel", "sequential")
+
+
+# ------------------------------------------------------------------------------------------------
+# Statistics
+# ------------------------------------------------------------------------------------------------
+
+
+def wilson_interval(successes: int, trials: int, z: float = Z_PAPER) -> tuple[float, float]:
+    """Return the Wilson score interval of a binomial proportion (paper Eq. 4).
+
+    Parameters
+    ----------
+    successes, trials : int
+    z : float
+        Normal quantile; the paper uses 1.9599.
+
+    Returns
+    -------
+    (float, float)
+        ``center ± halfwidth`` with ``center = (p + z²/2n) / (1 + z²/n)`` and
+        ``halfwidth = z / (1 + z²/n) * sqrt(p(1-p)/n + z²/4n²)``; ``(nan, nan)`` for no trials.
+
+    Examples
+    --------
+    >>> lo, hi = wilson_interval(250, 2000)       # SF3 p1, Esterel, in the paper
+    >>> round((lo + hi) / 2, 4), round((hi - lo) / 2, 4)
+    (0.1257, 0.0145)
+    """
+    if trials <= 0:
+        return (math.nan, math.nan)
+    n = trials
+    p = successes / n
+    z2 = z * z
+    denom = 1.0 + z2 / n
+    center = (p + z2 / (2 * n)) / denom
+    half = z / denom * math.sqrt(p * (1 - p) / n + z2 / (4 * n * n))
+    return (max(0.0, center - half), min(1.0, center + half))
+
+
+def improvement_interval(olisipo: tuple[float, float], baseline: tuple[float, float]) -> tuple[float, float]:
+    """Return Table 1's improvement interval: the difference of two Wilson intervals.
+
+    ``[lo_O - hi_E, hi_O - lo_E]``, as the paper computes it.
+
+    >>> lo, hi = improvement_interval(wilson_interval(459, 2000), wilson_interval(250, 2000))
+    >>> round(lo, 4), round(hi, 4)                  # SF3 p1 in Table 1
+    (0.0714, 0.1372)
+    """
+    return (olisipo[0] - baseline[1], olisipo[1] - baseline[0])
+
+
+# ------------------------------------------------------------------------------------------------
+# Problems, seeds, trials
+# ------------------------------------------------------------------------------------------------
+
+
+@dataclass(frozen=True, slots=True)
+class ProblemConfig:
+    """A problem with its probability file and planner, as plain paths (picklable to workers).
+
+    ``planner`` is a unified-planning engine name (``tamer``), ``plan_file`` a
+    fixed plan, ``planner_cmd`` an external command (see :func:`olisipo_pgm.planning.make_planner`).
+    """
+
+    name: str
+    domain: str
+    problem: str
+    model: str | None
+    planner: str | None = "tamer"
+    plan_file: str | None = None
+    planner_cmd: str | None = None
+
+
+def bundled_config(name: str, planner: str | None = None) -> ProblemConfig:
+    """The :class:`ProblemConfig` of a bundled name such as ``sf3/p1``."""
+    from .data import bundled
+
+    b = bundled(name)
+    return ProblemConfig(b.name, str(b.domain), str(b.problem), None if b.model is None else str(b.model),
+                         planner or b.planner)
+
+
+def file_config(domain: str, problem: str, model: str | None, name: str | None = None,
+                planner: str | None = None, plan_file: str | None = None,
+                planner_cmd: str | None = None) -> ProblemConfig:
+    """A :class:`ProblemConfig` of files; the default name is ``<problem stem>/<model stem>``."""
+    if name is None:
+        name = Path(problem).stem + ("" if model is None else "/" + Path(model).stem)
+    if planner is None and plan_file is None and planner_cmd is None:
+        planner = "tamer"
+    return ProblemConfig(name, str(domain), str(problem), None if model is None else str(model),
+                         planner, plan_file, planner_cmd)
+
+
+def trial_seed(seed: int, name: str, trial: int) -> np.random.SeedSequence:
+    """The random stream of trial ``trial`` of problem ``name`` under master seed ``seed``.
+
+    The same for every dispatcher (common random numbers) and independent of
+    workers and completion order.
+
+    >>> a = trial_seed(7, "sf3/p1", 3).generate_state(2)
+    >>> b = trial_seed(7, "sf3/p1", 3).generate_state(2)
+    >>> bool((a == b).all()), bool((a == trial_seed(7, "sf3/p1", 4).generate_state(2)).all())
+    (True, False)
+    """
+    return np.random.SeedSequence(int(seed), spawn_key=(zlib.crc32(name.encode()), int(trial)))
+
+
+@dataclass(frozen=True, slots=True)
+class TrialOutcome:
+    """The outcome of one trial (one line of the JSON-lines results file).
+
+    Attributes
+    ----------
+    problem, dispatcher : str
+    trial : int
+        Index of the trial within its problem.
+    success : bool
+        The goal holds and nothing executes when the dispatcher stops (MODEL.md §5).
+    replans : int
+        Planner calls after the first plan (M2).
+    happenings : int
+        Happenings dispatched, failed attempts included (M3).
+    reason : str or None
+        Why a failed trial stopped.
+    seed : int
+        The master seed.
+    """
+
+    problem: str
+    dispatcher: str
+    trial: int
+    success: bool
+    replans: int
+    happenings: int
+    reason: str | None = None
+    seed: int = 0
+
+    def to_json(self) -> dict[str, Any]:
+        return asdict(self)
+
+    @classmethod
+    def from_json(cls, obj: Mapping[str, Any]) -> TrialOutcome:
+        return cls(str(obj["problem"]), str(obj["dispatcher"]), int(obj["trial"]), bool(obj["success"]),
+                   int(obj["replans"]), int(obj["happenings"]), obj.get("reason"), int(obj.get("seed", 0)))
+
+
+@dataclass(slots=True)
+class Timing:
+    """Where the time of a set of trials went (seconds, summed over trials)."""
+
+    trials: int = 0
+    total: float = 0.0
+    dispatcher: float = 0.0     # inside Dispatcher.next, the planner excluded (PGen, PExec, bookkeeping)
+    planner: float = 0.0        # inside the planner (cache misses and lookups)
+    world: float = 0.0          # inside World (construction and dispatch)
+    planner_calls: int = 0
+    planner_misses: int = 0
+
+    def add(self, other: Timing) -> None:
+        for f in ("trials", "total", "dispatcher", "planner", "world", "planner_calls", "planner_misses"):
+            setattr(self, f, getattr(self, f) + getattr(other, f))
+
+    def to_json(self) -> dict[str, float]:
+        return {f: getattr(self, f) for f in ("trials", "total", "dispatcher", "planner", "world",
+                                              "planner_calls", "planner_misses")}
+
+
+class _TimedPlanner:
+    """Wrap a (cached) planner to count calls and time them; serialises calls across threads."""
+
+    def __init__(self, planner):
+        self.inner = planner
+        self.name = getattr(planner, "name", "planner")
+        self.seconds = 0.0
+        self.calls = 0
+        self._lock = threading.Lock()
+
+    def plan(self, problem, state=None):
+        with self._lock:
+            t0 = time.perf_counter()
+            try:
+                return self.inner.plan(problem, state)
+            finally:
+                self.seconds += time.perf_counter() - t0
+                self.calls += 1
+
+    @property
+    def misses(self) -> int:
+        return getattr(self.inner, "misses", self.calls)
+
+
+def make_dispatcher(name: str, problem: GroundProblem, model: ProbabilityModel, planner,
+                    max_replans: int = 10, max_happenings: int = 200):
+    """Return a fresh dispatcher ``olisipo``, ``esterel`` or ``sequential``, all with the same planner and budgets."""
+    if name == "olisipo":
+        from .executor import OlisipoExecutor
+
+        return OlisipoExecutor(problem, model, planner, max_replans=max_replans, max_happenings=max_happenings)
+    if name == "esterel":
+        from .baselines import EsterelDispatcher
+
+        return EsterelDispatcher(problem, planner, max_replans=max_replans, max_happenings=max_happenings)
+    if name == "sequential":
+        from .baselines import SequentialDispatcher
+
+        return SequentialDispatcher(problem, planner, max_replans=max_replans, max_happenings=max_happenings)
+    raise InputError(f"unknown dispatcher {name!r}: expected one of {', '.join(DISPATCHERS)}")
+
+
+def run_trial(problem: GroundProblem, model: ProbabilityModel, make: Callable[[], Any],
+              seed: np.random.SeedSequence | int, *, name: str = "", trial: int = 0, master_seed: int = 0,
+              timing: Timing | None = None, planner: Any = None, keep_trace: bool = False,
+              world_out: list | None = None) -> TrialOutcome:
+    """Run one trial: a fresh world and a fresh dispatcher, step by step until it stops.
+
+    Parameters
+    ----------
+    problem, model
+    make : callable
+        ``make()`` returns a fresh dispatcher (the step-wise Dispatcher interface).
+    seed : SeedSequence or int
+        The world's random stream (see :func:`trial_seed`).
+    name, trial, master_seed
+        Recorded in the outcome.
+    timing : Timing, optional
+        Accumulates where the time went.
+    planner : object, optional
+        The dispatcher's planner, if it counts its time in an attribute ``seconds``
+        (to tell planner time from the dispatcher's own time in ``timing``).
+    keep_trace : bool
+        Keep the world's trace (appended to ``world_out`` with the world).
+
+    Returns
+    -------
+    TrialOutcome
+        ``success`` is the world's truth (goal holds, nothing executing) at the
+        dispatcher's "success"; a "failure" decision is a failed trial.
+
+    Raises
+    ------
+    RuntimeError
+        If a dispatcher declares success while the world shows otherwise (a bug).
+    """
+    ss = seed if isinstance(seed, np.random.SeedSequence) else np.random.SeedSequence(seed)
+    t_start = time.perf_counter()
+    rng = np.random.Generator(np.random.PCG64(ss))
+    t_world = 0.0
+    t0 = time.perf_counter()
+    world = World(problem, model, rng, keep_trace=keep_trace)
+    obs = world.observe()
+    t_world += time.perf_counter() - t0
+    disp = make()
+    p_before = getattr(planner, "seconds", 0.0)
+    t_disp = 0.0
+    reason = None
+    while True:
+        t0 = time.perf_counter()
+        dec = disp.next(obs)
+        t1 = time.perf_counter()
+        t_disp += t1 - t0
+        if dec.abandon:
+            world.abandon()
+        if dec.kind == "dispatch":
+            obs = world.dispatch(dec.happening)
+            t_world += time.perf_counter() - t1
+            continue
+        if dec.kind == "success":
+            if not (world.goal_holds() and not world.executing):
+                raise RuntimeError(f"{getattr(disp, 'name', disp)} declared success but the world's goal"
+                                   f" holds: {world.goal_holds()}, executing: {sorted(world.executing)}")
+            success = True
+        elif dec.kind == "failure":
+            success = False
+            reason = dec.reason
+        else:
+            raise ExecutionError(f"unknown decision kind {dec.kind!r}")
+        break
+    if timing is not None:
+        t_plan = getattr(planner, "seconds", 0.0) - p_before
+        timing.trials += 1
+        timing.total += time.perf_counter() - t_start
+        timing.world += t_world
+        timing.planner += t_plan
+        timing.dispatcher += t_disp - t_plan
+    if world_out is not None:
+        world_out.append(world)
+    return TrialOutcome(name, getattr(disp, "name", "?"), trial, success, int(disp.replans), world.happenings,
+                        reason, int(master_seed))
+
+
+# ------------------------------------------------------------------------------------------------
+# Workers
+# ------------------------------------------------------------------------------------------------
+
+_WORKER: dict[ProblemConfig, tuple[GroundProblem, ProbabilityModel, _TimedPlanner]] = {}
+_WORKER_LOCK = threading.Lock()
+
+
+def _load(config: ProblemConfig):
+    """Load a problem, its model and a cached planner once per worker process."""
+    with _WORKER_LOCK:
+        hit = _WORKER.get(config)
+        if hit is None:
+            from .model import load_model
+            from .pddl import load_problem
+            from .planning import CachedPlanner, make_planner
+
+            problem = load_problem(config.domain, config.problem)
+            model = (ProbabilityModel.default(problem) if config.model is None
+                     else load_model(config.model, problem))
+            planner = _TimedPlanner(CachedPlanner(make_planner(name=config.planner, plan_file=config.plan_file,
+                                                               command=config.planner_cmd)))
+            hit = _WORKER[config] = (problem, model, planner)
+        return hit
+
+
+def _run_chunk(config: ProblemConfig, dispatcher: str, trials: Sequence[int], seed: int,
+               max_replans: int, max_happenings: int) -> tuple[list[dict], dict]:
+    """Run a chunk of trials in a worker; return their outcomes (as JSON) and the timing."""
+    problem, model, planner = _load(config)
+    timing = Timing()
+    calls0, miss0 = planner.calls, planner.misses
+    out = []
+    for k in trials:
+        def make():
+            return make_dispatcher(dispatcher, problem, model, planner, max_replans, max_happenings)
+        o = run_trial(problem, model, make, trial_seed(seed, config.name, k), name=config.name, trial=k,
+                      master_seed=seed, timing=timing, planner=planner)
+        out.append(o.to_json())
+    timing.planner_calls = planner.calls - calls0
+    timing.planner_misses = planner.misses - miss0
+    return out, timing.to_json()
+
+
+def chunked(items: Sequence[int], size: int) -> list[list[int]]:
+    """Split ``items`` into lists of at most ``size``.
+
+    >>> chunked([1, 2, 3, 4, 5], 2)
+    [[1, 2], [3, 4], [5]]
+    """
+    size = max(1, int(size))
+    return [list(items[i:i + size]) for i in range(0, len(items), size)]
+
+
+# ------------------------------------------------------------------------------------------------
+# Summaries
+# ------------------------------------------------------------------------------------------------
+
+
+def _mean(xs: Sequence[int]) -> float | None:
+    return float(sum(xs) / len(xs)) if xs else None
+
+
+@dataclass(frozen=True, slots=True)
+class DispatcherSummary:
+    """M1-M3 of one dispatcher on one problem."""
+
+    trials: int
+    successes: int
+    wilson: tuple[float, float]
+    mean_replans_success: float | None
+    mean_happenings_success: float | None
+    mean_happenings_failure: float | None
+    replans_success: Mapping[int, int] = field(default_factory=dict)      # value -> count
+    happenings_success: Mapping[int, int] = field(default_factory=dict)
+    happenings_failure: Mapping[int, int] = field(default_factory=dict)
+
+    @property
+    def rate(self) -> float:
+        return self.successes / self.trials if self.trials else math.nan
+
+    def to_json(self) -> dict[str, Any]:
+        return {"trials": self.trials, "successes": self.successes, "wilson": list(self.wilson),
+                "mean_replans_success": self.mean_replans_success,
+                "mean_happenings_success": self.mean_happenings_success,
+                "mean_happenings_failure": self.mean_happenings_failure,
+                "replans_success": {str(k): v for k, v in sorted(self.replans_success.items())},
+                "happenings_success": {str(k): v for k, v in sorted(self.happenings_success.items())},
+                "happenings_failure": {str(k): v for k, v in sorted(self.happenings_failure.items())}}
+
+
+def summarise_outcomes(rows: Iterable[tuple[bool, int, int]], z: float = Z_PAPER) -> DispatcherSummary:
+    """Summarise ``(success, replans, happenings)`` triples (ours or the paper's raw trials)."""
+    rows = list(rows)
+    succ = [r for r in rows if r[0]]
+    fail = [r for r in rows if not r[0]]
+    return DispatcherSummary(
+        trials=len(rows), successes=len(succ), wilson=wilson_interval(len(succ), len(rows), z),
+        mean_replans_success=_mean([r[1] for r in succ]),
+        mean_happenings_success=_mean([r[2] for r in succ]),
+        mean_happenings_failure=_mean([r[2] for r in fail]),
+        replans_success=dict(Counter(r[1] for r in succ)),
+        happenings_success=dict(Counter(r[2] for r in succ)),
+        happenings_failure=dict(Counter(r[2] for r in fail)))
+
+
+@dataclass(frozen=True, slots=True)
+class ProblemSummary:
+    """Every dispatcher's summary on one problem."""
+
+    name: str
+    dispatchers: Mapping[str, DispatcherSummary]
+
+    def improvement(self, baseline: str = "esterel", ours: str = "olisipo") -> tuple[float, float] | None:
+        """Table 1's improvement interval of ``ours`` over ``baseline`` (None if either is missing)."""
+        if ours not in self.dispatchers or baseline not in self.dispatchers:
+            return None
+        return improvement_interval(self.dispatchers[ours].wilson, self.dispatchers[baseline].wilson)
+
+    def to_json(self) -> dict[str, Any]:
+        out: dict[str, Any] = {"name": self.name,
+                               "dispatchers": {k: v.to_json() for k, v in self.dispatchers.items()}}
+        imp = self.improvement()
+        if imp is not None:
+            out["improvement"] = list(imp)
+        return out
+
+
+def summarise(outcomes: Iterable[TrialOutcome], problems: Sequence[str] | None = None,
+              dispatchers: Sequence[str] | None = None) -> list[ProblemSummary]:
+    """Group outcomes by problem and dispatcher (in the given orders, else first-seen) and summarise them."""
+    groups: dict[str, dict[str, list[tuple[bool, int, int]]]] = {}
+    for o in outcomes:
+        groups.setdefault(o.problem, {}).setdefault(o.dispatcher, []).append((o.success, o.replans, o.happenings))
+    names = list(problems) if problems is not None else list(groups)
+    out = []
+    for n in names:
+        g = groups.get(n, {})
+        ds = list(dispatchers) if dispatchers is not None else list(g)
+        out.append(ProblemSummary(n, {d: summarise_outcomes(g.get(d, [])) for d in ds}))
+    return out
+
+
+# ------------------------------------------------------------------------------------------------
+# Results files
+# ------------------------------------------------------------------------------------------------
+
+
+def read_outcomes(path: str | Path) -> list[TrialOutcome]:
+    """Read a JSON-lines results file; a truncated last line (an interrupted write) is ignored."""
+    path = Path(path)
+    out = []
+    if not path.exists():
+        return out
+    lines = path.read_text().splitlines()
+    for n, line in enumerate(lines, 1):
+        if not line.strip():
+            continue
+        try:
+            out.append(TrialOutcome.from_json(json.loads(line)))
+        except (json.JSONDecodeError, KeyError, TypeError, ValueError) as exc:
+            if n == len(lines):
+                break  # the last line of an interrupted run
+            raise InputError(f"expected one trial outcome (JSON) per line, found {line[:60]!r}: {exc}",
+                             str(path), n) from None
+    return out
+
+
+@dataclass(frozen=True, slots=True)
+class ExperimentResult:
+    """What :func:`run_experiment` returns: the summaries, the outcomes file and the timing."""
+
+    summaries: tuple[ProblemSummary, ...]
+    outcomes: tuple[TrialOutcome, ...]
+    results_file: Path
+    ran: int                 # trials run now (the others came from the file)
+    seconds: float           # wall-clock time of this run
+    timing: Timing           # summed over the trials run now
+
+    def to_json(self) -> dict[str, Any]:
+        return {"problems": [s.to_json() for s in self.summaries]}
+
+
+def run_experiment(configs: Sequence[ProblemConfig], dispatchers: Sequence[str] = ("olisipo", "esterel"),
+                   trials: int = 100, seed: int = 0, workers: int = 1, backend: str = "loky",
+                   scheduler: str | None = None, out: str | Path = "olisipo-results", resume: bool = False,
+                   overwrite: bool = False, max_replans: int = 10, max_happenings: int = 200,
+                   chunk_size: int | None = None,
+                   progress: Callable[[int], None] | None = None) -> ExperimentResult:
+    """Run ``trials`` trials of every dispatcher on every configuration; write and summarise them.
+
+    Parameters
+    ----------
+    configs : sequence of ProblemConfig
+    dispatchers : sequence of str
+        Names from :data:`DISPATCHERS`.
+    trials : int
+        Trials per dispatcher per problem.
+    seed : int
+        The master seed (see :func:`trial_seed`).
+    workers : int
+        Parallel worker processes; 1 runs in this process.
+    backend : {"loky", "dask"}
+        joblib backend; ``dask`` needs ``scheduler`` (a distributed scheduler address)
+        or an existing ``distributed.Client``.
+    scheduler : str, optional
+        Address of a Dask scheduler, e.g. ``tcp://10.0.0.1:8786``.
+    out : path
+        Results directory; outcomes go to ``out/trials.jsonl``.
+    resume : bool
+        Keep the outcomes already in the file and run only the missing trials.
+    overwrite : bool
+        Start afresh even if the file holds outcomes.
+    max_replans, max_happenings : int
+        The dispatchers' budgets (MODEL.md §5).
+    chunk_size : int, optional
+        Trials per task (default: about a quarter of a worker's share, at most 100).
+    progress : callable, optional
+        Called with the number of trials each time a chunk finishes.
+
+    Raises
+    ------
+    InputError
+        On an unknown dispatcher, a results file holding outcomes while neither
+        ``resume`` nor ``overwrite`` is given, or one made with other settings.
+    """
+    for d in dispatchers:
+        if d not in DISPATCHERS:
+            raise InputError(f"unknown dispatcher {d!r}: expected one of {', '.join(DISPATCHERS)}")
+    if backend not in ("loky", "dask"):
+        raise InputError(f"unknown backend {backend!r}: expected loky or dask")
+    names = [c.name for c in configs]
+    if len(set(names)) != len(names):
+        raise InputError("two problem configurations have the same name: " + ", ".join(names))
+    outdir = Path(out)
+    outdir.mkdir(parents=True, exist_ok=True)
+    path = outdir / "trials.jsonl"
+    settings = {"seed": int(seed), "max_replans": max_replans, "max_happenings": max_happenings}
+    meta_path = outdir / "settings.json"
+    old = read_outcomes(path) if path.exists() else []
+    if old and not (resume or overwrite):
+        raise InputError(f"{len(old)} trial outcomes already there: pass --resume to continue them or"
+                         " --overwrite to start afresh (or choose another --out)", str(path))
+    if old and resume and meta_path.exists():
+        prev = json.loads(meta_path.read_text())
+        if {k: prev.get(k) for k in settings} != settings:
+            raise InputError(f"cannot resume: the results were made with {prev}, this run asks for {settings}",
+                             str(meta_path))
+    if resume:
+        old = [o for o in old if o.seed == seed]
+    else:
+        old = []
+    meta_path.write_text(json.dumps(settings) + "\n")
+    done = {(o.problem, o.dispatcher, o.trial) for o in old}
+    workers = max(1, int(workers))
+    if chunk_size is None:
+        chunk_size = max(1, min(100, math.ceil(trials / (4 * workers))))
+    tasks = []
+    by_config = {c.name: c for c in configs}
+    # Interleave problems and dispatchers so that progress and partial results are even.
+    per = []
+    for c in configs:
+        for d in dispatchers:
+            todo = [k for k in range(trials) if (c.name, d, k) not in done]
+            per.append([(c, d, ch) for ch in chunked(todo, chunk_size)])
+    while any(per):
+        for lst in per:
+            if lst:
+                tasks.append(lst.pop(0))
+    timing = Timing()
+    t0 = time.perf_counter()
+    ran = 0
+    new: list[TrialOutcome] = []
+    # Keep the valid outcomes, drop anything else (e.g. a truncated last line), then append.
+    mode = "a" if resume else "w"
+    if resume:
+        path.write_text("".join(json.dumps(o.to_json()) + "\n" for o in read_outcomes(path)))
+    with open(path, mode) as fh:
+        for rows, tj in _execute(tasks, seed, max_replans, max_happenings, workers, backend, scheduler):
+            for r in rows:
+                fh.write(json.dumps(r) + "\n")
+            fh.flush()
+            os.fsync(fh.fileno())
+            new.extend(TrialOutcome.from_json(r) for r in rows)
+            timing.add(Timing(**{k: tj[k] for k in tj}))
+            ran += len(rows)
+            if progress is not None:
+                progress(len(rows))
+    seconds = time.perf_counter() - t0
+    allout = old + new
+    allout.sort(key=lambda o: (names.index(o.problem) if o.problem in by_config else len(names),
+                               list(dispatchers).index(o.dispatcher) if o.dispatcher in dispatchers else 99,
+                               o.trial))
+    wanted = [o for o in allout if o.problem in by_config and o.dispatcher in dispatchers and o.trial < trials]
+    summaries = tuple(summarise(wanted, names, dispatchers))
+    return ExperimentResult(summaries, tuple(wanted), path, ran, seconds, timing)
+
+
+def _execute(tasks, seed, max_replans, max_happenings, workers, backend, scheduler) -> Iterator:
+    """Yield ``(rows, timing)`` per chunk as chunks finish."""
+    if not tasks:
+        return
+    if workers == 1 and backend == "loky":
+        for c, d, ch in tasks:
+            yield _run_chunk(c, d, ch, seed, max_replans, max_happenings)
+        return
+    from joblib import Parallel, delayed, parallel_config
+
+    calls = (delayed(_run_chunk)(c, d, ch, seed, max_replans, max_happenings) for c, d, ch in tasks)
+    if backend == "dask":
+        client = None
+        try:
+            from distributed import Client, get_client
+        except ImportError:
+            raise InputError("the dask backend needs dask[distributed]: pip install 'olisipo_pgm[dask]'") from None
+        if scheduler is not None:
+            client = Client(scheduler)
+        else:
+            try:
+                get_client()
+            except ValueError:
+                raise InputError("the dask backend needs --scheduler ADDRESS (or a running distributed"
+                                 " Client)") from None
+        try:
+            with parallel_config(backend="dask"):
+                yield from Parallel(n_jobs=-1, return_as="generator_unordered")(calls)
+        finally:
+            if client is not None:
+                client.close()
+        return
+    with parallel_config(backend="loky", n_jobs=workers):
+        yield from Parallel(n_jobs=workers, return_as="generator_unordered")(calls)

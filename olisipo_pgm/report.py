@@ -1,0 +1,403 @@
+"""Tables and figures of an experiment, and the side-by-side with the paper's own trials.
+
+* :func:`table_markdown` / :func:`write_table_csv`: Table 1 of the paper (success
+  rate with its Wilson interval per dispatcher, the improvement interval, mean
+  replans on successes, mean happenings on successes and on failures).
+* :func:`plot_distributions`: Figures 4-6 (distributions of replans on successes,
+  of happenings on successes and of happenings on failures, per problem and
+  dispatcher), drawn as discrete violins: the metrics are small integers, so
+  each value gets a bar whose width is its frequency (a kernel density would
+  invent values in between and breaks on constant data).
+* :func:`paper_summaries`: the same summaries computed from the paper's raw
+  trials bundled in ``olisipo_pgm/data/results/`` (``exp_adaptable`` = Olisipo,
+  ``exp_esterel`` = Esterel), and :func:`comparison_markdown`, ours next to theirs.
+* :func:`write_report`: all of it into one directory.
+
+matplotlib runs on its Agg backend; nothing is shown on screen.
+"""
+
+from __future__ import annotations
+
+import csv
+import io
+import json
+import math
+import re
+from collections.abc import Mapping, Sequence
+from pathlib import Path
+from typing import Any
+
+from .data import DATA_DIR
+from .experiment import (ExperimentResult, ProblemSummary, improvement_interval, summarise_outcomes)
+
+__all__ = ["DIFFERENCES", "table_rows", "table_markdown", "write_table_csv", "paper_summaries",
+           "comparison_markdown", "comparison_rows", "plot_distributions", "write_report", "read_paper_trials"]
+
+RESULTS_DIR = DATA_DIR / "results"
+
+#: Why our numbers differ from the paper's (printed under every comparison).
+DIFFERENCES = """\
+Why the numbers differ from the paper's. The paper's trials ran in a ROS simulator that did
+not implement its own probability configuration: the C++ processes that draw action and
+effect outcomes called rand() without ever seeding it and every trial was a fresh roslaunch,
+so every trial saw the same sequence of draws (with P(success) = 0.75 the first start attempt
+always failed: all 202 zero-replan Esterel successes of SF3 p1 use exactly 10 actions); the
+perturbation script applied at most one spontaneous change per step and left some facts
+unperturbed. Our world (MODEL.md section 4) draws every outcome and every fact's spontaneous
+change independently at every happening, from one seeded stream per trial, exactly as the
+plan DBN assumes. Success rates, replans and action counts therefore differ in level; what
+carries over is the comparison between dispatchers under the same world. Also: the paper
+counted ROSPlan "actions"; we count happenings dispatched (starts and ends, failed attempts
+included, MODEL.md section 5); and our planner (Tamer through unified-planning, plans cached per
+observed state since it is deterministic) is not POPF."""
+
+
+def _fmt(x: float | None, nd: int = 3) -> str:
+    return "-" if x is None or (isinstance(x, float) and math.isnan(x)) else f"{x:.{nd}f}"
+
+
+def _ci(w: tuple[float, float]) -> str:
+    lo, hi = w
+    if math.isnan(lo):
+        return "-"
+    return f"{(lo + hi) / 2:.4f} ± {(hi - lo) / 2:.4f}"
+
+
+def _dispatchers(summaries: Sequence[ProblemSummary]) -> list[str]:
+    out: list[str] = []
+    for s in summaries:
+        out.extend(d for d in s.dispatchers if d not in out)
+    # Baselines first, Olisipo last, as in Table 1.
+    return sorted(out, key=lambda d: (d == "olisipo", out.index(d)))
+
+
+def table_rows(summaries: Sequence[ProblemSummary]) -> list[dict[str, Any]]:
+    """Return Table 1 as a list of flat rows (one per problem), ready for CSV."""
+    ds = _dispatchers(summaries)
+    rows = []
+    for s in summaries:
+        row: dict[str, Any] = {"problem": s.name}
+        for d in ds:
+            x = s.dispatchers.get(d)
+            if x is None:
+                continue
+            lo, hi = x.wilson
+            row.update({f"{d}_trials": x.trials, f"{d}_successes": x.successes,
+                        f"{d}_rate": x.rate, f"{d}_wilson_low": lo, f"{d}_wilson_high": hi})
+        for b in ds:
+            if b != "olisipo" and "olisipo" in s.dispatchers and b in s.dispatchers:
+                lo, hi = improvement_interval(s.dispatchers["olisipo"].wilson, s.dispatchers[b].wilson)
+                row[f"improvement_vs_{b}_low"], row[f"improvement_vs_{b}_high"] = lo, hi
+        for metric in ("mean_replans_success", "mean_happenings_success", "mean_happenings_failure"):
+            for d in ds:
+                if d in s.dispatchers:
+                    row[f"{d}_{metric}"] = getattr(s.dispatchers[d], metric)
+        rows.append(row)
+    return rows
+
+
+def write_table_csv(summaries: Sequence[ProblemSummary], path: str | Path) -> Path:
+    """Write :func:`table_rows` as CSV."""
+    rows = table_rows(summaries)
+    cols: list[str] = []
+    for r in rows:
+        cols.extend(k for k in r if k not in cols)
+    path = Path(path)
+    with open(path, "w", newline="") as fh:
+        w = csv.DictWriter(fh, fieldnames=cols)
+        w.writeheader()
+        for r in rows:
+            w.writerow({k: ("" if v is None else (round(v, 6) if isinstance(v, float) else v))
+                        for k, v in r.items()})
+    return path
+
+
+def table_markdown(summaries: Sequence[ProblemSummary], title: str | None = None) -> str:
+    """Return Table 1 as Markdown: success rate (Wilson centre ± half-width), improvement, M2, M3.
+
+    Examples
+    --------
+    >>> from olisipo_pgm.experiment import summarise, TrialOutcome
+    >>> outs = [TrialOutcome("p", d, k, k % 2 == 0, 0, 6) for d in ("esterel", "olisipo") for k in range(4)]
+    >>> print(table_markdown(summarise(outs)).splitlines()[2])
+    | p | 0.5000 ± 0.3500 | 0.5000 ± 0.3500 | [-0.6999, 0.6999] | 0.000 | 0.000 | 6.000 | 6.000 | 6.000 | 6.000 |
+    """
+    ds = _dispatchers(summaries)
+    base = [d for d in ds if d != "olisipo"]
+    has_o = "olisipo" in ds
+    head = ["problem"] + [f"{d} success" for d in ds]
+    if has_o:
+        head += [f"improvement vs {b}" for b in base]
+    for m in ("replans (succ.)", "happenings (succ.)", "happenings (fail.)"):
+        head += [f"{m} {d}" for d in ds]
+    lines = []
+    if title:
+        lines += [f"**{title}**", ""]
+    lines += ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+    for s in summaries:
+        cells = [s.name] + [_ci(s.dispatchers[d].wilson) if d in s.dispatchers else "-" for d in ds]
+        if has_o:
+            for b in base:
+                if "olisipo" in s.dispatchers and b in s.dispatchers:
+                    lo, hi = improvement_interval(s.dispatchers["olisipo"].wilson, s.dispatchers[b].wilson)
+                    cells.append(f"[{lo:.4f}, {hi:.4f}]")
+                else:
+                    cells.append("-")
+        for metric in ("mean_replans_success", "mean_happenings_success", "mean_happenings_failure"):
+            cells += [_fmt(getattr(s.dispatchers[d], metric)) if d in s.dispatchers else "-" for d in ds]
+        lines.append("| " + " | ".join(cells) + " |")
+    return "\n".join(lines) + "\n"
+
+
+# ------------------------------------------------------------------------------------------------
+# The paper's raw trials
+# ------------------------------------------------------------------------------------------------
+
+
+def read_paper_trials(domain: str, config: int, dispatcher: str,
+                      results_dir: str | Path = RESULTS_DIR) -> list[tuple[bool, int, int]]:
+    """Read one of the paper's raw trial files: ``success, replans, actions`` per line.
+
+    ``dispatcher`` is ``olisipo`` (the paper's ``exp_adaptable``) or ``esterel``.
+
+    >>> rows = read_paper_trials("sf3", 1, "esterel")
+    >>> len(rows), sum(r[0] for r in rows)
+    (2000, 250)
+    """
+    tag = {"olisipo": "adaptable", "esterel": "esterel"}[dispatcher]
+    path = Path(results_dir) / domain.lower() / f"exp_{tag}-problem_m3-{config}.csv"
+    rows = []
+    for line in path.read_text().splitlines():
+        if line.strip():
+            s, r, a = (int(x) for x in line.split(","))
+            rows.append((bool(s), r, a))
+    return rows
+
+
+def paper_summaries(names: Sequence[str] | None = None,
+                    results_dir: str | Path = RESULTS_DIR) -> list[ProblemSummary]:
+    """The paper's Table 1 computed from its bundled raw trials, named like ours (``sf3/p1``).
+
+    ``names`` selects configurations (those without paper data are skipped);
+    None gives all 18.
+    """
+    results_dir = Path(results_dir)
+    avail = []
+    for dom in ("sf3", "af3"):
+        for p in sorted((results_dir / dom).glob("exp_esterel-problem_m3-*.csv"),
+                        key=lambda p: int(re.findall(r"\d+", p.stem)[-1])):
+            avail.append((f"{dom}/p{int(re.findall(r'[0-9]+', p.stem)[-1])}", dom,
+                          int(re.findall(r"\d+", p.stem)[-1])))
+    by_name = {n: (d, k) for n, d, k in avail}
+    wanted = [n for n, _, _ in avail] if names is None else [n for n in names if n in by_name]
+    out = []
+    for n in wanted:
+        d, k = by_name[n]
+        out.append(ProblemSummary(n, {disp: summarise_outcomes(read_paper_trials(d, k, disp, results_dir))
+                                      for disp in ("esterel", "olisipo")}))
+    return out
+
+
+def comparison_rows(ours: Sequence[ProblemSummary], paper: Sequence[ProblemSummary]) -> list[dict[str, Any]]:
+    """One row per problem present in both: success rates, replans and happenings, ours and the paper's."""
+    theirs = {s.name: s for s in paper}
+    rows = []
+    for s in ours:
+        t = theirs.get(s.name)
+        if t is None:
+            continue
+        row: dict[str, Any] = {"problem": s.name}
+        for d in ("esterel", "olisipo"):
+            if d not in s.dispatchers:
+                continue
+            o, p = s.dispatchers[d], t.dispatchers[d]
+            row.update({f"{d}_rate_paper": p.rate, f"{d}_rate_ours": o.rate,
+                        f"{d}_wilson_paper": p.wilson, f"{d}_wilson_ours": o.wilson,
+                        f"{d}_replans_success_paper": p.mean_replans_success,
+                        f"{d}_replans_success_ours": o.mean_replans_success,
+                        f"{d}_actions_success_paper": p.mean_happenings_success,
+                        f"{d}_happenings_success_ours": o.mean_happenings_success,
+                        f"{d}_actions_failure_paper": p.mean_happenings_failure,
+                        f"{d}_happenings_failure_ours": o.mean_happenings_failure})
+        if "esterel" in s.dispatchers and "olisipo" in s.dispatchers:
+            row["improvement_paper"] = t.improvement()
+            row["improvement_ours"] = s.improvement()
+        rows.append(row)
+    return rows
+
+
+def comparison_markdown(ours: Sequence[ProblemSummary], paper: Sequence[ProblemSummary],
+                        explain: bool = True) -> str:
+    """Return our results next to the paper's (success rates, improvement, M2, M3) as Markdown."""
+    rows = comparison_rows(ours, paper)
+    if not rows:
+        return "(no problem of this run has paper data: the paper ran sf3/p1-p10 and af3/p1-p8)\n"
+    head = ["problem", "Esterel paper", "Esterel ours", "Olisipo paper", "Olisipo ours",
+            "improvement paper", "improvement ours", "replans (succ.) E/O paper", "replans (succ.) E/O ours",
+            "actions (succ.) E/O paper", "happenings (succ.) E/O ours",
+            "actions (fail.) E/O paper", "happenings (fail.) E/O ours"]
+    lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+
+    def pair(r, key):
+        return f"{_fmt(r.get(key.format('esterel')), 2)} / {_fmt(r.get(key.format('olisipo')), 2)}"
+
+    for r in rows:
+        def rate(d, who):
+            w = r.get(f"{d}_wilson_{who}")
+            return _ci(w) if w is not None else "-"
+
+        def imp(who):
+            v = r.get(f"improvement_{who}")
+            return "-" if v is None else f"[{v[0]:.3f}, {v[1]:.3f}]"
+
+        cells = [r["problem"], rate("esterel", "paper"), rate("esterel", "ours"), rate("olisipo", "paper"),
+                 rate("olisipo", "ours"), imp("paper"), imp("ours"),
+                 pair(r, "{}_replans_success_paper"), pair(r, "{}_replans_success_ours"),
+                 pair(r, "{}_actions_success_paper"), pair(r, "{}_happenings_success_ours"),
+                 pair(r, "{}_actions_failure_paper"), pair(r, "{}_happenings_failure_ours")]
+        lines.append("| " + " | ".join(cells) + " |")
+    text = "\n".join(lines) + "\n"
+    if explain:
+        text += "\n" + DIFFERENCES + "\n"
+    return text
+
+
+# ------------------------------------------------------------------------------------------------
+# Figures 4-6
+# ------------------------------------------------------------------------------------------------
+
+_COLORS = {"esterel": "#d95f02", "olisipo": "#1b9e77", "sequential": "#7570b3"}
+_FIGURES = (("fig4_replans_success", "replans_success", "replans on successful trials"),
+            ("fig5_happenings_success", "happenings_success", "happenings on successful trials"),
+            ("fig6_happenings_failure", "happenings_failure", "happenings on failed trials"))
+
+
+def _group(name: str) -> str:
+    return name.split("/", 1)[0] if "/" in name else "problems"
+
+
+def plot_distributions(summaries: Sequence[ProblemSummary], outdir: str | Path, suffix: str = "",
+                       title: str | None = None) -> list[Path]:
+    """Draw Figures 4-6 as PNGs, one per metric and problem group (``sf3``, ``af3``, ...).
+
+    Returns
+    -------
+    list of Path
+        The files written: ``fig4_replans_success_<group><suffix>.png`` and so on.
+    """
+    import matplotlib
+
+    matplotlib.use("Agg", force=False)
+    import matplotlib.pyplot as plt
+    from matplotlib.patches import Patch
+
+    outdir = Path(outdir)
+    outdir.mkdir(parents=True, exist_ok=True)
+    groups: dict[str, list[ProblemSummary]] = {}
+    for s in summaries:
+        groups.setdefault(_group(s.name), []).append(s)
+    ds = _dispatchers(summaries)
+    paths = []
+    for fname, attr, label in _FIGURES:
+        for g, items in groups.items():
+            fig, ax = plt.subplots(figsize=(max(4.0, 1.1 * len(items) * max(1, len(ds)) / 2 + 1.5), 3.6))
+            width = 0.8 / max(1, len(ds))
+            for i, s in enumerate(items):
+                for j, d in enumerate(ds):
+                    x0 = i + (j - (len(ds) - 1) / 2) * width
+                    summ = s.dispatchers.get(d)
+                    dist: Mapping[int, int] = getattr(summ, attr) if summ is not None else {}
+                    total = sum(dist.values())
+                    if not total:
+                        continue
+                    peak = max(dist.values())
+                    for v, c in dist.items():
+                        half = 0.45 * width * c / peak
+                        ax.add_patch(matplotlib.patches.Rectangle((x0 - half, v - 0.4), 2 * half, 0.8,
+                                                                  color=_COLORS.get(d, "0.5"), alpha=0.8,
+                                                                  linewidth=0))
+                    mean = sum(v * c for v, c in dist.items()) / total
+                    ax.plot([x0 - 0.45 * width, x0 + 0.45 * width], [mean, mean], color="black", lw=1.2)
+            ax.set_xticks(range(len(items)))
+            ax.set_xticklabels([s.name.split("/", 1)[-1] for s in items])
+            ax.set_xlim(-0.6, len(items) - 0.4)
+            ymax = max([v for s in items for d in ds if d in s.dispatchers
+                        for v in getattr(s.dispatchers[d], attr)] or [1])
+            ax.set_ylim(-0.8, ymax + 0.8)
+            ax.set_ylabel(label)
+            ax.set_xlabel(f"{g} configuration")
+            ax.set_title((title + ": " if title else "") + f"{g.upper()}, {label}", fontsize=10)
+            ax.legend(handles=[Patch(color=_COLORS.get(d, "0.5"), label=d) for d in ds], fontsize=8,
+                      loc="upper right")
+            ax.grid(axis="y", alpha=0.3)
+            fig.tight_layout()
+            path = outdir / f"{fname}_{g.replace('/', '_')}{suffix}.png"
+            fig.savefig(path, dpi=110)
+            plt.close(fig)
+            paths.append(path)
+    return paths
+
+
+# ------------------------------------------------------------------------------------------------
+# Everything
+# ------------------------------------------------------------------------------------------------
+
+
+def write_report(result: ExperimentResult | Sequence[ProblemSummary], outdir: str | Path,
+                 compare: bool = True, plots: bool = True, extra: Mapping[str, Any] | None = None
+                 ) -> dict[str, Any]:
+    """Write ``table.md``, ``table.csv``, ``summary.json``, ``comparison.md`` and the figures.
+
+    Parameters
+    ----------
+    result : ExperimentResult or sequence of ProblemSummary
+    outdir : path
+    compare : bool
+        Add the side-by-side with the paper (for the bundled SF3/AF3 configurations).
+    plots : bool
+        Draw Figures 4-6 (ours and, with ``compare``, the paper's from its raw trials).
+    extra : mapping, optional
+        Added to ``summary.json`` (for instance timings and settings).
+
+    Returns
+    -------
+    dict
+        Paths written (``table_md``, ``table_csv``, ``summary``, ``comparison``, ``figures``)
+        and the texts ``table`` and ``comparison_text``.
+    """
+    summaries = list(result.summaries if isinstance(result, ExperimentResult) else result)
+    outdir = Path(outdir)
+    outdir.mkdir(parents=True, exist_ok=True)
+    table = table_markdown(summaries)
+    (outdir / "table.md").write_text(table)
+    write_table_csv(summaries, outdir / "table.csv")
+    out: dict[str, Any] = {"table_md": outdir / "table.md", "table_csv": outdir / "table.csv", "table": table}
+    summary = {"problems": [s.to_json() for s in summaries]}
+    if extra:
+        summary.update(extra)
+    paper = paper_summaries([s.name for s in summaries]) if compare else []
+    comp = ""
+    if paper:
+        comp = comparison_markdown(summaries, paper)
+        (outdir / "comparison.md").write_text(comp)
+        out["comparison"] = outdir / "comparison.md"
+        summary["paper"] = [s.to_json() for s in paper]
+    out["comparison_text"] = comp
+    (outdir / "summary.json").write_text(json.dumps(summary, indent=1, allow_nan=False,
+                                                    default=_json_default) + "\n")
+    out["summary"] = outdir / "summary.json"
+    figs: list[Path] = []
+    if plots:
+        figs += plot_distributions(summaries, outdir, title="this run")
+        if paper:
+            figs += plot_distributions(paper, outdir, suffix="_paper", title="paper")
+    out["figures"] = figs
+    return out
+
+
+def _json_default(obj):
+    if isinstance(obj, Path):
+        return str(obj)
+    if isinstance(obj, io.IOBase):
+        return None
+    raise TypeError(f"not JSON serialisable: {type(obj).__name__}")
