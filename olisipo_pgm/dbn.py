@@ -711,7 +711,22 @@ def build_pruned_dbn(problem: GroundProblem, model: ProbabilityModel, order: Seq
 # ------------------------------------------------------------------------------------------------
 
 
+def import_pgmpy():
+    """Import pgmpy (slow: about two seconds) without its deprecation warnings; return the module."""
+    import warnings
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", FutureWarning)
+        warnings.simplefilter("ignore", DeprecationWarning)
+        import pgmpy
+        import pgmpy.estimators  # noqa: F401  (warns on first import)
+        import pgmpy.inference  # noqa: F401
+        import pgmpy.models  # noqa: F401
+    return pgmpy
+
+
 def _to_pgmpy(dbn: PlanDBN):
+    import_pgmpy()
     from pgmpy.factors.discrete import TabularCPD
     from pgmpy.models import DiscreteBayesianNetwork
 

@@ -23,8 +23,8 @@ Examples
 >>> model = load_model(b.model, problem)
 >>> order = [Happening.parse(t) for t in ("start (go_maintain_machine m1)", "end (go_maintain_machine m1)")]
 >>> r = evaluate_exact(problem, model, order, pruned=False)
->>> round(r.p_actions, 12), round(r.p_success, 12)
-(0.735, 0.0)
+>>> round(r.p_actions, 12), round(r.p_success, 12)  # m2, m3 maintained only by spontaneous change
+(0.735, 0.00142532964)
 """
 
 from __future__ import annotations
@@ -56,6 +56,9 @@ class ExactEvaluation:
 
 
 def _quiet_pgmpy() -> None:
+    from .dbn import import_pgmpy
+
+    import_pgmpy()
     from pgmpy import config
 
     config.set_show_progress(False)
@@ -98,10 +101,10 @@ def _min_fill_order(scopes: Iterable[Sequence[str]], keep: Iterable[str]) -> lis
 
 def _joint_ve(dbn: PlanDBN, evidence: Mapping[str, int], goal: str | None) -> tuple[float, float | None]:
     """``P(evidence)`` and, with ``goal``, ``P(evidence, goal = 1)``, by pgmpy variable elimination."""
+    _quiet_pgmpy()
     from pgmpy.factors.discrete import TabularCPD
     from pgmpy.inference import VariableElimination
 
-    _quiet_pgmpy()
     net = dbn.network.copy()
     cpds = []
     prev = None

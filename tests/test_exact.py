@@ -1,0 +1,176 @@
+"""Exact inference: fast == exact pruned == exact unpruned, the rules preserve the probabilities,
+forward sampling of the unpruned network agrees, and known answers on SF3 p1."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from olisipo_pgm.data import bundled
+from olisipo_pgm.dbn import build_dbn, build_pruned_dbn, prune, prune_barren, prune_conditions, prune_effects
+from olisipo_pgm.evaluator import evaluate_order
+from olisipo_pgm.exact import evaluate_dbn, evaluate_exact, joint_probability
+from olisipo_pgm.model import load_model
+from olisipo_pgm.pddl import Happening
+
+from strategies import cases
+
+H = Happening.parse
+TOL = 1e-9
+
+
+def _close(a, b):
+    assert a.p_actions == pytest.approx(b.p_actions, abs=TOL)
+    assert a.p_success == pytest.approx(b.p_success, abs=TOL)
+
+
+@settings(max_examples=40)
+@given(cases(max_length=5))
+def test_fast_equals_exact_pruned_equals_exact_unpruned(case):
+    args = (case.problem, case.model, case.order, case.belief, case.executing)
+    fast = evaluate_order(*args)
+    unpruned = build_dbn(*args)
+    pruned = build_pruned_dbn(*args)
+    for dbn in (unpruned, pruned):
+        for method in ("ve", "einsum"):
+            _close(evaluate_dbn(dbn, method), fast)
+
+
+@settings(max_examples=25)
+@given(cases(max_length=4), st.sampled_from([prune_barren, prune_conditions, prune_effects]))
+def test_each_rule_alone_preserves_both_probabilities(case, rule):
+    dbn = build_dbn(case.problem, case.model, case.order, case.belief, case.executing)
+    before = evaluate_dbn(dbn, "einsum")
+    after, record = rule(dbn)
+    _close(evaluate_dbn(after, "einsum"), before)
+    _close(evaluate_dbn(after, "ve"), before)
+
+
+@settings(max_examples=25)
+@given(cases(max_length=4))
+def test_direct_overall_parents_give_the_same_numbers(case):
+    args = (case.problem, case.model, case.order, case.belief, case.executing)
+    chain = evaluate_dbn(build_dbn(*args, overall="chain"), "einsum")
+    direct = evaluate_dbn(build_dbn(*args, overall="direct"), "ve")
+    _close(chain, direct)
+
+
+@pytest.fixture(scope="module")
+def sf3p1(sf3):
+    return sf3, load_model(bundled("sf3/p1").model, sf3)
+
+
+def _sequential():
+    return [H(f"start (go_maintain_machine m{i})") for i in (1, 2, 3)] + \
+           [H(f"end (go_maintain_machine m{i})") for i in (1, 2, 3)]
+
+
+def test_sf3_p1_known_answer_exact(sf3p1):
+    """The order start m1..m3, end m1..m3 worked out by hand (see test_evaluator for the derivation):
+    P(A) = 0.75^3 0.98^3 0.94^4 0.92^5, and maintained(mi) set with 0.85 at layer 3+i then
+    drifting (appear = disappear = m_i) for 3 - i layers."""
+    problem, model = sf3p1
+    p_a = 0.75 ** 3 * 0.98 ** 3 * 0.94 ** 4 * 0.92 ** 5
+    p_goal = 1.0
+    for i, m in ((1, 0.01), (2, 0.02), (3, 0.03)):
+        stay = 0.5 + 0.5 * (1 - 2 * m) ** (3 - i)
+        p_goal *= 0.85 * stay + 0.15 * (1 - stay)
+    for pruned in (False, True):
+        for method in ("ve", "einsum"):
+            got = evaluate_exact(problem, model, _sequential(), pruned=pruned, method=method)
+            assert got.p_actions == pytest.approx(p_a, abs=1e-12)
+            assert got.p_success == pytest.approx(p_a * p_goal, abs=1e-12)
+            assert got.pruned is pruned
+    small = evaluate_exact(problem, model, _sequential(), pruned=True)
+    big = evaluate_exact(problem, model, _sequential(), pruned=False)
+    assert small.nodes < big.nodes
+
+
+def test_impossible_evidence_is_zero_not_normalised(sf3p1):
+    """A start whose condition is surely false: pgmpy would normalise a conditional query; we get 0."""
+    problem, model = sf3p1
+    belief = {"(machine_is_working m1)": 0.0}
+    order = [H("start (go_maintain_machine m1)")]
+    for pruned in (False, True):
+        got = evaluate_exact(problem, model, order, belief, pruned=pruned)
+        assert got.p_actions == 0.0 and got.p_success == 0.0
+
+
+def test_joint_probability_of_single_facts(sf3p1):
+    problem, model = sf3p1
+    dbn = build_dbn(problem, model, [])
+    assert joint_probability(dbn, {"(machine_is_working m1)@0": 1}) == pytest.approx(1.0)
+    assert joint_probability(dbn, {"(machine_is_working m1)@0": 0}, "einsum") == pytest.approx(0.0)
+    with pytest.raises(ValueError, match="not in the network"):
+        joint_probability(dbn, {"(nothing)@0": 1})
+    with pytest.raises(ValueError, match="unknown exact method"):
+        evaluate_dbn(dbn, "guess")
+
+
+def test_af3_plan_order_three_ways(af3):
+    """A real AF3 order: go to m1 … maintain each machine (delete effects of robot_at at start)."""
+    model = load_model(bundled("af3/p1").model, af3)
+    steps = ["(go_to_machine m1 m2)", "(maintain_machine m2)", "(go_to_machine m2 m3)",
+             "(maintain_machine m3)"]
+    order = []
+    for a in steps:
+        order += [H("start " + a), H("end " + a)]
+    belief = {"(robot_at m1)": 1.0}
+    fast = evaluate_order(af3, model, order, belief)
+    assert 0 < fast.p_success < fast.p_actions < 1
+    for pruned in (False, True):
+        _close(evaluate_exact(af3, model, order, belief, pruned=pruned), fast)
+        _close(evaluate_exact(af3, model, order, belief, pruned=pruned, method="einsum"), fast)
+
+
+def _wilson(k, n, z=3.2905):   # 99.9 %
+    p = k / n
+    d = 1 + z * z / n
+    c = (p + z * z / (2 * n)) / d
+    h = z * math.sqrt(p * (1 - p) / n + z * z / (4 * n * n)) / d
+    return c - h, c + h
+
+
+def _sampled(dbn, n, seed):
+    from pgmpy.sampling import BayesianModelSampling
+
+    from olisipo_pgm.dbn import import_pgmpy
+
+    import_pgmpy()
+    df = BayesianModelSampling(dbn.network).forward_sample(size=n, seed=seed, show_progress=False)
+    ok = np.ones(n, dtype=bool)
+    for node, v in dbn.evidence.items():
+        ok &= df[node].to_numpy().astype(int) == v
+    goal = ok & (df[dbn.goal].to_numpy().astype(int) == 1)
+    return int(ok.sum()), int(goal.sum())
+
+
+@pytest.mark.slow
+def test_forward_sampling_of_the_unpruned_network(sf3p1, af3):
+    problem, model = sf3p1
+    cases_ = [(problem, model, _sequential(), None)]
+    amodel = load_model(bundled("af3/p2").model, af3)
+    order = [H("start (go_to_machine m1 m2)"), H("end (go_to_machine m1 m2)"),
+             H("start (maintain_machine m2)"), H("end (maintain_machine m2)")]
+    cases_.append((af3, amodel, order, {"(robot_at m1)": 1.0}))
+    n = 10000
+    for seed, (p, m, o, b) in enumerate(cases_):
+        dbn = build_dbn(p, m, o, b)
+        exact = evaluate_dbn(dbn)
+        k_a, k_g = _sampled(dbn, n, seed)
+        lo, hi = _wilson(k_a, n)
+        assert lo <= exact.p_actions <= hi, (k_a / n, exact.p_actions)
+        lo, hi = _wilson(k_g, n)
+        assert lo <= exact.p_success <= hi, (k_g / n, exact.p_success)
+
+
+def test_prune_records_and_result_evaluate_like_the_direct_build(sf3p1):
+    problem, model = sf3p1
+    dbn = build_dbn(problem, model, _sequential())
+    pruned, records = prune(dbn)
+    assert [r.rule for r in records][:3] == [2, 3, 1]
+    _close(evaluate_dbn(pruned), evaluate_dbn(build_pruned_dbn(problem, model, _sequential())))
