@@ -797,58 +797,86 @@ def to_dot(dbn: PlanDBN, colours: Mapping[str, str] | None = None,
     return "\n".join(lines) + "\n"
 
 
-def layered_positions(dbn: PlanDBN) -> dict[str, tuple[float, float]]:
-    """Positions for a matplotlib drawing: x by layer, facts stacked, happenings on top."""
+def layered_positions(dbn: PlanDBN) -> tuple[dict[str, tuple[float, float]], dict[str, float]]:
+    """Positions for a drawing: x by layer, one row per fact and per over-all chain, happenings on top.
+
+    Returns the node positions and the y of each row label (fact or ``overall (a)``).
+    """
     facts = sorted({dbn.labels[n] for n in dbn.nodes if dbn.kinds[n] == FACT})
-    row = {f: i for i, f in enumerate(facts)}
+    chains = sorted({dbn.labels[n] for n in dbn.nodes if dbn.kinds[n] == OVERALL})
+    rows = {f: -float(i) for i, f in enumerate(facts)}
+    rows.update({f"overall {a}": -float(len(facts) + i) for i, a in enumerate(chains)})
     pos = {}
-    extra: dict[int, int] = {}
     for n in dbn.nodes:
         layer = dbn.layers[n]
         kind = dbn.kinds[n]
         if kind == FACT:
-            pos[n] = (2.0 * layer, -float(row[dbn.labels[n]]))
+            pos[n] = (2.0 * layer, rows[dbn.labels[n]])
         elif kind == HAPPENING:
-            pos[n] = (2.0 * layer - 1.0, 1.5)
+            pos[n] = (2.0 * layer - 1.0, 1.2)
         elif kind == OVERALL:
-            extra[layer] = extra.get(layer, 0) + 1
-            pos[n] = (2.0 * layer + 0.6, 1.0 + 0.6 * extra[layer])
+            pos[n] = (2.0 * layer, rows[f"overall {dbn.labels[n]}"])
         else:
-            pos[n] = (2.0 * layer + 1.2, -len(facts) / 2.0)
-    return pos
+            pos[n] = (2.0 * layer + 1.2, -(len(facts) - 1) / 2.0)
+    return pos, rows
 
 
 def draw_matplotlib(dbn: PlanDBN, ax=None, colours: Mapping[str, str] | None = None,
                     edge_colours: Mapping[tuple[str, str], str] | None = None,
-                    extra_edges: Iterable[tuple[str, str]] = (), font_size: int = 7):
-    """Draw the network on a matplotlib axis with networkx (squares for facts, circles for happenings)."""
+                    extra_edges: Iterable[tuple[str, str]] = (), font_size: int = 7,
+                    title: str | None = None):
+    """Draw the network on a matplotlib axis with networkx, in the paper's layout.
+
+    Squares are facts (one row each), circles happenings (top row, labelled)
+    and over-all nodes (a row per action), the octagon the goal; evidence
+    nodes have a thick black border.  ``extra_edges`` are drawn dashed.
+    """
     import matplotlib.pyplot as plt
     import networkx as nx
 
+    pos, rows = layered_positions(dbn)
+    n_layers = len(dbn.order) + 1
     if ax is None:
-        _, ax = plt.subplots(figsize=(max(6, 1.6 * (len(dbn.order) + 1)), 6))
+        _, ax = plt.subplots(figsize=(2.5 + 1.1 * n_layers, 1.5 + 0.45 * (len(rows) + 3)))
     colours = colours or {}
     edge_colours = edge_colours or {}
     g = nx.DiGraph()
     g.add_nodes_from(dbn.nodes)
     g.add_edges_from(dbn.edges)
-    g.add_edges_from(extra_edges)
-    pos = layered_positions(dbn)
+    extra = [e for e in extra_edges if e[0] in pos and e[1] in pos]
+    g.add_edges_from(extra)
     for kind, shape in ((FACT, "s"), (HAPPENING, "o"), (OVERALL, "o"), (GOAL, "8")):
         ns = [n for n in dbn.nodes if dbn.kinds[n] == kind]
-        nx.draw_networkx_nodes(g, pos, nodelist=ns, node_shape=shape, ax=ax, node_size=300,
+        if not ns:
+            continue
+        nx.draw_networkx_nodes(g, pos, nodelist=ns, node_shape=shape, ax=ax,
+                               node_size=160 if kind == OVERALL else 220,
                                node_color=[colours.get(n, "white") for n in ns],
                                edgecolors=["black" if n in dbn.evidence else "grey" for n in ns],
-                               linewidths=[2.0 if n in dbn.evidence else 1.0 for n in ns])
-    nx.draw_networkx_edges(g, pos, edgelist=list(dbn.edges), ax=ax, arrowsize=8, node_size=300,
-                           edge_color=[edge_colours.get(e, "black") for e in dbn.edges])
-    extra = list(extra_edges)
+                               linewidths=[2.0 if n in dbn.evidence else 0.8 for n in ns])
+    nx.draw_networkx_edges(g, pos, edgelist=list(dbn.edges), ax=ax, arrowsize=7, node_size=220,
+                           width=0.8, edge_color=[edge_colours.get(e, "black") for e in dbn.edges])
     if extra:
-        nx.draw_networkx_edges(g, pos, edgelist=extra, ax=ax, arrowsize=8, style="dashed", node_size=300,
-                               edge_color=[edge_colours.get(e, "grey") for e in extra])
-    labels = {n: (dbn.labels[n] if dbn.kinds[n] != GOAL else "G") for n in dbn.nodes}
-    nx.draw_networkx_labels(g, {n: (x, y - 0.35) for n, (x, y) in pos.items()}, labels=labels,
-                            font_size=font_size, ax=ax)
+        nx.draw_networkx_edges(g, pos, edgelist=extra, ax=ax, arrowsize=7, style="dashed", node_size=220,
+                               width=0.8, edge_color=[edge_colours.get(e, "grey") for e in extra])
+    for n in dbn.nodes:
+        x, y = pos[n]
+        if dbn.kinds[n] == HAPPENING:
+            ax.text(x, y + 0.3, dbn.labels[n], rotation=35, fontsize=font_size, ha="left", va="bottom")
+        elif dbn.kinds[n] == GOAL:
+            ax.text(x + 0.3, y, "G", fontsize=font_size + 1, va="center")
+        if n in dbn.evidence and dbn.kinds[n] == FACT:
+            ax.text(x, y - 0.38, "T" if dbn.evidence[n] else "F", fontsize=font_size - 1, ha="center")
+    for label, y in rows.items():
+        ax.text(-0.6, y, label, fontsize=font_size, ha="right", va="center")
+    bottom = min(rows.values(), default=0.0) - 1.0
+    for layer in range(n_layers):
+        ax.text(2.0 * layer, bottom, f"S{layer}", fontsize=font_size, ha="center")
+    ax.set_xlim(-0.6 - 0.09 * max((len(r) for r in rows), default=0) * font_size / 7 * 2.2,
+                2.0 * n_layers + 0.5)
+    ax.set_ylim(bottom - 0.5, 3.5)
+    if title:
+        ax.set_title(title, fontsize=font_size + 3)
     ax.set_axis_off()
     return ax
 

@@ -1,0 +1,145 @@
+"""``olisipo evaluate``: P(A) and P(A ∩ G) of a total order of happenings, fast and exact."""
+
+from __future__ import annotations
+
+import argparse
+import time
+from pathlib import Path
+
+from ..errors import InputError
+from .common import (add_json_arg, add_model_arg, add_plan_args, add_problem_args, emit_json,
+                     load_model_from_args, load_problem_from_args, plan_from_args)
+
+ORDER = 30
+
+
+def register(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser(
+        "evaluate", help="P(A) and P(A ∩ G) of an order of happenings (fast evaluator and exact DBN)",
+        description="Evaluate a total order of happenings on its plan DBN (MODEL.md section 3): the"
+                    " probability P(A) that every happening succeeds and P(A ∩ G) that the goal holds"
+                    " as well. Without --order the plan's own happenings are used, sorted by time (ties:"
+                    " ends before starts, then plan order).")
+    add_problem_args(p)
+    add_plan_args(p)
+    add_model_arg(p)
+    g = p.add_mutually_exclusive_group()
+    g.add_argument("--order", metavar="HAPPENING", nargs="+",
+                   help='happenings in canonical form, one argument each, e.g.'
+                        ' "start (go_maintain_machine m1)" "end (go_maintain_machine m1)"')
+    g.add_argument("--order-file", metavar="FILE",
+                   help="a file with one happening per line (blank lines and ; or # comments ignored)")
+    p.add_argument("--state", metavar="FILE",
+                   help="the observed state at layer 0: a YAML or JSON list of the true facts"
+                        " (default: the model's belief over :init)")
+    p.add_argument("--executing", metavar="ACTION", nargs="+", action="extend", default=[],
+                   help="actions executing at layer 0")
+    p.add_argument("--method", choices=("fast", "exact", "both"), default="both",
+                   help="the incremental evaluator, exact variable elimination on the pruned DBN, or both"
+                        " (default)")
+    p.add_argument("--draw", metavar="FILE",
+                   help="draw the pruned DBN: FILE.dot (DOT text) or an image such as FILE.png")
+    add_json_arg(p)
+    p.set_defaults(func=run)
+
+
+def read_order_file(path: str, problem) -> list:
+    """Read one happening per line."""
+    try:
+        text = Path(path).read_text()
+    except FileNotFoundError:
+        raise InputError("no such file: expected an order file (one happening per line)", path) from None
+    except (IsADirectoryError, UnicodeDecodeError) as exc:
+        raise InputError(f"cannot read the order file: {exc}", path) from None
+    out = []
+    for n, raw in enumerate(text.splitlines(), 1):
+        line = raw.split(";", 1)[0].split("#", 1)[0].strip()
+        if not line:
+            continue
+        try:
+            out.append(problem.happening(line))
+        except ValueError as exc:
+            raise InputError(f"expected a happening of problem {problem.name}: {exc}", path, n,
+                             raw.find(line) + 1) from None
+    return out
+
+
+def parse_order(texts: list[str], problem) -> list:
+    out = []
+    for i, text in enumerate(texts, 1):
+        try:
+            out.append(problem.happening(text))
+        except ValueError as exc:
+            raise InputError(f"--order argument {i}: expected a happening of problem {problem.name}"
+                             f" such as 'start (name a1)', {exc}") from None
+    return out
+
+
+def run(args: argparse.Namespace) -> int:
+    spec, problem = load_problem_from_args(args)
+    model = load_model_from_args(args, spec, problem)
+    if args.order:
+        order = parse_order(args.order, problem)
+    elif args.order_file:
+        order = read_order_file(args.order_file, problem)
+    else:
+        plan = plan_from_args(args, spec, problem)
+        if plan is None:
+            print(f"no plan found for {spec.name}: give --order or --order-file")
+            return 1
+        order = list(plan.order(problem))
+    belief = None
+    executing: frozenset[str] = frozenset()
+    if args.state is not None or args.executing:
+        from .search import read_executing, read_state
+
+        if args.state is not None:
+            from ..model import belief_from_state
+
+            belief = belief_from_state(read_state(args.state, problem), problem.facts)
+        executing = read_executing(args.executing, problem)
+
+    from ..evaluator import IncrementalEvaluator
+
+    # Structural errors (an end of an action that is not open) are the user's order.
+    try:
+        ev = IncrementalEvaluator(problem, model, belief, executing)
+        for h in order:
+            ev.push(h)
+    except ValueError as exc:
+        raise InputError(f"invalid order: {exc}") from None
+    out: dict = {"order": [str(h) for h in order]}
+    if args.method in ("fast", "both"):
+        out["fast"] = {"p_actions": ev.p_actions, "p_success": ev.p_success()}
+    pruned = None
+    if args.method in ("exact", "both") or args.draw:
+        from ..dbn import build_pruned_dbn
+
+        pruned = build_pruned_dbn(problem, model, order, belief, executing)
+    if args.method in ("exact", "both"):
+        from ..dbn import import_pgmpy
+        from ..exact import evaluate_dbn
+
+        import_pgmpy()   # not part of the time reported
+        t0 = time.perf_counter()
+        r = evaluate_dbn(pruned, "ve", pruned=True)
+        out["exact"] = {"p_actions": r.p_actions, "p_success": r.p_success, "nodes": r.nodes,
+                        "edges": r.edges, "seconds": round(time.perf_counter() - t0, 6)}
+    if args.draw:
+        from ..dbn import draw_dbn
+
+        out["draw"] = {"path": args.draw, "method": draw_dbn(pruned, args.draw)}
+    if args.json:
+        emit_json(out)
+        return 0
+    print(f"order of {len(order)} happening{'s' * (len(order) != 1)} for {spec.name}:")
+    for i, h in enumerate(order, 1):
+        print(f"  {i:>3}  {h}")
+    for key in ("fast", "exact"):
+        if key in out:
+            r = out[key]
+            extra = f"   (pruned DBN: {r['nodes']} nodes, {r['edges']} edges)" if key == "exact" else ""
+            print(f"{key:<5}  P(A) = {r['p_actions']:.6f}   P(A ∩ G) = {r['p_success']:.6f}{extra}")
+    if "draw" in out:
+        print(f"pruned DBN drawn to {args.draw} ({out['draw']['method']})")
+    return 0

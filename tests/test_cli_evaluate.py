@@ -1,0 +1,76 @@
+"""``olisipo evaluate`` through ``main([...])``."""
+
+from __future__ import annotations
+
+import json
+
+import pytest
+
+from olisipo_pgm.cli import main
+
+M1 = ["start (go_maintain_machine m1)", "end (go_maintain_machine m1)"]
+
+
+def _json(capsys):
+    return json.loads(capsys.readouterr().out)
+
+
+def test_order_json_both_methods(capsys):
+    assert main(["evaluate", "sf3/p1", "--order", *M1, "--json"]) == 0
+    out = _json(capsys)
+    assert out["order"] == M1
+    assert out["fast"]["p_actions"] == pytest.approx(0.75 * 0.98)
+    assert out["exact"]["p_actions"] == pytest.approx(out["fast"]["p_actions"], abs=1e-12)
+    assert out["exact"]["p_success"] == pytest.approx(out["fast"]["p_success"], abs=1e-12)
+    assert out["exact"]["nodes"] > 0
+
+
+def test_method_fast_only_and_order_file(tmp_path, capsys):
+    f = tmp_path / "order.txt"
+    f.write_text("; machine one\n" + "\n".join(M1) + "\n\n")
+    assert main(["evaluate", "sf3/p1", "--order-file", str(f), "--method", "fast", "--json"]) == 0
+    out = _json(capsys)
+    assert set(out) == {"order", "fast"} and out["order"] == M1
+
+
+def test_plan_order_by_default(capsys):
+    """Without --order: the plan's happenings by time (tamer plans SF3 as three parallel actions)."""
+    assert main(["evaluate", "sf3/p1", "--json"]) == 0
+    out = _json(capsys)
+    assert len(out["order"]) == 6
+    assert {h.split(" ", 1)[0] for h in out["order"][:3]} == {"start"}
+    assert 0.0 < out["fast"]["p_success"] <= out["fast"]["p_actions"] < 1.0
+
+
+def test_state_file_sets_the_belief(tmp_path, capsys):
+    state = tmp_path / "state.yaml"
+    state.write_text("- (machine_is_working m2)\n- (machine_is_working m3)\n")
+    assert main(["evaluate", "sf3/p1", "--order", *M1, "--state", str(state), "--json"]) == 0
+    out = _json(capsys)
+    assert out["fast"]["p_actions"] == 0.0 and out["exact"]["p_actions"] == 0.0
+
+
+def test_text_output_and_draw(tmp_path, capsys):
+    dot = tmp_path / "dbn.dot"
+    assert main(["evaluate", "sf3/p1", "--order", *M1, "--draw", str(dot)]) == 0
+    text = capsys.readouterr().out
+    assert "P(A) = 0.735000" in text and "pruned DBN" in text
+    assert dot.read_text().startswith("digraph")
+
+
+def test_unknown_happening_is_one_line_exit_2(capsys):
+    assert main(["evaluate", "sf3/p1", "--order", "start (fly m1)"]) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and "fly m1" in err
+
+
+def test_structurally_invalid_order_exit_2(capsys):
+    assert main(["evaluate", "sf3/p1", "--order", "end (go_maintain_machine m1)"]) == 2
+    assert "not open" in capsys.readouterr().err
+
+
+def test_bad_order_file_names_the_line(tmp_path, capsys):
+    f = tmp_path / "order.txt"
+    f.write_text(M1[0] + "\nstart (nothing)\n")
+    assert main(["evaluate", "sf3/p1", "--order-file", str(f)]) == 2
+    assert f"{f}:2:1:" in capsys.readouterr().err
