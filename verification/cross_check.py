@@ -1,0 +1,153 @@
+"""Cross-check P(A) and P(A ∩ G) three ways on every bundled probability configuration.
+
+For each of sf3/p1 … sf3/p10 and af3/p1 … af3/p8 the problem is planned with
+tamer; the plan's order and a sample of other valid total orders of the same
+happenings (random linear extensions, each checked with GroundProblem.run)
+are evaluated by
+
+- the fast incremental evaluator (olisipo_pgm.evaluator),
+- exact variable elimination (pgmpy) on the pruned DBN, built directly,
+- exact variable elimination on the unpruned DBN,
+
+(plus a prefix of the plan's order that leaves an action open),
+
+and, as a fourth check, an opt_einsum contraction of the pruned DBN; the pruned
+DBN obtained by applying the three rules to the unpruned one must equal the
+directly built one.  A table is printed; the exit status is 1 if any two
+values differ by more than 1e-9 or the two pruned networks differ.
+
+Usage::
+
+    python verification/cross_check.py           # 6 orders per configuration
+    python verification/cross_check.py --quick   # the plan's order and 1 other (CI)
+"""
+
+from __future__ import annotations
+
+import argparse
+import random
+import sys
+import time
+
+from olisipo_pgm.data import bundled, expand_names
+from olisipo_pgm.dbn import build_dbn, build_pruned_dbn, prune
+from olisipo_pgm.evaluator import evaluate_order
+from olisipo_pgm.exact import evaluate_dbn
+from olisipo_pgm.model import load_model
+from olisipo_pgm.pddl import HappeningKind, load_problem
+from olisipo_pgm.planning import make_planner
+
+TOL = 1e-9
+
+
+def random_valid_orders(problem, happenings, k, rng, attempts=400):
+    """Up to ``k`` distinct valid orders of ``happenings`` (other than the plan's), by random walks.
+
+    Each step picks uniformly among the remaining happenings whose conditions hold in the
+    deterministic state, that respect start-before-end and break no over-all literal of an open
+    action; a walk that gets stuck is dropped; the finished order is checked with run().
+    """
+    found: list[tuple] = []
+    seen = {tuple(happenings)}
+    for _ in range(attempts):
+        if len(found) >= k:
+            break
+        state, open_, left, order = problem.init, set(), list(happenings), []
+        while left:
+            options = []
+            for h in left:
+                if h.kind is HappeningKind.END and h.action not in open_:
+                    continue
+                if h.kind is HappeningKind.START and h.action in open_:
+                    continue
+                if not all(lit.holds(state) for lit in problem.conditions(h)):
+                    continue
+                nxt = problem.successor(state, h)
+                after = (open_ | {h.action}) if h.kind is HappeningKind.START else (open_ - {h.action})
+                if all(lit.holds(nxt) for a in after for lit in problem.invariants(a)):
+                    options.append((h, nxt, after))
+            if not options:
+                break
+            h, state, open_ = rng.choice(options)
+            open_ = set(open_)
+            left.remove(h)
+            order.append(h)
+        if left:
+            continue
+        t = tuple(order)
+        if t not in seen and problem.run(t).valid:
+            seen.add(t)
+            found.append(t)
+    return found
+
+
+def check_order(problem, model, order):
+    fast = evaluate_order(problem, model, order)
+    direct = build_pruned_dbn(problem, model, order)
+    unpruned = build_dbn(problem, model, order)
+    by_rules = prune(unpruned)[0]
+    ve_pruned = evaluate_dbn(direct, "ve", pruned=True)
+    ve_unpruned = evaluate_dbn(unpruned, "ve", pruned=False)
+    einsum = evaluate_dbn(direct, "einsum", pruned=True)
+    vals = [(fast.p_actions, fast.p_success), (ve_pruned.p_actions, ve_pruned.p_success),
+            (ve_unpruned.p_actions, ve_unpruned.p_success), (einsum.p_actions, einsum.p_success)]
+    diff = max(max(abs(a - vals[0][0]), abs(g - vals[0][1])) for a, g in vals[1:])
+    return fast, ve_pruned, ve_unpruned, diff, by_rules.same_as(direct)
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--quick", action="store_true", help="the plan's order and one other per configuration")
+    ap.add_argument("--orders", type=int, default=None, help="other valid orders per configuration")
+    ap.add_argument("--seed", type=int, default=2021)
+    ap.add_argument("names", nargs="*", default=["sf3/p*", "af3/p*"],
+                    help="bundled configurations (shell patterns), default sf3/p* af3/p*")
+    args = ap.parse_args(argv)
+    k = args.orders if args.orders is not None else (1 if args.quick else 5)
+    names = expand_names(args.names, with_model=True)
+    planner = make_planner("tamer")
+    problems: dict = {}
+    plans: dict = {}
+    bad = 0
+    checked = 0
+    t0 = time.perf_counter()
+    header = (f"{'config':<8} {'order':<6} {'N':>3} {'P(A) fast':>12} {'P(A∩G) fast':>12}"
+              f" {'P(A∩G) VE pruned':>17} {'P(A∩G) VE full':>15} {'nodes':>11} {'max |diff|':>11}  ok")
+    print(header)
+    print("-" * len(header))
+    for name in names:
+        b = bundled(name)
+        key = b.pddl_paths()
+        if key not in problems:
+            problems[key] = load_problem(*key)
+            plan = planner.plan(problems[key])
+            if plan is None:
+                print(f"{name}: tamer found no plan", file=sys.stderr)
+                return 1
+            plans[key] = plan.order(problems[key])
+        problem = problems[key]
+        model = load_model(b.model, problem)
+        rng = random.Random(f"{args.seed}/{name}")
+        orders = [("plan", plans[key])] + [(f"alt{i}", o) for i, o in
+                                           enumerate(random_valid_orders(problem, plans[key], k, rng), 1)]
+        # A prefix that stops just after a start (an action left open) checks the prefix semantics.
+        starts = [i for i, h in enumerate(plans[key], 1) if h.kind is HappeningKind.START]
+        if starts:
+            cut = starts[len(starts) // 2]
+            orders.append((f"pre{cut}", plans[key][:cut]))
+        for label, order in orders:
+            fast, ve_p, ve_u, diff, same = check_order(problem, model, order)
+            ok = diff <= TOL and same
+            bad += not ok
+            checked += 1
+            print(f"{name:<8} {label:<6} {len(order):>3} {fast.p_actions:>12.8f} {fast.p_success:>12.8f}"
+                  f" {ve_p.p_success:>17.8f} {ve_u.p_success:>15.8f} {f'{ve_p.nodes}/{ve_u.nodes}':>11}"
+                  f" {diff:>11.2e}  {'yes' if ok else 'NO'}" + ("" if same else "  (pruned networks differ)"))
+    print("-" * len(header))
+    print(f"{checked} orders on {len(names)} configurations in {time.perf_counter() - t0:.1f} s:"
+          f" {'no disagreement above 1e-9' if not bad else f'{bad} DISAGREEMENTS'}")
+    return 1 if bad else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
