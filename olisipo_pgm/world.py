@@ -199,10 +199,12 @@ class World:
         Every happening dispatched and every abandonment, in order.
     happenings : int
         Happenings dispatched, failed ones included.
+    initial_state : frozenset of str
+        The true state the world started in.
     """
 
     __slots__ = ("problem", "model", "rng", "tables", "_s", "_state", "_executing", "_violated",
-                 "trace", "keep_trace", "happenings", "_last", "_succeeded")
+                 "trace", "keep_trace", "happenings", "_last", "_succeeded", "initial_state")
 
     def __init__(self, problem: GroundProblem, model: ProbabilityModel, rng: np.random.Generator,
                  state: frozenset[str] | None = None, executing: Iterable[str] = (), keep_trace: bool = True):
@@ -215,6 +217,7 @@ class World:
         else:
             self._s = t.to_array(state)
         self._state: frozenset[str] | None = None
+        self.initial_state = self.state
         self._executing: set[str] = set()
         for a in executing:
             if a not in problem.actions or not problem.actions[a].durative:

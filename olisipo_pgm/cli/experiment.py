@@ -1,0 +1,180 @@
+"""``olisipo experiment``: the paper's experiment on bundled configurations or on your own files.
+
+Runs ``--trials`` trials of every dispatcher on every problem in the perturbed
+world, appends each finished chunk of trials to ``OUT/trials.jsonl`` (an
+interrupt loses nothing; ``--resume`` continues), and writes Table 1
+(``table.md``, ``table.csv``), ``summary.json``, Figures 4-6 (PNG) and, for the
+paper's configurations, the side-by-side with the paper (``comparison.md``).
+
+Examples::
+
+    olisipo experiment sf3/p1 'af3/*' --trials 2000 --workers 2
+    olisipo experiment --domain d.pddl --problem p.pddl --model probs.yaml --dispatchers olisipo,sequential
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import sys
+from pathlib import Path
+
+from ..errors import InputError
+from .common import add_json_arg, add_plan_args, emit_json, resolve_path
+
+ORDER = 60
+
+
+def add_run_args(p: argparse.ArgumentParser, trials: int, out: str, workers_help: str) -> None:
+    """Arguments shared by ``experiment`` and ``demo``."""
+    p.add_argument("--dispatchers", default="olisipo,esterel", metavar="D1,D2",
+                   help="comma-separated dispatchers among olisipo, esterel, sequential (default olisipo,esterel)")
+    p.add_argument("--trials", type=int, default=trials, metavar="N",
+                   help=f"trials per dispatcher per problem (default {trials})")
+    p.add_argument("--seed", type=int, default=0, metavar="S", help="master seed (default 0)")
+    p.add_argument("--workers", type=int, default=None, metavar="W", help=workers_help)
+    p.add_argument("--out", default=out, metavar="DIR", help=f"results directory (default {out})")
+    p.add_argument("--max-replans", type=int, default=10, help="replan budget per trial (default 10)")
+    p.add_argument("--max-happenings", type=int, default=200, help="happening budget per trial (default 200)")
+    p.add_argument("--no-plots", action="store_true", help="do not draw Figures 4-6")
+    add_json_arg(p)
+
+
+def register(sub) -> None:
+    p = sub.add_parser("experiment", help="run the paper's experiment: dispatchers in the perturbed world",
+                       description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("names", nargs="*", metavar="NAME",
+                   help="bundled configurations or patterns: sf3/p1, 'af3/*', 'sf3/p[1-5]'")
+    p.add_argument("--domain", metavar="FILE", help="a PDDL domain (with --problem and --model)")
+    p.add_argument("--problem", metavar="FILE", help="a PDDL problem")
+    p.add_argument("--model", metavar="FILE", help="its probability file (default: deterministic)")
+    add_plan_args(p)
+    add_run_args(p, 100, "olisipo-results", "parallel worker processes (default: every core)")
+    p.add_argument("--backend", choices=["loky", "dask"], default="loky",
+                   help="joblib backend: local processes (loky, default) or a Dask cluster")
+    p.add_argument("--scheduler", metavar="ADDR", help="Dask scheduler address, e.g. tcp://host:8786")
+    p.add_argument("--resume", action="store_true", help="keep the trials already in OUT and run the rest")
+    p.add_argument("--overwrite", action="store_true", help="discard the trials already in OUT")
+    p.set_defaults(func=run)
+
+
+def configs_from_args(args: argparse.Namespace) -> list:
+    """The problem configurations asked for (bundled names and patterns, or files)."""
+    from ..data import expand_names
+    from ..experiment import bundled_config, file_config
+
+    out = []
+    planner = getattr(args, "planner", None)
+    if args.names:
+        try:
+            names = expand_names(args.names)
+        except KeyError as exc:
+            raise InputError(str(exc.args[0])) from None
+        if getattr(args, "plan", None) or getattr(args, "planner_cmd", None):
+            raise InputError("--plan and --planner-cmd go with --domain/--problem, not bundled names")
+        out += [bundled_config(n, planner) for n in names]
+    if args.domain or args.problem:
+        if not (args.domain and args.problem):
+            raise InputError("expected both --domain FILE and --problem FILE")
+        for f in (args.domain, args.problem):
+            if not Path(f).is_file():
+                raise InputError("no such file", f)
+        model = resolve_path(args.model) if args.model else None
+        if model is not None and not Path(model).is_file():
+            raise InputError("no such file: expected a probability file", model)
+        out.append(file_config(args.domain, args.problem, model, planner=planner, plan_file=args.plan,
+                               planner_cmd=args.planner_cmd))
+    elif args.model:
+        raise InputError("--model goes with --domain and --problem; a bundled name such as sf3/p1 has its own")
+    if not out:
+        raise InputError("expected bundled names (sf3/p1, 'af3/*') or --domain FILE --problem FILE [--model FILE]")
+    return out
+
+
+def parse_dispatchers(text: str) -> list[str]:
+    from ..experiment import DISPATCHERS
+
+    ds = [d.strip().lower() for d in text.split(",") if d.strip()]
+    bad = [d for d in ds if d not in DISPATCHERS]
+    if bad or not ds:
+        raise InputError(f"--dispatchers: expected names among {', '.join(DISPATCHERS)}, found {text!r}")
+    return list(dict.fromkeys(ds))
+
+
+def execute(args: argparse.Namespace, configs, resume: bool, overwrite: bool, backend: str = "loky",
+            scheduler: str | None = None, title: str = "experiment") -> int:
+    """Run, report and print; shared by ``experiment`` and ``demo``."""
+    from ..experiment import run_experiment
+    from ..report import write_report
+
+    if args.trials < 1:
+        raise InputError(f"--trials: expected a positive number, found {args.trials}")
+    dispatchers = parse_dispatchers(args.dispatchers)
+    workers = args.workers if args.workers is not None else (os.cpu_count() or 1)
+    if workers < 1:
+        raise InputError(f"--workers: expected a positive number, found {workers}")
+    out = Path(args.out)
+    bar = None
+    progress = None
+    try:
+        from tqdm import tqdm
+
+        total = len(configs) * len(dispatchers) * args.trials
+        bar = tqdm(total=total, desc=title, unit="trial", file=sys.stderr, disable=None, leave=False)
+        progress = bar.update
+    except ImportError:  # tqdm is a dependency, but a progress bar is not worth failing for
+        pass
+    try:
+        result = run_experiment(configs, dispatchers, trials=args.trials, seed=args.seed, workers=workers,
+                                backend=backend, scheduler=scheduler, out=out, resume=resume,
+                                overwrite=overwrite, max_replans=args.max_replans,
+                                max_happenings=args.max_happenings, progress=progress)
+    except KeyboardInterrupt:
+        if bar is not None:
+            bar.close()
+        from ..experiment import read_outcomes
+
+        kept = len(read_outcomes(out / "trials.jsonl"))
+        print(f"interrupted: {kept} trial outcomes kept in {out / 'trials.jsonl'};"
+              " run the same command with --resume to continue", file=sys.stderr)
+        return 130
+    finally:
+        if bar is not None:
+            bar.close()
+    extra = {"settings": {"trials": args.trials, "seed": args.seed, "dispatchers": dispatchers,
+                          "max_replans": args.max_replans, "max_happenings": args.max_happenings,
+                          "workers": workers, "backend": backend,
+                          "problems": [c.name for c in configs]},
+             "run": {"trials_run": result.ran, "seconds": round(result.seconds, 3),
+                     "timing": result.timing.to_json(),
+                     "planner_cache": "plans cached per observed state in each worker process"
+                                      " (the planners are deterministic)"}}
+    rep = write_report(result, out, plots=not args.no_plots, extra=extra)
+    if args.json:
+        emit_json({**result.to_json(), "results": str(result.results_file),
+                   "files": {k: str(v) for k, v in rep.items() if k in ("table_md", "table_csv", "summary",
+                                                                        "comparison")},
+                   "figures": [str(p) for p in rep["figures"]], "seconds": round(result.seconds, 3)})
+        return 0
+    print(rep["table"])
+    if rep["comparison_text"]:
+        print("Side by side with the paper (its raw trials, bundled):\n")
+        print(rep["comparison_text"])
+    print(f"{result.ran} trials run in {result.seconds:.1f} s with {workers} worker(s)"
+          f" ({len(result.outcomes) - result.ran} already in the file); planner plans are cached per"
+          " observed state (the planner is deterministic).")
+    print(f"trial outcomes: {result.results_file}")
+    print(f"table: {rep['table_md']} and {rep['table_csv']}; summary: {rep['summary']}"
+          + (f"; comparison: {rep['comparison']}" if "comparison" in rep else ""))
+    if rep["figures"]:
+        print(f"figures ({len(rep['figures'])}): " + ", ".join(str(p) for p in rep["figures"]))
+    return 0
+
+
+def run(args: argparse.Namespace) -> int:
+    if args.resume and args.overwrite:
+        raise InputError("--resume and --overwrite exclude each other")
+    if args.scheduler and args.backend != "dask":
+        raise InputError("--scheduler goes with --backend dask")
+    configs = configs_from_args(args)
+    return execute(args, configs, args.resume, args.overwrite, args.backend, args.scheduler)

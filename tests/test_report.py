@@ -1,0 +1,81 @@
+"""Table 1, Figures 4-6 and the paper side-by-side."""
+
+from __future__ import annotations
+
+import csv
+import json
+
+import pytest
+
+from olisipo_pgm.experiment import TrialOutcome, summarise
+from olisipo_pgm.report import (DIFFERENCES, comparison_markdown, comparison_rows, paper_summaries,
+                                plot_distributions, read_paper_trials, table_markdown, table_rows,
+                                write_report, write_table_csv)
+
+
+def fake(name="sf3/p1"):
+    outs = []
+    for k in range(40):
+        outs.append(TrialOutcome(name, "esterel", k, k % 4 == 0, k % 3, 6 + k % 5))
+        outs.append(TrialOutcome(name, "olisipo", k, k % 2 == 0, 0, 6 + k % 2))
+    return summarise(outs, dispatchers=["olisipo", "esterel"])
+
+
+def test_paper_trials_are_bundled():
+    rows = read_paper_trials("af3", 8, "olisipo")
+    assert len(rows) == 2000 and sum(r[0] for r in rows) == 60
+    names = [s.name for s in paper_summaries()]
+    assert names == [f"sf3/p{k}" for k in range(1, 11)] + [f"af3/p{k}" for k in range(1, 9)]
+    assert [s.name for s in paper_summaries(["af3/p2", "delivery/x", "sf3/p10"])] == ["af3/p2", "sf3/p10"]
+
+
+def test_table_has_the_shape_of_table1():
+    md = table_markdown(fake())
+    head, rule, row = md.splitlines()
+    # Esterel before Olisipo, as in the paper, whatever order the run used.
+    assert head.index("esterel success") < head.index("olisipo success") < head.index("improvement vs esterel")
+    assert row.startswith("| sf3/p1 | 0.2")
+    cells = [c.strip() for c in row.strip("|").split("|")]
+    assert len(cells) == len(head.strip("|").split("|"))
+    (r,) = table_rows(fake())
+    assert r["esterel_successes"] == 10 and r["olisipo_successes"] == 20
+    assert r["improvement_vs_esterel_low"] < r["improvement_vs_esterel_high"]
+
+
+def test_csv_round_trip(tmp_path):
+    path = write_table_csv(fake() + fake("af3/p2"), tmp_path / "t.csv")
+    rows = list(csv.DictReader(open(path)))
+    assert [r["problem"] for r in rows] == ["sf3/p1", "af3/p2"]
+    assert int(rows[0]["olisipo_trials"]) == 40 and float(rows[0]["olisipo_mean_replans_success"]) == 0.0
+
+
+def test_comparison_with_the_paper():
+    ours = fake()
+    rows = comparison_rows(ours, paper_summaries())
+    assert len(rows) == 1 and rows[0]["esterel_rate_paper"] == pytest.approx(250 / 2000)
+    assert rows[0]["olisipo_rate_ours"] == pytest.approx(0.5)
+    md = comparison_markdown(ours, paper_summaries())
+    assert "0.1257 ± 0.0145" in md and "rand()" in md and DIFFERENCES in md
+    assert "no problem of this run" in comparison_markdown(fake("delivery/w4_m3_g2"), paper_summaries())
+
+
+def test_plots_one_per_metric_and_group(tmp_path):
+    paths = plot_distributions(fake() + fake("af3/p1"), tmp_path)
+    names = sorted(p.name for p in paths)
+    assert names == sorted(f"{f}_{g}.png" for f in ("fig4_replans_success", "fig5_happenings_success",
+                                                      "fig6_happenings_failure") for g in ("sf3", "af3"))
+    for p in paths:
+        assert p.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" and p.stat().st_size > 5000
+
+
+def test_write_report(tmp_path):
+    rep = write_report(fake(), tmp_path, extra={"settings": {"seed": 1}})
+    for key in ("table_md", "table_csv", "summary", "comparison"):
+        assert rep[key].exists()
+    js = json.loads(rep["summary"].read_text())
+    assert js["settings"] == {"seed": 1}
+    assert js["problems"][0]["dispatchers"]["olisipo"]["successes"] == 20
+    assert js["paper"][0]["name"] == "sf3/p1"
+    assert any(p.name.endswith("_paper.png") for p in rep["figures"])
+    rep2 = write_report(fake("mine/x"), tmp_path / "b", plots=False)
+    assert rep2["figures"] == [] and "comparison" not in rep2
