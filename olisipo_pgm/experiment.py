@@ -221,15 +221,16 @@ class Timing:
     dispatcher: float = 0.0     # inside Dispatcher.next, the planner excluded (PGen, PExec, bookkeeping)
     planner: float = 0.0        # inside the planner (cache misses and lookups)
     world: float = 0.0          # inside World (construction and dispatch)
+    pgen: float = 0.0           # of ``dispatcher``: inside PGen (dispatchers with ``pgen_seconds``)
     planner_calls: int = 0
     planner_misses: int = 0
 
     def add(self, other: Timing) -> None:
-        for f in ("trials", "total", "dispatcher", "planner", "world", "planner_calls", "planner_misses"):
+        for f in ("trials", "total", "dispatcher", "planner", "world", "pgen", "planner_calls", "planner_misses"):
             setattr(self, f, getattr(self, f) + getattr(other, f))
 
     def to_json(self) -> dict[str, float]:
-        return {f: getattr(self, f) for f in ("trials", "total", "dispatcher", "planner", "world",
+        return {f: getattr(self, f) for f in ("trials", "total", "dispatcher", "planner", "world", "pgen",
                                               "planner_calls", "planner_misses")}
 
 
@@ -350,6 +351,7 @@ def run_trial(problem: GroundProblem, model: ProbabilityModel, make: Callable[[]
         timing.world += t_world
         timing.planner += t_plan
         timing.dispatcher += t_disp - t_plan
+        timing.pgen += float(getattr(disp, "pgen_seconds", 0.0))
     if world_out is not None:
         world_out.append(world)
     return TrialOutcome(name, getattr(disp, "name", "?"), trial, success, int(disp.replans), world.happenings,

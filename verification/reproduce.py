@@ -1,0 +1,163 @@
+"""Reproduce the paper's experiment: 18 configurations x 2000 trials x {Olisipo, Esterel}.
+
+Writes under ``verification/reproduction/`` (or ``--out``):
+
+* ``table.md``, ``table.csv``: Table 1 of this run;
+* ``comparison.md``: side by side with the paper's own trials (bundled raw data);
+* ``fig4_*.png``, ``fig5_*.png``, ``fig6_*.png``: Figures 4-6, ours and (``*_paper.png``) the paper's;
+* ``summary.json``: every number, the settings, the timings and the failure reasons;
+* ``trials.jsonl.gz``: every trial outcome (the raw JSONL is gzipped after the run);
+* ``timings.json``: the benchmark and the full run's wall-clock times and where the time went.
+
+Usage::
+
+    python verification/reproduce.py                  # benchmark + full reproduction (2 workers)
+    python verification/reproduce.py --benchmark-only # 2000 + 2000 trials on sf3/p1 only
+    python verification/reproduce.py --trials 200     # a quicker, smaller reproduction
+
+Timings are printed, never asserted.  The machine's other load is reported
+(os.getloadavg before and after) because the numbers depend on it.
+"""
+
+from __future__ import annotations
+
+import argparse
+import gzip
+import json
+import os
+import platform
+import shutil
+import sys
+import tempfile
+import time
+from collections import Counter
+from pathlib import Path
+
+HERE = Path(__file__).resolve().parent
+sys.path.insert(0, str(HERE.parent))
+
+from olisipo_pgm.data import expand_names  # noqa: E402
+from olisipo_pgm.experiment import bundled_config, run_experiment  # noqa: E402
+from olisipo_pgm.report import write_report  # noqa: E402
+
+
+def _split(t) -> str:
+    tot = t.dispatcher + t.planner + t.world
+    if tot <= 0:
+        return "-"
+    parts = [("executor (PGen/PExec/bookkeeping)", t.dispatcher), ("planner", t.planner), ("world", t.world)]
+    out = ", ".join(f"{name} {sec:.1f} s ({100 * sec / tot:.0f}%)" for name, sec in parts)
+    if t.pgen:
+        out += f"; of the executor, PGen {t.pgen:.1f} s"
+    return out + f"; planner calls {t.planner_calls}, of which cache misses {t.planner_misses}"
+
+
+def benchmark(trials: int, workers: int, seed: int) -> dict:
+    """2000 Olisipo + 2000 Esterel trials on sf3/p1, in a scratch directory."""
+    with tempfile.TemporaryDirectory() as tmp:
+        t0 = time.perf_counter()
+        r = run_experiment([bundled_config("sf3/p1")], ["olisipo", "esterel"], trials=trials, seed=seed,
+                           workers=workers, out=tmp)
+        wall = time.perf_counter() - t0
+    s = r.summaries[0]
+    print(f"benchmark sf3/p1: {trials} olisipo + {trials} esterel trials in {wall:.1f} s wall"
+          f" ({workers} workers, process start-up included)")
+    print(f"  time inside the trials (summed over workers): {_split(r.timing)}")
+    for d, x in s.dispatchers.items():
+        print(f"  {d}: {x.successes}/{x.trials} successes")
+    return {"trials_per_dispatcher": trials, "workers": workers, "wall_seconds": round(wall, 2),
+            "timing": r.timing.to_json()}
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--trials", type=int, default=2000)
+    ap.add_argument("--seed", type=int, default=0)
+    ap.add_argument("--workers", type=int, default=2)
+    ap.add_argument("--out", default=str(HERE / "reproduction"))
+    ap.add_argument("--names", nargs="+", default=["sf3/p*", "af3/p*"])
+    ap.add_argument("--benchmark-only", action="store_true")
+    ap.add_argument("--no-benchmark", action="store_true")
+    args = ap.parse_args(argv)
+
+    info = {"python": platform.python_version(), "machine": platform.machine(), "cpus": os.cpu_count(),
+            "load_before": os.getloadavg()}
+    print(f"python {info['python']} on {info['cpus']} cpus, load average {info['load_before']}")
+    timings: dict = {"environment": info}
+    if not args.no_benchmark:
+        timings["benchmark_sf3_p1"] = benchmark(args.trials, args.workers, args.seed)
+    if args.benchmark_only:
+        print(json.dumps(timings, indent=1))
+        return 0
+
+    names = expand_names(args.names)
+    configs = [bundled_config(n) for n in names]
+    out = Path(args.out)
+    if out.exists():
+        shutil.rmtree(out)
+    out.mkdir(parents=True)
+    t0 = time.perf_counter()
+    done = [0]
+    total = len(configs) * 2 * args.trials
+
+    def progress(n):
+        done[0] += n
+        if done[0] % max(1, total // 20) < n:
+            print(f"  {done[0]}/{total} trials, {time.perf_counter() - t0:.0f} s", flush=True)
+
+    r = run_experiment(configs, ["olisipo", "esterel"], trials=args.trials, seed=args.seed,
+                       workers=args.workers, out=out, progress=progress)
+    wall = time.perf_counter() - t0
+    reasons: dict = {}
+    for o in r.outcomes:
+        if not o.success:
+            key = (o.reason or "").split(" from")[0]
+            reasons.setdefault(o.problem, {}).setdefault(o.dispatcher, Counter())[key] += 1
+    info["load_after"] = os.getloadavg()
+    timings["full"] = {"configurations": len(configs), "trials_per_dispatcher": args.trials,
+                       "workers": args.workers, "wall_seconds": round(wall, 2), "timing": r.timing.to_json()}
+    extra = {"settings": {"trials": args.trials, "seed": args.seed, "dispatchers": ["olisipo", "esterel"],
+                          "max_replans": 10, "max_happenings": 200, "workers": args.workers,
+                          "problems": names,
+                          "command": "python verification/reproduce.py " + " ".join(argv or sys.argv[1:])},
+             "timings": timings,
+             "failure_reasons": {p: {d: dict(c) for d, c in v.items()} for p, v in reasons.items()},
+             "planner_cache": "plans cached per observed state in each worker process (deterministic planner)"}
+    rep = write_report(r, out, extra=extra)
+    raw = out / "trials.jsonl"
+    with open(raw, "rb") as src, gzip.open(out / "trials.jsonl.gz", "wb", compresslevel=9) as dst:
+        shutil.copyfileobj(src, dst)
+    raw.unlink()
+    (out / "settings.json").unlink(missing_ok=True)
+    (out / "timings.json").write_text(json.dumps(timings, indent=1) + "\n")
+
+    print(rep["table"])
+    print(rep["comparison_text"])
+    print(f"full reproduction: {len(configs)} configurations x {args.trials} trials x 2 dispatchers in"
+          f" {wall:.1f} s wall ({args.workers} workers); load average before {info['load_before']},"
+          f" after {info['load_after']}")
+    print(f"  time inside the trials (summed over workers): {_split(r.timing)}")
+    worse = []
+    for s in r.summaries:
+        o, e = s.dispatchers["olisipo"], s.dispatchers["esterel"]
+        lo, hi = s.improvement()
+        flags = []
+        if o.rate < e.rate:
+            flags.append("lower success rate")
+        if lo <= 0 <= hi:
+            flags.append("intervals overlap")
+        if (o.mean_replans_success or 0) > (e.mean_replans_success or 0):
+            flags.append("more replans")
+        if (o.mean_happenings_success or 0) > (e.mean_happenings_success or 0):
+            flags.append("more happenings on successes")
+        if flags:
+            worse.append(f"  {s.name}: olisipo {o.rate:.4f} vs esterel {e.rate:.4f}: " + ", ".join(flags))
+    if worse:
+        print("where Olisipo is not clearly ahead:")
+        print("\n".join(worse))
+    print(f"written to {out}: " + ", ".join(sorted(p.name for p in out.iterdir())))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
