@@ -446,27 +446,14 @@ def _read_up(domain: str, problem: str):
         if not Path(p).is_file():
             raise PDDLError("no such file: expected a PDDL file", p)
     reader = PDDLReader()
-    # Parse separately first so that a syntax error names the right file.
     import pyparsing
 
-    for path, kind in ((domain, "domain"), (problem, "problem")):
-        text = Path(path).read_text(errors="replace")
-        try:
-            grammar = reader._pp_domain if kind == "domain" else reader._pp_problem
-            grammar.parse_string(text, parse_all=True)
-        except pyparsing.ParseBaseException as exc:
-            found = _snippet(exc.line, exc.col)
-            _refuse_known_constructs(found, text, path, exc.lineno, exc.col)
-            hint = ""
-            if found.startswith("(:predicates") and "(:functions" in text.split(found, 1)[0]:
-                hint = " (PDDL requires (:predicates ...) before (:functions ...))"
-            raise PDDLError(f"PDDL syntax error in the {kind}: {exc.msg}, found {found!r}{hint}",
-                            path, exc.lineno, exc.col) from None
-        except AttributeError:  # a reader without the grammar attributes: rely on the full parse
-            break
     try:
         return reader.parse_problem(domain, problem)
     except pyparsing.ParseBaseException as exc:
+        # Parse the files one by one (only on failure: parsing is most of the loading time)
+        # so that the syntax error names the right file.
+        _locate_syntax_error(reader, domain, problem)
         raise PDDLError(f"PDDL syntax error: {exc.msg}", domain, exc.lineno, exc.col) from None
     except SyntaxError as exc:
         path, line, col = _locate_up_syntax_error(str(exc.msg), domain, problem)
@@ -494,6 +481,27 @@ _UP_REQUIREMENTS = frozenset(
     " :conditional-effects :fluents :numeric-fluents :adl :durative-actions :duration-inequalities"
     " :timed-initial-literals :timed-initial-effects :action-costs :hierarchy :method-preconditions"
     " :constraints :contingent :preferences :time :continuous-effects".split())
+
+
+def _locate_syntax_error(reader, domain: str, problem: str) -> None:
+    """Raise the syntax error of whichever file has one, with its line and column."""
+    import pyparsing
+
+    for path, kind in ((domain, "domain"), (problem, "problem")):
+        text = Path(path).read_text(errors="replace")
+        grammar = getattr(reader, "_pp_domain" if kind == "domain" else "_pp_problem", None)
+        if grammar is None:  # a reader without the grammar attributes
+            return
+        try:
+            grammar.parse_string(text, parse_all=True)
+        except pyparsing.ParseBaseException as exc:
+            found = _snippet(exc.line, exc.col)
+            _refuse_known_constructs(found, text, path, exc.lineno, exc.col)
+            hint = ""
+            if found.startswith("(:predicates") and "(:functions" in text.split(found, 1)[0]:
+                hint = " (PDDL requires (:predicates ...) before (:functions ...))"
+            raise PDDLError(f"PDDL syntax error in the {kind}: {exc.msg}, found {found!r}{hint}",
+                            path, exc.lineno, exc.col) from None
 
 
 def _refuse_known_constructs(found: str, text: str, path: str, line: int, col: int) -> None:
@@ -542,6 +550,7 @@ class _Grounder:
         env = up_problem.environment
         self.env = env
         self.static_values: dict[tuple[str, tuple[str, ...]], float] = {}
+        self._literal_cache: dict[tuple, Literal] = {}
         for fl, val in up_problem.initial_values.items():
             if not fl.fluent().type.is_bool_type() and (val.is_int_constant() or val.is_real_constant()):
                 key = (fl.fluent().name.lower(), tuple(str(a).lower() for a in fl.args))
@@ -620,13 +629,20 @@ class _Grounder:
         return pred, tuple(binding[v] if k == "p" else v for k, v in args)
 
     def _lits(self, tpls, binding) -> tuple[Literal, ...] | None:
+        if not tpls:
+            return ()
+        cache = self._literal_cache
         out = []
         for t in tpls:
             if t[0] == "<false>":
                 return None
-            pred, args = self._inst(t, binding)
-            out.append(Literal(canonical_fact(pred, args), t[2]))
-        return tuple(dict.fromkeys(out))
+            # ground literals are shared between actions: build each one once (large groundings)
+            key = (t[0], tuple(binding[v] if k == "p" else v for k, v in t[1]), t[2])
+            lit = cache.get(key)
+            if lit is None:
+                lit = cache[key] = Literal(canonical_fact(key[0], key[1]), key[2])
+            out.append(lit)
+        return tuple(dict.fromkeys(out)) if len(out) > 1 else tuple(out)
 
     @staticmethod
     def _normalise_effects(lits: tuple[Literal, ...]) -> tuple[Literal, ...]:
@@ -750,7 +766,7 @@ def load_problem(domain: str | Path, problem: str | Path) -> GroundProblem:
         if not fl.type.is_bool_type():
             continue
         types = [prm.type for prm in fl.signature]
-        predicates[fl.name.lower()] = tuple(str(t).lower() for t in types)
+        predicates[fl.name.lower()] = tuple(_type_name(t) for t in types)
         doms = [[o.name.lower() for o in upp.objects(t)] for t in types]
         for combo in itertools.product(*doms):
             facts.append(canonical_fact(fl.name, combo))
@@ -768,8 +784,8 @@ def load_problem(domain: str | Path, problem: str | Path) -> GroundProblem:
     if any(t[0] == "<false>" for t in goal_t):
         raise PDDLError("the goal is statically false", problem)
 
-    schemas = {a.name.lower(): tuple(str(prm.type).lower() for prm in a.parameters) for a in upp.actions}
-    objects = {o.name.lower(): str(o.type).lower() for o in upp.all_objects}
+    schemas = {a.name.lower(): tuple(_type_name(prm.type) for prm in a.parameters) for a in upp.actions}
+    objects = {o.name.lower(): _type_name(o.type) for o in upp.all_objects}
     return GroundProblem(
         name=upp.name,
         domain_name=_domain_name(domain),
@@ -784,6 +800,11 @@ def load_problem(domain: str | Path, problem: str | Path) -> GroundProblem:
         problem_path=problem,
         up_problem=upp,
     )
+
+
+def _type_name(t) -> str:
+    """The name of a type (``str`` of a unified-planning user type also prints its father)."""
+    return t.name.lower() if t.is_user_type() else str(t).lower()
 
 
 def _check_domain_name(domain: str, problem: str) -> None:

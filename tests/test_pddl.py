@@ -1,0 +1,324 @@
+"""Reading PDDL 2.1 with unified-planning into ground problems; the deterministic semantics."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from olisipo_pgm.data import DATA_DIR, bundled, bundled_names
+from olisipo_pgm.errors import InputError, PDDLError, UnsupportedFeatureError
+from olisipo_pgm.pddl import (Happening, HappeningKind, Literal, canonical_fact, load_problem, parse_fact,
+                              parse_literal)
+
+DATA = Path(__file__).parent / "data"
+PAIRS = sorted({bundled(n).pddl_paths() for n in bundled_names()})
+
+
+def _id(pair):
+    d, p = pair
+    return f"{Path(d).parent.name}/{Path(p).stem}"
+
+
+# -- every bundled problem ---------------------------------------------------------------------------
+
+
+@pytest.mark.parametrize("pair", PAIRS, ids=[_id(p) for p in PAIRS])
+def test_every_bundled_problem_parses(pair):
+    problem = load_problem(*pair)
+    assert problem.facts and problem.actions and problem.goal
+    assert list(problem.facts) == sorted(set(problem.facts))
+    assert problem.init <= set(problem.facts)
+    for lit in problem.goal:
+        assert lit.fact in problem.fact_index
+    items = list(problem.actions.items())
+    for name, act in items[::max(1, len(items) // 400)]:  # a spread-out sample of large groundings
+        assert name == canonical_fact(act.schema, act.arguments)
+        for lits in (act.start_conditions, act.overall_conditions, act.end_conditions, act.start_effects,
+                     act.end_effects):
+            assert all(lit.fact in problem.fact_index for lit in lits)
+        lo, hi = act.duration
+        assert 0 <= lo <= hi
+        for h in act.happenings():
+            assert problem.happening(str(h)) == h
+            assert Happening.parse(str(h)) == h
+    assert problem.domain_path == pair[0] and problem.problem_path == pair[1]
+
+
+def test_bundled_counts():
+    assert len(PAIRS) == 2 + 30 + 15  # sf3, af3, delivery, skip_door
+
+
+def test_sf3(sf3):
+    assert sf3.facts == ("(machine_is_maintained m1)", "(machine_is_maintained m2)", "(machine_is_maintained m3)",
+                         "(machine_is_working m1)", "(machine_is_working m2)", "(machine_is_working m3)")
+    a = sf3.action("(GO_MAINTAIN_MACHINE  m2)")
+    assert a.durative and a.duration == (1.0, 1.0) and a.schema == "go_maintain_machine"
+    assert a.start_conditions == a.overall_conditions == a.end_conditions == (Literal("(machine_is_working m2)"),)
+    assert a.start_effects == () and a.end_effects == (Literal("(machine_is_maintained m2)"),)
+    assert sf3.goal == tuple(Literal(f"(machine_is_maintained m{i})") for i in (1, 2, 3))
+    assert sf3.init == {f"(machine_is_working m{i})" for i in (1, 2, 3)}
+    assert sf3.domain_name == "factory_robot" and sf3.predicates["machine_is_working"] == ("machine",)
+
+
+def test_af3_effects_at_start_and_end(af3):
+    a = af3.action("(go_to_machine m1 m2)")
+    assert a.start_conditions == (Literal("(robot_at m1)"),)
+    assert a.start_effects == (Literal("(robot_at m1)", False),)
+    assert a.end_effects == (Literal("(robot_at m2)"),)
+    assert af3.effects(a.start) == a.start_effects and af3.effects(a.end) == a.end_effects
+    assert af3.conditions(a.end) == ()
+    assert af3.invariants("(maintain_machine m3)") == (Literal("(machine_is_working m3)"),
+                                                      Literal("(robot_at m3)"))
+    assert len(af3.actions) == 3 + 9  # go_to_machine includes m -> m
+
+
+def test_static_durations_from_numeric_fluents(load_bundled):
+    p = load_bundled("delivery/w4_m3_g2")
+    assert p.action("(goto_waypoint robot0 wp0 wp1)").duration == (30.0, 30.0)
+    assert p.action("(goto_waypoint robot0 machine1 wp0)").duration == (3.0, 3.0)
+    # the distance from a waypoint to itself is undefined: that instance cannot be applied
+    assert "(goto_waypoint robot0 wp0 wp0)" not in p.actions
+    # type hierarchy: a machine is a waypoint
+    assert "(robot_at robot0 machine1)" in p.fact_index
+    assert p.objects["machine1"] == "machine"
+
+
+def test_variable_durations_and_instantaneous_actions():
+    p = load_problem(DATA / "toy" / "domain.pddl", DATA / "toy" / "problem.pddl")
+    assert p.action("(slow)").duration == (2.0, 5.0)
+    use = p.action("(use_p)")
+    assert not use.durative and use.start == Happening(HappeningKind.INSTANT, "(use_p)")
+    with pytest.raises(ValueError, match="instantaneous"):
+        use.end
+    assert str(use.start) == "(use_p)" and use.happenings() == (use.start,)
+
+
+def test_add_wins_over_delete(tmp_path):
+    (tmp_path / "d.pddl").write_text("""
+(define (domain both) (:requirements :strips :durative-actions)
+(:predicates (p) (q))
+(:durative-action flip :parameters () :duration (= ?duration 1)
+ :condition (and) :effect (and (at end (p)) (at end (not (p))) (at end (not (q))))))""")
+    (tmp_path / "p.pddl").write_text("(define (problem b) (:domain both) (:init (q)) (:goal (p)))")
+    p = load_problem(tmp_path / "d.pddl", tmp_path / "p.pddl")
+    a = p.action("(flip)")
+    assert a.end_effects == (Literal("(p)"), Literal("(q)", False))
+    assert p.successor(frozenset({"(q)"}), a.end) == {"(p)"}
+
+
+# -- vocabulary ------------------------------------------------------------------------------------------
+
+
+def test_parse_fact_forms():
+    assert parse_fact("(Robot_At r1  WP2)") == "(robot_at r1 wp2)"
+    assert parse_fact("robot_at(r1, wp2)") == "(robot_at r1 wp2)"
+    assert parse_fact("robot_at#r1#wp2") == "(robot_at r1 wp2)"
+    assert parse_fact("(p)") == "(p)"
+    for bad in ("", "()", "a##b"):
+        with pytest.raises(ValueError):
+            parse_fact(bad)
+
+
+def test_literals():
+    assert parse_literal("(not (p a))") == Literal("(p a)", False)
+    assert parse_literal("(p a)") == Literal("(p a)")
+    lit = Literal("(p a)", False)
+    assert str(lit) == "(not (p a))" and lit.negated() == Literal("(p a)")
+    assert lit.holds(frozenset()) and not lit.holds(frozenset({"(p a)"}))
+
+
+def test_happenings(af3):
+    h = Happening.parse("  start   (Go_To_Machine M1 M2) ")
+    assert h == Happening(HappeningKind.START, "(go_to_machine m1 m2)") and h.is_start and not h.is_end
+    assert str(Happening.parse("end (maintain_machine m1)")) == "end (maintain_machine m1)"
+    with pytest.raises(ValueError, match="expected a happening"):
+        Happening.parse("begin (a)")
+    with pytest.raises(ValueError, match="unknown action"):
+        af3.happening("start (fly m1)")
+    with pytest.raises(ValueError, match="is durative"):
+        af3.happening("(maintain_machine m1)")
+    toy = load_problem(DATA / "toy" / "domain.pddl", DATA / "toy" / "problem.pddl")
+    with pytest.raises(ValueError, match="is instantaneous"):
+        toy.happening("start (use_p)")
+    with pytest.raises(KeyError, match="unknown action"):
+        af3.action("(fly m1)")
+
+
+def test_facts_of_and_fact(af3):
+    assert af3.facts_of("robot_at") == ("(robot_at m1)", "(robot_at m2)", "(robot_at m3)")
+    assert af3.fact("ROBOT_AT#M2") == "(robot_at m2)"
+    with pytest.raises(ValueError, match="unknown fact"):
+        af3.fact("(robot_at m7)")
+
+
+def test_check_state(af3):
+    assert af3.check_state(["robot_at#m1", "(machine_is_working m2)"]) == {"(robot_at m1)",
+                                                                          "(machine_is_working m2)"}
+    with pytest.raises(InputError, match=r"obs.txt: unknown fact \(robot_at m7\)"):
+        af3.check_state(["(robot_at m7)"], "obs.txt")
+
+
+# -- deterministic semantics -----------------------------------------------------------------------------
+
+
+def H(t):
+    return Happening.parse(t)
+
+
+def test_run_valid_plan(af3):
+    order = [H("start (maintain_machine m1)"), H("end (maintain_machine m1)"), H("start (go_to_machine m1 m2)"),
+             H("end (go_to_machine m1 m2)"), H("start (maintain_machine m2)"), H("end (maintain_machine m2)"),
+             H("start (go_to_machine m2 m3)"), H("end (go_to_machine m2 m3)"), H("start (maintain_machine m3)"),
+             H("end (maintain_machine m3)")]
+    check = af3.run(order)
+    assert check.valid and check.failed_at is None and check.executing == frozenset()
+    assert {"(machine_is_maintained m1)", "(robot_at m3)"} <= check.state
+    partial = af3.run(order[:3])
+    assert not partial.valid and "goal not reached" in partial.reason
+    prefix = af3.run(order[:3], require_goal=False)
+    assert prefix.valid and prefix.executing == {"(go_to_machine m1 m2)"}
+    assert "(robot_at m1)" not in prefix.state
+
+
+@pytest.mark.parametrize("order, at, reason", [
+    (["start (maintain_machine m2)"], 0, "condition (robot_at m2) does not hold"),
+    (["end (maintain_machine m1)"], 0, "is not executing"),
+    (["start (maintain_machine m1)", "start (maintain_machine m1)"], 1, "is already executing"),
+    (["start (maintain_machine m1)", "start (go_to_machine m1 m2)"], 1,
+     "breaks over-all condition (robot_at m1) of (maintain_machine m1)"),
+])
+def test_run_failures(af3, order, at, reason):
+    check = af3.run([H(h) for h in order], require_goal=False)
+    assert not check.valid and check.failed_at == at and reason in check.reason
+
+
+def test_run_from_state_and_executing(af3):
+    # m1 being maintained already: only its end, from a state where the robot is there
+    state = frozenset({"(robot_at m1)", "(machine_is_working m1)"})
+    check = af3.run([H("end (maintain_machine m1)")], state=state, executing=["(maintain_machine m1)"],
+                    require_goal=False)
+    assert check.valid and "(machine_is_maintained m1)" in check.state
+    still = af3.run([], state=state, executing=["(maintain_machine m1)"])
+    assert not still.valid and "goal not reached" in still.reason
+
+
+def test_goal_holds_but_actions_executing(sf3):
+    state = frozenset(f"(machine_is_maintained m{i})" for i in (1, 2, 3)) | sf3.init
+    check = sf3.run([H("start (go_maintain_machine m1)")], state=state)
+    assert not check.valid and "still executing" in check.reason
+
+
+# -- refused input -------------------------------------------------------------------------------------
+
+
+def test_missing_files(tmp_path):
+    d = DATA / "toy" / "domain.pddl"
+    with pytest.raises(PDDLError, match="no such file") as e:
+        load_problem(d, tmp_path / "nope.pddl")
+    assert e.value.path == str(tmp_path / "nope.pddl")
+    with pytest.raises(PDDLError, match="no such file"):
+        load_problem(tmp_path / "nope.pddl", DATA / "toy" / "problem.pddl")
+
+
+def test_original_delivery_domain():
+    orig = DATA_DIR / "delivery" / "original" / "domain_robot_delivery.pddl"
+    with pytest.raises(PDDLError, match=r"\(PDDL requires \(:predicates \.\.\.\) before \(:functions") as e:
+        load_problem(orig, DATA_DIR / "delivery" / "free" / "w4_m3_g2.pddl")
+    assert (e.value.path, e.value.line, e.value.col) == (str(orig), 14, 1)
+
+
+def _write(tmp_path, domain: str, problem: str = "(define (problem x) (:domain feat) (:objects o1 o2 - obj)"
+           " (:init (p o1)) (:goal (q)))"):
+    d, p = tmp_path / "domain.pddl", tmp_path / "problem.pddl"
+    d.write_text(domain)
+    p.write_text(problem)
+    return d, p
+
+
+FEAT = """(define (domain feat)
+(:requirements :strips :typing :negative-preconditions :universal-preconditions
+  :existential-preconditions :disjunctive-preconditions :equality :conditional-effects :fluents)
+(:types obj)
+(:predicates (p ?x - obj) (q) (r))
+(:functions (fuel))
+(:action a
+ :parameters (?x ?y - obj)
+ :precondition {pre}
+ :effect {eff})
+)"""
+
+
+@pytest.mark.parametrize("pre, eff, feature", [
+    ("(forall (?z - obj) (p ?z))", "(q)", "quantified formulas (forall)"),
+    ("(exists (?z - obj) (p ?z))", "(q)", "quantified conditions (exists)"),
+    ("(imply (r) (p ?x))", "(q)", "implications (imply)"),
+    ("(or (p ?x) (r))", "(q)", "disjunctive conditions (or)"),
+    ("(= ?x ?y)", "(q)", "equality"),
+    ("(p ?x)", "(when (r) (q))", "conditional effects (when)"),
+    ("(p ?x)", "(and (q) (increase (fuel) 1))", "numeric change (increase)"),
+    ("(p ?x)", "(and (q) (decrease (fuel) 1))", "numeric change (decrease)"),
+    ("(p ?x)", "(and (q) (assign (fuel) 1))", "numeric change (assign)"),
+    ("(p ?x)", "(forall (?z - obj) (not (p ?z)))", "quantified formulas (forall)"),
+])
+def test_unsupported_features_are_named(tmp_path, pre, eff, feature):
+    d, p = _write(tmp_path, FEAT.format(pre=pre, eff=eff))
+    with pytest.raises(UnsupportedFeatureError) as e:
+        load_problem(d, p)
+    assert f"unsupported PDDL feature: {feature}" in str(e.value)
+    assert e.value.path == str(d) and e.value.line in (9, 10)
+
+
+def test_derived_predicates_and_requirements(tmp_path):
+    d, p = _write(tmp_path, """(define (domain feat) (:requirements :strips :typing :derived-predicates)
+(:types obj) (:predicates (p ?x - obj) (q)) (:action a :parameters () :precondition (q) :effect (q)))""")
+    with pytest.raises(UnsupportedFeatureError, match="derived predicates") as e:
+        load_problem(d, p)
+    assert e.value.line == 1
+    d.write_text("""(define (domain feat) (:requirements :strips :typing)
+(:types obj) (:predicates (p ?x - obj) (q))
+(:derived (q) (p o1))
+(:action a :parameters () :precondition (q) :effect (q)))""")
+    with pytest.raises(UnsupportedFeatureError, match="derived predicates") as e:
+        load_problem(d, p)
+    assert e.value.line == 3
+    d.write_text("(define (domain feat) (:requirements :strips :quantum)\n(:predicates (q)))")
+    with pytest.raises(PDDLError, match="unknown requirement :quantum"):
+        load_problem(d, p)
+
+
+def test_timed_initial_literals_refused(tmp_path):
+    d, p = _write(tmp_path, FEAT.format(pre="(p ?x)", eff="(q)"),
+                  "(define (problem x) (:domain feat) (:objects o1 - obj)\n(:init (p o1)\n (at 5 (r)))\n(:goal (q)))")
+    with pytest.raises(UnsupportedFeatureError, match="timed initial literals") as e:
+        load_problem(d, p)
+    assert (e.value.path, e.value.line) == (str(p), 3)
+
+
+def test_syntax_errors_name_the_right_file(tmp_path):
+    d, p = _write(tmp_path, FEAT.format(pre="(p ?x)", eff="(q)"),
+                  "(define (problem x) (:domain feat)\n(:objects o1 - obj)\n(:init (p o1)\n(:goal (q)))")
+    with pytest.raises(PDDLError, match="PDDL syntax error in the problem") as e:
+        load_problem(d, p)
+    assert e.value.path == str(p) and e.value.line is not None
+
+
+def test_undeclared_symbols_name_the_file_and_line(tmp_path):
+    d, p = _write(tmp_path, FEAT.format(pre="(p ?x)", eff="(q)"),
+                  "(define (problem x) (:domain feat) (:objects o1 - obj)\n(:init (p o1)\n  (s o1))\n(:goal (q)))")
+    with pytest.raises(PDDLError, match=r"cannot read '\(s o1\)'") as e:
+        load_problem(d, p)
+    assert (e.value.path, e.value.line, e.value.col) == (str(p), 3, 3)
+    d.write_text(FEAT.format(pre="(p ?x)", eff="(and (q)\n  (zz))"))
+    p.write_text("(define (problem x) (:domain feat) (:objects o1 - obj) (:init (p o1)) (:goal (q)))")
+    with pytest.raises(PDDLError, match="cannot read 'zz'") as e:
+        load_problem(d, p)
+    assert (e.value.path, e.value.line) == (str(d), 11)
+
+
+def test_problem_of_another_domain(tmp_path):
+    d, p = _write(tmp_path, FEAT.format(pre="(p ?x)", eff="(q)"),
+                  "(define (problem x)\n (:domain other) (:objects o1 - obj) (:init (p o1)) (:goal (q)))")
+    with pytest.raises(PDDLError, match="the problem is for domain 'other'") as e:
+        load_problem(d, p)
+    assert (e.value.path, e.value.line) == (str(p), 2)
