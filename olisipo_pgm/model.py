@@ -134,7 +134,9 @@ class _Builder:
         return ModelError(msg, self.path, line, col)
 
     def prob(self, value: Any, what: str, line: int | None, col: int | None = None) -> float:
-        if isinstance(value, bool) or not isinstance(value, (int, float)):
+        if isinstance(value, bool):  # YAML true/false are not probabilities (float(True) would be 1)
+            raise self.error(f"{what}: expected a probability in [0, 1], found {value!r}", line, col)
+        if not isinstance(value, (int, float)):
             try:
                 value = float(value)
             except (TypeError, ValueError):
