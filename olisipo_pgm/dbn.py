@@ -854,8 +854,15 @@ def draw_matplotlib(dbn: PlanDBN, ax=None, colours: Mapping[str, str] | None = N
                                node_color=[colours.get(n, "white") for n in ns],
                                edgecolors=["black" if n in dbn.evidence else "grey" for n in ns],
                                linewidths=[2.0 if n in dbn.evidence else 0.8 for n in ns])
-    nx.draw_networkx_edges(g, pos, edgelist=list(dbn.edges), ax=ax, arrowsize=7, node_size=220,
-                           width=0.8, edge_color=[edge_colours.get(e, "black") for e in dbn.edges])
+    # Happening-to-happening edges (a start to its end) arc over the happening row.
+    hh = [e for e in dbn.edges if dbn.kinds[e[0]] == HAPPENING and dbn.kinds[e[1]] == HAPPENING]
+    rest = [e for e in dbn.edges if e not in set(hh)]
+    for edges, style in ((rest, "arc3"), (hh, "arc3,rad=-0.35")):
+        if edges:
+            nx.draw_networkx_edges(g, pos, edgelist=edges, ax=ax, arrowsize=7, node_size=220,
+                                   connectionstyle=style, arrows=True,
+                                   width=[1.5 if e in edge_colours else 0.8 for e in edges],
+                                   edge_color=[edge_colours.get(e, "black") for e in edges])
     if extra:
         nx.draw_networkx_edges(g, pos, edgelist=extra, ax=ax, arrowsize=7, style="dashed", node_size=220,
                                width=0.8, edge_color=[edge_colours.get(e, "grey") for e in extra])
@@ -874,9 +881,9 @@ def draw_matplotlib(dbn: PlanDBN, ax=None, colours: Mapping[str, str] | None = N
         ax.text(2.0 * layer, bottom, f"S{layer}", fontsize=font_size, ha="center")
     ax.set_xlim(-0.6 - 0.09 * max((len(r) for r in rows), default=0) * font_size / 7 * 2.2,
                 2.0 * n_layers + 0.5)
-    ax.set_ylim(bottom - 0.5, 3.5)
+    ax.set_ylim(bottom - 0.5, 4.5)
     if title:
-        ax.set_title(title, fontsize=font_size + 3)
+        ax.set_title(title, fontsize=font_size + 3, y=1.02)
     ax.set_axis_off()
     return ax
 
