@@ -533,7 +533,9 @@ class UPPlanner:
             return validate_plan(plan, problem, state, upp)
         if result.status in (S.UNSOLVABLE_PROVEN, S.UNSOLVABLE_INCOMPLETELY, S.TIMEOUT, S.MEMOUT):
             return None
-        raise PlannerError(f"planner {self.name} failed on {problem.problem_path}: {result.status.name}")
+        logs = [m.message.strip().splitlines()[0] for m in (result.log_messages or []) if m.message.strip()]
+        why = f" ({logs[-1]})" if logs else ""
+        raise PlannerError(f"planner {self.name} failed on {problem.problem_path}: {result.status.name}{why}")
 
 
 @contextlib.contextmanager
