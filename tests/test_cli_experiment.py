@@ -115,3 +115,26 @@ def test_simulate_bad_order_exits_2(capsys):
     assert main(["simulate", "sf3/p1", "--order", "start (go_maintain_machine m9)"]) == 2
     assert "unknown action" in capsys.readouterr().err
     assert main(["simulate", "sf3/p1", "--dispatcher", "esterel", "--order", "(x)"]) == 2
+
+
+def test_ctrl_c_keeps_the_trials_and_resume_finishes(tmp_path, capsys, monkeypatch):
+    from olisipo_pgm import experiment as E
+
+    real = E._run_chunk
+    calls = []
+
+    def interrupted(*args):
+        calls.append(1)
+        if len(calls) == 2:
+            raise KeyboardInterrupt
+        return real(*args)
+
+    monkeypatch.setattr(E, "_run_chunk", interrupted)
+    argv = ["experiment", "sf3/p4", "--trials", "8", "--workers", "1", "--dispatchers", "esterel",
+            "--out", str(tmp_path), "--no-plots"]
+    assert main(argv) == 130
+    err = capsys.readouterr().err
+    assert "--resume" in err and "2 trial outcomes kept" in err
+    monkeypatch.setattr(E, "_run_chunk", real)
+    code, js = run_json(capsys, argv + ["--resume"])
+    assert code == 0 and js["problems"][0]["dispatchers"]["esterel"]["trials"] == 8
