@@ -10,13 +10,16 @@ from pathlib import Path
 
 import networkx as nx
 import pytest
-from hypothesis import given, settings
+from hypothesis import assume, given, settings
 from hypothesis import strategies as st
+
+from strategies import problems
 
 from olisipo_pgm.partial_order import (EDGE_KINDS, IncrementalSTN, PlanGraph, build_plan_graph,
                                        graph_to_json, is_consistent, relax, to_dot)
-from olisipo_pgm.pddl import load_problem
-from olisipo_pgm.planning import available_engines, lpg_binary, make_planner, parse_plan_text
+from olisipo_pgm.pddl import Happening, HappeningKind, load_problem
+from olisipo_pgm.planning import (PlanStep, TimedPlan, available_engines, lpg_binary, make_planner,
+                                  parse_plan_text)
 
 DATA = Path(__file__).parent / "data"
 
@@ -401,3 +404,74 @@ def test_json_export(af3):
     assert kinds <= set(EDGE_KINDS) and {"causal", "interference", "duration"} <= kinds
     causal = next(e for e in js["edges"] if e["kind"] == "causal")
     assert causal["upper"] is None and causal["strict"] is True and causal["lower"] == 0.0
+
+
+# -- the property on random problems: Π's linearisations keep the plan valid and its final state ---------
+
+
+@st.composite
+def valid_plans(draw):
+    """A random ground problem and a plan of it valid in the deterministic semantics (goal aside)."""
+    problem = draw(problems(max_facts=4, max_durative=3, max_instant=2))
+    state, open_, started, order = problem.init, set(), set(), []
+    for _ in range(draw(st.integers(1, 8))):
+        options = []
+        for a in problem.actions.values():
+            if not a.durative:
+                options.append(Happening(HappeningKind.INSTANT, a.name))
+            elif a.name in open_:
+                options.append(Happening(HappeningKind.END, a.name))
+            elif a.name not in started:
+                options.append(Happening(HappeningKind.START, a.name))
+        ok = [h for h in options if problem.run([h], state=state, executing=open_, require_goal=False).valid]
+        if not ok:
+            break
+        h = draw(st.sampled_from(sorted(ok)))
+        state = problem.successor(state, h)
+        order.append(h)
+        if h.kind is HappeningKind.START:
+            open_.add(h.action)
+            started.add(h.action)
+        elif h.kind is HappeningKind.END:
+            open_.discard(h.action)
+    for a in sorted(open_):  # close what is open, if the ends can run
+        order.append(Happening(HappeningKind.END, a))
+    if not problem.run(order, require_goal=False).valid:
+        order = [h for h in order if h.action not in open_]
+    assume(order and problem.run(order, require_goal=False).valid)
+    # one time unit per happening keeps the plan's order exactly
+    steps, where = [], {}
+    for i, h in enumerate(order):
+        if h.kind is HappeningKind.END:
+            s = where[h.action]
+            steps[s] = PlanStep(steps[s].time, h.action, float(i) - steps[s].time)
+        else:
+            where[h.action] = len(steps)
+            steps.append(PlanStep(float(i), h.action, None if h.kind is HappeningKind.INSTANT else 0.0))
+    return problem, TimedPlan(tuple(steps), "random"), tuple(order)
+
+
+@settings(max_examples=100)
+@given(case=valid_plans(), data=st.data())
+def test_random_plans_linearisations_are_valid(case, data):
+    problem, plan, order = case
+    g = build_plan_graph(problem, plan)
+    assert g.order() == order
+    final = problem.run(order, require_goal=False).state
+    preds = {n: {u for u in g.graph.predecessors(n) if u != 0} for n in g.nodes()}
+    for _ in range(3):
+        placed: list[int] = []
+        remaining = set(g.nodes())
+        while remaining:
+            n = data.draw(st.sampled_from(sorted(m for m in remaining if preds[m] <= set(placed))))
+            placed.append(n)
+            remaining.discard(n)
+        # every linear extension of Π's edges (the STN aside: durations differ here) is valid ...
+        check = problem.run([g.happening(n) for n in placed], require_goal=False)
+        assert check.valid, (order, [str(g.happening(n)) for n in placed], check.reason)
+        # ... and ends in the same state, so it reaches the goal exactly when the plan does
+        assert check.state == final
+    perm = data.draw(st.permutations(g.nodes()))
+    if is_consistent(g, perm):
+        check = problem.run([g.happening(n) for n in perm], require_goal=False)
+        assert check.valid and check.state == final
