@@ -228,7 +228,9 @@ class IncrementalEvaluator:
                 lam = self._lam[f]
                 if lam != 1.0:
                     pi = self._pi[f]
-                    self._q[f] = pi + lam ** k * (self._q[f] - pi)
+                    q = pi + lam ** k * (self._q[f] - pi)
+                    # Round-off may step a hair outside [0, 1] (e.g. a + d > 1).
+                    self._q[f] = 0.0 if q < 0.0 else (1.0 if q > 1.0 else q)
             self._last[f] = layer
 
     def _require(self, f: int, value: bool) -> None:
@@ -398,7 +400,8 @@ class IncrementalEvaluator:
             lam = self._lam[f]
             if lam != 1.0:
                 pi = self._pi[f]
-                return pi + lam ** k * (self._q[f] - pi)
+                q = pi + lam ** k * (self._q[f] - pi)
+                return 0.0 if q < 0.0 else (1.0 if q > 1.0 else q)
         return self._q[f]
 
     def p_fact(self, fact: str) -> float:
