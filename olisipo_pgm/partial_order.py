@@ -462,7 +462,9 @@ def to_dot(graph: PlanGraph) -> str:
     for n in sorted(graph.graph.nodes):
         attrs = graph.graph.nodes[n]
         label = "plan start" if attrs["happening"] is None else f"{n}: {attrs['happening']}"
-        lines.append(f"  n{n} [label={_dot_quote(label + chr(10) + 't=' + format(attrs['time'], 'g'))}];")
+        # two lines: DOT's "\n" escape goes in after quoting, so it is not escaped itself
+        text = _dot_quote(label)[:-1] + "\\nt=" + format(attrs["time"], "g") + '"'
+        lines.append(f"  n{n} [label={text}];")
     for u, v, d in graph.edges():
         label = f"{d['kind']} {_interval(d)}"
         lines.append(f"  n{u} -> n{v} [label={_dot_quote(label)}, {_DOT_STYLE[d['kind']]}];")
