@@ -32,8 +32,21 @@ Exact improvements over the paper's search:
 * incumbents from cheap orders before the search: the plan's own order (and
   any order the caller hints, such as the rest of the previous Γ), kept when
   valid;
+* a tighter bound than ``P(A)`` alone, still exact: ``P(A ∩ G)`` is a
+  product of start successes and per-fact chain factors, so what the rest of
+  an order can contribute is bounded fact by fact.  A literal the rest must
+  make true (a goal, or a condition of a happening the rest must contain)
+  whose probability is 0 now and cannot drift up needs an effect of an unused
+  node (a *landmark*): its factor is at most the best such effect, and when
+  those nodes all belong to one action, that action's start success (unless
+  it is open) and conditions are needed too, recursively.  Any other goal
+  literal gives at most the best of drifting on its own and an effect (times
+  the start's success when no other factor counts it).  Each fact and each
+  start is counted once, so the product bounds every completion;
 * children are expanded in decreasing ``P(A)``, so the first dive is the
-  greedy order by ``P(A)`` and good incumbents come early;
+  greedy order by ``P(A)`` and good incumbents come early; the STN is
+  checked when a child is entered, so children cut by the bound cost no
+  STN work;
 * a solution found among the children raises the bound before their siblings
   are expanded;
 * transposition detection: two prefixes with the same set of used nodes, the
@@ -51,7 +64,8 @@ Exact improvements over the paper's search:
   than when it was explored cannot improve the incumbent (its values scale
   with the prefix's ``P(A)``), so it is skipped;
 * an optional budget (seconds or expanded nodes): the best order found so far
-  is returned with ``optimal=False``.
+  is returned with ``optimal=False`` and ``p_bound``, the largest bound of the
+  subtrees left unexplored, so that the gap to the optimum is known.
 
 Examples
 --------
@@ -148,6 +162,10 @@ class SearchResult:
         Whether Γ is proven optimal (the search finished within its budget).
         With nothing found and ``optimal`` true, no valid order has a positive value.
     stats : SearchStats
+    p_bound : float or None
+        An upper bound on the optimal ``P(A ∩ G)``: ``p_success`` when proven
+        optimal, otherwise the largest bound of the subtrees the budget left
+        unexplored (None when not computed, e.g. by the exhaustive search).
     """
 
     order: tuple[Happening, ...]
@@ -156,6 +174,12 @@ class SearchResult:
     p_actions: float
     optimal: bool
     stats: SearchStats = field(default_factory=SearchStats)
+    p_bound: float | None = None
+
+    @property
+    def gap(self) -> float:
+        """``p_bound - p_success``: how much better than Γ the optimum may be (0 when proven)."""
+        return 0.0 if self.p_bound is None else max(0.0, self.p_bound - self.p_success)
 
     @property
     def found(self) -> bool:
@@ -166,7 +190,7 @@ class SearchResult:
         """The JSON form printed by ``olisipo search --json``."""
         return {"order": [str(h) for h in self.order], "nodes": list(self.nodes),
                 "p_success": self.p_success, "p_actions": self.p_actions, "optimal": self.optimal,
-                "found": self.found, "stats": self.stats.to_json()}
+                "found": self.found, "p_bound": self.p_bound, "stats": self.stats.to_json()}
 
 
 class _Budget(Exception):
@@ -235,6 +259,9 @@ class PGen:
         self._goal_pos, self._goal_neg = gp, gn
         self._inv_cache: dict[int, tuple[int, int]] = {0: (0, 0)}
         self._couple = self._coupling()
+        self._goal_terms = self._goal_bound_terms()
+        self._appear = {f: model.appear(f) for f in problem.facts}.__getitem__
+        self._disappear = {f: model.disappear(f) for f in problem.facts}.__getitem__
 
     # -- precomputation -----------------------------------------------------------------------
 
@@ -261,6 +288,44 @@ class PGen:
             got = (p, n)
             self._inv_cache[open_mask] = got
         return got
+
+    def _goal_bound_terms(self) -> tuple:
+        """Static data of the goal bound (see :meth:`search`, ``goal_bound``).
+
+        Returns ``(goals, achievers, actions)``: ``goals`` lists ``(fact, value,
+        appear, disappear, shared)`` per goal literal, ``shared`` telling whether
+        an action touching it touches another goal fact; ``achievers[fact]`` lists
+        ``(node index, P(fact = T) after the node's effect, action)`` for every
+        node with an effect on ``fact``; ``actions[name]`` is ``(success, bit,
+        start conditions, over-all conditions, end conditions)`` with conditions
+        as ``(fact, value)`` pairs.
+        """
+        problem, model = self.problem, self.model
+        by_fact: dict[str, list[bool]] = {}
+        for lit in problem.goal:
+            by_fact.setdefault(lit.fact, []).append(lit.positive)
+        achievers: dict[str, list[tuple[int, float, str]]] = {}
+        touching: dict[str, set[str]] = {}
+        for k, h in enumerate(self._haps):
+            for lit in problem.effects(h):
+                e = model.effect(h.action, lit.fact)
+                achievers.setdefault(lit.fact, []).append((k, e if lit.positive else 1.0 - e, h.action))
+                if lit.fact in by_fact:
+                    touching.setdefault(h.action, set()).add(lit.fact)
+        shared_actions = {a for a, fs in touching.items() if len(fs) > 1}
+        goals = []
+        for fact, vals in by_fact.items():
+            if len(set(vals)) != 1:
+                continue  # f and not f: the evaluator gives 0; P(A) bounds it anyway
+            shared = any(a in shared_actions for _, _, a in achievers.get(fact, ()))
+            goals.append((fact, vals[0], model.appear(fact), model.disappear(fact), shared))
+        actions = {}
+        for name in self._act_bit:
+            act = problem.actions[name]
+            pairs = lambda lits: tuple((lit.fact, lit.positive) for lit in lits)  # noqa: E731
+            actions[name] = (model.success(name), self._act_bit[name], pairs(act.start_conditions),
+                             pairs(act.overall_conditions), pairs(act.end_conditions))
+        return (tuple(goals), {f: tuple(a) for f, a in achievers.items()}, actions)
 
     def _coupling(self) -> tuple[int, ...]:
         """For each node, the nodes whose relative schedule with it may depend on a prefix's order.
@@ -306,7 +371,8 @@ class PGen:
 
     def search(self, state: Iterable[str] | None = None, executing: Iterable[str] = (), *,
                budget: float | None = None, max_nodes: int | None = None,
-               hints: Iterable[Sequence[int]] | None = None, transpositions: bool = True) -> SearchResult:
+               hints: Iterable[Sequence[int]] | None = None, transpositions: bool = True,
+               goal_bound: bool = True) -> SearchResult:
         """Return the best order of Π^f's happenings from ``state`` with ``executing`` open.
 
         Parameters
@@ -324,6 +390,9 @@ class PGen:
             default is the plan's own order, ``graph.nodes()``.
         transpositions : bool
             Whether to detect transpositions (exact; off only to measure them).
+        goal_bound : bool
+            Whether to prune with the goal bound on top of ``P(A)`` (exact; off
+            only to measure it, or to run the paper's bound alone).
 
         Returns
         -------
@@ -348,6 +417,7 @@ class PGen:
         ev_push, ev_pop, ev_key, ev_succ = ev.push, ev.pop, ev.key, ev.p_success
         stn_push, stn_pop = stn.push, stn.pop
         full = (1 << n_nodes) - 1
+        use_goal_bound = bool(goal_bound)
         deadline = None if budget is None else t0 + float(budget)
         node_cap = None if max_nodes is None else int(max_nodes)
 
@@ -356,6 +426,7 @@ class PGen:
         best_nodes: tuple[int, ...] | None = None
         prefix: list[int] = []
         table: dict[tuple, float] = {}
+        frontier: list[float] = []   # bounds of the subtrees a spent budget left unexplored
         expanded = pruned_bound = pruned_temporal = pruned_inapplicable = solutions = trans = 0
 
         def step(k: int, s: int, o: int) -> tuple[int, int] | None:
@@ -418,6 +489,105 @@ class PGen:
                 stn_pop()
             prefix.clear()
 
+        goal_terms, achievers_of, action_info = self._goal_terms
+        p_fact = ev.p_fact
+        appear_of, disappear_of = self._appear, self._disappear
+        kind_of = self._kind
+
+        def drifted(qv: float, toward: float, away: float, k: int) -> float:
+            """The largest P(f = v) the chain reaches on its own within k layers (1 if it oscillates)."""
+            s_ = toward + away
+            lam = 1.0 - s_
+            if lam < 0.0:
+                return 1.0
+            if s_ == 0.0 or k == 0:
+                return qv
+            piv = toward / s_
+            return max(qv, piv + lam ** k * (qv - piv))
+
+        def goal_factor(used: int, o: int, remaining: int) -> float:
+            """An upper bound on what the rest of any order can multiply ``P(A)`` by.
+
+            Landmarks first: a literal ``f = v`` the rest must make true (a goal, or a
+            condition of a happening the rest must contain) while ``P(f = v)`` is 0 now
+            and cannot drift up on its own needs an effect of an unused node, so its
+            chain gives at most the best such effect; when every such node belongs to
+            one action, that action is needed too: its start's success (unless it is
+            open) and its conditions, recursively.  Other goal literals give at most
+            the best of drifting on their own and an effect (times the start's success
+            when that action is counted nowhere else).  Facts and starts are separate
+            factors of ``P(A ∩ G)``, each counted once, so the product is a bound.
+            """
+            out = 1.0
+            seen: set[str] = set()
+            counted: set[str] = set()
+            loose = []
+            stack = [(f, v, True) for f, v, _, _, _ in goal_terms]
+            while stack:
+                f, v, is_goal = stack.pop()
+                if f in seen:
+                    continue
+                q = p_fact(f)
+                qv = q if v else 1.0 - q
+                toward = appear_of(f) if v else disappear_of(f)
+                if qv > 0.0 or toward > 0.0:
+                    if is_goal:
+                        loose.append((f, v, qv))
+                    continue
+                seen.add(f)
+                best = 0.0
+                acts = set()
+                for k, pt, a in achievers_of.get(f, ()):
+                    if used >> k & 1:
+                        continue
+                    pv = pt if v else 1.0 - pt
+                    if pv > 0.0:
+                        acts.add(a)
+                        if pv > best:
+                            best = pv
+                if best == 0.0:
+                    return 0.0  # f = v can never hold when the rest needs it
+                out *= best
+                if len(acts) == 1:
+                    (a,) = acts
+                    succ, abit, sc, oc, ec = action_info[a]
+                    kinds = {kind_of[k] for k, pt, b in achievers_of[f] if b == a and not used >> k & 1}
+                    if kinds == {_END}:
+                        stack.extend((g, w, False) for g, w in ec)
+                    if not (_END in kinds and o & abit):   # a start of a is needed, whichever node acts
+                        if a not in counted:
+                            counted.add(a)
+                            out *= succ
+                        stack.extend((g, w, False) for g, w in sc)
+                        stack.extend((g, w, False) for g, w in oc)
+            for f, v, qv in loose:
+                if f in seen:
+                    continue
+                seen.add(f)
+                a_f, d_f = appear_of(f), disappear_of(f)
+                toward, away = (a_f, d_f) if v else (d_f, a_f)
+                best = drifted(qv, toward, away, remaining)
+                if best < 1.0:
+                    # a start's success joins the bound of f only if that action touches no other
+                    # goal fact and no landmark counted it already
+                    own = not shared_goal[f]
+                    for k, pt, a in achievers_of.get(f, ()):
+                        if used >> k & 1:
+                            continue
+                        pv = drifted(pt if v else 1.0 - pt, toward, away, max(remaining - 1, 0))
+                        if own and a not in counted:
+                            succ, abit, _, _, _ = action_info[a]
+                            if not (kind_of[k] == _END and o & abit):
+                                pv *= succ
+                        if pv > best:
+                            best = pv
+                out *= best
+                if out == 0.0:
+                    break
+            return out
+
+        shared_goal = {f: sh for f, _, _, _, sh in goal_terms}
+
         def eligible(used: int) -> bool:
             """Whether the rest's temporal feasibility is independent of the prefix's order."""
             u = used
@@ -431,9 +601,10 @@ class PGen:
         def dfs(s: int, o: int, used: int, is_solution: bool) -> None:
             nonlocal expanded, pruned_bound, pruned_temporal, pruned_inapplicable, trans
             expanded += 1
-            if deadline is not None and time.perf_counter() > deadline:
-                raise _Budget
-            if node_cap is not None and expanded > node_cap:
+            if (deadline is not None and time.perf_counter() > deadline) or (
+                    node_cap is not None and expanded > node_cap):
+                if not prefix:   # the root itself is unexplored (deeper, the parent records the bound)
+                    frontier.append(ev.p_actions)
                 raise _Budget
             children = []
             applicable = False
@@ -444,10 +615,8 @@ class PGen:
                 if nxt is None:
                     continue
                 applicable = True
-                nid = node_ids[k]
-                if not stn_push(nid):
-                    pruned_temporal += 1
-                    continue
+                # The STN is checked when a child is descended into (or recorded as a
+                # solution), so that children cut by the bound cost no STN push.
                 p = ev_push(haps[k])
                 if p <= best_p:
                     pruned_bound += 1
@@ -455,30 +624,43 @@ class PGen:
                     ns, no = nxt
                     sol = ns & gpos == gpos and not ns & gneg and not no
                     if sol:
-                        prefix.append(k)
-                        solution(p)
-                        prefix.pop()
-                    children.append((-p, k, ns, no, sol))
+                        if stn_push(node_ids[k]):
+                            prefix.append(k)
+                            solution(p)
+                            prefix.pop()
+                            stn_pop()
+                        else:
+                            pruned_temporal += 1
+                            ev_pop()
+                            continue
+                    nused = used | (1 << k)
+                    bound = p * goal_factor(nused, no, n_nodes - nused.bit_count()) if use_goal_bound else p
+                    if bound <= best_p:
+                        pruned_bound += 1
+                    else:
+                        children.append((-p, k, ns, no, sol, bound))
                 ev_pop()
-                stn_pop()
             if not applicable:
                 if not is_solution:
                     pruned_inapplicable += 1
                 return
             children.sort()
-            for negp, k, ns, no, sol in children:
+            for i, (negp, k, ns, no, sol, bound) in enumerate(children):
                 p = -negp
-                if p <= best_p:
+                if bound <= best_p:
                     pruned_bound += 1
                     continue
                 nused = used | (1 << k)
                 if nused == full:
                     continue  # nothing left to append; the solution (if any) was recorded above
-                stn_push(node_ids[k])
+                if not stn_push(node_ids[k]):
+                    pruned_temporal += 1
+                    continue
                 ev_push(haps[k])
                 prefix.append(k)
                 key = None
-                if transpositions and eligible(nused):
+                # small subtrees are cheaper to search again than to key
+                if transpositions and n_nodes - nused.bit_count() >= 3 and eligible(nused):
                     key = (nused, ns, no, ev_key())
                     seen = table.get(key)
                     if seen is not None and p <= seen:
@@ -487,7 +669,13 @@ class PGen:
                         ev_pop()
                         stn_pop()
                         continue
-                dfs(ns, no, nused, sol)
+                try:
+                    dfs(ns, no, nused, sol)
+                except _Budget:
+                    # what is left unexplored at this level bounds the optimum (anytime gap)
+                    for c in children[i:]:
+                        frontier.append(c[5])
+                    raise
                 if key is not None:
                     seen = table.get(key)
                     if seen is None or p > seen:
@@ -503,10 +691,11 @@ class PGen:
             optimal = False
         stats = SearchStats(expanded, pruned_bound, pruned_temporal, pruned_inapplicable, solutions, trans,
                             time.perf_counter() - t0)
+        p_bound = best_p if optimal else max([best_p, *frontier])
         if best_nodes is None:
-            return SearchResult((), (), 0.0, 0.0, optimal, stats)
+            return SearchResult((), (), 0.0, 0.0, optimal, stats, p_bound)
         return SearchResult(tuple(haps[k] for k in best_nodes), tuple(node_ids[k] for k in best_nodes),
-                            best_p, best_pa, optimal, stats)
+                            best_p, best_pa, optimal, stats, p_bound)
 
 
 def pgen(problem: GroundProblem, model: ProbabilityModel, graph: PlanGraph,

@@ -124,7 +124,7 @@ def test_nothing_found(sf3):
     graph = relax(build_plan_graph(sf3, parse_plan_text(SF3_PLAN, sf3)))
     r = pgen(sf3, model, graph, {"(machine_is_working m1)", "(machine_is_working m2)"})   # m3 broke
     assert not r.found and r.order == () and r.nodes == () and r.p_success == 0.0 and r.optimal
-    assert r.stats.pruned_inapplicable > 0
+    assert r.stats.pruned_inapplicable + r.stats.pruned_bound > 0
     assert r.to_json()["found"] is False
 
 
