@@ -204,3 +204,42 @@ def test_original_delivery_domain_fails_clearly(capsys):
     assert code == 2
     assert err.startswith(f"{orig}:14:1: PDDL syntax error in the domain")
     assert "(:predicates ...) before (:functions ...)" in err
+
+
+# -- olisipo plan --from-state: replanning from an observed state ----------------------------------------
+
+
+def test_plan_from_state(capsys, tmp_path):
+    state = tmp_path / "state.txt"
+    state.write_text("; the robot moved to m2 after maintaining m1\n(robot_at m2) (machine_is_working m2)\n"
+                     "(machine_is_working m3) (machine_is_maintained m1)\n")
+    code, out, _ = run(capsys, "plan", "af3", "--from-state", str(state), "--json")
+    assert code == 0
+    actions = [s["action"] for s in json.loads(out)]
+    assert "(maintain_machine m1)" not in actions and "(maintain_machine m2)" in actions
+
+
+def test_plan_from_a_hopeless_state(capsys, tmp_path):
+    state = tmp_path / "state.txt"
+    state.write_text("(robot_at m1)\n")
+    code, out, _ = run(capsys, "plan", "af3", "--from-state", str(state))
+    assert code == 1 and out.strip() == "no plan found for af3"
+
+
+@pytest.mark.parametrize("text, message, line, col", [
+    ("(robot_at m2)\n(robot_at m9)\n", "unknown fact (robot_at m9)", 2, 1),
+    ("(robot_at m2) robot_at m3\n", "expected facts such as (pred a1 a2), found 'robot_at m3'", 1, 15),
+])
+def test_plan_from_a_bad_state_file(capsys, tmp_path, text, message, line, col):
+    state = tmp_path / "state.txt"
+    state.write_text(text)
+    code, _, err = run(capsys, "plan", "af3", "--from-state", str(state))
+    assert code == 2 and err.strip() == f"{state}:{line}:{col}: " + err.strip().split(": ", 1)[1]
+    assert message in err
+
+
+def test_plan_file_cannot_replan(capsys, tmp_path):
+    state = tmp_path / "state.txt"
+    state.write_text("(robot_at m2)\n")
+    code, _, err = run(capsys, "plan", "af3", "--from-state", str(state), "--plan", str(tmp_path / "x.plan"))
+    assert code == 2 and "cannot replan from an observed state" in err

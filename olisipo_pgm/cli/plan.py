@@ -18,8 +18,39 @@ def register(sub: argparse._SubParsersAction) -> None:
                     " problem and printed.")
     add_problem_args(p)
     add_plan_args(p)
+    p.add_argument("--from-state", metavar="FILE",
+                   help="plan from this state instead of :init: a file of the true facts, e.g."
+                        " '(robot_at m2) (machine_is_working m2)' ('-': standard input)")
     add_json_arg(p)
     p.set_defaults(func=run)
+
+
+def read_state(path: str, problem) -> frozenset[str]:
+    """Read the true facts of a state from a file (``-``: standard input); ``;`` starts a comment."""
+    import re
+    import sys
+    from pathlib import Path
+
+    from ..errors import InputError
+
+    try:
+        text = sys.stdin.read() if path == "-" else Path(path).read_text()
+    except OSError as exc:
+        raise InputError(f"cannot read the state file: {exc.strerror}", path) from None
+    facts = []
+    for n, line in enumerate(text.splitlines(), 1):
+        code = line.split(";", 1)[0]
+        rest = re.sub(r"\([^()]*\)", " ", code)
+        if rest.strip():
+            raise InputError(f"expected facts such as (pred a1 a2), found {rest.strip()!r}", path, n,
+                             code.find(rest.strip()[0]) + 1)
+        for m in re.finditer(r"\([^()]*\)", code):
+            try:
+                facts.append(problem.fact(m.group(0)))
+            except ValueError as exc:
+                raise InputError(f"{exc}: expected a fact of problem {problem.name}", path, n,
+                                 m.start() + 1) from None
+    return frozenset(facts)
 
 
 def format_plan(plan, problem) -> str:
@@ -35,8 +66,13 @@ def format_plan(plan, problem) -> str:
 
 
 def run(args: argparse.Namespace) -> int:
+    from .common import planner_from_args
+
     spec, problem = load_problem_from_args(args)
-    plan = plan_from_args(args, spec, problem)
+    if args.from_state is not None:
+        plan = planner_from_args(args, spec).plan(problem, read_state(args.from_state, problem))
+    else:
+        plan = plan_from_args(args, spec, problem)
     if plan is None:
         if args.json:
             emit_json(None)
