@@ -78,7 +78,8 @@ from .model import ProbabilityModel
 from .pddl import GroundProblem, Happening, HappeningKind
 
 __all__ = ["PlanDBN", "Pruning", "build_dbn", "build_pruned_dbn", "prune", "prune_barren",
-           "prune_conditions", "prune_effects", "RULES", "to_dot", "draw_dbn", "fact_node",
+           "prune_conditions", "prune_effects", "RULES", "to_dot", "draw_dbn", "draw_matplotlib",
+           "layered_positions", "import_pgmpy", "fact_node",
            "happening_node", "overall_node", "goal_node"]
 
 FACT, HAPPENING, OVERALL, GOAL = "fact", "happening", "overall", "goal"
