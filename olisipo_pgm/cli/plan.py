@@ -40,10 +40,11 @@ def read_state(path: str, problem) -> frozenset[str]:
     facts = []
     for n, line in enumerate(text.splitlines(), 1):
         code = line.split(";", 1)[0]
-        rest = re.sub(r"\([^()]*\)", " ", code)
+        # blank out the facts (same length, so columns stay right) and complain about what is left
+        rest = re.sub(r"\([^()]*\)", lambda m: " " * len(m.group(0)), code)
         if rest.strip():
-            raise InputError(f"expected facts such as (pred a1 a2), found {rest.strip()!r}", path, n,
-                             code.find(rest.strip()[0]) + 1)
+            raise InputError(f"expected facts such as (pred a1 a2), found {' '.join(rest.split())!r}",
+                             path, n, len(rest) - len(rest.lstrip()) + 1)
         for m in re.finditer(r"\([^()]*\)", code):
             try:
                 facts.append(problem.fact(m.group(0)))
