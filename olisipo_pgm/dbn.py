@@ -79,7 +79,7 @@ from .pddl import GroundProblem, Happening, HappeningKind
 
 __all__ = ["PlanDBN", "Pruning", "build_dbn", "build_pruned_dbn", "prune", "prune_barren",
            "prune_conditions", "prune_effects", "RULES", "to_dot", "draw_dbn", "draw_matplotlib",
-           "layered_positions", "import_pgmpy", "fact_node",
+           "layered_positions", "import_pgmpy", "resolve_belief", "check_executing", "fact_node",
            "happening_node", "overall_node", "goal_node"]
 
 FACT, HAPPENING, OVERALL, GOAL = "fact", "happening", "overall", "goal"
@@ -224,6 +224,55 @@ class Pruning:
 # ------------------------------------------------------------------------------------------------
 
 
+def resolve_belief(problem: GroundProblem, model: ProbabilityModel,
+                   belief: Mapping[str, float] | None = None) -> dict[str, float]:
+    """Return the layer-0 belief of every fact.
+
+    ``None`` means the model's belief for a plan made from ``:init``; a mapping
+    overrides it fact by fact (a fact it does not name keeps the model's belief).
+
+    Raises
+    ------
+    ValueError
+        If the mapping names a fact the problem lacks or a value outside [0, 1].
+
+    >>> from olisipo_pgm.data import bundled
+    >>> from olisipo_pgm.pddl import load_problem
+    >>> p = load_problem(*bundled("sf3").pddl_paths())
+    >>> from olisipo_pgm.model import ProbabilityModel
+    >>> resolve_belief(p, ProbabilityModel.default(p), {"(machine_is_working m1)": 0.5})["(machine_is_working m1)"]
+    0.5
+    """
+    out = model.initial_belief(problem.facts)
+    if belief is not None:
+        for f, v in belief.items():
+            if f not in problem.fact_index:
+                raise ValueError(f"belief names unknown fact {f}")
+            v = float(v)
+            if not 0.0 <= v <= 1.0:
+                raise ValueError(f"belief of {f} must be in [0, 1], found {v}")
+            out[f] = v
+    return out
+
+
+def check_executing(problem: GroundProblem, executing: Iterable[str]) -> tuple[str, ...]:
+    """Return the actions executing at layer 0, sorted and checked.
+
+    Raises
+    ------
+    ValueError
+        On an unknown or an instantaneous action.
+    """
+    out = []
+    for a in executing:
+        if a not in problem.actions:
+            raise ValueError(f"unknown executing action {a}")
+        if not problem.actions[a].durative:
+            raise ValueError(f"executing action {a} is instantaneous")
+        out.append(a)
+    return tuple(sorted(set(out)))
+
+
 def _table(n_parents: int, p_true) -> np.ndarray:
     """A binary CPD from ``p_true(parent_values) -> P(node = 1)``."""
     t = np.empty((2,) * (n_parents + 1))
@@ -244,9 +293,7 @@ def _root(p: float) -> np.ndarray:
 
 def _open_intervals(problem: GroundProblem, order: Sequence[Happening], executing: Iterable[str]):
     """Return (start layer by position of each end, interval (k, last layer, action) of each open span)."""
-    from .evaluator import _check_executing
-
-    open_since = {a: 0 for a in _check_executing(problem, executing)}
+    open_since = {a: 0 for a in check_executing(problem, executing)}
     start_layer: dict[int, int | None] = {}
     spans: list[tuple[int, int, str]] = []
     for i, h in enumerate(order, 1):
@@ -269,15 +316,13 @@ def _open_intervals(problem: GroundProblem, order: Sequence[Happening], executin
 
 class _Builder:
     def __init__(self, problem, model, order, belief, executing, overall):
-        from .evaluator import _check_executing, resolve_belief
-
         if overall not in ("chain", "direct"):
             raise ValueError(f"overall must be 'chain' or 'direct', found {overall!r}")
         self.problem = problem
         self.model = model
         self.order = tuple(problem.happening(h) for h in order)
         self.belief = resolve_belief(problem, model, belief)
-        self.executing = _check_executing(problem, executing)
+        self.executing = check_executing(problem, executing)
         self.overall = overall
         self.n = len(self.order)
         self.start_layer, self.spans = _open_intervals(problem, self.order, self.executing)

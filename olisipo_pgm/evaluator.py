@@ -58,6 +58,8 @@ from __future__ import annotations
 from collections.abc import Hashable, Iterable, Mapping, Sequence
 from dataclasses import dataclass
 
+from .dbn import check_executing as _check_executing
+from .dbn import resolve_belief
 from .model import ProbabilityModel
 from .pddl import GroundProblem, Happening, HappeningKind, Literal
 
@@ -74,47 +76,6 @@ class Evaluation:
 
     p_actions: float
     p_success: float
-
-
-def resolve_belief(problem: GroundProblem, model: ProbabilityModel,
-                   belief: Mapping[str, float] | None = None) -> dict[str, float]:
-    """Return the layer-0 belief of every fact.
-
-    ``None`` means the model's belief for a plan made from ``:init``; a mapping
-    overrides it fact by fact (a fact it does not name keeps the model's belief).
-
-    Raises
-    ------
-    ValueError
-        If the mapping names a fact the problem lacks or a value outside [0, 1].
-
-    >>> from olisipo_pgm.data import bundled
-    >>> from olisipo_pgm.pddl import load_problem
-    >>> p = load_problem(*bundled("sf3").pddl_paths())
-    >>> resolve_belief(p, ProbabilityModel.default(p), {"(machine_is_working m1)": 0.5})["(machine_is_working m1)"]
-    0.5
-    """
-    out = model.initial_belief(problem.facts)
-    if belief is not None:
-        for f, v in belief.items():
-            if f not in problem.fact_index:
-                raise ValueError(f"belief names unknown fact {f}")
-            v = float(v)
-            if not 0.0 <= v <= 1.0:
-                raise ValueError(f"belief of {f} must be in [0, 1], found {v}")
-            out[f] = v
-    return out
-
-
-def _check_executing(problem: GroundProblem, executing: Iterable[str]) -> tuple[str, ...]:
-    out = []
-    for a in executing:
-        if a not in problem.actions:
-            raise ValueError(f"unknown executing action {a}")
-        if not problem.actions[a].durative:
-            raise ValueError(f"executing action {a} is instantaneous")
-        out.append(a)
-    return tuple(sorted(set(out)))
 
 
 @dataclass(frozen=True, slots=True)
