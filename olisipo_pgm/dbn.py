@@ -149,6 +149,7 @@ class PlanDBN:
     goal: str
     overall: str = "chain"
     requires: Mapping[str, Mapping[str, int | None]] = field(default_factory=dict)
+    # A one-element cache for the pgmpy model: the dataclass is frozen, the list is not.
     _network: list = field(default_factory=list, repr=False)
 
     @property
