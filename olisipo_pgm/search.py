@@ -259,6 +259,7 @@ class PGen:
         self._goal_pos, self._goal_neg = gp, gn
         self._inv_cache: dict[int, tuple[int, int]] = {0: (0, 0)}
         self._couple = self._coupling()
+        self._stn = IncrementalSTN(graph)
         self._goal_terms = self._goal_bound_terms()
         self._appear = {f: model.appear(f) for f in problem.facts}.__getitem__
         self._disappear = {f: model.disappear(f) for f in problem.facts}.__getitem__
@@ -292,7 +293,7 @@ class PGen:
     def _goal_bound_terms(self) -> tuple:
         """Static data of the goal bound (see :meth:`search`, ``goal_bound``).
 
-        Returns ``(goals, achievers, actions)``: ``goals`` lists ``(fact, value,
+        Returns ``(goals, achievers, actions, loose)``: ``goals`` lists ``(fact, value,
         appear, disappear, shared)`` per goal literal, ``shared`` telling whether
         an action touching it touches another goal fact; ``achievers[fact]`` lists
         ``(node index, P(fact = T) after the node's effect, action)`` for every
@@ -325,7 +326,24 @@ class PGen:
             pairs = lambda lits: tuple((lit.fact, lit.positive) for lit in lits)  # noqa: E731
             actions[name] = (model.success(name), self._act_bit[name], pairs(act.start_conditions),
                              pairs(act.overall_conditions), pairs(act.end_conditions))
-        return (tuple(goals), {f: tuple(a) for f, a in achievers.items()}, actions)
+        # per goal literal, with each achiever's best value after drifting for k more layers
+        n = len(self._haps)
+        loose = []
+        for fact, v, a_f, d_f, shared in goals:
+            toward, away = (a_f, d_f) if v else (d_f, a_f)
+            s_ = toward + away
+            lam = 1.0 - s_
+            piv = toward / s_ if s_ > 0.0 else None
+            achs = []
+            for k, pt, act in achievers.get(fact, ()):
+                pv = pt if v else 1.0 - pt
+                table = tuple(pv if piv is None or lam < 0.0 else max(pv, piv + lam ** j * (pv - piv))
+                              for j in range(n + 1))
+                achs.append((k, table, model.success(act), self._act_bit[act], self._kind[k] == _END, act))
+            loose.append((fact, v, toward, lam, piv, not shared, tuple(achs)))
+        return (tuple(goals), {f: tuple(a) for f, a in achievers.items()},
+                {name: (info[0], info[1], *(tuple(x) for x in info[2:])) for name, info in actions.items()},
+                tuple(loose))
 
     def _coupling(self) -> tuple[int, ...]:
         """For each node, the nodes whose relative schedule with it may depend on a prefix's order.
@@ -405,7 +423,7 @@ class PGen:
         s0, o0 = self._start_masks(state_set, ex)
         ev = IncrementalEvaluator(problem, self.model, belief=belief_from_state(state_set, problem.facts),
                                   executing=ex)
-        stn = IncrementalSTN(self.graph)
+        stn = self._stn   # built once per graph; every search leaves it empty
 
         n_nodes = len(self._node_ids)
         node_ids, haps = self._node_ids, self._haps
@@ -489,21 +507,10 @@ class PGen:
                 stn_pop()
             prefix.clear()
 
-        goal_terms, achievers_of, action_info = self._goal_terms
+        goal_terms, achievers_of, action_info, loose_terms = self._goal_terms
         p_fact = ev.p_fact
         appear_of, disappear_of = self._appear, self._disappear
         kind_of = self._kind
-
-        def drifted(qv: float, toward: float, away: float, k: int) -> float:
-            """The largest P(f = v) the chain reaches on its own within k layers (1 if it oscillates)."""
-            s_ = toward + away
-            lam = 1.0 - s_
-            if lam < 0.0:
-                return 1.0
-            if s_ == 0.0 or k == 0:
-                return qv
-            piv = toward / s_
-            return max(qv, piv + lam ** k * (qv - piv))
 
         def goal_factor(used: int, o: int, remaining: int) -> float:
             """An upper bound on what the rest of any order can multiply ``P(A)`` by.
@@ -521,18 +528,19 @@ class PGen:
             out = 1.0
             seen: set[str] = set()
             counted: set[str] = set()
-            loose = []
-            stack = [(f, v, True) for f, v, _, _, _ in goal_terms]
+            stack = None
+            for f, v, toward, lam, piv, own, achs in loose_terms:
+                q = p_fact(f)
+                if (q if v else 1.0 - q) == 0.0 and toward == 0.0:
+                    if stack is None:
+                        stack = []
+                    stack.append((f, v))
             while stack:
-                f, v, is_goal = stack.pop()
+                f, v = stack.pop()
                 if f in seen:
                     continue
                 q = p_fact(f)
-                qv = q if v else 1.0 - q
-                toward = appear_of(f) if v else disappear_of(f)
-                if qv > 0.0 or toward > 0.0:
-                    if is_goal:
-                        loose.append((f, v, qv))
+                if (q if v else 1.0 - q) > 0.0 or (appear_of(f) if v else disappear_of(f)) > 0.0:
                     continue
                 seen.add(f)
                 best = 0.0
@@ -553,40 +561,41 @@ class PGen:
                     succ, abit, sc, oc, ec = action_info[a]
                     kinds = {kind_of[k] for k, pt, b in achievers_of[f] if b == a and not used >> k & 1}
                     if kinds == {_END}:
-                        stack.extend((g, w, False) for g, w in ec)
+                        stack.extend(ec)
                     if not (_END in kinds and o & abit):   # a start of a is needed, whichever node acts
                         if a not in counted:
                             counted.add(a)
                             out *= succ
-                        stack.extend((g, w, False) for g, w in sc)
-                        stack.extend((g, w, False) for g, w in oc)
-            for f, v, qv in loose:
+                        stack.extend(sc)
+                        stack.extend(oc)
+            for f, v, toward, lam, piv, own, achs in loose_terms:
                 if f in seen:
                     continue
-                seen.add(f)
-                a_f, d_f = appear_of(f), disappear_of(f)
-                toward, away = (a_f, d_f) if v else (d_f, a_f)
-                best = drifted(qv, toward, away, remaining)
+                if lam < 0.0:
+                    continue  # an oscillating chain: no bound below 1 from it
+                q = p_fact(f)
+                qv = q if v else 1.0 - q
+                best = qv
+                if piv is not None and remaining:
+                    drift = piv + lam ** remaining * (qv - piv)
+                    if drift > best:
+                        best = drift
                 if best < 1.0:
-                    # a start's success joins the bound of f only if that action touches no other
-                    # goal fact and no landmark counted it already
-                    own = not shared_goal[f]
-                    for k, pt, a in achievers_of.get(f, ()):
+                    last = remaining - 1 if remaining > 0 else 0
+                    for k, table, succ, abit, is_end, a in achs:
                         if used >> k & 1:
                             continue
-                        pv = drifted(pt if v else 1.0 - pt, toward, away, max(remaining - 1, 0))
-                        if own and a not in counted:
-                            succ, abit, _, _, _ = action_info[a]
-                            if not (kind_of[k] == _END and o & abit):
-                                pv *= succ
-                        if pv > best:
-                            best = pv
+                        e = table[last]
+                        # the start's success joins the bound of f only if that action touches no
+                        # other goal fact and no landmark counted it already
+                        if own and not (is_end and o & abit) and a not in counted:
+                            e *= succ
+                        if e > best:
+                            best = e
                 out *= best
                 if out == 0.0:
                     break
             return out
-
-        shared_goal = {f: sh for f, _, _, _, sh in goal_terms}
 
         def eligible(used: int) -> bool:
             """Whether the rest's temporal feasibility is independent of the prefix's order."""
@@ -689,6 +698,9 @@ class PGen:
             dfs(s0, o0, 0, s0 & gpos == gpos and not s0 & gneg and not o0)
         except _Budget:
             optimal = False
+        finally:
+            while len(stn):
+                stn.pop()
         stats = SearchStats(expanded, pruned_bound, pruned_temporal, pruned_inapplicable, solutions, trans,
                             time.perf_counter() - t0)
         p_bound = best_p if optimal else max([best_p, *frontier])

@@ -233,6 +233,8 @@ def test_budgeted_answers_are_valid(case, nodes):
     if got.found:
         assert_valid(got, problem, model, graph, state, executing)
         assert got.p_success <= best.p_success * (1 + 1e-9)
+    # the anytime bound is a bound on the optimum
+    assert got.p_bound >= best.p_success * (1 - 1e-9)
     if got.optimal:
         assert math.isclose(got.p_success, best.p_success, rel_tol=1e-9, abs_tol=1e-300)
 
