@@ -54,7 +54,7 @@ from pathlib import Path
 from typing import Protocol, runtime_checkable
 
 from .errors import PlanError, PlannerError
-from .pddl import GroundProblem, Happening, HappeningKind, canonical_fact
+from .pddl import GroundProblem, Happening, canonical_fact
 
 __all__ = [
     "PlanStep",
