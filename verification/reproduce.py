@@ -69,6 +69,51 @@ def benchmark(trials: int, workers: int, seed: int) -> dict:
             "timing": r.timing.to_json()}
 
 
+def analyse(names: list[str], trials: int, seed: int) -> None:
+    """Replay trials with traces and print why they fail: which absorbing state, and how long the
+    robot stays at its first machine (for the factory domains; see ANALYSIS.md)."""
+    import numpy as np
+
+    from olisipo_pgm import experiment as E
+
+    for name in names:
+        problem, model, planner = E._load(bundled_config(name))
+        machines = sorted({f.split()[1].rstrip(")") for f in problem.facts if "machine_is_working" in f})
+        for d in ("olisipo", "esterel"):
+            causes, dead = Counter(), Counter()
+            before_move, first_repeats, moves, abandoned = [], [], [], Counter()
+            for k in range(trials):
+                worlds = []
+                o = E.run_trial(problem, model, lambda: E.make_dispatcher(d, problem, model, planner),
+                                E.trial_seed(seed, name, k), world_out=worlds, keep_trace=True)
+                w = worlds[0]
+                for e in w.trace:
+                    if e.happening is None:
+                        abandoned.update("go_to" if "go_to" in a else "maintain" for a in e.abandoned)
+                tr = [e for e in w.trace if e.happening is not None]
+                starts = [e.happening.action for e in tr if e.happening.is_start]
+                mv = [i for i, a in enumerate(starts) if "go_to" in a]
+                moves.append(len(mv))
+                head = starts[:mv[0]] if mv else starts
+                first_repeats.append(sum("maintain" in a for a in head))
+                before_move.append(next((i for i, e in enumerate(tr) if e.happening.is_start
+                                         and "go_to" in e.happening.action), len(tr)))
+                if o.success:
+                    causes["success"] += 1
+                    continue
+                s = w.state
+                gone = [m for m in machines if f"(machine_is_working {m})" not in s
+                        and f"(machine_is_maintained {m})" not in s]
+                dead.update(gone)
+                lost = any("robot_at" in f for f in problem.facts) and not any(
+                    f"(robot_at {m})" in s for m in machines)
+                causes["an unmaintained machine stopped" if gone else ("robot nowhere" if lost else "other")] += 1
+            print(f"{name} {d}: {dict(causes)}; unmaintained machines that stopped {dict(sorted(dead.items()))};"
+                  f" mean go_to starts {np.mean(moves):.2f}; maintenance starts before the first move"
+                  f" {np.mean(first_repeats):.2f}; happenings before the first move {np.mean(before_move):.2f};"
+                  f" actions abandoned at replans {dict(abandoned)}")
+
+
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--trials", type=int, default=2000)
@@ -78,7 +123,12 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--names", nargs="+", default=["sf3/p*", "af3/p*"])
     ap.add_argument("--benchmark-only", action="store_true")
     ap.add_argument("--no-benchmark", action="store_true")
+    ap.add_argument("--analyse", nargs="+", metavar="NAME",
+                    help="only replay --trials trials of these configurations with traces and print why they fail")
     args = ap.parse_args(argv)
+    if args.analyse:
+        analyse(expand_names(args.analyse), args.trials, args.seed)
+        return 0
 
     info = {"python": platform.python_version(), "machine": platform.machine(), "cpus": os.cpu_count(),
             "load_before": os.getloadavg()}
@@ -93,9 +143,12 @@ def main(argv: list[str] | None = None) -> int:
     names = expand_names(args.names)
     configs = [bundled_config(n) for n in names]
     out = Path(args.out)
-    if out.exists():
-        shutil.rmtree(out)
-    out.mkdir(parents=True)
+    out.mkdir(parents=True, exist_ok=True)
+    # Remove what an earlier run generated; hand-written files (ANALYSIS.md) stay.
+    for pat in ("fig*.png", "table.*", "summary.json", "timings.json", "trials.jsonl*", "comparison.md",
+                "settings.json", "README.md"):
+        for f in out.glob(pat):
+            f.unlink()
     t0 = time.perf_counter()
     done = [0]
     total = len(configs) * 2 * args.trials
@@ -131,12 +184,15 @@ def main(argv: list[str] | None = None) -> int:
     (out / "settings.json").unlink(missing_ok=True)
     (out / "timings.json").write_text(json.dumps(timings, indent=1) + "\n")
 
-    print(rep["table"])
-    print(rep["comparison_text"])
-    print(f"full reproduction: {len(configs)} configurations x {args.trials} trials x 2 dispatchers in"
-          f" {wall:.1f} s wall ({args.workers} workers); load average before {info['load_before']},"
-          f" after {info['load_after']}")
-    print(f"  time inside the trials (summed over workers): {_split(r.timing)}")
+    lines = [f"full reproduction: {len(configs)} configurations x {args.trials} trials x 2 dispatchers in"
+             f" {wall:.1f} s wall ({args.workers} workers); load average before"
+             f" {tuple(round(x, 2) for x in info['load_before'])}, after"
+             f" {tuple(round(x, 2) for x in info['load_after'])}",
+             f"  time inside the trials (summed over workers): {_split(r.timing)}"]
+    if "benchmark_sf3_p1" in timings:
+        b = timings["benchmark_sf3_p1"]
+        lines.insert(0, f"benchmark: sf3/p1, {b['trials_per_dispatcher']} olisipo + {b['trials_per_dispatcher']}"
+                        f" esterel trials in {b['wall_seconds']} s wall ({b['workers']} workers)")
     worse = []
     for s in r.summaries:
         o, e = s.dispatchers["olisipo"], s.dispatchers["esterel"]
@@ -153,8 +209,23 @@ def main(argv: list[str] | None = None) -> int:
         if flags:
             worse.append(f"  {s.name}: olisipo {o.rate:.4f} vs esterel {e.rate:.4f}: " + ", ".join(flags))
     if worse:
-        print("where Olisipo is not clearly ahead:")
-        print("\n".join(worse))
+        lines += ["where Olisipo is not clearly ahead:"] + worse
+    cmd = "python verification/reproduce.py " + " ".join(argv if argv is not None else sys.argv[1:])
+    readme = ["# Reproduction of the paper's experiment (generated by verification/reproduce.py)", "",
+              f"Command: `{cmd.strip()}` (seed {args.seed}, {args.trials} trials per dispatcher and configuration,"
+              " budgets 10 replans / 200 happenings, Tamer planner with plans cached per observed state).", "",
+              "```", *lines, "```", "",
+              "Analysis of the configurations where Olisipo is not ahead: see ANALYSIS.md.", "",
+              "## Table 1 (this run)", "", rep["table"], "## Side by side with the paper", "",
+              rep["comparison_text"], "## Files", "",
+              "Figures 4-6: `fig4_replans_success_*.png`, `fig5_happenings_success_*.png`,"
+              " `fig6_happenings_failure_*.png` (ours) and `*_paper.png` (from the paper's raw trials);"
+              " `table.csv`, `summary.json` (every number, distributions, failure reasons, timings),"
+              " `trials.jsonl.gz` (every trial).", ""]
+    (out / "README.md").write_text("\n".join(readme))
+    print(rep["table"])
+    print(rep["comparison_text"])
+    print("\n".join(lines))
     print(f"written to {out}: " + ", ".join(sorted(p.name for p in out.iterdir())))
     return 0
 
