@@ -296,8 +296,9 @@ class PGen:
         Returns ``(goals, achievers, actions, loose)``: ``goals`` lists ``(fact, value,
         appear, disappear, shared)`` per goal literal, ``shared`` telling whether
         an action touching it touches another goal fact; ``achievers[fact]`` lists
-        ``(node index, P(fact = T) after the node's effect, action)`` for every
-        node with an effect on ``fact``; ``actions[name]`` is ``(success, bit,
+        ``(node index, P(fact = T) after the node's effect, action, needs T, needs F)``
+        for every node with an effect on ``fact``, the flags telling whether the node
+        needs ``fact`` true (false) before its effect; ``actions[name]`` is ``(success, bit,
         start conditions, over-all conditions, end conditions)`` with conditions
         as ``(fact, value)`` pairs.
         """
@@ -310,7 +311,12 @@ class PGen:
         for k, h in enumerate(self._haps):
             for lit in problem.effects(h):
                 e = model.effect(h.action, lit.fact)
-                achievers.setdefault(lit.fact, []).append((k, e if lit.positive else 1.0 - e, h.action))
+                # the values of the fact that the node needs before its effect takes place
+                before = {c.positive for c in problem.conditions(h) if c.fact == lit.fact}
+                if h.kind is HappeningKind.END:
+                    before |= {c.positive for c in problem.invariants(h.action) if c.fact == lit.fact}
+                achievers.setdefault(lit.fact, []).append((k, e if lit.positive else 1.0 - e, h.action,
+                                                           True in before, False in before))
                 if lit.fact in by_fact:
                     touching.setdefault(h.action, set()).add(lit.fact)
         shared_actions = {a for a, fs in touching.items() if len(fs) > 1}
@@ -318,7 +324,7 @@ class PGen:
         for fact, vals in by_fact.items():
             if len(set(vals)) != 1:
                 continue  # f and not f: the evaluator gives 0; P(A) bounds it anyway
-            shared = any(a in shared_actions for _, _, a in achievers.get(fact, ()))
+            shared = any(a in shared_actions for _, _, a, _, _ in achievers.get(fact, ()))
             goals.append((fact, vals[0], model.appear(fact), model.disappear(fact), shared))
         actions = {}
         for name in self._act_bit:
@@ -335,7 +341,7 @@ class PGen:
             lam = 1.0 - s_
             piv = toward / s_ if s_ > 0.0 else None
             achs = []
-            for k, pt, act in achievers.get(fact, ()):
+            for k, pt, act, _, _ in achievers.get(fact, ()):
                 pv = pt if v else 1.0 - pt
                 table = tuple(pv if piv is None or lam < 0.0 else max(pv, piv + lam ** j * (pv - piv))
                               for j in range(n + 1))
@@ -545,8 +551,11 @@ class PGen:
                 seen.add(f)
                 best = 0.0
                 acts = set()
-                for k, pt, a in achievers_of.get(f, ()):
-                    if used >> k & 1:
+                for k, pt, a, needs_t, needs_f in achievers_of.get(f, ()):
+                    # A node that needs f = v before its own effect cannot be the first to make it
+                    # true; the first requirement of f = v follows the last effect of such a first
+                    # achiever, so only they bound the factor of f.
+                    if used >> k & 1 or (needs_t if v else needs_f):
                         continue
                     pv = pt if v else 1.0 - pt
                     if pv > 0.0:
@@ -559,7 +568,8 @@ class PGen:
                 if len(acts) == 1:
                     (a,) = acts
                     succ, abit, sc, oc, ec = action_info[a]
-                    kinds = {kind_of[k] for k, pt, b in achievers_of[f] if b == a and not used >> k & 1}
+                    kinds = {kind_of[k] for k, pt, b, nt, nf in achievers_of[f]
+                             if b == a and not used >> k & 1 and not (nt if v else nf)}
                     if kinds == {_END}:
                         stack.extend(ec)
                     if not (_END in kinds and o & abit):   # a start of a is needed, whichever node acts
