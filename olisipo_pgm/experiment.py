@@ -574,7 +574,8 @@ def run_experiment(configs: Sequence[ProblemConfig], dispatchers: Sequence[str] 
     max_replans, max_happenings : int
         The dispatchers' budgets (MODEL.md §5).
     chunk_size : int, optional
-        Trials per task (default: about a quarter of a worker's share, at most 100).
+        Trials per task (default: a quarter of a worker's share, at most 25, so an interrupt
+        loses little and tasks stay large enough for process overhead not to matter).
     progress : callable, optional
         Called with the number of trials each time a chunk finishes.
 
@@ -614,7 +615,7 @@ def run_experiment(configs: Sequence[ProblemConfig], dispatchers: Sequence[str] 
     done = {(o.problem, o.dispatcher, o.trial) for o in old}
     workers = max(1, int(workers))
     if chunk_size is None:
-        chunk_size = max(1, min(100, math.ceil(trials / (4 * workers))))
+        chunk_size = max(1, min(25, math.ceil(trials / (4 * workers))))
     tasks = []
     by_config = {c.name: c for c in configs}
     # Interleave problems and dispatchers so that progress and partial results are even.
