@@ -238,8 +238,11 @@ def exact_p_success(problem: GroundProblem, model: ProbabilityModel, order, exec
     return sum(p for (s, _), p in dist.items() if problem.goal_holds(s))
 
 
-def small_problem(data) -> tuple[GroundProblem, ProbabilityModel, list[Happening]]:
-    """A random ground problem with 2-4 facts and 1-3 actions, a model and a well-formed order."""
+def small_problem(data, with_executing: bool = False):
+    """A random ground problem with 2-4 facts and 1-3 actions, a model and a well-formed order.
+
+    Returns ``(problem, model, order)``, or with ``with_executing`` also the actions executing at
+    layer 0 (some durative actions, whose ends the order contains)."""
     nf = data.draw(st.integers(2, 4), label="facts")
     facts = tuple(f"(f{i})" for i in range(nf))
     lits = st.builds(Literal, st.sampled_from(facts), st.booleans())
@@ -273,7 +276,11 @@ def small_problem(data) -> tuple[GroundProblem, ProbabilityModel, list[Happening
         init=init)
     # A well-formed order: at most one open interval per action, every start closed.
     order: list[Happening] = []
-    open_ = set()
+    executing = set()
+    if with_executing:
+        durative = sorted(a for a, act in actions.items() if act.durative)
+        executing = set(data.draw(st.sets(st.sampled_from(durative), max_size=2))) if durative else set()
+    open_ = set(executing)
     for _ in range(data.draw(st.integers(1, 5))):
         a = data.draw(st.sampled_from(sorted(actions)))
         act = actions[a]
@@ -286,11 +293,13 @@ def small_problem(data) -> tuple[GroundProblem, ProbabilityModel, list[Happening
             order.append(act.start)
             open_.add(a)
     order.extend(actions[a].end for a in sorted(open_))
+    if with_executing:
+        return problem, model, order, tuple(sorted(executing))
     return problem, model, order
 
 
-def check_frequency(problem, model, order, p, trials, seed):
-    r = simulate_open_loop(problem, model, order, trials, seed=seed)
+def check_frequency(problem, model, order, p, trials, seed, executing=()):
+    r = simulate_open_loop(problem, model, order, trials, seed=seed, executing=executing)
     if p <= 0.0:
         assert r.successes == 0, (p, r)
     elif p >= 1.0:
@@ -317,6 +326,19 @@ def test_open_loop_frequency_matches_the_evaluator(data):
     p = evaluator.evaluate_order(problem, model, order).p_success
     assert p == pytest.approx(exact_p_success(problem, model, order), abs=1e-9)
     check_frequency(problem, model, order, p, 1500, seed=data.draw(st.integers(0, 2**32 - 1)))
+
+
+@pytest.mark.slow
+@settings(max_examples=30)
+@given(st.data())
+def test_open_loop_frequency_with_actions_executing_at_layer_0(data):
+    evaluator = pytest.importorskip("olisipo_pgm.evaluator")
+    problem, model, order, executing = small_problem(data, with_executing=True)
+    p = exact_p_success(problem, model, order, executing)
+    assert evaluator.evaluate_order(problem, model, order, executing=executing).p_success == \
+        pytest.approx(p, abs=1e-9)
+    check_frequency(problem, model, order, p, 1500, seed=data.draw(st.integers(0, 2**32 - 1)),
+                    executing=executing)
 
 
 @pytest.mark.slow
