@@ -261,6 +261,15 @@ class PGen:
         self._couple = self._coupling()
         self._stn = IncrementalSTN(graph)
         self._goal_terms = self._goal_bound_terms()
+        # per literal (fact, value): the nodes that may first make it true, with P(fact = value) after
+        first: dict[tuple[str, bool], list] = {}
+        for fact, achs in self._goal_terms[1].items():
+            for k, pt, a, needs_t, needs_f in achs:
+                for v, needs in ((True, needs_t), (False, needs_f)):
+                    pv = pt if v else 1.0 - pt
+                    if pv > 0.0 and not needs:
+                        first.setdefault((fact, v), []).append((k, pv, a, self._kind[k] == _END))
+        self._first_achievers = {key: tuple(val) for key, val in first.items()}
         self._appear = {f: model.appear(f) for f in problem.facts}.__getitem__
         self._disappear = {f: model.disappear(f) for f in problem.facts}.__getitem__
 
@@ -450,6 +459,11 @@ class PGen:
         best_nodes: tuple[int, ...] | None = None
         prefix: list[int] = []
         table: dict[tuple, float] = {}
+        met: set[tuple] = set()
+        use_table = bool(transpositions)
+        # only subtrees with this many nodes left are worth the evaluator's key
+        key_depth = max(3, n_nodes // 2)
+        tries = 0
         frontier: list[float] = []   # bounds of the subtrees a spent budget left unexplored
         expanded = pruned_bound = pruned_temporal = pruned_inapplicable = solutions = trans = 0
 
@@ -514,11 +528,14 @@ class PGen:
             prefix.clear()
 
         goal_terms, achievers_of, action_info, loose_terms = self._goal_terms
+        first_achievers = self._first_achievers
         p_fact = ev.p_fact
         appear_of, disappear_of = self._appear, self._disappear
         kind_of = self._kind
 
-        def goal_factor(used: int, o: int, remaining: int) -> float:
+        fbit = {f: 1 << i for f, i in problem.fact_index.items()}
+
+        def goal_factor(used: int, o: int, remaining: int, s_det: int) -> float:
             """An upper bound on what the rest of any order can multiply ``P(A)`` by.
 
             Landmarks first: a literal ``f = v`` the rest must make true (a goal, or a
@@ -534,9 +551,10 @@ class PGen:
             out = 1.0
             seen: set[str] = set()
             counted: set[str] = set()
+            qs: dict[str, float] = {}
             stack = None
             for f, v, toward, lam, piv, own, achs in loose_terms:
-                q = p_fact(f)
+                q = qs[f] = p_fact(f)
                 if (q if v else 1.0 - q) == 0.0 and toward == 0.0:
                     if stack is None:
                         stack = []
@@ -545,36 +563,46 @@ class PGen:
                 f, v = stack.pop()
                 if f in seen:
                     continue
-                q = p_fact(f)
+                if ((s_det & fbit[f]) != 0) == v:
+                    # f = v holds in the deterministic state, so P(f = v) is (all but degenerate
+                    # models) positive: not a landmark.  Treating it as none only loosens the bound.
+                    continue
+                q = qs.get(f)
+                if q is None:
+                    q = qs[f] = p_fact(f)
                 if (q if v else 1.0 - q) > 0.0 or (appear_of(f) if v else disappear_of(f)) > 0.0:
                     continue
                 seen.add(f)
                 best = 0.0
-                acts = set()
-                for k, pt, a, needs_t, needs_f in achievers_of.get(f, ()):
-                    # A node that needs f = v before its own effect cannot be the first to make it
-                    # true; the first requirement of f = v follows the last effect of such a first
-                    # achiever, so only they bound the factor of f.
-                    if used >> k & 1 or (needs_t if v else needs_f):
+                first = None      # the one action of the unused first achievers, if only one
+                several = has_end = False
+                all_end = True
+                # Only a node that does not need f = v before its own effect can be the first to
+                # make it true; the first requirement of f = v follows the last effect of such a
+                # node, so only these bound the factor of f.
+                for k, pv, a, is_end in first_achievers.get((f, v), ()):
+                    if used >> k & 1:
                         continue
-                    pv = pt if v else 1.0 - pt
-                    if pv > 0.0:
-                        acts.add(a)
-                        if pv > best:
-                            best = pv
+                    if pv > best:
+                        best = pv
+                    if first is None:
+                        first = a
+                    elif a != first:
+                        several = True
+                    if is_end:
+                        has_end = True
+                    else:
+                        all_end = False
                 if best == 0.0:
                     return 0.0  # f = v can never hold when the rest needs it
                 out *= best
-                if len(acts) == 1:
-                    (a,) = acts
-                    succ, abit, sc, oc, ec = action_info[a]
-                    kinds = {kind_of[k] for k, pt, b, nt, nf in achievers_of[f]
-                             if b == a and not used >> k & 1 and not (nt if v else nf)}
-                    if kinds == {_END}:
+                if not several:
+                    succ, abit, sc, oc, ec = action_info[first]
+                    if all_end:
                         stack.extend(ec)
-                    if not (_END in kinds and o & abit):   # a start of a is needed, whichever node acts
-                        if a not in counted:
-                            counted.add(a)
+                    if not (has_end and o & abit):   # a start of the action is needed, whichever node acts
+                        if first not in counted:
+                            counted.add(first)
                             out *= succ
                         stack.extend(sc)
                         stack.extend(oc)
@@ -583,7 +611,7 @@ class PGen:
                     continue
                 if lam < 0.0:
                     continue  # an oscillating chain: no bound below 1 from it
-                q = p_fact(f)
+                q = qs[f]
                 qv = q if v else 1.0 - q
                 best = qv
                 if piv is not None and remaining:
@@ -618,7 +646,7 @@ class PGen:
             return True
 
         def dfs(s: int, o: int, used: int, is_solution: bool) -> None:
-            nonlocal expanded, pruned_bound, pruned_temporal, pruned_inapplicable, trans
+            nonlocal expanded, pruned_bound, pruned_temporal, pruned_inapplicable, trans, use_table, tries
             expanded += 1
             if (deadline is not None and time.perf_counter() > deadline) or (
                     node_cap is not None and expanded > node_cap):
@@ -653,7 +681,10 @@ class PGen:
                             ev_pop()
                             continue
                     nused = used | (1 << k)
-                    bound = p * goal_factor(nused, no, n_nodes - nused.bit_count()) if use_goal_bound else p
+                    if nused == full:
+                        ev_pop()
+                        continue  # nothing left to append: only the solution check above mattered
+                    bound = p * goal_factor(nused, no, n_nodes - nused.bit_count(), ns) if use_goal_bound else p
                     if bound <= best_p:
                         pruned_bound += 1
                     else:
@@ -670,24 +701,32 @@ class PGen:
                     pruned_bound += 1
                     continue
                 nused = used | (1 << k)
-                if nused == full:
-                    continue  # nothing left to append; the solution (if any) was recorded above
                 if not stn_push(node_ids[k]):
                     pruned_temporal += 1
                     continue
                 ev_push(haps[k])
                 prefix.append(k)
                 key = None
-                # small subtrees are cheaper to search again than to key
-                if transpositions and n_nodes - nused.bit_count() >= 3 and eligible(nused):
-                    key = (nused, ns, no, ev_key())
-                    seen = table.get(key)
-                    if seen is not None and p <= seen:
-                        trans += 1
-                        prefix.pop()
-                        ev_pop()
-                        stn_pop()
-                        continue
+                # small subtrees are cheaper to search again than to key (key_depth)
+                if use_table and n_nodes - nused.bit_count() >= key_depth and eligible(nused):
+                    # The evaluator's key costs a pass over every fact: build it only when the
+                    # cheap part (used nodes, state, open actions) has been met before, and stop
+                    # trying when keys hardly ever repeat (skipping a check is always exact).
+                    light = (nused, ns, no)
+                    if light in met:
+                        tries += 1
+                        if tries == 4096 and trans * 100 < tries:
+                            use_table = False
+                        key = (nused, ns, no, ev_key())
+                        seen = table.get(key)
+                        if seen is not None and p <= seen:
+                            trans += 1
+                            prefix.pop()
+                            ev_pop()
+                            stn_pop()
+                            continue
+                    else:
+                        met.add(light)
                 try:
                     dfs(ns, no, nused, sol)
                 except _Budget:
