@@ -26,7 +26,6 @@ import gzip
 import json
 import os
 import platform
-import shutil
 import sys
 import tempfile
 import time
@@ -191,9 +190,13 @@ def main(argv: list[str] | None = None) -> int:
              "failure_reasons": {p: {d: dict(c) for d, c in v.items()} for p, v in reasons.items()},
              "planner_cache": "plans cached per observed state in each worker process (deterministic planner)"}
     rep = write_report(r, out, extra=extra)
+    # The outcomes in problem, dispatcher, trial order (not completion order), gzipped without a
+    # timestamp: the same run gives the same file.
     raw = out / "trials.jsonl"
-    with open(raw, "rb") as src, gzip.open(out / "trials.jsonl.gz", "wb", compresslevel=9) as dst:
-        shutil.copyfileobj(src, dst)
+    with open(out / "trials.jsonl.gz", "wb") as fh, \
+            gzip.GzipFile(fileobj=fh, mode="wb", compresslevel=9, mtime=0) as dst:
+        for o in r.outcomes:
+            dst.write((json.dumps(o.to_json()) + "\n").encode())
     raw.unlink()
     (out / "settings.json").unlink(missing_ok=True)
     (out / "timings.json").write_text(json.dumps(timings, indent=1) + "\n")
