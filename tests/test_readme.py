@@ -1,0 +1,37 @@
+"""The README's Python examples run as written, and its two commands are the ones CI runs."""
+
+from __future__ import annotations
+
+import re
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+README = (ROOT / "README.md").read_text()
+
+
+def test_readme_python_blocks_run(capsys):
+    blocks = re.findall(r"```python\n(.*?)```", README, re.S)
+    assert len(blocks) >= 2
+    namespace: dict = {}
+    for block in blocks:  # later blocks use the names the earlier ones define
+        exec(compile(block, "README.md", "exec"), namespace)
+    out = capsys.readouterr().out
+    assert "success" in out or "failure" in out
+    assert namespace["best"].found and 0.0 < namespace["best"].p_success <= 1.0
+
+
+def test_readme_shows_exactly_the_two_commands_ci_runs():
+    shell = re.findall(r"```sh\n(.*?)```", README, re.S)
+    assert shell[0].strip() == 'pip install -e ".[test]" && olisipo demo'
+    assert shell[1].strip() == "pytest"
+    ci = (ROOT / ".ci" / "run").read_text()
+    assert 'pip install --quiet -e ".[test]"' in ci and "pytest -q" in ci
+
+
+def test_bundled_names_in_the_readme_exist():
+    from olisipo_pgm.data import is_bundled
+
+    table = [ln for ln in README.splitlines() if ln.startswith("| `")]
+    names = [n for ln in table for n in re.findall(r"`([a-z_0-9]+(?:/[a-z_0-9]+)?)`", ln.split("|")[1])]
+    assert len(names) >= 8
+    assert [n for n in names if not is_bundled(n)] == []
