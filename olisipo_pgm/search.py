@@ -247,6 +247,9 @@ class PGen:
             adds.append(a)
             dels.append(d & ~a)  # the add wins (already normalised by pddl.py; kept for safety)
         self._kind = tuple(kinds)
+        # the success factor a node adds to P(A): its action's success for a start or an
+        # instantaneous action, none for an end
+        self._succ = tuple(1.0 if kd == _END else model.success(h.action) for kd, h in zip(kinds, haps))
         self._actbit = tuple(actbits)
         self._cpos, self._cneg = tuple(cpos), tuple(cneg)
         self._add, self._del = tuple(adds), tuple(dels)
@@ -451,6 +454,7 @@ class PGen:
         stn_push, stn_pop = stn.push, stn.pop
         full = (1 << n_nodes) - 1
         use_goal_bound = bool(goal_bound)
+        succ_of = self._succ
         deadline = None if budget is None else t0 + float(budget)
         node_cap = None if max_nodes is None else int(max_nodes)
 
@@ -654,6 +658,7 @@ class PGen:
                     frontier.append(ev.p_actions)
                 raise _Budget
             children = []
+            pa_here = ev.p_actions
             applicable = False
             for k in range(n_nodes):
                 if used >> k & 1:
@@ -662,6 +667,10 @@ class PGen:
                 if nxt is None:
                     continue
                 applicable = True
+                if pa_here * succ_of[k] <= best_p:
+                    # P(A) of the child is at most this prefix's times the start's success
+                    pruned_bound += 1
+                    continue
                 # The STN is checked when a child is descended into (or recorded as a
                 # solution), so that children cut by the bound cost no STN push.
                 p = ev_push(haps[k])
