@@ -69,6 +69,8 @@ __all__ = ["IncrementalEvaluator", "Evaluation", "evaluate_order", "required_lit
 #: prefixes reaching the same distributions along different float paths share a key.
 KEY_DIGITS = 12
 
+_START, _END = HappeningKind.START, HappeningKind.END
+
 
 @dataclass(frozen=True, slots=True)
 class Evaluation:
@@ -84,6 +86,7 @@ class _Compiled:
 
     kind: HappeningKind
     action: str
+    happening: Happening
     success: float
     conditions: tuple[tuple[int, bool], ...]
     effects: tuple[tuple[int, float], ...]
@@ -136,7 +139,7 @@ class IncrementalEvaluator:
         self._r_prod = 1.0   # product of stay_v over held facts with stay_v > 0
         self._r_zero = 0     # held facts whose stay is 0 (or held both ways)
         self._open: dict[str, int] = {}
-        self._order: list[Happening] = []
+        self._order: list[_Compiled] = []
         self._log: list[tuple] = []
         self._compiled: dict[Happening, _Compiled] = {}
         idx = problem.fact_index
@@ -171,6 +174,7 @@ class IncrementalEvaluator:
             c = _Compiled(
                 kind=h.kind,
                 action=a,
+                happening=h,
                 success=1.0 if h.kind is HappeningKind.END else self.model.success(a),
                 conditions=tuple((idx[lit.fact], lit.positive) for lit in p.conditions(h)),
                 effects=tuple(effects),
@@ -260,59 +264,225 @@ class IncrementalEvaluator:
             If ``h`` is not a happening of the problem, is the start of an open
             action or the end of an action that is not open.
         """
-        c = self._compile(h)
+        return self.push_compiled(self._compile(h))
+
+    def compiled(self, h: Happening) -> Hashable:
+        """Return the compiled form of ``h`` for :meth:`push_compiled` (a hot loop's shortcut).
+
+        Raises
+        ------
+        ValueError
+            If ``h`` is not a happening of the problem.
+        """
+        return self._compile(h)
+
+    def push_compiled(self, c) -> float:
+        """:meth:`push` for a happening compiled by :meth:`compiled` (no lookup of ``h``).
+
+        The per-fact operations (:meth:`_advance`, :meth:`_require`, the holds)
+        are written out inline, in the same order and with the same floating-point
+        operations, so the result is bit for bit that of the helper methods.
+        """
         q, last, ht, hf = self._q, self._last, self._hold_t, self._hold_f
-        n = len(self._order)
+        lam_of, pi_of = self._lam, self._pi
+        order = self._order
+        n = len(order)
         i = n + 1
-        if c.kind is HappeningKind.END:
-            if c.action not in self._open:
-                raise ValueError(f"{h}: {c.action} is not open")
-        elif c.kind is HappeningKind.START and c.action in self._open:
-            raise ValueError(f"{h}: {c.action} is already open")
+        kind = c.kind
+        action = c.action
+        opened = self._open
+        if kind is _END:
+            if action not in opened:
+                raise ValueError(f"{c.happening}: {action} is not open")
+        elif kind is _START and action in opened:
+            raise ValueError(f"{c.happening}: {action} is already open")
         facts_log: list[tuple[int, float, int, int, int]] = []
         log = facts_log.append
-        self._log.append((self._p, self._r_prod, self._r_zero, facts_log,
-                          self._open.get(c.action)))
+        p, r_prod, r_zero = self._p, self._r_prod, self._r_zero
+        self._log.append((p, r_prod, r_zero, facts_log, opened.get(action)))
         # Conditions are required in S(i-1) (rule 2 fixes them).
         for f, v in c.conditions:
-            log((f, q[f], last[f], ht[f], hf[f]))
-            self._advance(f, n)
-            self._require(f, v)
-        if c.kind is HappeningKind.END:
+            qf, lf, tf, ff = q[f], last[f], ht[f], hf[f]
+            log((f, qf, lf, tf, ff))
+            k = n - lf
+            if k > 0:   # advance to layer n
+                if not (tf or ff):
+                    lam = lam_of[f]
+                    if lam != 1.0:
+                        pf = pi_of[f]
+                        x = pf + lam ** k * (qf - pf)
+                        qf = 0.0 if x < 0.0 else (1.0 if x > 1.0 else x)
+                last[f] = n
+            if v:       # require
+                p *= qf
+                q[f] = 1.0
+            else:
+                p *= 1.0 - qf
+                q[f] = 0.0
+        d_of, a_of = self._d, self._a
+        if kind is _END:
             # The end's over-all literals were held over S_k .. S_(i-1): release them there.
             for f, v in c.invariants:
-                log((f, q[f], last[f], ht[f], hf[f]))
-                self._advance(f, n)
-                self._release_hold(f, v)
-            del self._open[c.action]
-        else:
-            self._p *= c.success
-        # A held fact with an effect in this layer follows the effect, not its stay factor.
-        for f, _ in c.effects:
-            log((f, q[f], last[f], ht[f], hf[f]))
-            if ht[f] or hf[f]:
-                self._advance(f, n)
-                self._r_remove(f)
-        self._p *= 0.0 if self._r_zero else self._r_prod   # held facts through layer i
-        for f, pt in c.effects:
-            q[f] = pt       # rule 3: the effect replaces the fact's value under H = T
-            last[f] = i
-            if ht[f] or hf[f]:
-                self._r_add(f)
-                v = self._held_value(f)
-                if v is None:
-                    self._p = 0.0
+                tf, ff = ht[f], hf[f]
+                qf, lf = q[f], last[f]
+                log((f, qf, lf, tf, ff))
+                k = n - lf
+                if k > 0:   # advance to layer n (a held fact's decay is already in P(A))
+                    if not (tf or ff):
+                        lam = lam_of[f]
+                        if lam != 1.0:
+                            pf = pi_of[f]
+                            x = pf + lam ** k * (qf - pf)
+                            q[f] = 0.0 if x < 0.0 else (1.0 if x > 1.0 else x)
+                    last[f] = n
+                # remove the old stay factor, change the hold, add the new one
+                if tf and ff:
+                    r_zero -= 1
+                elif tf:
+                    s = 1.0 - d_of[f]
+                    if s == 0.0:
+                        r_zero -= 1
+                    else:
+                        r_prod /= s
+                elif ff:
+                    s = 1.0 - a_of[f]
+                    if s == 0.0:
+                        r_zero -= 1
+                    else:
+                        r_prod /= s
+                if v:
+                    tf -= 1
+                    ht[f] = tf
                 else:
-                    self._require(f, v)
-        if c.kind is HappeningKind.START:
+                    ff -= 1
+                    hf[f] = ff
+                if tf and ff:
+                    r_zero += 1
+                elif tf:
+                    s = 1.0 - d_of[f]
+                    if s == 0.0:
+                        r_zero += 1
+                    else:
+                        r_prod *= s
+                elif ff:
+                    s = 1.0 - a_of[f]
+                    if s == 0.0:
+                        r_zero += 1
+                    else:
+                        r_prod *= s
+            del opened[action]
+        else:
+            p *= c.success
+        # A held fact with an effect in this layer follows the effect, not its stay factor.
+        held_effects = None
+        for f, _ in c.effects:
+            tf, ff = ht[f], hf[f]
+            log((f, q[f], last[f], tf, ff))
+            if tf or ff:
+                if n > last[f]:
+                    last[f] = n
+                if tf and ff:
+                    r_zero -= 1
+                elif tf:
+                    s = 1.0 - d_of[f]
+                    if s == 0.0:
+                        r_zero -= 1
+                    else:
+                        r_prod /= s
+                else:
+                    s = 1.0 - a_of[f]
+                    if s == 0.0:
+                        r_zero -= 1
+                    else:
+                        r_prod /= s
+                held_effects = True
+        p *= 0.0 if r_zero else r_prod   # held facts through layer i
+        if held_effects is None:
+            for f, pt in c.effects:
+                q[f] = pt       # rule 3: the effect replaces the fact's value under H = T
+                last[f] = i
+        else:
+            for f, pt in c.effects:
+                q[f] = pt
+                last[f] = i
+                tf, ff = ht[f], hf[f]
+                if tf and ff:
+                    r_zero += 1
+                    p = 0.0     # held both ways
+                elif tf:
+                    s = 1.0 - d_of[f]
+                    if s == 0.0:
+                        r_zero += 1
+                    else:
+                        r_prod *= s
+                    p *= q[f]
+                    q[f] = 1.0
+                elif ff:
+                    s = 1.0 - a_of[f]
+                    if s == 0.0:
+                        r_zero += 1
+                    else:
+                        r_prod *= s
+                    p *= 1.0 - q[f]
+                    q[f] = 0.0
+        if kind is _START:
             for f, v in c.invariants:
-                log((f, q[f], last[f], ht[f], hf[f]))
-                self._advance(f, i)
-                self._require(f, v)
-                self._add_hold(f, v)
-            self._open[c.action] = i
-        self._order.append(h)
-        return self._p
+                qf, lf, tf, ff = q[f], last[f], ht[f], hf[f]
+                log((f, qf, lf, tf, ff))
+                k = i - lf
+                if k > 0:   # advance to layer i
+                    if not (tf or ff):
+                        lam = lam_of[f]
+                        if lam != 1.0:
+                            pf = pi_of[f]
+                            x = pf + lam ** k * (qf - pf)
+                            qf = 0.0 if x < 0.0 else (1.0 if x > 1.0 else x)
+                    last[f] = i
+                if v:       # require
+                    p *= qf
+                    q[f] = 1.0
+                else:
+                    p *= 1.0 - qf
+                    q[f] = 0.0
+                # the hold: remove the old stay factor, add one, add the new stay factor
+                if tf and ff:
+                    r_zero -= 1
+                elif tf:
+                    s = 1.0 - d_of[f]
+                    if s == 0.0:
+                        r_zero -= 1
+                    else:
+                        r_prod /= s
+                elif ff:
+                    s = 1.0 - a_of[f]
+                    if s == 0.0:
+                        r_zero -= 1
+                    else:
+                        r_prod /= s
+                if v:
+                    tf += 1
+                    ht[f] = tf
+                else:
+                    ff += 1
+                    hf[f] = ff
+                if tf and ff:
+                    r_zero += 1
+                elif tf:
+                    s = 1.0 - d_of[f]
+                    if s == 0.0:
+                        r_zero += 1
+                    else:
+                        r_prod *= s
+                else:
+                    s = 1.0 - a_of[f]
+                    if s == 0.0:
+                        r_zero += 1
+                    else:
+                        r_prod *= s
+            opened[action] = i
+        self._p, self._r_prod, self._r_zero = p, r_prod, r_zero
+        order.append(c)
+        return p
 
     def pop(self) -> None:
         """Remove the last happening, restoring the state before its push exactly.
@@ -324,16 +494,20 @@ class IncrementalEvaluator:
         """
         if not self._order:
             raise IndexError("pop from an empty prefix")
-        h = self._order.pop()
+        c = self._order.pop()
         p, r_prod, r_zero, facts_log, was_open = self._log.pop()
         self._p, self._r_prod, self._r_zero = p, r_prod, r_zero
         q, last, ht, hf = self._q, self._last, self._hold_t, self._hold_f
         for f, qf, lf, tf, ff in reversed(facts_log):
-            q[f], last[f], ht[f], hf[f] = qf, lf, tf, ff
-        if h.kind is HappeningKind.START:
-            del self._open[h.action]
-        elif h.kind is HappeningKind.END:
-            self._open[h.action] = was_open
+            q[f] = qf
+            last[f] = lf
+            ht[f] = tf
+            hf[f] = ff
+        kind = c.kind
+        if kind is _START:
+            del self._open[c.action]
+        elif kind is _END:
+            self._open[c.action] = was_open
 
     @property
     def p_actions(self) -> float:
@@ -343,7 +517,7 @@ class IncrementalEvaluator:
     @property
     def order(self) -> tuple[Happening, ...]:
         """The current prefix."""
-        return tuple(self._order)
+        return tuple(c.happening for c in self._order)
 
     @property
     def layer(self) -> int:
