@@ -543,6 +543,21 @@ class IncrementalEvaluator:
         """``P(fact = T | every requirement so far)`` at the last layer."""
         return self._q_at(self.problem.fact_index[fact], len(self._order))
 
+    def p_fact_index(self, index: int) -> float:
+        """:meth:`p_fact` of the fact ``problem.facts[index]`` (no lookup of its name)."""
+        return self._q_at(index, len(self._order))
+
+    def chain_arrays(self) -> tuple[list[float], list[int], list[int], list[int], list[float], list[float]]:
+        """The per-fact lists ``(q, last, hold_t, hold_f, lam, pi)``, live, for a hot loop to read.
+
+        ``P(f_i = T)`` at layer ``n`` is ``q[i]`` when ``n == last[i]``, when the
+        fact is held (``hold_t[i] or hold_f[i]``) or when ``lam[i] == 1``;
+        otherwise ``pi[i] + lam[i] ** (n - last[i]) * (q[i] - pi[i])``, clipped
+        to [0, 1] (:meth:`p_fact_index` computes exactly this).  The lists are
+        updated in place by push and pop; callers must not modify them.
+        """
+        return self._q, self._last, self._hold_t, self._hold_f, self._lam, self._pi
+
     def p_success(self) -> float:
         """``P(A ∩ G)`` of the current prefix: ``P(A)`` times the goal at the last layer."""
         p = self._p

@@ -275,6 +275,32 @@ class PGen:
         self._first_achievers = {key: tuple(val) for key, val in first.items()}
         self._appear = {f: model.appear(f) for f in problem.facts}.__getitem__
         self._disappear = {f: model.disappear(f) for f in problem.facts}.__getitem__
+        self._bound_index = self._index_bound_terms()
+
+    def _index_bound_terms(self) -> tuple:
+        """The goal bound's static data in fact indices and action bits (the search's hot loop).
+
+        Returns ``(loose, first, actions, appear, disappear)``: ``loose`` is the goal
+        bound's ``loose`` terms with the fact as its index and each achiever's action
+        as its bit; ``first[2 * i + v]`` lists ``(node, P(f_i = v) after, action bit,
+        is end)`` for the first achievers of ``f_i = v``; ``actions[bit]`` is ``(success,
+        start, over-all, end conditions)`` with conditions as ``(index, value)``;
+        ``appear`` and ``disappear`` are per fact index.  The same numbers as
+        :meth:`_goal_bound_terms`, so the bound is the same float.
+        """
+        fidx = self.problem.fact_index
+        loose = tuple((fidx[f], v, toward, lam, piv, own,
+                       tuple((k, table, succ, abit, is_end) for k, table, succ, abit, is_end, _ in achs))
+                      for f, v, toward, lam, piv, own, achs in self._goal_terms[3])
+        first: list[tuple] = [()] * (2 * len(fidx))
+        for (f, v), achs in self._first_achievers.items():
+            first[2 * fidx[f] + int(v)] = tuple((k, pv, self._act_bit[a], is_end) for k, pv, a, is_end in achs)
+        actions = {}
+        for name, (succ, abit, sc, oc, ec) in self._goal_terms[2].items():
+            actions[abit] = (succ, *(tuple((fidx[f], v) for f, v in c) for c in (sc, oc, ec)))
+        appear = tuple(self.model.appear(f) for f in self.problem.facts)
+        disappear = tuple(self.model.disappear(f) for f in self.problem.facts)
+        return loose, tuple(first), actions, appear, disappear
 
     # -- precomputation -----------------------------------------------------------------------
 
@@ -531,15 +557,94 @@ class PGen:
                 stn_pop()
             prefix.clear()
 
-        goal_terms, achievers_of, action_info, loose_terms = self._goal_terms
-        first_achievers = self._first_achievers
-        p_fact = ev.p_fact
-        appear_of, disappear_of = self._appear, self._disappear
-        kind_of = self._kind
+        loose_terms, first_achievers, action_info, appear_of, disappear_of = self._bound_index
+        ev_q, ev_last, ev_hold_t, ev_hold_f, ev_lam, ev_pi = ev.chain_arrays()
 
-        fbit = {f: 1 << i for f, i in problem.fact_index.items()}
+        # The landmark part of the goal bound, by (used, open, state): (tests, out, seen, counted).
+        # It depends on the evaluator only through the tests "P(f = v) == 0" it made, recorded
+        # as (f, v, outcome); when they all come out the same again, every decision of the
+        # landmark loop is the same and so are its results (the same floats: the same
+        # multiplications from 1.0 in the same order).  A prefix's used set fixes its layer,
+        # and many orders share a used set, so most calls reuse a result.
+        landmark_cache: dict[tuple[int, int, int], tuple] = {}
 
-        def goal_factor(used: int, o: int, remaining: int, s_det: int) -> float:
+        def landmarks(used: int, o: int, s_det: int, layer: int, qs: list[float]) -> tuple:
+            """The landmark loop of :func:`goal_factor`: ``(tests, out, seen, counted)``.
+
+            ``out`` is None when a needed literal can never hold (the bound is 0).
+            """
+            out = 1.0
+            seen = 0
+            counted = 0
+            tests = []
+            stack = None
+            for (f, v, toward, lam, piv, own, achs), q in zip(loose_terms, qs):
+                if toward == 0.0:
+                    zero = (q if v else 1.0 - q) == 0.0
+                    tests.append((f, v, zero))
+                    if zero:
+                        if stack is None:
+                            stack = []
+                        stack.append((f, v))
+            while stack:
+                f, v = stack.pop()
+                if seen >> f & 1:
+                    continue
+                if (s_det >> f & 1) == v:
+                    # f = v holds in the deterministic state, so P(f = v) is (all but degenerate
+                    # models) positive: not a landmark.  Treating it as none only loosens the bound.
+                    continue
+                if (appear_of[f] if v else disappear_of[f]) > 0.0:
+                    continue
+                q = ev_q[f]
+                k = layer - ev_last[f]
+                if k > 0 and not (ev_hold_t[f] or ev_hold_f[f]):
+                    lam_f = ev_lam[f]
+                    if lam_f != 1.0:
+                        pi_f = ev_pi[f]
+                        x = pi_f + lam_f ** k * (q - pi_f)
+                        q = 0.0 if x < 0.0 else (1.0 if x > 1.0 else x)
+                zero = (q if v else 1.0 - q) == 0.0
+                tests.append((f, v, zero))
+                if not zero:
+                    continue
+                seen |= 1 << f
+                best = 0.0
+                first = 0         # the bit of the one action of the unused first achievers, if only one
+                several = has_end = False
+                all_end = True
+                # Only a node that does not need f = v before its own effect can be the first to
+                # make it true; the first requirement of f = v follows the last effect of such a
+                # node, so only these bound the factor of f.
+                for k, pv, a, is_end in first_achievers[2 * f + v]:
+                    if used >> k & 1:
+                        continue
+                    if pv > best:
+                        best = pv
+                    if not first:
+                        first = a
+                    elif a != first:
+                        several = True
+                    if is_end:
+                        has_end = True
+                    else:
+                        all_end = False
+                if best == 0.0:
+                    return tuple(tests), None, seen, counted  # f = v can never hold when the rest needs it
+                out *= best
+                if not several:
+                    succ, sc, oc, ec = action_info[first]
+                    if all_end:
+                        stack.extend(ec)
+                    if not (has_end and o & first):   # a start of the action is needed, whichever node acts
+                        if not counted & first:
+                            counted |= first
+                            out *= succ
+                        stack.extend(sc)
+                        stack.extend(oc)
+            return tuple(tests), out, seen, counted
+
+        def goal_factor(used: int, o: int, remaining: int, s_det: int, layer: int) -> float:
             """An upper bound on what the rest of any order can multiply ``P(A)`` by.
 
             Landmarks first: a literal ``f = v`` the rest must make true (a goal, or a
@@ -551,71 +656,52 @@ class PGen:
             the best of drifting on their own and an effect (times the start's success
             when that action is counted nowhere else).  Facts and starts are separate
             factors of ``P(A ∩ G)``, each counted once, so the product is a bound.
+
+            Facts are indices, actions bits; ``seen`` (facts) and ``counted`` (actions)
+            are bit masks.  ``P(f = T)`` is read from the evaluator's chains at ``layer``
+            (the evaluator's :meth:`~olisipo_pgm.evaluator.IncrementalEvaluator.p_fact_index`,
+            written out).  The landmark part comes from ``landmark_cache`` when its
+            tests still hold.
             """
-            out = 1.0
-            seen: set[str] = set()
-            counted: set[str] = set()
-            qs: dict[str, float] = {}
-            stack = None
+            qs = []
             for f, v, toward, lam, piv, own, achs in loose_terms:
-                q = qs[f] = p_fact(f)
-                if (q if v else 1.0 - q) == 0.0 and toward == 0.0:
-                    if stack is None:
-                        stack = []
-                    stack.append((f, v))
-            while stack:
-                f, v = stack.pop()
-                if f in seen:
-                    continue
-                if ((s_det & fbit[f]) != 0) == v:
-                    # f = v holds in the deterministic state, so P(f = v) is (all but degenerate
-                    # models) positive: not a landmark.  Treating it as none only loosens the bound.
-                    continue
-                q = qs.get(f)
-                if q is None:
-                    q = qs[f] = p_fact(f)
-                if (q if v else 1.0 - q) > 0.0 or (appear_of(f) if v else disappear_of(f)) > 0.0:
-                    continue
-                seen.add(f)
-                best = 0.0
-                first = None      # the one action of the unused first achievers, if only one
-                several = has_end = False
-                all_end = True
-                # Only a node that does not need f = v before its own effect can be the first to
-                # make it true; the first requirement of f = v follows the last effect of such a
-                # node, so only these bound the factor of f.
-                for k, pv, a, is_end in first_achievers.get((f, v), ()):
-                    if used >> k & 1:
-                        continue
-                    if pv > best:
-                        best = pv
-                    if first is None:
-                        first = a
-                    elif a != first:
-                        several = True
-                    if is_end:
-                        has_end = True
-                    else:
-                        all_end = False
-                if best == 0.0:
-                    return 0.0  # f = v can never hold when the rest needs it
-                out *= best
-                if not several:
-                    succ, abit, sc, oc, ec = action_info[first]
-                    if all_end:
-                        stack.extend(ec)
-                    if not (has_end and o & abit):   # a start of the action is needed, whichever node acts
-                        if first not in counted:
-                            counted.add(first)
-                            out *= succ
-                        stack.extend(sc)
-                        stack.extend(oc)
-            for f, v, toward, lam, piv, own, achs in loose_terms:
-                if f in seen:
+                q = ev_q[f]
+                k = layer - ev_last[f]
+                if k > 0 and not (ev_hold_t[f] or ev_hold_f[f]):
+                    lam_f = ev_lam[f]
+                    if lam_f != 1.0:
+                        pi_f = ev_pi[f]
+                        x = pi_f + lam_f ** k * (q - pi_f)
+                        q = 0.0 if x < 0.0 else (1.0 if x > 1.0 else x)
+                qs.append(q)
+            key = (used, o, s_det)
+            got = landmark_cache.get(key)
+            if got is not None:
+                for f, v, zero in got[0]:
+                    q = ev_q[f]
+                    k = layer - ev_last[f]
+                    if k > 0 and not (ev_hold_t[f] or ev_hold_f[f]):
+                        lam_f = ev_lam[f]
+                        if lam_f != 1.0:
+                            pi_f = ev_pi[f]
+                            x = pi_f + lam_f ** k * (q - pi_f)
+                            q = 0.0 if x < 0.0 else (1.0 if x > 1.0 else x)
+                    if ((q if v else 1.0 - q) == 0.0) is not zero:
+                        got = None
+                        break
+            if got is None:
+                got = landmarks(used, o, s_det, layer, qs)
+                if len(landmark_cache) >= 1 << 18:
+                    landmark_cache.clear()   # bounded memory; only speed depends on the cache
+                landmark_cache[key] = got
+            _, out, seen, counted = got
+            if out is None:
+                return 0.0
+            for (f, v, toward, lam, piv, own, achs), q in zip(loose_terms, qs):
+                if seen >> f & 1:
                     continue
                 if lam < 0.0:
                     continue  # an oscillating chain: no bound below 1 from it
-                q = qs[f]
                 qv = q if v else 1.0 - q
                 best = qv
                 if piv is not None and remaining:
@@ -624,13 +710,13 @@ class PGen:
                         best = drift
                 if best < 1.0:
                     last = remaining - 1 if remaining > 0 else 0
-                    for k, table, succ, abit, is_end, a in achs:
+                    for k, table, succ, abit, is_end in achs:
                         if used >> k & 1:
                             continue
                         e = table[last]
                         # the start's success joins the bound of f only if that action touches no
                         # other goal fact and no landmark counted it already
-                        if own and not (is_end and o & abit) and a not in counted:
+                        if own and not (is_end and o & abit) and not counted & abit:
                             e *= succ
                         if e > best:
                             best = e
@@ -638,6 +724,12 @@ class PGen:
                 if out == 0.0:
                     break
             return out
+
+        # per node, what the child loop of dfs needs, in one tuple
+        compiled = [ev.compiled(h) for h in haps]
+        node_info = tuple((k, kind[k], actbit[k], cpos[k], cneg[k], ~dele[k], add[k], succ_of[k], compiled[k])
+                          for k in range(n_nodes))
+        ev_pushc = ev.push_compiled
 
         def eligible(used: int) -> bool:
             """Whether the rest's temporal feasibility is independent of the prefix's order."""
@@ -659,25 +751,40 @@ class PGen:
                 raise _Budget
             children = []
             pa_here = ev.p_actions
+            depth = len(prefix) + 1   # the layer of a child in the evaluator
             applicable = False
-            for k in range(n_nodes):
+            for k, kd, a, c, cn, keep, ad, succ, comp in node_info:
                 if used >> k & 1:
                     continue
-                nxt = step(k, s, o)
-                if nxt is None:
+                # step(k, s, o), written out: the deterministic successor, or not applicable
+                if kd == _START:
+                    if o & a:
+                        continue
+                    no = o | a
+                elif kd == _END:
+                    if not o & a:
+                        continue
+                    no = o & ~a
+                else:
+                    no = o
+                if s & c != c or s & cn:
                     continue
+                ns = (s & keep) | ad
+                if no:
+                    ip, ineg = inv_cache.get(no) or invariants(no)
+                    if ns & ip != ip or ns & ineg:
+                        continue
                 applicable = True
-                if pa_here * succ_of[k] <= best_p:
+                if pa_here * succ <= best_p:
                     # P(A) of the child is at most this prefix's times the start's success
                     pruned_bound += 1
                     continue
                 # The STN is checked when a child is descended into (or recorded as a
                 # solution), so that children cut by the bound cost no STN push.
-                p = ev_push(haps[k])
+                p = ev_pushc(comp)
                 if p <= best_p:
                     pruned_bound += 1
                 else:
-                    ns, no = nxt
                     sol = ns & gpos == gpos and not ns & gneg and not no
                     if sol:
                         if stn_push(node_ids[k]):
@@ -693,7 +800,8 @@ class PGen:
                     if nused == full:
                         ev_pop()
                         continue  # nothing left to append: only the solution check above mattered
-                    bound = p * goal_factor(nused, no, n_nodes - nused.bit_count(), ns) if use_goal_bound else p
+                    bound = p * goal_factor(nused, no, n_nodes - nused.bit_count(), ns,
+                                                 depth) if use_goal_bound else p
                     if bound <= best_p:
                         pruned_bound += 1
                     else:
@@ -713,7 +821,7 @@ class PGen:
                 if not stn_push(node_ids[k]):
                     pruned_temporal += 1
                     continue
-                ev_push(haps[k])
+                ev_pushc(compiled[k])
                 prefix.append(k)
                 key = None
                 # small subtrees are cheaper to search again than to key (key_depth)
