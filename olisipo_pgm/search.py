@@ -276,6 +276,10 @@ class PGen:
         self._appear = {f: model.appear(f) for f in problem.facts}.__getitem__
         self._disappear = {f: model.disappear(f) for f in problem.facts}.__getitem__
         self._bound_index = self._index_bound_terms()
+        # caches of the search (see search): static data, so kept across calls
+        self._children_cache: dict[tuple[int, int, int], tuple] = {}
+        self._landmark_cache: dict[tuple[int, int, int], tuple] = {}
+        self._compiled_haps: tuple | None = None
 
     def _index_bound_terms(self) -> tuple:
         """The goal bound's static data in fact indices and action bits (the search's hot loop).
@@ -566,7 +570,7 @@ class PGen:
         # landmark loop is the same and so are its results (the same floats: the same
         # multiplications from 1.0 in the same order).  A prefix's used set fixes its layer,
         # and many orders share a used set, so most calls reuse a result.
-        landmark_cache: dict[tuple[int, int, int], tuple] = {}
+        landmark_cache = self._landmark_cache   # kept across searches: its tests are re-run
 
         def landmarks(used: int, o: int, s_det: int, layer: int, qs: list[float]) -> tuple:
             """The landmark loop of :func:`goal_factor`: ``(tests, out, seen, counted)``.
@@ -644,7 +648,7 @@ class PGen:
                         stack.extend(oc)
             return tuple(tests), out, seen, counted
 
-        def goal_factor(used: int, o: int, remaining: int, s_det: int, layer: int) -> float:
+        def goal_factor(key: tuple[int, int, int], remaining: int, layer: int) -> float:
             """An upper bound on what the rest of any order can multiply ``P(A)`` by.
 
             Landmarks first: a literal ``f = v`` the rest must make true (a goal, or a
@@ -661,8 +665,10 @@ class PGen:
             are bit masks.  ``P(f = T)`` is read from the evaluator's chains at ``layer``
             (the evaluator's :meth:`~olisipo_pgm.evaluator.IncrementalEvaluator.p_fact_index`,
             written out).  The landmark part comes from ``landmark_cache`` when its
-            tests still hold.
+            tests still hold.  ``key`` is ``(used, o, s_det)``: the used nodes, the
+            open actions and the deterministic state of the child.
             """
+            used, o, s_det = key
             qs = []
             for f, v, toward, lam, piv, own, achs in loose_terms:
                 q = ev_q[f]
@@ -674,7 +680,6 @@ class PGen:
                         x = pi_f + lam_f ** k * (q - pi_f)
                         q = 0.0 if x < 0.0 else (1.0 if x > 1.0 else x)
                 qs.append(q)
-            key = (used, o, s_det)
             got = landmark_cache.get(key)
             if got is not None:
                 for f, v, zero in got[0]:
@@ -726,10 +731,56 @@ class PGen:
             return out
 
         # per node, what the child loop of dfs needs, in one tuple
-        compiled = [ev.compiled(h) for h in haps]
+        # Compiled happenings depend on the problem and the model only, not on the observation:
+        # compiled once, by the first search's evaluator, and pushed into every later one.
+        if self._compiled_haps is None:
+            self._compiled_haps = tuple(ev.compiled(h) for h in haps)
+        compiled = self._compiled_haps
         node_info = tuple((k, kind[k], actbit[k], cpos[k], cneg[k], ~dele[k], add[k], succ_of[k], compiled[k])
                           for k in range(n_nodes))
         ev_pushc = ev.push_compiled
+
+        # The applicable children of a prefix depend on its (state, open, used) only, and many
+        # orders share those: per triple, the children in node order as (node, start success,
+        # compiled happening, state, open, used, solution, nodes left, goal-bound key).  Kept
+        # across searches (nothing in it depends on the observation).
+        children_cache = self._children_cache
+
+        def applicable_children(s: int, o: int, used: int) -> tuple:
+            key = (s, o, used)
+            got = children_cache.get(key)
+            if got is not None:
+                return got
+            kids = []
+            for k, kd, a, c, cn, keep, ad, succ, comp in node_info:
+                if used >> k & 1:
+                    continue
+                # step(k, s, o), written out: the deterministic successor, or not applicable
+                if kd == _START:
+                    if o & a:
+                        continue
+                    no = o | a
+                elif kd == _END:
+                    if not o & a:
+                        continue
+                    no = o & ~a
+                else:
+                    no = o
+                if s & c != c or s & cn:
+                    continue
+                ns = (s & keep) | ad
+                if no:
+                    ip, ineg = inv_cache.get(no) or invariants(no)
+                    if ns & ip != ip or ns & ineg:
+                        continue
+                nused = used | (1 << k)
+                kids.append((k, succ, comp, ns, no, nused, ns & gpos == gpos and not ns & gneg and not no,
+                             n_nodes - nused.bit_count(), (nused, no, ns)))
+            got = tuple(kids)
+            if len(children_cache) >= 1 << 18:
+                children_cache.clear()   # bounded memory; only speed depends on the cache
+            children_cache[key] = got
+            return got
 
         def eligible(used: int) -> bool:
             """Whether the rest's temporal feasibility is independent of the prefix's order."""
@@ -752,29 +803,8 @@ class PGen:
             children = []
             pa_here = ev.p_actions
             depth = len(prefix) + 1   # the layer of a child in the evaluator
-            applicable = False
-            for k, kd, a, c, cn, keep, ad, succ, comp in node_info:
-                if used >> k & 1:
-                    continue
-                # step(k, s, o), written out: the deterministic successor, or not applicable
-                if kd == _START:
-                    if o & a:
-                        continue
-                    no = o | a
-                elif kd == _END:
-                    if not o & a:
-                        continue
-                    no = o & ~a
-                else:
-                    no = o
-                if s & c != c or s & cn:
-                    continue
-                ns = (s & keep) | ad
-                if no:
-                    ip, ineg = inv_cache.get(no) or invariants(no)
-                    if ns & ip != ip or ns & ineg:
-                        continue
-                applicable = True
+            kids = applicable_children(s, o, used)
+            for k, succ, comp, ns, no, nused, sol, remaining, gkey in kids:
                 if pa_here * succ <= best_p:
                     # P(A) of the child is at most this prefix's times the start's success
                     pruned_bound += 1
@@ -785,7 +815,6 @@ class PGen:
                 if p <= best_p:
                     pruned_bound += 1
                 else:
-                    sol = ns & gpos == gpos and not ns & gneg and not no
                     if sol:
                         if stn_push(node_ids[k]):
                             prefix.append(k)
@@ -796,18 +825,16 @@ class PGen:
                             pruned_temporal += 1
                             ev_pop()
                             continue
-                    nused = used | (1 << k)
                     if nused == full:
                         ev_pop()
                         continue  # nothing left to append: only the solution check above mattered
-                    bound = p * goal_factor(nused, no, n_nodes - nused.bit_count(), ns,
-                                                 depth) if use_goal_bound else p
+                    bound = p * goal_factor(gkey, remaining, depth) if use_goal_bound else p
                     if bound <= best_p:
                         pruned_bound += 1
                     else:
                         children.append((-p, k, ns, no, sol, bound))
                 ev_pop()
-            if not applicable:
+            if not kids:
                 if not is_solution:
                     pruned_inapplicable += 1
                 return
