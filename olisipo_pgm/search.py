@@ -684,6 +684,14 @@ class PGen:
             if got is not None:
                 for f, v, zero in got[0]:
                     q = ev_q[f]
+                    if q == (0.0 if v else 1.0):
+                        # P(f = v) is 0 at the fact's last layer and no drift leads toward v (every
+                        # test has appear (v true) or disappear (v false) 0, so the chain's fixed
+                        # point is 1 - v, exactly): it is 0 at ``layer`` too, with no power to compute
+                        if not zero:
+                            got = None
+                            break
+                        continue
                     k = layer - ev_last[f]
                     if k > 0 and not (ev_hold_t[f] or ev_hold_f[f]):
                         lam_f = ev_lam[f]
