@@ -211,7 +211,13 @@ class PGen:
     -----
     Facts, conditions, effects and over-all conditions are turned into integer
     bit masks once, so that the applicability test of a happening is a few
-    integer operations.
+    integer operations.  Two caches, kept across searches, make the hot loop
+    cheaper without changing any decision: the applicable children of a
+    (state, open actions, used nodes) triple, and the landmark part of the
+    goal bound per such triple together with the ``P(f = v) == 0`` tests it
+    depended on (re-run on every reuse; on a mismatch it is recomputed).
+    Many orders of the same happenings reach the same triple, so on the
+    robot-delivery problems nearly every call is answered from them.
     """
 
     def __init__(self, problem: GroundProblem, model: ProbabilityModel, graph: PlanGraph):
