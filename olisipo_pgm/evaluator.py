@@ -480,6 +480,10 @@ class IncrementalEvaluator:
                     else:
                         r_prod *= s
             opened[action] = i
+        if p > 1.0:
+            # Round-off only: the product of stay factors is divided back out when holds are
+            # released, and may come back a hair above 1 (e.g. 1.0000000000000002).
+            p = 1.0
         self._p, self._r_prod, self._r_zero = p, r_prod, r_zero
         order.append(c)
         return p
