@@ -77,7 +77,7 @@ import numpy as np
 from .model import ProbabilityModel
 from .pddl import GroundProblem, Happening, HappeningKind
 
-__all__ = ["PlanDBN", "Pruning", "build_dbn", "build_pruned_dbn", "prune", "prune_barren",
+__all__ = ["PlanDBN", "Pruning", "release_open_actions", "build_dbn", "build_pruned_dbn", "prune", "prune_barren",
            "prune_conditions", "prune_effects", "RULES", "to_dot", "draw_dbn", "draw_matplotlib",
            "layered_positions", "import_pgmpy", "resolve_belief", "check_executing", "fact_node",
            "happening_node", "overall_node", "goal_node"]
@@ -272,6 +272,69 @@ def check_executing(problem: GroundProblem, executing: Iterable[str]) -> tuple[s
             raise ValueError(f"executing action {a} is instantaneous")
         out.append(a)
     return tuple(sorted(set(out)))
+
+
+def release_open_actions(problem: GroundProblem, model: ProbabilityModel, order: Sequence[Happening],
+                         executing: Iterable[str] = ()):
+    """Restate an order so that actions it leaves open carry no over-all requirement.
+
+    In MODEL.md section 3 an over-all literal constrains ``P(A)`` only through
+    the end of its action.  An order that leaves an action open (started and
+    never ended, or executing at layer 0 and never ended) therefore puts no
+    requirement on that action's over-all literals.  The incremental evaluator
+    and the network built for a prefix require them all the same (the tighter
+    value the search prunes with, see :mod:`olisipo_pgm.evaluator`); evaluating
+    the restated order gives MODEL.md's ``P(H1 = … = HN = T)`` exactly.
+
+    Returns ``(problem, model, order, executing)``: actions executing at layer 0
+    that the order never touches are dropped, and each start left open is
+    replaced by the start of a copy of its action without over-all literals
+    (under the same name when the order has no other occurrence of the action,
+    else under ``(name a1 … ~open)`` with the same success and effect
+    probabilities).  An order that closes every action comes back unchanged.
+
+    >>> from olisipo_pgm.data import bundled
+    >>> from olisipo_pgm.pddl import load_problem
+    >>> p = load_problem(*bundled("sf3").pddl_paths())
+    >>> h = p.happening("start (go_maintain_machine m1)")
+    >>> p2, _, order, _ = release_open_actions(p, ProbabilityModel.default(p), [h])
+    >>> p2.invariants(order[0].action), p.invariants(h.action) != ()
+    ((), True)
+    """
+    import dataclasses
+
+    order = list(order)
+    executing = check_executing(problem, executing)
+    touched = {h.action for h in order}
+    kept_executing = tuple(a for a in executing if a in touched)
+    open_at: dict[str, int] = {}
+    for i, h in enumerate(order):
+        if h.kind is HappeningKind.START:
+            open_at[h.action] = i
+        elif h.kind is HappeningKind.END:
+            open_at.pop(h.action, None)
+    if not open_at and len(kept_executing) == len(executing):
+        return problem, model, order, executing
+    actions = dict(problem.actions)
+    successes, effects = dict(model.successes), dict(model.effects)
+    for a, i in open_at.items():
+        act = problem.actions[a]
+        if not act.overall_conditions:
+            continue
+        alone = sum(1 for h in order if h.action == a) == 1 and a not in kept_executing
+        name = a if alone else a[:-1] + " ~open)"
+        actions[name] = dataclasses.replace(act, name=name, overall_conditions=())
+        if name != a:
+            if a in model.successes:
+                successes[name] = model.successes[a]
+            for (b, f), v in model.effects.items():
+                if b == a:
+                    effects[(name, f)] = v
+            order[i] = Happening(HappeningKind.START, name)
+    problem = dataclasses.replace(problem, actions=MappingProxyType(actions))
+    model = dataclasses.replace(model, successes=MappingProxyType(successes),
+                                effects=MappingProxyType(effects))
+    return problem, model, order, kept_executing
 
 
 def _table(n_parents: int, p_true) -> np.ndarray:

@@ -59,7 +59,7 @@ from collections.abc import Hashable, Iterable, Mapping, Sequence
 from dataclasses import dataclass
 
 from .dbn import check_executing as _check_executing
-from .dbn import resolve_belief
+from .dbn import release_open_actions, resolve_belief
 from .model import ProbabilityModel
 from .pddl import GroundProblem, Happening, HappeningKind, Literal
 
@@ -588,7 +588,11 @@ class IncrementalEvaluator:
 def evaluate_order(problem: GroundProblem, model: ProbabilityModel, order: Iterable[Happening],
                    belief: Mapping[str, float] | None = None,
                    executing: Iterable[str] = ()) -> Evaluation:
-    """Return ``P(A)`` and ``P(A ∩ G)`` of a total order of happenings.
+    """Return ``P(A)`` and ``P(A ∩ G)`` of a total order of happenings, exactly as MODEL.md section 3.
+
+    An action the order leaves open puts no requirement on its over-all literals
+    (:func:`olisipo_pgm.dbn.release_open_actions`); the incremental evaluator's
+    prefix value, which requires them, is the search's bound.
 
     >>> from olisipo_pgm.data import bundled
     >>> from olisipo_pgm.pddl import load_problem
@@ -597,6 +601,9 @@ def evaluate_order(problem: GroundProblem, model: ProbabilityModel, order: Itera
     >>> evaluate_order(p, ProbabilityModel.default(p), order)
     Evaluation(p_actions=1.0, p_success=0.0)
     """
+    # MODEL.md section 3: an action the order leaves open puts no requirement on its over-all
+    # literals (the incremental evaluator, for the search's bound, requires them all the same).
+    problem, model, order, executing = release_open_actions(problem, model, list(order), executing)
     ev = IncrementalEvaluator(problem, model, belief, executing)
     for h in order:
         ev.push(h)

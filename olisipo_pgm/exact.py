@@ -34,7 +34,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .dbn import PlanDBN, build_dbn, build_pruned_dbn, prune
+from .dbn import PlanDBN, build_dbn, build_pruned_dbn, prune, release_open_actions
 from .model import ProbabilityModel
 from .pddl import GroundProblem, Happening
 
@@ -219,11 +219,17 @@ def _looks_pruned(dbn: PlanDBN) -> bool:
 def evaluate_exact(problem: GroundProblem, model: ProbabilityModel, order: Sequence[Happening],
                    belief: Mapping[str, float] | None = None, executing: Iterable[str] = (),
                    pruned: bool = True, method: str = "ve", overall: str = "chain",
-                   direct: bool = True) -> ExactEvaluation:
+                   direct: bool = True, release_open: bool = True) -> ExactEvaluation:
     """Build the plan DBN of ``order`` and evaluate it exactly.
 
     Parameters
     ----------
+    release_open : bool
+        Evaluate MODEL.md's ``P(A)`` (actions left open carry no over-all
+        requirement, :func:`olisipo_pgm.dbn.release_open_actions`), as
+        :func:`olisipo_pgm.evaluator.evaluate_order` does; ``False`` keeps the
+        prefix value of the network as built, which the incremental evaluator's
+        pushes give.
     pruned : bool
         Evaluate the pruned network (built directly when ``direct``, else by
         :func:`olisipo_pgm.dbn.prune`) or the unpruned one.
@@ -232,6 +238,8 @@ def evaluate_exact(problem: GroundProblem, model: ProbabilityModel, order: Seque
     overall : {"chain", "direct"}
         See :mod:`olisipo_pgm.dbn`.
     """
+    if release_open:
+        problem, model, order, executing = release_open_actions(problem, model, order, executing)
     if pruned:
         if direct:
             dbn = build_pruned_dbn(problem, model, order, belief, executing, overall)

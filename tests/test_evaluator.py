@@ -126,8 +126,14 @@ def test_pop_restores_exactly(case, data):
 @settings(max_examples=40)
 @given(cases())
 def test_evaluate_order_matches_pushes(case):
+    from olisipo_pgm.dbn import release_open_actions
+
     got = evaluate_order(case.problem, case.model, case.order, case.belief, case.executing)
-    ref = joint_reference(case.problem, case.model, case.belief, case.executing, case.order)
+    # MODEL.md's value: actions left open carry no over-all requirement (the reference,
+    # like the pushes, requires them; on the restated order it computes MODEL.md's value).
+    problem, model, order, executing = release_open_actions(case.problem, case.model, case.order,
+                                                            case.executing)
+    ref = joint_reference(problem, model, case.belief, executing, order)
     assert isinstance(got, Evaluation)
     assert got.p_actions == pytest.approx(ref[0], abs=1e-9)
     assert got.p_success == pytest.approx(ref[1], abs=1e-9)
@@ -303,3 +309,40 @@ def test_required_literals_are_all_the_suffix_depends_on(case, data):
     assert r[-1] == frozenset(problem.goal) | {lit for a in open_end for lit in problem.invariants(a)}
     for j, h in enumerate(case.order):
         assert set(problem.conditions(h)) <= r[j]
+
+
+def test_an_action_left_open_puts_no_requirement_on_its_over_all_literals():
+    """MODEL.md section 3: over-all literals act only through the end of their action.
+
+    One action ``(a)`` with over-all ``(f)``, at-start effect ``(g)``; ``(f)`` vanishes with
+    probability 0.5 per layer.  The order ``start (a)`` leaves ``(a)`` open, so
+    ``P(A) = success = 1`` and ``P(A ∩ G) = P(g) = 1``; the incremental evaluator's prefix value
+    (the search's bound) also asks ``(f)`` to survive the start's layer: 0.5.  Closing the order
+    with ``end (a)`` brings the requirement back, and both views agree again.
+    """
+    from olisipo_pgm.dbn import release_open_actions
+    from olisipo_pgm.exact import evaluate_exact
+    from olisipo_pgm.pddl import Action, GroundProblem, Literal
+    from types import MappingProxyType
+
+    f, g = "(f)", "(g)"
+    a = Action("(a)", "a", (), True, (1.0, 1.0), (), (Literal(f),), (), (Literal(g),), ())
+    problem = GroundProblem("t", "t", (f, g), MappingProxyType({"(a)": a}), frozenset({f}),
+                            (Literal(g),), MappingProxyType({"f": (), "g": ()}),
+                            MappingProxyType({"a": ()}), MappingProxyType({}), "d", "p", None)
+    model = ProbabilityModel(disappears={f: 0.5}, init=problem.init)
+    start, end = problem.happening("start (a)"), problem.happening("end (a)")
+
+    assert evaluate_order(problem, model, [start]) == Evaluation(1.0, 1.0)
+    for pruned in (True, False):
+        e = evaluate_exact(problem, model, [start], pruned=pruned)
+        assert (e.p_actions, e.p_success) == pytest.approx((1.0, 1.0), abs=1e-12)
+    ev = IncrementalEvaluator(problem, model)
+    assert ev.push(start) == pytest.approx(0.5)
+
+    closed = evaluate_order(problem, model, [start, end])
+    assert closed.p_actions == pytest.approx(0.5) and closed.p_success == pytest.approx(0.5)
+    assert release_open_actions(problem, model, [start, end])[2] == [start, end]
+    # Executing at layer 0 and never ended: no requirement either; ended: (f) must hold in S0.
+    assert evaluate_order(problem, model, [], executing=["(a)"]).p_actions == 1.0
+    assert evaluate_order(problem, model, [end], executing=["(a)"]).p_actions == pytest.approx(1.0)

@@ -30,8 +30,8 @@ import sys
 import time
 
 from olisipo_pgm.data import bundled, expand_names
-from olisipo_pgm.dbn import build_dbn, build_pruned_dbn, prune
-from olisipo_pgm.evaluator import evaluate_order
+from olisipo_pgm.dbn import build_dbn, build_pruned_dbn, prune, release_open_actions
+from olisipo_pgm.evaluator import IncrementalEvaluator, evaluate_order
 from olisipo_pgm.exact import evaluate_dbn
 from olisipo_pgm.model import load_model
 from olisipo_pgm.pddl import HappeningKind, load_problem
@@ -82,9 +82,11 @@ def random_valid_orders(problem, happenings, k, rng, attempts=400):
 
 
 def check_order(problem, model, order):
+    # MODEL.md's value (actions left open carry no over-all requirement) ...
     fast = evaluate_order(problem, model, order)
-    direct = build_pruned_dbn(problem, model, order)
-    unpruned = build_dbn(problem, model, order)
+    rp, rm, ro, rx = release_open_actions(problem, model, order)
+    direct = build_pruned_dbn(rp, rm, ro, executing=rx)
+    unpruned = build_dbn(rp, rm, ro, executing=rx)
     by_rules = prune(unpruned)[0]
     ve_pruned = evaluate_dbn(direct, "ve", pruned=True)
     ve_unpruned = evaluate_dbn(unpruned, "ve", pruned=False)
@@ -92,6 +94,12 @@ def check_order(problem, model, order):
     vals = [(fast.p_actions, fast.p_success), (ve_pruned.p_actions, ve_pruned.p_success),
             (ve_unpruned.p_actions, ve_unpruned.p_success), (einsum.p_actions, einsum.p_success)]
     diff = max(max(abs(a - vals[0][0]), abs(g - vals[0][1])) for a, g in vals[1:])
+    # ... and the prefix value the search prunes with: pushes against the network of the raw order.
+    ev = IncrementalEvaluator(problem, model)
+    for h in order:
+        ev.push(h)
+    prefix = evaluate_dbn(build_pruned_dbn(problem, model, order), "ve", pruned=True)
+    diff = max(diff, abs(ev.p_actions - prefix.p_actions), abs(ev.p_success() - prefix.p_success))
     return fast, ve_pruned, ve_unpruned, diff, by_rules.same_as(direct)
 
 

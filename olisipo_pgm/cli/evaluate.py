@@ -99,12 +99,18 @@ def run(args: argparse.Namespace) -> int:
             belief = belief_from_state(read_state(args.state, problem), problem.facts)
         executing = read_executing(args.executing, problem)
 
+    from ..dbn import release_open_actions
     from ..evaluator import IncrementalEvaluator
 
     # Structural errors (an end of an action that is not open) are the user's order.
     try:
-        ev = IncrementalEvaluator(problem, model, belief, executing)
+        check = IncrementalEvaluator(problem, model, belief, executing)
         for h in order:
+            check.push(h)
+        # MODEL.md section 3: actions the order leaves open carry no over-all requirement.
+        problem, model, order_m, executing = release_open_actions(problem, model, order, executing)
+        ev = IncrementalEvaluator(problem, model, belief, executing)
+        for h in order_m:
             ev.push(h)
     except ValueError as exc:
         raise InputError(f"invalid order: {exc}") from None
@@ -115,7 +121,7 @@ def run(args: argparse.Namespace) -> int:
     if args.method in ("exact", "both") or args.draw:
         from ..dbn import build_pruned_dbn
 
-        pruned = build_pruned_dbn(problem, model, order, belief, executing)
+        pruned = build_pruned_dbn(problem, model, order_m, belief, executing)
     if args.method in ("exact", "both"):
         from ..dbn import import_pgmpy
         from ..exact import evaluate_dbn
