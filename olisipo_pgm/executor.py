@@ -402,7 +402,9 @@ class OlisipoExecutor:
         if not self._started:
             self._started = True
             self.plans += 1
-            plan = self.planner.plan(self.problem)
+            # From :init, as planned offline; from the observed state when the world starts elsewhere
+            # (a model's `initial` belief), as the baselines do.
+            plan = self.planner.plan(self.problem, None if state == self.problem.init else state)
             if plan is None:
                 return self._end(step, obs, Decision("failure", reason="the planner found no plan"))
             self._use_plan(plan)
@@ -416,6 +418,7 @@ class OlisipoExecutor:
             if prev_gamma is not None and self._expect is not None:
                 hints.append(self._gamma_nodes[self._expect:])
             result = self._search(state, executing, hints)
+            last_plan = None
             while not result.found:
                 if self.replans >= self.max_replans:
                     return self._end(step, obs, Decision(
@@ -427,6 +430,13 @@ class OlisipoExecutor:
                 if plan is None:
                     return self._end(step, obs, Decision(
                         "failure", reason="the planner found no plan from the observed state"), replanned=True)
+                if plan == last_plan:
+                    # The planner gave this plan from this very state already and PGen found no
+                    # order of it with P(A ∩ G) > 0: asking again would only spend the budget.
+                    return self._end(step, obs, Decision(
+                        "failure", reason="no order of the planner's plan from the observed state can"
+                                          " succeed (P(A ∩ G) = 0)"), replanned=True)
+                last_plan = plan
                 self._use_plan(plan)
                 if executing:
                     self._abandon = True

@@ -175,16 +175,32 @@ def test_failures(sf3):
     ex = OlisipoExecutor(sf3, ProbabilityModel.default(sf3), FixedPlanner(None))
     d = ex.next(Observation(sf3.init, frozenset()))
     assert d.kind == "failure" and "no plan" in d.reason
-    # a machine broke: PGen finds nothing, the planner neither
+    # a machine broke after the first plan: PGen finds nothing, the planner neither
     ex = OlisipoExecutor(sf3, ProbabilityModel.default(sf3), SF3Planner())
-    d = ex.next(Observation(sf3.init - {"(machine_is_working m2)"}, frozenset()))
+    first = ex.next(Observation(sf3.init, frozenset())).happening
+    broken = sf3.init - {"(machine_is_working m2)"}
+    d = ex.next(Observation(broken, frozenset({first.action}), first, True))
     assert d.kind == "failure" and "from the observed state" in d.reason and ex.replans == 1
-    # the replan budget: a planner that keeps returning a plan that cannot work from the state
+    # a planner that keeps returning the same plan, which cannot work from the state: one replan
     stale = FixedPlanner(parse_plan_text(SEQ_SF3, sf3))
     ex = OlisipoExecutor(sf3, ProbabilityModel.default(sf3), stale, max_replans=3)
-    d = ex.next(Observation(sf3.init - {"(machine_is_working m2)"}, frozenset()))
+    d = ex.next(Observation(broken, frozenset()))
+    assert d.kind == "failure" and "P(A ∩ G) = 0" in d.reason
+    assert ex.replans == 2 and len(stale.calls) == 3 and ex.pgen_calls == 2
+    # the replan budget: plans that change every time and never work from the state
+    plans = [parse_plan_text(SEQ_SF3, sf3), parse_plan_text(SEQ_SF3.replace("m1", "mx").replace(
+        "m3", "m1").replace("mx", "m3"), sf3)]
+
+    class Alternating(FixedPlanner):
+        def plan(self, problem, state=None):
+            self.calls.append(state)
+            return plans[len(self.calls) % 2]
+
+    alt = Alternating(None)
+    ex = OlisipoExecutor(sf3, ProbabilityModel.default(sf3), alt, max_replans=3)
+    d = ex.next(Observation(broken, frozenset()))
     assert d.kind == "failure" and "more than 3 replans" in d.reason
-    assert ex.replans == 3 and len(stale.calls) == 4 and ex.pgen_calls == 4
+    assert ex.replans == 3 and len(alt.calls) == 4 and ex.pgen_calls == 4
     # the happening budget
     ex = OlisipoExecutor(sf3, ProbabilityModel.default(sf3), SF3Planner(), max_happenings=2)
     first = ex.next(Observation(sf3.init, frozenset())).happening
@@ -255,3 +271,25 @@ def test_simulated_runs_af3(af3):
         if d.kind == "success":
             assert world.goal_holds() and not world.executing
     assert "success" in outcomes
+
+
+def test_a_plan_that_cannot_succeed_fails_after_one_replan_not_the_whole_budget(sf3):
+    """If the planner's plan from the observed state has no order with P(A ∩ G) > 0, asking the
+    planner again from the same state would return the same plan: the run fails at once."""
+    plan = parse_plan_text(SEQ_SF3, sf3)
+    model = ProbabilityModel(successes={"(go_maintain_machine m1)": 0.0}, init=sf3.init)
+    planner = FixedPlanner(plan)
+    ex = OlisipoExecutor(sf3, model, planner)
+    d = ex.next(Observation(sf3.init, frozenset()))
+    assert d.kind == "failure" and "P(A ∩ G) = 0" in d.reason
+    assert ex.replans == 2 and len(planner.calls) == 3 and ex.happenings == 0
+    assert planner.calls == [None, sf3.init, sf3.init]
+
+
+def test_the_first_plan_is_made_from_the_observed_state_when_it_is_not_init(sf3):
+    start = sf3.init | {"(machine_is_maintained m1)"}
+    planner = SF3Planner()
+    ex = OlisipoExecutor(sf3, ProbabilityModel.default(sf3), planner)
+    d = ex.next(Observation(start, frozenset()))
+    assert planner.calls == [start]
+    assert d.kind == "dispatch" and d.happening.action != "(go_maintain_machine m1)"
