@@ -31,13 +31,26 @@ def _close(a, b):
 @settings(max_examples=40)
 @given(cases(max_length=5))
 def test_fast_equals_exact_pruned_equals_exact_unpruned(case):
-    args = (case.problem, case.model, case.order, case.belief, case.executing)
-    fast = evaluate_order(*args)
-    unpruned = build_dbn(*args)
-    pruned = build_pruned_dbn(*args)
-    for dbn in (unpruned, pruned):
+    from olisipo_pgm.dbn import release_open_actions
+    from olisipo_pgm.evaluator import IncrementalEvaluator
+
+    # MODEL.md's value (actions left open carry no over-all requirement) ...
+    fast = evaluate_order(case.problem, case.model, case.order, case.belief, case.executing)
+    problem, model, order, executing = release_open_actions(case.problem, case.model, case.order,
+                                                            case.executing)
+    released = (problem, model, order, case.belief, executing)
+    for dbn in (build_dbn(*released), build_pruned_dbn(*released)):
         for method in ("ve", "einsum"):
             _close(evaluate_dbn(dbn, method), fast)
+    # ... and the prefix value the search prunes with, on the network of the order as given.
+    ev = IncrementalEvaluator(case.problem, case.model, case.belief, case.executing)
+    for h in case.order:
+        ev.push(h)
+    args = (case.problem, case.model, case.order, case.belief, case.executing)
+    for dbn in (build_dbn(*args), build_pruned_dbn(*args)):
+        got = evaluate_dbn(dbn, "einsum")
+        assert got.p_actions == pytest.approx(ev.p_actions, abs=TOL)
+        assert got.p_success == pytest.approx(ev.p_success(), abs=TOL)
 
 
 @settings(max_examples=25)
