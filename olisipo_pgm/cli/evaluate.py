@@ -104,14 +104,18 @@ def run(args: argparse.Namespace) -> int:
 
     # Structural errors (an end of an action that is not open) are the user's order.
     try:
-        check = IncrementalEvaluator(problem, model, belief, executing)
-        for h in order:
-            check.push(h)
-        # MODEL.md section 3: actions the order leaves open carry no over-all requirement.
-        problem, model, order_m, executing = release_open_actions(problem, model, order, executing)
         ev = IncrementalEvaluator(problem, model, belief, executing)
-        for h in order_m:
+        for h in order:
             ev.push(h)
+        # MODEL.md section 3: actions the order leaves open carry no over-all requirement.
+        released = release_open_actions(problem, model, order, executing)
+        if released[0] is not problem:   # the order leaves an action open: evaluate it restated
+            problem, model, order_m, executing = released
+            ev = IncrementalEvaluator(problem, model, belief, executing)
+            for h in order_m:
+                ev.push(h)
+        else:
+            order_m = order
     except ValueError as exc:
         raise InputError(f"invalid order: {exc}") from None
     out: dict = {"order": [str(h) for h in order]}
