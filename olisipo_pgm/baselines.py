@@ -1,7 +1,7 @@
 """Baseline dispatchers: ROSPlan's Esterel dispatcher and a plain sequential one.
 
-Both implement the step-wise :class:`~olisipo_pgm.executor.Dispatcher`
-interface of the Olisipo executor (``next(observation) -> Decision``, the
+Both implement the step-wise :class:`~olisipo_pgm.dispatch.Dispatcher`
+protocol (``next(observation) -> Decision``, the
 counters ``happenings`` and ``replans``, the budgets ``max_replans`` and
 ``max_happenings``), so the experiment runs every dispatcher through the same
 loop, with the same planner and the same world.
@@ -24,7 +24,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from .executor import DEFAULT_MAX_HAPPENINGS, DEFAULT_MAX_REPLANS, Decision, Observation
+from .dispatch import DEFAULT_MAX_HAPPENINGS, DEFAULT_MAX_REPLANS, Decision, Observation
 from .partial_order import PlanGraph, build_plan_graph
 from .pddl import GroundProblem, Happening, HappeningKind
 
@@ -43,6 +43,12 @@ class _PlanningDispatcher:
     """Shared plan / replan / budget bookkeeping of the baselines."""
 
     name = "baseline"
+
+    @classmethod
+    def create(cls, problem: GroundProblem, model, planner, *, max_replans: int = DEFAULT_MAX_REPLANS,
+               max_happenings: int = DEFAULT_MAX_HAPPENINGS):
+        """The registry's factory (:mod:`olisipo_pgm.dispatch`); the baselines do not use the model."""
+        return cls(problem, planner, max_replans=max_replans, max_happenings=max_happenings)
 
     def __init__(self, problem: GroundProblem, planner, max_replans: int = DEFAULT_MAX_REPLANS,
                  max_happenings: int = DEFAULT_MAX_HAPPENINGS):

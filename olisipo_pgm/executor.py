@@ -2,10 +2,10 @@
 
 The executor is step-wise and holds no world: a runtime (a ROS node, a test,
 the simulator of :mod:`olisipo_pgm.world`) shows it an :class:`Observation`
-after each happening and gets back a :class:`Decision`: dispatch one
-happening, success, or failure with a reason.  Every dispatcher of the
-project (:mod:`olisipo_pgm.baselines` too) implements this
-:class:`Dispatcher` interface.
+after each happening and gets back a :class:`~olisipo_pgm.dispatch.Decision`:
+dispatch one happening, success, or failure with a reason (the
+:class:`~olisipo_pgm.dispatch.Dispatcher` protocol of :mod:`olisipo_pgm.dispatch`,
+which every dispatcher of the project implements).
 
 Inside, as MODEL.md section 5 (paper section 2.2, Algorithm 1):
 
@@ -55,8 +55,8 @@ import time
 from collections import Counter
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
-from typing import Protocol, runtime_checkable
 
+from .dispatch import DEFAULT_MAX_HAPPENINGS, DEFAULT_MAX_REPLANS, Decision, Dispatcher, Observation
 from .errors import ExecutionError
 from .evaluator import required_literals
 from .model import ProbabilityModel
@@ -66,67 +66,6 @@ from .search import PGen, SearchResult
 
 __all__ = ["Observation", "Decision", "Dispatcher", "TraceStep", "OlisipoExecutor", "ExecutorBug",
            "DEFAULT_MAX_REPLANS", "DEFAULT_MAX_HAPPENINGS"]
-
-DEFAULT_MAX_REPLANS = 10
-DEFAULT_MAX_HAPPENINGS = 200
-
-
-@dataclass(frozen=True, slots=True)
-class Observation:
-    """What the executor sees after a happening (or at the start).
-
-    Attributes
-    ----------
-    state : frozenset of str
-        The true facts.
-    executing : frozenset of str
-        The executing actions (canonical names).
-    last : Happening or None
-        The happening just dispatched (None at the start).
-    succeeded : bool or None
-        Its outcome.
-    """
-
-    state: frozenset[str]
-    executing: frozenset[str]
-    last: Happening | None = None
-    succeeded: bool | None = None
-
-
-@dataclass(frozen=True, slots=True)
-class Decision:
-    """What to do next.
-
-    Attributes
-    ----------
-    kind : str
-        ``"dispatch"``, ``"success"`` or ``"failure"``.
-    happening : Happening or None
-        The happening to dispatch.
-    reason : str or None
-        Why a run failed.
-    abandon : bool
-        True right after a replan: the runtime must abandon the executing
-        actions (``World.abandon()``) before dispatching.
-    """
-
-    kind: str
-    happening: Happening | None = None
-    reason: str | None = None
-    abandon: bool = False
-
-
-@runtime_checkable
-class Dispatcher(Protocol):
-    """The step-wise interface of every dispatcher."""
-
-    name: str
-    happenings: int
-    replans: int
-
-    def next(self, observation: Observation) -> Decision:
-        ...
-
 
 class ExecutorBug(RuntimeError):
     """The executor's logic would do something impossible (a bug, never bad input)."""
@@ -277,6 +216,16 @@ class OlisipoExecutor:
     """
 
     name = "olisipo"
+    #: Options :func:`olisipo_pgm.dispatch.make_dispatcher` passes on.
+    OPTIONS = ("budget",)
+
+    @classmethod
+    def create(cls, problem: GroundProblem, model: ProbabilityModel, planner, *,
+               max_replans: int = DEFAULT_MAX_REPLANS, max_happenings: int = DEFAULT_MAX_HAPPENINGS,
+               budget: float | None = None) -> OlisipoExecutor:
+        """The registry's factory (:mod:`olisipo_pgm.dispatch`)."""
+        return cls(problem, model, planner, max_replans=max_replans, max_happenings=max_happenings,
+                   budget=budget)
 
     def __init__(self, problem: GroundProblem, model: ProbabilityModel, planner,
                  max_replans: int = DEFAULT_MAX_REPLANS, max_happenings: int = DEFAULT_MAX_HAPPENINGS,

@@ -48,6 +48,7 @@ from typing import Any
 
 import numpy as np
 
+from .dispatch import DISPATCHERS, make_dispatcher
 from .errors import ExecutionError, InputError
 from .model import ProbabilityModel
 from .pddl import GroundProblem
@@ -63,8 +64,6 @@ __all__ = [
 #: z of the paper's Wilson intervals (Eq. 4).
 Z_PAPER = 1.9599
 
-#: Dispatcher names known to :func:`make_dispatcher`.
-DISPATCHERS = ("olisipo", "esterel", "sequential")
 
 
 # ------------------------------------------------------------------------------------------------
@@ -256,24 +255,6 @@ class _TimedPlanner:
     @property
     def misses(self) -> int:
         return getattr(self.inner, "misses", self.calls)
-
-
-def make_dispatcher(name: str, problem: GroundProblem, model: ProbabilityModel, planner,
-                    max_replans: int = 10, max_happenings: int = 200):
-    """Return a fresh dispatcher ``olisipo``, ``esterel`` or ``sequential``, all with the same planner and budgets."""
-    if name == "olisipo":
-        from .executor import OlisipoExecutor
-
-        return OlisipoExecutor(problem, model, planner, max_replans=max_replans, max_happenings=max_happenings)
-    if name == "esterel":
-        from .baselines import EsterelDispatcher
-
-        return EsterelDispatcher(problem, planner, max_replans=max_replans, max_happenings=max_happenings)
-    if name == "sequential":
-        from .baselines import SequentialDispatcher
-
-        return SequentialDispatcher(problem, planner, max_replans=max_replans, max_happenings=max_happenings)
-    raise InputError(f"unknown dispatcher {name!r}: expected one of {', '.join(DISPATCHERS)}")
 
 
 def run_trial(problem: GroundProblem, model: ProbabilityModel, make: Callable[[], Any],
@@ -588,6 +569,8 @@ def run_experiment(configs: Sequence[ProblemConfig], dispatchers: Sequence[str] 
     for d in dispatchers:
         if d not in DISPATCHERS:
             raise InputError(f"unknown dispatcher {d!r}: expected one of {', '.join(DISPATCHERS)}")
+    if len(set(dispatchers)) != len(dispatchers):
+        raise InputError("a dispatcher is named twice: " + ", ".join(dispatchers))
     if backend not in ("loky", "dask"):
         raise InputError(f"unknown backend {backend!r}: expected loky or dask")
     names = [c.name for c in configs]

@@ -38,7 +38,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .errors import ExecutionError
-from .executor import Observation
+from .dispatch import Observation
 from .model import ProbabilityModel
 from .pddl import GroundProblem, Happening, HappeningKind
 

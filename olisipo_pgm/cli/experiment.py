@@ -19,6 +19,7 @@ import os
 import sys
 from pathlib import Path
 
+from ..dispatch import DISPATCHERS
 from ..errors import InputError
 from .common import add_json_arg, add_plan_args, emit_json, resolve_path
 
@@ -28,7 +29,7 @@ ORDER = 60
 def add_run_args(p: argparse.ArgumentParser, trials: int, out: str, workers_help: str) -> None:
     """Arguments shared by ``experiment`` and ``demo``."""
     p.add_argument("--dispatchers", default="olisipo,esterel", metavar="D1,D2",
-                   help="comma-separated dispatchers among olisipo, esterel, sequential (default olisipo,esterel)")
+                   help="comma-separated dispatchers among " + ", ".join(DISPATCHERS) + " (default olisipo,esterel)")
     p.add_argument("--trials", type=int, default=trials, metavar="N",
                    help=f"trials per dispatcher per problem (default {trials})")
     p.add_argument("--seed", type=int, default=0, metavar="S", help="master seed (default 0)")
@@ -92,7 +93,6 @@ def configs_from_args(args: argparse.Namespace) -> list:
 
 
 def parse_dispatchers(text: str) -> list[str]:
-    from ..experiment import DISPATCHERS
 
     ds = [d.strip().lower() for d in text.split(",") if d.strip()]
     bad = [d for d in ds if d not in DISPATCHERS]

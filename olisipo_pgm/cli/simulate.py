@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import argparse
 
+from ..dispatch import DISPATCHERS, make_dispatcher
 from ..errors import InputError
 from .common import (add_json_arg, add_model_arg, add_plan_args, add_problem_args, emit_json,
                      load_model_from_args, load_problem_from_args, plan_from_args, planner_from_args)
@@ -27,8 +28,8 @@ def register(sub) -> None:
     mode = p.add_mutually_exclusive_group()
     mode.add_argument("--open-loop", action="store_true",
                       help="dispatch one fixed order, whatever happens (default when --dispatcher is absent)")
-    mode.add_argument("--dispatcher", choices=["olisipo", "esterel", "sequential"],
-                      help="run closed-loop trials of this dispatcher")
+    mode.add_argument("--dispatcher", choices=list(DISPATCHERS), metavar="NAME",
+                      help="run closed-loop trials of this dispatcher: " + ", ".join(DISPATCHERS))
     p.add_argument("--order", nargs="+", metavar="H",
                    help="the happenings of the open-loop order, e.g. 'start (a x)' 'end (a x)'"
                         " (default: the plan's time order)")
@@ -92,7 +93,7 @@ def _open_loop(args, spec, problem, model) -> int:
 
 
 def _closed_loop(args, spec, problem, model) -> int:
-    from ..experiment import make_dispatcher, run_trial, summarise_outcomes, trial_seed
+    from ..experiment import run_trial, summarise_outcomes, trial_seed
     from ..planning import CachedPlanner
 
     planner = CachedPlanner(planner_from_args(args, spec))
