@@ -212,3 +212,6 @@ register_dispatcher("esterel", "olisipo_pgm.baselines:EsterelDispatcher",
                     "ROSPlan's Esterel dispatcher as the paper ran it (MODEL.md section 5)")
 register_dispatcher("sequential", "olisipo_pgm.baselines:SequentialDispatcher",
                     "the plan's happenings in time order, no checks, a replan on any failure")
+register_dispatcher("olisipo-plus", "olisipo_pgm.plus:OlisipoPlusExecutor",
+                    "Olisipo choosing its plan among goal orders and finishing executing actions before a"
+                    " replan (olisipo_pgm.plus)")

@@ -351,9 +351,7 @@ class OlisipoExecutor:
         if not self._started:
             self._started = True
             self.plans += 1
-            # From :init, as planned offline; from the observed state when the world starts elsewhere
-            # (a model's `initial` belief), as the baselines do.
-            plan = self.planner.plan(self.problem, None if state == self.problem.init else state)
+            plan = self._obtain_plan(state, executing, first=True)
             if plan is None:
                 return self._end(step, obs, Decision("failure", reason="the planner found no plan"))
             self._use_plan(plan)
@@ -367,6 +365,10 @@ class OlisipoExecutor:
             if prev_gamma is not None and self._expect is not None:
                 hints.append(self._gamma_nodes[self._expect:])
             result = self._search(state, executing, hints)
+            if not result.found:
+                finish = self._instead_of_replanning(state, executing)
+                if finish is not None:
+                    return self._dispatch_aside(step, obs, finish)
             last_plan = None
             while not result.found:
                 if self.replans >= self.max_replans:
@@ -375,7 +377,7 @@ class OlisipoExecutor:
                 self.replans += 1
                 self.plans += 1
                 replanned = True
-                plan = self.planner.plan(self.problem, state)
+                plan = self._obtain_plan(state, frozenset(), first=False)
                 if plan is None:
                     return self._end(step, obs, Decision(
                         "failure", reason="the planner found no plan from the observed state"), replanned=True)
@@ -440,6 +442,36 @@ class OlisipoExecutor:
                          reordered=reordered,
                          p_success=last.p_success if new_gamma else None,
                          p_actions=last.p_actions if new_gamma else None)
+
+    # -- hooks a refined policy overrides (olisipo_pgm.plus) --------------------------------------
+
+    def _obtain_plan(self, state: frozenset[str], executing: frozenset[str], first: bool):
+        """Ask the planner for a plan from the observed state (None: no plan).
+
+        The first plan is made from ``:init`` when the world starts there (the
+        plan made offline), else from the observed state, as the baselines do;
+        a replan from the observed state with nothing executing (a replan
+        abandons the executing actions).
+        """
+        if first and state == self.problem.init:
+            return self.planner.plan(self.problem, None)
+        return self.planner.plan(self.problem, state)
+
+    def _instead_of_replanning(self, state: frozenset[str], executing: frozenset[str]) -> Happening | None:
+        """A happening to dispatch instead of replanning when PGen finds no order (None: replan).
+
+        The paper's Olisipo always replans at once, abandoning executing actions.
+        """
+        return None
+
+    def _dispatch_aside(self, step: int, obs: Observation, h: Happening) -> Decision:
+        """Dispatch ``h`` outside Γ (Γ is kept; the next observation is matched against it again)."""
+        if self.happenings >= self.max_happenings:
+            return self._end(step, obs, Decision(
+                "failure", reason=f"more than {self.max_happenings} happenings needed"), gamma=self._gamma_index())
+        self.happenings += 1
+        self._expect = None
+        return self._end(step, obs, self._decide("dispatch", h), gamma=self._gamma_index())
 
     def _decide(self, kind: str, h: Happening | None = None) -> Decision:
         abandon, self._abandon = self._abandon, False

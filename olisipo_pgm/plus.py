@@ -1,0 +1,391 @@
+"""Olisipo-plus: the paper's executor with two decisions refined (MODEL.md section 8).
+
+The paper's Olisipo orders the happenings of *one* plan and, when no order
+of that plan can reach the goal, replans at once, abandoning whatever is
+executing.  Measured against the optimal policy of the same world
+(:mod:`olisipo_pgm.optimal`), both choices cost successes:
+
+1. **A plan is a route, and PGen cannot change it.**  Π^f keeps the plan's
+   interference edges, so the order in which the plan visits its goals is
+   fixed (on AF3 the planner's m1 → m2 → m3; the optimum visits m2, whose
+   maintenance decays fastest and reappears on its own, last).  At every
+   planning episode (the first plan and every replan) olisipo-plus asks the
+   planner for the plan of the whole goal *and* for plans that reach the
+   goals in other orders -- stage by stage, each stage planning for the goals
+   reached so far plus the next one, from the deterministic end state of the
+   previous stage -- and keeps the plan whose best order (PGen) is best
+   *closed-loop*: the probability that PExec following that order alone
+   reaches the goal in the believed world (:func:`olisipo_pgm.rollout.pexec_value`,
+   Monte Carlo with common random numbers across the candidates; ties go to
+   the higher open-loop ``P(A ∩ G)``, then to the planner's own plan).
+   Open-loop ``P(A ∩ G)`` asks every happening to succeed the first time,
+   which ranks routes poorly once PExec retries and redoes work: on AF3 p4
+   the closed-loop success of the seven first routes (600 trials each) orders
+   them as the PExec value does and not as ``P(A ∩ G)`` does.
+2. **Finish before replanning.**  A replan abandons the executing actions
+   (MODEL.md section 4): an abandoned move has already deleted the robot's
+   position, which no later plan can restore.  When PGen finds no order,
+   olisipo-plus first dispatches the end of an executing action whose end can
+   still succeed (no over-all violation observed since it started, at-end
+   conditions holding now), and replans only once nothing useful is left to
+   end; what is left is abandoned, as the paper does.
+
+Everything else -- PExec's lattermost compatible layer, PGen and its bounds,
+the budgets, the world -- is the paper's Olisipo (:class:`OlisipoExecutor`).
+
+Counting (a decision where MODEL.md section 5 is silent about planners that
+are asked several questions at once): a *replan* (M2) is a planning episode
+after the first, whatever number of planner queries it makes; the budget
+``max_replans`` bounds episodes, and :attr:`OlisipoPlusExecutor.planner_queries`
+counts the queries.
+
+Examples
+--------
+>>> from olisipo_pgm.data import bundled
+>>> from olisipo_pgm.pddl import load_problem
+>>> from olisipo_pgm.model import load_model
+>>> from olisipo_pgm.planning import make_planner
+>>> b = bundled("af3/p4")
+>>> problem = load_problem(*b.pddl_paths())
+>>> ex = OlisipoPlusExecutor(problem, load_model(b.model, problem), make_planner("tamer"))
+>>> d = ex.next(Observation(problem.init, frozenset()))
+>>> [str(h) for h in ex.gammas[0].order if str(h).startswith("start (maintain")]
+['start (maintain_machine m3)', 'start (maintain_machine m1)', 'start (maintain_machine m2)']
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import itertools
+import math
+from collections import OrderedDict
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+from .dispatch import DEFAULT_MAX_HAPPENINGS, DEFAULT_MAX_REPLANS, Observation
+from .errors import OlisipoError
+from .executor import OlisipoExecutor
+from .model import ProbabilityModel
+from .partial_order import build_plan_graph, relax
+from .pddl import GroundProblem, Happening, Literal
+from .planning import PlanStep, TimedPlan, validate_plan
+from .rollout import pexec_value
+from .search import PGen, SearchResult
+
+__all__ = ["OlisipoPlusExecutor", "PlanChoice", "goal_problem", "goal_orders", "staged_plan",
+           "DEFAULT_MAX_ORDERS", "DEFAULT_ROLLOUTS", "ROLLOUT_HORIZON"]
+
+#: Goal orders tried per planning episode (all orders of up to three unmet goals).
+DEFAULT_MAX_ORDERS = 6
+#: Time between two stages of a staged plan (the separation tamer itself uses).
+STAGE_SEPARATION = 0.01
+#: Monte Carlo runs per candidate plan.
+DEFAULT_ROLLOUTS = 512
+#: Happenings a run may use at most (the remaining budget, when smaller): runs that have not
+#: reached the goal by then rarely do, and a fixed cap lets choices be reused across steps.
+ROLLOUT_HORIZON = 100
+
+
+# ------------------------------------------------------------------------------------------------
+# Goal orders and staged plans
+# ------------------------------------------------------------------------------------------------
+
+_GOAL_PROBLEMS: OrderedDict[tuple[int, tuple[Literal, ...]], tuple[GroundProblem, GroundProblem]] = OrderedDict()
+
+
+def goal_problem(problem: GroundProblem, goal: Sequence[Literal]) -> GroundProblem:
+    """Return ``problem`` with its goal replaced by the conjunction ``goal``.
+
+    The unified-planning problem is cloned with the new goals, so every
+    planner (engines, LPG's files, commands) plans for them.  The result is
+    cached per process (by the problem's identity and the goal), so that a
+    :class:`~olisipo_pgm.planning.CachedPlanner` recognises it across trials.
+    """
+    goal = tuple(sorted(set(goal), key=str))
+    key = (id(problem), goal)
+    hit = _GOAL_PROBLEMS.get(key)
+    if hit is not None and hit[0] is problem:
+        _GOAL_PROBLEMS.move_to_end(key)
+        return hit[1]
+    upp = problem.up_problem.clone()
+    em = upp.environment.expression_manager
+    fluents = {f.name.lower(): f for f in upp.fluents}
+    objects = {o.name.lower(): o for o in upp.all_objects}
+    upp.clear_goals()
+    for lit in goal:
+        tokens = lit.fact.strip("()").split()
+        exp = em.FluentExp(fluents[tokens[0]], [em.ObjectExp(objects[t]) for t in tokens[1:]])
+        upp.add_goal(exp if lit.positive else em.Not(exp))
+    sub = dataclasses.replace(problem, goal=goal, up_problem=upp)
+    _GOAL_PROBLEMS[key] = (problem, sub)
+    while len(_GOAL_PROBLEMS) > 256:
+        _GOAL_PROBLEMS.popitem(last=False)
+    return sub
+
+
+def goal_orders(unmet: Sequence[Literal], max_orders: int = DEFAULT_MAX_ORDERS) -> list[tuple[Literal, ...]]:
+    """Return the goal orders to try: each a sequence of unmet goals to reach first, one by one.
+
+    Every order of the unmet goals when there are at most ``max_orders`` of
+    them; otherwise each goal first, the rest left to the planner.  The last
+    stage of a staged plan always plans for the whole goal, so an order lists
+    only the goals reached before it.
+
+    >>> from olisipo_pgm.pddl import parse_literal
+    >>> g = [parse_literal(f"(done {x})") for x in "abc"]
+    >>> len(goal_orders(g)), len(goal_orders(g[:2])), goal_orders(g[:1])
+    (6, 2, [])
+    >>> [tuple(map(str, o)) for o in goal_orders(g, max_orders=3)]
+    [('(done a)',), ('(done b)',), ('(done c)',)]
+    """
+    unmet = list(unmet)
+    if len(unmet) < 2:
+        return []
+    if math.factorial(len(unmet)) <= max_orders:
+        return [order[:-1] for order in itertools.permutations(unmet)]
+    return [(g,) for g in unmet]
+
+
+def staged_plan(problem: GroundProblem, planner, state: frozenset[str],
+                order: Sequence[Literal]) -> TimedPlan | None:
+    """Plan stage by stage: the goals met in ``state`` plus ``order[0]``, then ``order[1]``, ..., then the goal.
+
+    Each stage plans from the deterministic end state of the previous one; the
+    stages are concatenated, each shifted to start :data:`STAGE_SEPARATION`
+    after the previous stage's last happening, and the whole is validated
+    against ``problem`` from ``state``.  None when a stage has no plan or the
+    concatenation is not a valid plan.
+    """
+    kept = [lit for lit in problem.goal if lit.holds(state)]
+    stages = [goal_problem(problem, kept + list(order[:j + 1])) for j in range(len(order))] + [problem]
+    steps: list[PlanStep] = []
+    s = frozenset(state)
+    offset = 0.0
+    for sub in stages:
+        part = planner.plan(sub, s)
+        if part is None:
+            return None
+        for st in part.steps:
+            steps.append(PlanStep(st.time + offset, st.action, st.duration))
+        if part.steps:
+            run = problem.run(part.order(problem), state=s, require_goal=False)
+            s = run.state
+            offset += part.makespan(problem) + STAGE_SEPARATION
+    plan = TimedPlan(tuple(steps), f"{planner.name} (goals in order: {' '.join(map(str, order))})")
+    try:
+        return validate_plan(plan, problem, frozenset(state))
+    except OlisipoError:
+        return None
+
+
+# ------------------------------------------------------------------------------------------------
+# The executor
+# ------------------------------------------------------------------------------------------------
+
+
+@dataclass(frozen=True, slots=True)
+class PlanChoice:
+    """One planning episode: the candidates and the one kept.
+
+    Attributes
+    ----------
+    step : int
+        The executor's step (call of ``next``) the episode happened at.
+    candidates : tuple of (str, float, float)
+        Each candidate's source (the planner, or the goal order), the
+        closed-loop value of its best order (:func:`~olisipo_pgm.rollout.pexec_value`)
+        and that order's ``P(A ∩ G)``.
+    chosen : int
+        Index of the candidate kept (the first of the best).
+    """
+
+    step: int
+    candidates: tuple[tuple[str, float], ...]
+    chosen: int
+
+
+class _Prepared:
+    """A plan with its Π, Π^f and PGen, shared by every executor of a process."""
+
+    __slots__ = ("plan", "graph", "relaxed", "pgen")
+
+    def __init__(self, problem: GroundProblem, model: ProbabilityModel, plan: TimedPlan):
+        self.plan = plan
+        self.graph = build_plan_graph(problem, plan)
+        self.relaxed = relax(self.graph)
+        self.pgen = PGen(problem, model, self.relaxed)
+
+
+_PREPARED: OrderedDict[tuple, tuple[GroundProblem, ProbabilityModel, _Prepared]] = OrderedDict()
+_CHOICES: OrderedDict[tuple, tuple[tuple, tuple]] = OrderedDict()
+_CACHE_SIZE = 512
+
+
+def _prepared(problem: GroundProblem, model: ProbabilityModel, plan: TimedPlan) -> _Prepared:
+    # PGen keeps only static data across searches (its results do not depend on what it searched
+    # before), so one per plan serves every trial of a process.
+    key = (id(problem), id(model), plan.steps)
+    hit = _PREPARED.get(key)
+    if hit is not None and hit[0] is problem and hit[1] is model:
+        _PREPARED.move_to_end(key)
+        return hit[2]
+    prep = _Prepared(problem, model, plan)
+    _PREPARED[key] = (problem, model, prep)
+    while len(_PREPARED) > _CACHE_SIZE:
+        _PREPARED.popitem(last=False)
+    return prep
+
+
+class OlisipoPlusExecutor(OlisipoExecutor):
+    """Olisipo with the plan chosen among goal orders and executing actions finished before a replan.
+
+    Parameters
+    ----------
+    problem, model, planner, max_replans, max_happenings, budget
+        As :class:`~olisipo_pgm.executor.OlisipoExecutor` (``budget``: seconds
+        per PGen call, also for each candidate plan of an episode).
+    max_orders : int
+        Goal orders tried per planning episode (:func:`goal_orders`).
+    rollouts : int
+        Monte Carlo runs per candidate plan (0: rank candidates by ``P(A ∩ G)`` alone).
+
+    Attributes
+    ----------
+    choices : list of PlanChoice
+        Every planning episode.
+    planner_queries : int
+        Questions asked of the planner (a planning episode asks several).
+    finished : int
+        Executing actions ended instead of abandoned before a replan.
+    """
+
+    name = "olisipo-plus"
+    OPTIONS = ("budget", "max_orders", "rollouts")
+
+    @classmethod
+    def create(cls, problem: GroundProblem, model: ProbabilityModel, planner, *,
+               max_replans: int = DEFAULT_MAX_REPLANS, max_happenings: int = DEFAULT_MAX_HAPPENINGS,
+               budget: float | None = None, max_orders: int = DEFAULT_MAX_ORDERS,
+               rollouts: int = DEFAULT_ROLLOUTS) -> OlisipoPlusExecutor:
+        """The registry's factory (:mod:`olisipo_pgm.dispatch`)."""
+        return cls(problem, model, planner, max_replans=max_replans, max_happenings=max_happenings,
+                   budget=budget, max_orders=max_orders, rollouts=rollouts)
+
+    def __init__(self, problem: GroundProblem, model: ProbabilityModel, planner,
+                 max_replans: int = DEFAULT_MAX_REPLANS, max_happenings: int = DEFAULT_MAX_HAPPENINGS,
+                 budget: float | None = None, max_orders: int = DEFAULT_MAX_ORDERS,
+                 rollouts: int = DEFAULT_ROLLOUTS):
+        super().__init__(problem, model, planner, max_replans=max_replans, max_happenings=max_happenings,
+                         budget=budget)
+        self.max_orders = int(max_orders)
+        self.rollouts = int(rollouts)
+        self.choices: list[PlanChoice] = []
+        self.planner_queries = 0
+        self.finished = 0
+        self._violated: set[str] = set()
+        self._seen_executing: frozenset[str] = frozenset()
+
+    # -- the observation: over-all violations the world has recorded --------------------------------
+
+    def next(self, observation: Observation):
+        executing = frozenset(observation.executing)
+        # An action's end fails once one of its over-all literals failed in an observed state since
+        # it started (MODEL.md section 4, step 4); keep track, so as not to end it in vain.
+        self._violated &= executing
+        state = frozenset(observation.state)
+        for a in executing:
+            if a not in self._violated and not all(lit.holds(state) for lit in self.problem.invariants(a)):
+                self._violated.add(a)
+        return super().next(observation)
+
+    # -- hooks ----------------------------------------------------------------------------------------
+
+    def _use_plan(self, plan) -> None:
+        prep = _prepared(self.problem, self.model, plan)
+        self.plan = plan
+        self.plan_graph = prep.graph
+        self.relaxed_graph = prep.relaxed
+        self._pgen = prep.pgen
+
+    def _instead_of_replanning(self, state: frozenset[str], executing: frozenset[str]) -> Happening | None:
+        for a in sorted(executing):
+            if a in self._violated:
+                continue
+            end = self.problem.actions[a].end
+            if all(lit.holds(state) for lit in self.problem.conditions(end)):
+                self.finished += 1
+                return end
+        return None
+
+    def _obtain_plan(self, state: frozenset[str], executing: frozenset[str], first: bool):
+        # The choice is a function of the problem, model, planner and observation (the planners are
+        # deterministic), so it is made once per process and observation.
+        horizon = min(self.max_happenings - self.happenings, ROLLOUT_HORIZON)
+        violated = frozenset(self._violated & executing)
+        key = (id(self.problem), id(self.model), id(self.planner), state, executing, violated, first,
+               horizon, self.max_orders, self.rollouts, self.budget)
+        hit = _CHOICES.get(key)
+        if hit is not None and all(x is y for x, y in zip(hit[0], (self.problem, self.model, self.planner))):
+            candidates, chosen, queries = hit[1]
+        else:
+            candidates, chosen, queries = self._choose(state, executing, violated, first, horizon)
+            _CHOICES[key] = ((self.problem, self.model, self.planner), (candidates, chosen, queries))
+            while len(_CHOICES) > 4 * _CACHE_SIZE:
+                _CHOICES.popitem(last=False)
+        self.planner_queries += queries
+        if chosen is None:
+            return None
+        self.choices.append(PlanChoice(len(self.trace), tuple((c[0].source, c[1], c[2]) for c in candidates),
+                                       chosen))
+        return candidates[chosen][0]
+
+    def _choose(self, state: frozenset[str], executing: frozenset[str], violated: frozenset[str], first: bool,
+                horizon: int):
+        """Return ``(candidates, chosen index or None, planner queries)`` for one planning episode."""
+        counter = _CountingPlanner(self.planner)
+        own = counter.plan(self.problem, None if first and state == self.problem.init else state)
+        if own is None:
+            return (), None, counter.calls
+        plans = [own]
+        unmet = [lit for lit in self.problem.goal if not lit.holds(state)]
+        for order in goal_orders(unmet, self.max_orders):
+            try:
+                alt = staged_plan(self.problem, counter, state, order)
+            except OlisipoError:
+                alt = None   # a stage the planner cannot solve: that goal order is not a candidate
+            if alt is not None and all(alt.steps != p.steps for p in plans):
+                plans.append(alt)
+        scored = []
+        for plan in plans:
+            result: SearchResult = _prepared(self.problem, self.model, plan).pgen.search(
+                state, executing, budget=self.budget)
+            closed = 0.0
+            if result.found and self.rollouts > 0 and len(plans) > 1:
+                # the same seed for every candidate: common random numbers, so that the
+                # comparison is between plans and not between draws
+                closed = pexec_value(self.problem, self.model, result.order, state, executing, violated,
+                                     horizon=horizon, runs=self.rollouts, seed=0).p_success
+            scored.append((plan, closed, result.p_success))
+        best = max(range(len(scored)), key=lambda i: (scored[i][1], scored[i][2], -i))
+        return tuple(scored), best, counter.calls
+
+    def explain(self) -> str:
+        """The trace (see :meth:`OlisipoExecutor.explain`), with each planning episode's candidates."""
+        lines = [super().explain()]
+        for c in self.choices:
+            cands = "; ".join(f"{src}: closed-loop {v:.3f}, P(A∩G) {p:.4g}" for src, v, p in c.candidates)
+            lines.append(f"planning at step {c.step}: kept {c.candidates[c.chosen][0]} among {cands}")
+        return "\n".join(lines)
+
+
+class _CountingPlanner:
+    """Count the questions asked of a planner during one planning episode."""
+
+    def __init__(self, planner):
+        self.inner = planner
+        self.name = getattr(planner, "name", "planner")
+        self.calls = 0
+
+    def plan(self, problem, state=None):
+        self.calls += 1
+        return self.inner.plan(problem, state)
