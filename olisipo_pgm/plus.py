@@ -58,6 +58,7 @@ from __future__ import annotations
 import dataclasses
 import itertools
 import math
+import time
 from collections import OrderedDict
 from collections.abc import Sequence
 from dataclasses import dataclass
@@ -84,6 +85,10 @@ DEFAULT_ROLLOUTS = 512
 #: Happenings a run may use at most (the remaining budget, when smaller): runs that have not
 #: reached the goal by then rarely do, and a fixed cap lets choices be reused across steps.
 ROLLOUT_HORIZON = 100
+#: Candidates whose first-round value is within this of the best get a second, larger round ...
+RACE_MARGIN = 0.03
+#: ... with this many times the runs.
+RACE_FACTOR = 8
 
 
 # ------------------------------------------------------------------------------------------------
@@ -248,6 +253,12 @@ class OlisipoPlusExecutor(OlisipoExecutor):
         Goal orders tried per planning episode (:func:`goal_orders`).
     rollouts : int
         Monte Carlo runs per candidate plan (0: rank candidates by ``P(A ∩ G)`` alone).
+    episode_budget : float, optional
+        Seconds a planning episode may spend on alternatives: once spent, no
+        further goal order is planned and the second Monte Carlo round is
+        skipped (the planner's own plan is always a candidate).  None, the
+        default, bounds an episode by ``max_orders`` alone, so that results do
+        not depend on the machine's speed.
 
     Attributes
     ----------
@@ -260,25 +271,26 @@ class OlisipoPlusExecutor(OlisipoExecutor):
     """
 
     name = "olisipo-plus"
-    OPTIONS = ("budget", "max_orders", "rollouts")
+    OPTIONS = ("budget", "max_orders", "rollouts", "episode_budget")
 
     @classmethod
     def create(cls, problem: GroundProblem, model: ProbabilityModel, planner, *,
                max_replans: int = DEFAULT_MAX_REPLANS, max_happenings: int = DEFAULT_MAX_HAPPENINGS,
                budget: float | None = None, max_orders: int = DEFAULT_MAX_ORDERS,
-               rollouts: int = DEFAULT_ROLLOUTS) -> OlisipoPlusExecutor:
+               rollouts: int = DEFAULT_ROLLOUTS, episode_budget: float | None = None) -> OlisipoPlusExecutor:
         """The registry's factory (:mod:`olisipo_pgm.dispatch`)."""
         return cls(problem, model, planner, max_replans=max_replans, max_happenings=max_happenings,
-                   budget=budget, max_orders=max_orders, rollouts=rollouts)
+                   budget=budget, max_orders=max_orders, rollouts=rollouts, episode_budget=episode_budget)
 
     def __init__(self, problem: GroundProblem, model: ProbabilityModel, planner,
                  max_replans: int = DEFAULT_MAX_REPLANS, max_happenings: int = DEFAULT_MAX_HAPPENINGS,
                  budget: float | None = None, max_orders: int = DEFAULT_MAX_ORDERS,
-                 rollouts: int = DEFAULT_ROLLOUTS):
+                 rollouts: int = DEFAULT_ROLLOUTS, episode_budget: float | None = None):
         super().__init__(problem, model, planner, max_replans=max_replans, max_happenings=max_happenings,
                          budget=budget)
         self.max_orders = int(max_orders)
         self.rollouts = int(rollouts)
+        self.episode_budget = None if episode_budget is None else float(episode_budget)
         self.choices: list[PlanChoice] = []
         self.planner_queries = 0
         self.finished = 0
@@ -323,7 +335,7 @@ class OlisipoPlusExecutor(OlisipoExecutor):
         horizon = min(self.max_happenings - self.happenings, ROLLOUT_HORIZON)
         violated = frozenset(self._violated & executing)
         key = (id(self.problem), id(self.model), id(self.planner), state, executing, violated, first,
-               horizon, self.max_orders, self.rollouts, self.budget)
+               horizon, self.max_orders, self.rollouts, self.budget, self.episode_budget)
         hit = _CHOICES.get(key)
         if hit is not None and all(x is y for x, y in zip(hit[0], (self.problem, self.model, self.planner))):
             candidates, chosen, queries = hit[1]
@@ -342,6 +354,11 @@ class OlisipoPlusExecutor(OlisipoExecutor):
     def _choose(self, state: frozenset[str], executing: frozenset[str], violated: frozenset[str], first: bool,
                 horizon: int):
         """Return ``(candidates, chosen index or None, planner queries)`` for one planning episode."""
+        t0 = time.perf_counter()
+
+        def spent() -> bool:
+            return self.episode_budget is not None and time.perf_counter() - t0 > self.episode_budget
+
         counter = _CountingPlanner(self.planner)
         own = counter.plan(self.problem, None if first and state == self.problem.init else state)
         if own is None:
@@ -349,25 +366,39 @@ class OlisipoPlusExecutor(OlisipoExecutor):
         plans = [own]
         unmet = [lit for lit in self.problem.goal if not lit.holds(state)]
         for order in goal_orders(unmet, self.max_orders):
+            if spent():
+                break
             try:
                 alt = staged_plan(self.problem, counter, state, order)
             except OlisipoError:
                 alt = None   # a stage the planner cannot solve: that goal order is not a candidate
             if alt is not None and all(alt.steps != p.steps for p in plans):
                 plans.append(alt)
-        scored = []
-        for plan in plans:
-            result: SearchResult = _prepared(self.problem, self.model, plan).pgen.search(
-                state, executing, budget=self.budget)
-            closed = 0.0
-            if result.found and self.rollouts > 0 and len(plans) > 1:
-                # the same seed for every candidate: common random numbers, so that the
-                # comparison is between plans and not between draws
-                closed = pexec_value(self.problem, self.model, result.order, state, executing, violated,
-                                     horizon=horizon, runs=self.rollouts, seed=0).p_success
-            scored.append((plan, closed, result.p_success))
+        results: list[SearchResult] = [
+            _prepared(self.problem, self.model, plan).pgen.search(state, executing, budget=self.budget)
+            for plan in plans]
+        closed = [0.0] * len(plans)
+        if self.rollouts > 0 and len(plans) > 1:
+            # Two rounds, each with one seed for every candidate (common random numbers: the
+            # comparison is between plans, not between draws): every candidate, then RACE_FACTOR
+            # times as many runs for those within RACE_MARGIN of the best, whose order the first
+            # round cannot tell apart reliably.
+            def value(i: int, runs: int, seed: int) -> float:
+                return pexec_value(self.problem, self.model, results[i].order, state, executing, violated,
+                                   horizon=horizon, runs=runs, seed=seed).p_success
+
+            live = [i for i, r in enumerate(results) if r.found]
+            for i in live:
+                closed[i] = value(i, self.rollouts, 0)
+            if live:
+                top = max(closed[i] for i in live)
+                close = [i for i in live if closed[i] >= top - RACE_MARGIN]
+                if len(close) > 1 and not spent():
+                    for i in close:
+                        closed[i] = value(i, RACE_FACTOR * self.rollouts, 1)
+        scored = tuple((plan, closed[i], results[i].p_success) for i, plan in enumerate(plans))
         best = max(range(len(scored)), key=lambda i: (scored[i][1], scored[i][2], -i))
-        return tuple(scored), best, counter.calls
+        return scored, best, counter.calls
 
     def explain(self) -> str:
         """The trace (see :meth:`OlisipoExecutor.explain`), with each planning episode's candidates."""
