@@ -182,13 +182,14 @@ def build_plan_graph(problem: GroundProblem, plan: TimedPlan) -> PlanGraph:
     >>> len(g), g.count("duration"), g.count("causal") > 0, g.count("interference") > 0
     (11, 5, True, True)
     """
-    indexed = plan._indexed(problem)
+    planned = plan.happenings(problem)
     g = nx.MultiDiGraph()
     g.add_node(0, happening=None, time=0.0)
     happs: list[Happening | None] = [None]
     open_start: dict[int, int] = {}  # plan step -> its start node
-    for n, (t, _, _, h, step) in enumerate(indexed, 1):
-        g.add_node(n, happening=h, time=float(t))
+    for n, x in enumerate(planned, 1):
+        h, step = x.happening, x.step
+        g.add_node(n, happening=h, time=float(x.time))
         happs.append(h)
         if h.kind is HappeningKind.START:
             open_start[step] = n

@@ -1,23 +1,44 @@
 """Time-triggered plans: a unified-planning engine by name, a plan file, or a command.
 
-Three plan sources share one interface, :class:`Planner`:
+Every plan source is a :class:`Planner`, found by name in one registry,
+:data:`PLANNERS` (``{name: PlannerSpec}``, imported lazily, as
+unified-planning's engine factory does), with :func:`make_planner` as its
+front door:
 
-* a unified-planning ``OneshotPlanner`` engine by name (``tamer``, the
-  default; ``aries`` when up-aries is installed);
+* ``tamer`` (the default) and ``aries``: unified-planning ``OneshotPlanner``
+  engines (:class:`UPPlanner`; aries when up-aries is installed);
 * ``lpg``: LPG-td, the binary that up-lpg ships, run directly (up-lpg 0.1.3
   cannot read its own planner's output, see :class:`LPGPlanner`);
-* a plan file in the POPF / OPTIC / LPG output format
+* ``file``: a plan file in the POPF / OPTIC / LPG output format
   ``t: (action a1 a2) [duration]`` (:func:`parse_plan_text`);
-* an external command template such as ``"popf {domain} {problem}"`` whose
-  output is read as a plan file.
+* ``command``: an external command template such as ``"popf {domain} {problem}"``
+  whose output is read as a plan file.
+
+:func:`installed_planners` says which of them can run on this machine.
 
 Every plan a planner returns has been validated against the problem (from
 ``:init``, or from the observed state when replanning): its happenings, in the
-order of :meth:`TimedPlan.order`, are run under the deterministic semantics
+order of :meth:`TimedPlan.happenings`, are run under the deterministic semantics
 (:meth:`olisipo_pgm.pddl.GroundProblem.run`), each duration is checked against
 the action's bounds, and unified-planning's time-triggered validator checks the
 PDDL 2.1 timing.  An invalid plan is refused with a :class:`PlanError` that names
-the plan's source and the first failing happening or the unmet goal.
+the plan's source and the first failing happening or the unmet goal.  Inside a
+trial (MODEL.md section 8) ``plan(..., in_trial=True)`` or
+:meth:`Planner.tolerant` turn that, a crash or a timeout into "no plan" with the
+reason in :attr:`Planner.last_failure`.
+
+Where things go
+---------------
+A new planner adapter is a subclass of :class:`Planner` that implements only
+``_plan(request) -> TimedPlan | NoPlan``: run the planner on
+``request.problem`` from ``request.state`` (None: ``:init``; the
+re-initialised unified-planning problem is ``request.up_problem``) and return
+its plan as printed, or :class:`NoPlan` with the reason.  The base class
+validates, orders simultaneous steps and times the call, so the adapter does
+not.  Register it at the end of this module (or from your own package) with
+``register_planner(name, "package.module:Factory", summary, installed=...,
+install=...)``; ``--planner NAME``, :func:`make_planner` and the help texts
+then list it.
 
 Examples
 --------
@@ -39,15 +60,18 @@ True
 
 from __future__ import annotations
 
+import abc
 import contextlib
+import importlib
 import importlib.util
 import os
 import re
 import shlex
 import subprocess
 import tempfile
+import time
 import warnings
-from collections.abc import Callable
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
 from fractions import Fraction
 from pathlib import Path
@@ -58,17 +82,29 @@ from .pddl import GroundProblem, Happening, canonical_fact
 
 __all__ = [
     "PlanStep",
+    "PlannedHappening",
     "TimedPlan",
+    "NoPlan",
+    "PlanRequest",
+    "SupportsPlan",
     "Planner",
+    "TolerantPlanner",
     "UPPlanner",
     "LPGPlanner",
     "PlanFilePlanner",
     "CommandPlanner",
     "CachedPlanner",
+    "PlannerSpec",
+    "PLANNERS",
+    "DEFAULT_PLANNER_TIMEOUT",
+    "register_planner",
+    "installed_planners",
+    "describe_planners",
     "make_planner",
     "parse_plan_text",
     "read_plan_file",
     "validate_plan",
+    "sort_simultaneous_steps",
     "problem_from_state",
     "available_engines",
     "lpg_binary",
@@ -107,6 +143,25 @@ def _exact(x: float) -> Fraction:
 
 
 @dataclass(frozen=True, slots=True)
+class PlannedHappening:
+    """One happening of a time-triggered plan, as :meth:`TimedPlan.happenings` lists them.
+
+    Attributes
+    ----------
+    time : Fraction
+        Its time, exactly as the planner printed it (``0.1 + 0.2`` ties with ``0.3``).
+    happening : Happening
+        The start or end of a durative action, or an instantaneous action.
+    step : int
+        The index in :attr:`TimedPlan.steps` of the step it belongs to.
+    """
+
+    time: Fraction
+    happening: Happening
+    step: int
+
+
+@dataclass(frozen=True, slots=True)
 class TimedPlan:
     """A time-triggered plan.
 
@@ -121,22 +176,40 @@ class TimedPlan:
     steps: tuple[PlanStep, ...]
     source: str
 
-    def _indexed(self, problem: GroundProblem) -> list[tuple[Fraction, int, int, Happening, int]]:
-        out = []
+    def happenings(self, problem: GroundProblem) -> tuple[PlannedHappening, ...]:
+        """Return the plan's happenings in time order, each with its exact time and its step.
+
+        The order is the one every stage reads (validation, the plan graph,
+        the executors): by time, ties broken with ends before starts and
+        instantaneous actions, then by plan order (the index in :attr:`steps`).
+
+        Raises
+        ------
+        PlanError
+            If a step names an action the problem lacks.
+
+        Examples
+        --------
+        >>> from olisipo_pgm.data import bundled
+        >>> from olisipo_pgm.pddl import load_problem
+        >>> p = load_problem(*bundled("sf3").pddl_paths())
+        >>> plan = TimedPlan((PlanStep(0.5, "(go_maintain_machine m1)", 1.0),), "example")
+        >>> [(str(x.time), str(x.happening), x.step) for x in plan.happenings(p)]
+        [('1/2', 'start (go_maintain_machine m1)', 0), ('3/2', 'end (go_maintain_machine m1)', 0)]
+        """
+        keyed = []
         for i, step in enumerate(self.steps):
             act = problem.actions.get(step.action)
             if act is None:
                 raise PlanError(f"unknown action {step.action} in the plan", self.source, step.line)
             t = _exact(step.time)
+            # ties: ends (rank 0) before starts and instantaneous actions (rank 1), then plan order
+            keyed.append(((t, 1, i), PlannedHappening(t, act.start, i)))
             if act.durative:
                 d = _exact(step.duration if step.duration is not None else act.duration[0])
-                # ties: ends (rank 0) before starts and instantaneous actions (rank 1), then plan order
-                out.append((t, 1, i, act.start, i))
-                out.append((t + d, 0, i, act.end, i))
-            else:
-                out.append((t, 1, i, act.start, i))
-        out.sort(key=lambda r: r[:3])
-        return out
+                keyed.append(((t + d, 0, i), PlannedHappening(t + d, act.end, i)))
+        keyed.sort(key=lambda r: r[0])
+        return tuple(x for _, x in keyed)
 
     def timed_happenings(self, problem: GroundProblem) -> tuple[tuple[float, Happening], ...]:
         """Return the plan's happenings with their times, sorted by time.
@@ -153,11 +226,11 @@ class TimedPlan:
         [(0.0, 'start (go_maintain_machine m1)'), (1.0, 'end (go_maintain_machine m1)'),
          (1.0, 'start (go_maintain_machine m2)'), (2.0, 'end (go_maintain_machine m2)')]
         """
-        return tuple((float(t), h) for t, _, _, h, _ in self._indexed(problem))
+        return tuple((float(x.time), x.happening) for x in self.happenings(problem))
 
     def order(self, problem: GroundProblem) -> tuple[Happening, ...]:
         """Return the happenings of :meth:`timed_happenings`, without the times."""
-        return tuple(h for _, _, _, h, _ in self._indexed(problem))
+        return tuple(x.happening for x in self.happenings(problem))
 
     def makespan(self, problem: GroundProblem) -> float:
         """Return the time of the last happening (0 for an empty plan)."""
@@ -167,21 +240,6 @@ class TimedPlan:
     def to_json(self) -> list[dict]:
         """Return the plan as a list of ``{"time", "action", "duration"}``."""
         return [{"time": s.time, "action": s.action, "duration": s.duration} for s in self.steps]
-
-
-@runtime_checkable
-class Planner(Protocol):
-    """Anything that makes time-triggered plans."""
-
-    name: str
-
-    def plan(self, problem: GroundProblem, state: frozenset[str] | None = None) -> TimedPlan | None:
-        """Plan from ``:init`` (``state=None``) or from an observed state.
-
-        Returns ``None`` when the planner finds no plan; raises :class:`PlannerError`
-        when the planner cannot run.  A returned plan has been validated.
-        """
-        ...
 
 
 # ------------------------------------------------------------------------------------------------
@@ -331,7 +389,7 @@ def validate_plan(plan: TimedPlan, problem: GroundProblem, state: frozenset[str]
         Naming the plan's source, the step's line where known, and the first
         failing happening or the unmet goal.
     """
-    indexed = plan._indexed(problem)
+    planned = plan.happenings(problem)
     for step in plan.steps:
         act = problem.actions[step.action]
         if act.durative:
@@ -340,14 +398,14 @@ def validate_plan(plan: TimedPlan, problem: GroundProblem, state: frozenset[str]
                                              <= hi + DURATION_TOLERANCE):
                 raise PlanError(f"invalid plan: duration {step.duration} of {step.action} is outside"
                                 f" [{lo:g}, {hi:g}]", plan.source, step.line)
-    order = [h for _, _, _, h, _ in indexed]
+    order = [x.happening for x in planned]
     check = problem.run(order, state=state)
     if not check.valid:
         if check.failed_at is None:
             raise PlanError(f"invalid plan: {check.reason}", plan.source)
-        t, _, _, h, i = indexed[check.failed_at]
-        raise PlanError(f"invalid plan: happening {check.failed_at + 1} at time {float(t):g} fails:"
-                        f" {check.reason}", plan.source, plan.steps[i].line)
+        bad = planned[check.failed_at]
+        raise PlanError(f"invalid plan: happening {check.failed_at + 1} at time {float(bad.time):g} fails:"
+                        f" {check.reason}", plan.source, plan.steps[bad.step].line)
     _validate_with_up(plan, problem, state, up_problem)
     return plan
 
@@ -445,25 +503,259 @@ def _quiet_up() -> None:
 
 
 # ------------------------------------------------------------------------------------------------
-# Planners
+# The planner base: shared work around each adapter's _plan()
+# ------------------------------------------------------------------------------------------------
+
+
+#: Default wall-clock limit of one planner call in the command line, in seconds.
+DEFAULT_PLANNER_TIMEOUT = 60.0
+
+
+@dataclass(frozen=True, slots=True)
+class NoPlan:
+    """What an adapter's :meth:`Planner._plan` returns when it found no plan, and why.
+
+    Attributes
+    ----------
+    reason : str
+        One line, e.g. ``"planner lpg: no solution"`` or ``"timed out after 60 s"``.
+    """
+
+    reason: str
+
+
+class PlanRequest:
+    """One call to a planner: the problem, the state to plan from, and its unified-planning form.
+
+    Parameters
+    ----------
+    problem : GroundProblem
+    state : frozenset of str or None
+        The observed state (canonical facts), or None to plan from ``:init``.
+
+    Attributes
+    ----------
+    problem, state
+        As given.
+    """
+
+    __slots__ = ("problem", "state", "_up")
+
+    def __init__(self, problem: GroundProblem, state: frozenset[str] | None):
+        self.problem = problem
+        self.state = state
+        self._up = None
+
+    @property
+    def up_problem(self):
+        """The unified-planning problem to plan: the original, or a clone re-initialised to ``state``.
+
+        Built once per request and shared by the adapter and the validation.
+        """
+        if self._up is None:
+            self._up = (self.problem.up_problem if self.state is None
+                        else problem_from_state(self.problem, self.state))
+        return self._up
+
+    @property
+    def init(self) -> frozenset[str]:
+        """The facts true where the plan starts."""
+        return self.problem.init if self.state is None else self.state
+
+
+@runtime_checkable
+class SupportsPlan(Protocol):
+    """Anything with a ``name`` and ``plan(problem, state=None)``: a planner or a wrapper of one."""
+
+    name: str
+
+    def plan(self, problem: GroundProblem, state: frozenset[str] | None = None) -> TimedPlan | None:
+        """Return a validated plan from ``:init`` (``state=None``) or from ``state``, or None."""
+        ...
+
+
+class Planner(abc.ABC):
+    """Base of every plan source: the public :meth:`plan` runs the shared work around :meth:`_plan`.
+
+    An adapter (a unified-planning engine, LPG, a plan file, a command)
+    implements only ``_plan(request)``, which returns the plan as the planner
+    gave it, or a :class:`NoPlan` (or None) when it found none.  :meth:`plan`
+    then, for every adapter alike:
+
+    1. canonicalises the state (refusing unknown facts);
+    2. orders simultaneous steps deterministically where the adapter's own
+       order is not reproducible (:attr:`sort_simultaneous`);
+    3. validates the plan against the problem from that state
+       (:func:`validate_plan`), so that no adapter can return an invalid plan;
+    4. times the call and records why it gave no plan (:attr:`last_failure`).
+
+    With ``in_trial=True`` (or through :meth:`tolerant`) a planner that
+    returns an invalid plan, fails or crashes gives no plan (None) for that
+    call, with the reason in :attr:`last_failure`, instead of an exception
+    (MODEL.md section 8).
+
+    Parameters
+    ----------
+    timeout : float, optional
+        Wall-clock limit of one call in seconds, for adapters that honour it;
+        a planner that runs out of time found no plan.
+
+    Attributes
+    ----------
+    name : str
+        The planner's name as printed (``tamer``, ``lpg``, a file path, a command).
+    timeout : float or None
+    last_failure : str or None
+        Why the last call gave no plan; None after a call that returned a plan.
+    calls : int
+        Calls to :meth:`plan`.
+    seconds : float
+        Wall-clock time spent in :meth:`plan`, validation included.
+    """
+
+    name: str = "planner"
+    #: Sort steps that start at the same time by action name: for adapters whose order of
+    #: simultaneous steps varies from process to process (PDDL 2.1 gives it no meaning).
+    sort_simultaneous: bool = False
+
+    def __init__(self, timeout: float | None = None):
+        if timeout is not None and not timeout > 0:
+            raise PlannerError(f"planner timeout: expected a positive number of seconds, found {timeout}")
+        self.timeout = timeout
+        self.last_failure: str | None = None
+        self.calls = 0
+        self.seconds = 0.0
+
+    def plan(self, problem: GroundProblem, state: frozenset[str] | None = None, *,
+             in_trial: bool = False) -> TimedPlan | None:
+        """Plan from ``:init`` (``state=None``) or from an observed state; return a validated plan.
+
+        Parameters
+        ----------
+        problem : GroundProblem
+        state : iterable of str, optional
+            The true facts of the observed state; None plans from ``:init``.
+        in_trial : bool
+            Inside a trial (MODEL.md section 8): turn an invalid plan
+            (:class:`PlanError`) and a failing planner (:class:`PlannerError`)
+            into None, with the reason in :attr:`last_failure`.
+
+        Returns
+        -------
+        TimedPlan or None
+            None when the planner found no plan (see :attr:`last_failure`).
+
+        Raises
+        ------
+        PlanError
+            The planner's plan is malformed or does not solve the problem (not with ``in_trial``).
+        PlannerError
+            The planner cannot run or failed (not with ``in_trial``).
+        InputError
+            The state names facts the problem lacks.
+        """
+        request = PlanRequest(problem, None if state is None else problem.check_state(state))
+        self.last_failure = None
+        t0 = time.perf_counter()
+        try:
+            out = self._plan(request)
+            if out is None or isinstance(out, NoPlan):
+                self.last_failure = out.reason if out is not None else f"planner {self.name} found no plan"
+                return None
+            if self.sort_simultaneous:
+                out = sort_simultaneous_steps(out)
+            return validate_plan(out, problem, request.state, request.up_problem)
+        except (PlanError, PlannerError) as exc:
+            if not in_trial:
+                raise
+            self.last_failure = str(exc)
+            return None
+        finally:
+            self.calls += 1
+            self.seconds += time.perf_counter() - t0
+
+    @abc.abstractmethod
+    def _plan(self, request: PlanRequest) -> TimedPlan | NoPlan | None:
+        """Return the adapter's plan for ``request`` (not validated), or why there is none."""
+
+    def tolerant(self) -> TolerantPlanner:
+        """Return this planner wrapped for trials: :meth:`plan` never raises for a failing planner."""
+        return TolerantPlanner(self)
+
+    def __repr__(self) -> str:
+        return f"{type(self).__name__}({self.name!r})"
+
+
+class TolerantPlanner:
+    """A planner whose :meth:`plan` runs with ``in_trial=True`` (MODEL.md section 8).
+
+    Dispatchers call ``planner.plan(problem, state)``; wrapping the planner of a
+    trial in this class makes an invalid plan, a crash or a timeout "no plan"
+    for that call, with the reason in :attr:`last_failure`.
+
+    Parameters
+    ----------
+    planner : Planner
+    """
+
+    def __init__(self, planner: Planner):
+        self.planner = planner
+        self.name = planner.name
+
+    def __repr__(self) -> str:
+        return f"TolerantPlanner({self.planner!r})"
+
+    def plan(self, problem: GroundProblem, state: frozenset[str] | None = None) -> TimedPlan | None:
+        """Plan as :meth:`Planner.plan` with ``in_trial=True``."""
+        return self.planner.plan(problem, state, in_trial=True)
+
+    @property
+    def last_failure(self) -> str | None:
+        """Why the last call gave no plan (None after a plan)."""
+        return self.planner.last_failure
+
+
+def sort_simultaneous_steps(plan: TimedPlan) -> TimedPlan:
+    """Return ``plan`` with its steps sorted by (exact start time, action).
+
+    Simultaneous steps have no order in PDDL 2.1, but the order of
+    :attr:`TimedPlan.steps` breaks ties in :meth:`TimedPlan.happenings`; some
+    engines (tamer) list them in an order that follows memory addresses, so
+    sorting them makes plans, and every result built on them, reproducible.
+
+    >>> p = TimedPlan((PlanStep(1.0, "(b)", None), PlanStep(0.0, "(c)", None),
+    ...                PlanStep(1.0, "(a)", None)), "x")
+    >>> [s.action for s in sort_simultaneous_steps(p).steps]
+    ['(c)', '(a)', '(b)']
+    """
+    steps = sorted(plan.steps, key=lambda st: (_exact(st.time), st.action))
+    return TimedPlan(tuple(steps), plan.source)
+
+
+# ------------------------------------------------------------------------------------------------
+# Adapters
 # ------------------------------------------------------------------------------------------------
 
 
 def available_engines() -> list[str]:
-    """Names accepted by :func:`make_planner` on this machine."""
-    out = []
-    try:
-        from unified_planning.shortcuts import get_environment
-        from unified_planning.engines.mixins.oneshot_planner import OneshotPlannerMixin
+    """Names of the installed planners that :func:`make_planner` accepts as ``name``.
 
-        for name in get_environment().factory.engines:
-            cls = get_environment().factory.engine(name)
-            if issubclass(cls, OneshotPlannerMixin) and "[" not in name and not name.startswith("lpg"):
+    The registered planners that are installed (:func:`installed_planners`),
+    and any other unified-planning oneshot engine installed on this machine.
+    """
+    out = list(installed_planners())
+    try:
+        from unified_planning.engines.mixins.oneshot_planner import OneshotPlannerMixin
+        from unified_planning.shortcuts import get_environment
+
+        factory = get_environment().factory
+        for name in factory.engines:
+            if "[" in name or name.startswith("lpg") or name in PLANNERS:
+                continue
+            if issubclass(factory.engine(name), OneshotPlannerMixin):
                 out.append(name)
-    except Exception:  # noqa: BLE001 - listing is best effort
+    except ImportError:  # pragma: no cover - unified-planning is a dependency
         pass
-    if lpg_binary() is not None:
-        out.append("lpg")
     return sorted(set(out))
 
 
@@ -479,7 +771,22 @@ def lpg_binary() -> str | None:
     return None
 
 
-class UPPlanner:
+def _up_engine_installed(name: str) -> bool:
+    """Whether unified-planning's factory knows the engine ``name`` on this machine."""
+    try:
+        from unified_planning.shortcuts import get_environment
+    except ImportError:  # pragma: no cover - unified-planning is a dependency
+        return False
+    _quiet_up()
+    return name in get_environment().factory.engines
+
+
+def _first_line(text: str, default: str) -> str:
+    text = str(text).strip()
+    return text.splitlines()[0] if text else default
+
+
+class UPPlanner(Planner):
     """A unified-planning ``OneshotPlanner`` engine by name (``tamer``, ``aries``, ...).
 
     Parameters
@@ -490,20 +797,20 @@ class UPPlanner:
         Passed to the engine (tamer ignores it).
     """
 
+    sort_simultaneous = True   # tamer lists simultaneous steps in an order that follows memory addresses
+
     def __init__(self, engine: str = "tamer", timeout: float | None = None):
+        super().__init__(timeout)
         self.name = engine
-        self.timeout = timeout
 
-    def __repr__(self) -> str:
-        return f"UPPlanner({self.name!r})"
-
-    def plan(self, problem: GroundProblem, state: frozenset[str] | None = None) -> TimedPlan | None:
+    def _plan(self, request: PlanRequest) -> TimedPlan | NoPlan:
         from unified_planning.engines import PlanGenerationResultStatus as S
         from unified_planning.plans import PlanKind
         from unified_planning.shortcuts import OneshotPlanner
 
+        problem = request.problem
         _quiet_up()
-        upp = problem.up_problem if state is None else problem_from_state(problem, state)
+        upp = request.up_problem
         try:
             with warnings.catch_warnings():
                 warnings.simplefilter("ignore")
@@ -511,7 +818,7 @@ class UPPlanner:
                     kwargs = {} if self.timeout is None else {"timeout": self.timeout}
                     result = engine.solve(upp, **kwargs)
         except Exception as exc:  # noqa: BLE001 - engines raise many kinds; all mean "cannot run"
-            msg = str(exc).strip().splitlines()[0] if str(exc).strip() else type(exc).__name__
+            msg = _first_line(str(exc), type(exc).__name__)
             raise PlannerError(f"planner {self.name} cannot solve {problem.problem_path}: {msg}") from None
         if result.status in (S.SOLVED_SATISFICING, S.SOLVED_OPTIMALLY) and result.plan is not None:
             if result.plan.kind is not PlanKind.TIME_TRIGGERED_PLAN:
@@ -525,29 +832,28 @@ class UPPlanner:
                     raise PlannerError(f"planner {self.name} returned unknown action {name}")
                 steps.append(PlanStep(float(start), name, float(dur) if act.durative and dur is not None
                                       else (act.duration[0] if act.durative else None)))
-            # Engines list simultaneous steps in an order that varies from process to process
-            # (tamer's output follows memory addresses); their order carries no meaning in
-            # PDDL 2.1, so sort them, making plans and every result built on them reproducible.
-            steps.sort(key=lambda st: (_exact(st.time), st.action))
-            plan = TimedPlan(tuple(steps), self.name)
-            return validate_plan(plan, problem, state, upp)
-        if result.status in (S.UNSOLVABLE_PROVEN, S.UNSOLVABLE_INCOMPLETELY, S.TIMEOUT, S.MEMOUT):
-            return None
-        logs = [m.message.strip().splitlines()[0] for m in (result.log_messages or []) if m.message.strip()]
+            return TimedPlan(tuple(steps), self.name)
+        if result.status in (S.TIMEOUT, S.MEMOUT):
+            return NoPlan(f"planner {self.name}: {result.status.name.lower()}"
+                          + ("" if self.timeout is None or result.status is S.MEMOUT
+                             else f" after {self.timeout:g} s"))
+        if result.status in (S.UNSOLVABLE_PROVEN, S.UNSOLVABLE_INCOMPLETELY):
+            return NoPlan(f"planner {self.name}: {result.status.name.lower().replace('_', ' ')}")
+        logs = [_first_line(m.message, "") for m in (result.log_messages or []) if m.message.strip()]
         why = f" ({logs[-1]})" if logs else ""
         raise PlannerError(f"planner {self.name} failed on {problem.problem_path}: {result.status.name}{why}")
 
 
 @contextlib.contextmanager
-def _pddl_files(problem: GroundProblem, state: frozenset[str] | None):
-    """Yield ``(domain, problem, rename, upp)``: the original files, or files written for ``state``."""
-    if state is None:
-        yield problem.domain_path, problem.problem_path, None, problem.up_problem
+def _pddl_files(request: PlanRequest):
+    """Yield ``(domain, problem, rename)``: the original files as absolute paths, or files written for the state."""
+    problem = request.problem
+    if request.state is None:
+        yield os.path.abspath(problem.domain_path), os.path.abspath(problem.problem_path), None
         return
     from unified_planning.io import PDDLWriter
 
-    upp = problem_from_state(problem, state)
-    writer = PDDLWriter(upp)
+    writer = PDDLWriter(request.up_problem)
     with tempfile.TemporaryDirectory(prefix="olisipo-") as tmp:
         d, p = os.path.join(tmp, "domain.pddl"), os.path.join(tmp, "problem.pddl")
         writer.write_domain(d)
@@ -556,15 +862,41 @@ def _pddl_files(problem: GroundProblem, state: frozenset[str] | None):
         def rename(token: str) -> str:
             return writer.get_item_named(token.lower()).name
 
-        yield d, p, rename, upp
+        yield d, p, rename
 
 
-class LPGPlanner:
+def _signal_name(returncode: int) -> str:
+    """``SIGSEGV`` for a process killed by signal 11 (a negative return code)."""
+    import signal
+
+    try:
+        return signal.Signals(-returncode).name
+    except ValueError:
+        return f"signal {-returncode}"
+
+
+def _tail(proc: subprocess.CompletedProcess) -> str:
+    """The last line the process wrote (stderr first), for an error message."""
+    return ((proc.stderr or "").strip() or (proc.stdout or "").strip() or "no output").splitlines()[-1].strip()
+
+
+#: What LPG-td 1.4 writes in its plan file (after the ``;`` header) when it finds no plan.
+_LPG_NO_SOLUTION = re.compile(r"^\s*no solution\s*$", re.IGNORECASE | re.MULTILINE)
+
+
+class LPGPlanner(Planner):
     """LPG-td, run from the binary that up-lpg ships.
 
     up-lpg 0.1.3's own reader rejects the plans of the binary it bundles (LPG-td
     1.4 prints ``[1.0000])``, a stray parenthesis), so this class runs the
     binary itself and reads the plan file with :func:`parse_plan_text`.
+
+    LPG-td ends in three ways without a plan, each "no plan" with its reason in
+    :attr:`Planner.last_failure`: a plan file reading ``no solution``; no plan
+    file, having printed that the goals cannot be reached; and death on a
+    signal (a segmentation fault on some unsolvable problems, e.g. a replan from
+    a state where an abandoned move left a robot nowhere).  An exit with a
+    positive status and no plan is a failure (:class:`PlannerError`).
 
     Parameters
     ----------
@@ -577,68 +909,75 @@ class LPGPlanner:
     name = "lpg"
 
     def __init__(self, seed: int = 1, timeout: float | None = None):
+        super().__init__(timeout)
         self.seed = seed
-        self.timeout = timeout
 
     def __repr__(self) -> str:
         return "LPGPlanner()"
 
-    def plan(self, problem: GroundProblem, state: frozenset[str] | None = None) -> TimedPlan | None:
+    def _plan(self, request: PlanRequest) -> TimedPlan | NoPlan:
         binary = lpg_binary()
         if binary is None:
             raise PlannerError("planner lpg is not installed: pip install 'olisipo_pgm[lpg]' (up-lpg)")
-        with _pddl_files(problem, state) as (dom, prob, rename, upp), \
+        problem = request.problem
+        with _pddl_files(request) as (dom, prob, rename), \
                 tempfile.TemporaryDirectory(prefix="olisipo-lpg-") as tmp:
-            cmd = [binary, "-o", os.path.abspath(dom), "-f", os.path.abspath(prob), "-n", "1",
-                   "-out", "plan", "-seed", str(self.seed)]
+            cmd = [binary, "-o", dom, "-f", prob, "-n", "1", "-out", "plan", "-seed", str(self.seed)]
             if self.timeout is not None:
                 cmd += ["-cputime", str(int(max(1, self.timeout)))]
             try:
                 proc = subprocess.run(cmd, cwd=tmp, capture_output=True, text=True,
                                       timeout=None if self.timeout is None else self.timeout + 5)
             except subprocess.TimeoutExpired:
-                return None
+                return NoPlan(f"planner lpg: timed out after {self.timeout:g} s")
             except OSError as exc:
                 raise PlannerError(f"planner lpg cannot run: {exc.strerror}") from None
             out = os.path.join(tmp, "plan")
-            if not os.path.isfile(out):
-                # LPG-td 1.4 dies on a signal (a segmentation fault) on some unsolvable problems,
-                # e.g. a replan from a state where an abandoned move left a robot nowhere:
-                # like "no solution", that is no plan.
-                if proc.returncode > 0 and "no solution" not in proc.stdout.lower():
-                    tail = (proc.stderr or proc.stdout).strip().splitlines()[-1:] or ["no output"]
-                    raise PlannerError(f"planner lpg failed on {problem.problem_path} (status"
-                                       f" {proc.returncode}): {tail[0]}")
-                return None
-            text = Path(out).read_text(errors="replace")
-        plan = parse_plan_text(text, problem, "lpg", rename)
-        return validate_plan(plan, problem, state, upp)
+            text = Path(out).read_text(errors="replace") if os.path.isfile(out) else None
+        if text is not None and _LPG_NO_SOLUTION.search(text):
+            return NoPlan("planner lpg: no solution")
+        if text is None:
+            if proc.returncode < 0:
+                return NoPlan(f"planner lpg died on {_signal_name(proc.returncode)} without a plan"
+                              f" (last output: {_tail(proc)})")
+            if proc.returncode > 0 and "no solution" not in proc.stdout.lower() \
+                    and "can not be reached" not in proc.stdout.lower():
+                raise PlannerError(f"planner lpg failed on {problem.problem_path} (status"
+                                   f" {proc.returncode}): {_tail(proc)}")
+            return NoPlan(f"planner lpg: no solution ({_tail(proc)})")
+        return parse_plan_text(text, problem, "lpg", rename)
 
 
-class PlanFilePlanner:
-    """A fixed plan read from a file; it cannot replan from another state."""
+class PlanFilePlanner(Planner):
+    """A fixed plan read from a file; it cannot replan from another state.
 
-    def __init__(self, path: str | Path):
+    Parameters
+    ----------
+    path : str or Path
+    timeout : float, optional
+        Ignored (reading a file takes no time worth limiting).
+    """
+
+    def __init__(self, path: str | Path, timeout: float | None = None):
+        super().__init__(timeout)
         self.path = str(path)
         self.name = self.path
 
-    def __repr__(self) -> str:
-        return f"PlanFilePlanner({self.path!r})"
-
-    def plan(self, problem: GroundProblem, state: frozenset[str] | None = None) -> TimedPlan | None:
-        if state is not None:
+    def _plan(self, request: PlanRequest) -> TimedPlan:
+        if request.state is not None:
             raise PlannerError(f"plan file {self.path} cannot replan from an observed state: use a planner"
                                " (--planner NAME or --planner-cmd CMD) for runs that may replan")
-        return validate_plan(read_plan_file(self.path, problem), problem)
+        return read_plan_file(self.path, request.problem)
 
 
-class CommandPlanner:
+class CommandPlanner(Planner):
     """An external planner command such as ``"popf {domain} {problem}"``.
 
     The template's ``{domain}`` and ``{problem}`` are replaced by (quoted)
-    file paths; with a ``{plan}`` field the planner is expected to write its
-    plan to that file, otherwise its standard output is read, keeping the last
-    block of plan lines.  Replanning writes the re-initialised problem with
+    absolute file paths, since the command runs in a temporary directory;
+    with a ``{plan}`` field the planner is expected to write its plan to that
+    file, otherwise its standard output is read, keeping the last block of
+    plan lines.  Replanning writes the re-initialised problem with
     unified-planning's PDDL writer.
 
     Parameters
@@ -658,15 +997,13 @@ class CommandPlanner:
         except (KeyError, IndexError, ValueError) as exc:
             raise PlannerError(f"planner command {template!r}: bad template ({exc}); the fields are"
                                " {domain}, {problem} and {plan}") from None
+        super().__init__(timeout)
         self.template = template
         self.name = template
-        self.timeout = timeout
 
-    def __repr__(self) -> str:
-        return f"CommandPlanner({self.template!r})"
-
-    def plan(self, problem: GroundProblem, state: frozenset[str] | None = None) -> TimedPlan | None:
-        with _pddl_files(problem, state) as (dom, prob, rename, upp), \
+    def _plan(self, request: PlanRequest) -> TimedPlan | NoPlan:
+        problem = request.problem
+        with _pddl_files(request) as (dom, prob, rename), \
                 tempfile.TemporaryDirectory(prefix="olisipo-cmd-") as tmp:
             plan_path = os.path.join(tmp, "plan.txt")
             cmd = self.template.format(domain=shlex.quote(dom), problem=shlex.quote(prob),
@@ -675,7 +1012,7 @@ class CommandPlanner:
                 proc = subprocess.run(cmd, shell=True, cwd=tmp, capture_output=True, text=True,
                                       timeout=self.timeout)
             except subprocess.TimeoutExpired:
-                return None
+                return NoPlan(f"planner command {self.template!r}: timed out after {self.timeout:g} s")
             if "{plan}" in self.template:
                 if not os.path.isfile(plan_path):
                     return self._no_plan(proc)
@@ -683,49 +1020,65 @@ class CommandPlanner:
                 plan = parse_plan_text(text, problem, self.template, rename)
             else:
                 plan = parse_plan_text(proc.stdout, problem, self.template, rename, lenient=True)
-            if not plan.steps and not problem.goal_holds(problem.init if state is None else state):
-                return self._no_plan(proc)
-        return validate_plan(plan, problem, state, upp)
+        if not plan.steps and not problem.goal_holds(request.init):
+            return self._no_plan(proc)
+        return plan
 
-    def _no_plan(self, proc: subprocess.CompletedProcess) -> None:
+    def _no_plan(self, proc: subprocess.CompletedProcess) -> NoPlan:
+        if proc.returncode < 0:
+            return NoPlan(f"planner command {self.template!r} died on {_signal_name(proc.returncode)}"
+                          f" without a plan (last output: {_tail(proc)})")
         if proc.returncode != 0:
-            tail = (proc.stderr or proc.stdout).strip().splitlines()[-1:] or ["no output"]
             raise PlannerError(f"planner command {self.template!r} failed with status {proc.returncode}:"
-                               f" {tail[0]}")
-        return None
+                               f" {_tail(proc)}")
+        return NoPlan(f"planner command {self.template!r} printed no plan (last output: {_tail(proc)})")
 
 
 class CachedPlanner:
     """Cache a planner's plans by (problem identity, state).
+
+    Parameters
+    ----------
+    planner : Planner or SupportsPlan
+        A planner, or a wrapper such as :class:`TolerantPlanner`.
 
     Attributes
     ----------
     planner : Planner
     calls, hits, misses : int
         Calls to :meth:`plan`, answered from the cache, and passed on.
+    last_failure : str or None
+        Why the last call (cached or not) gave no plan.
     """
 
-    def __init__(self, planner: Planner):
+    def __init__(self, planner: SupportsPlan):
         self.planner = planner
         self.name = planner.name
         self.calls = 0
         self.hits = 0
         self.misses = 0
-        self._cache: dict[tuple[int, frozenset[str] | None], tuple[GroundProblem, TimedPlan | None]] = {}
+        self.last_failure: str | None = None
+        self._cache: dict[tuple[int, frozenset[str] | None],
+                          tuple[GroundProblem, TimedPlan | None, str | None]] = {}
 
     def __repr__(self) -> str:
         return f"CachedPlanner({self.planner!r})"
 
     def plan(self, problem: GroundProblem, state: frozenset[str] | None = None) -> TimedPlan | None:
+        """Return the cached plan for ``(problem, state)``, planning it on the first call."""
         self.calls += 1
         key = (id(problem), None if state is None else frozenset(state))
         hit = self._cache.get(key)
         if hit is not None and hit[0] is problem:
             self.hits += 1
+            self.last_failure = hit[2]
             return hit[1]
         self.misses += 1
         plan = self.planner.plan(problem, state)
-        self._cache[key] = (problem, plan)  # the problem is kept so that its id is not reused
+        self.last_failure = None if plan is not None else (
+            getattr(self.planner, "last_failure", None) or f"planner {self.name} found no plan")
+        # the problem is kept so that its id is not reused
+        self._cache[key] = (problem, plan, self.last_failure)
         return plan
 
     def clear(self) -> None:
@@ -733,24 +1086,155 @@ class CachedPlanner:
         self._cache.clear()
 
 
-def make_planner(name: str | None = None, plan_file: str | Path | None = None,
-                 command: str | None = None, timeout: float | None = None) -> Planner:
-    """Return the planner asked for: an engine by name (default ``tamer``), a plan file, or a command.
+# ------------------------------------------------------------------------------------------------
+# The registry
+# ------------------------------------------------------------------------------------------------
+
+
+@dataclass(frozen=True, slots=True)
+class PlannerSpec:
+    """A registry entry: where a plan source's factory lives, and how to tell it is installed.
+
+    The target (``module:attribute``) is imported on first use, as in
+    unified-planning's engine factory, so that listing the planners imports
+    none of them.  The factory is called as ``factory(timeout=...)`` for a
+    planner by name, or ``factory(argument, timeout=...)`` for a source that
+    takes one (a plan file, a command).
+
+    Attributes
+    ----------
+    name : str
+    target : str
+        ``"package.module:callable"``.
+    summary : str
+        One line for help texts and the README.
+    argument : str or None
+        None for a planner chosen by name; ``"plan_file"`` or ``"command"``
+        for a source that needs that argument of :func:`make_planner`.
+    kwargs : tuple of (str, object)
+        Extra keyword arguments of the factory (e.g. the engine's name).
+    installed : callable
+        ``installed() -> bool``: whether it can run on this machine.
+    install : str
+        What to install when it cannot.
+    """
+
+    name: str
+    target: str
+    summary: str
+    argument: str | None = None
+    kwargs: tuple[tuple[str, object], ...] = ()
+    installed: Callable[[], bool] = field(default=lambda: True, compare=False)
+    install: str = ""
+
+    def resolve(self) -> Callable[..., Planner]:
+        """Import and return the factory."""
+        module, _, attr = self.target.partition(":")
+        return getattr(importlib.import_module(module), attr)
+
+    def create(self, *args, timeout: float | None = None) -> Planner:
+        """Return a fresh planner from this entry."""
+        if not self.installed():
+            raise PlannerError(f"planner {self.name} is not installed: {self.install}; installed:"
+                               f" {', '.join(installed_planners()) or 'none'}")
+        return self.resolve()(*args, timeout=timeout, **dict(self.kwargs))
+
+
+_REGISTRY: dict[str, PlannerSpec] = {}
+
+
+def register_planner(name: str, target: str, summary: str, *, argument: str | None = None,
+                     kwargs: Mapping[str, object] | None = None,
+                     installed: Callable[[], bool] | None = None, install: str = "") -> None:
+    """Register a plan source under ``name`` (``target`` is ``"package.module:callable"``).
 
     Parameters
     ----------
-    name : str, optional
-        ``tamer``, ``aries``, ``lpg`` or any other unified-planning oneshot engine installed.
-    plan_file : str or Path, optional
-    command : str, optional
-        A command template with ``{domain}`` and ``{problem}`` (and optionally ``{plan}``).
-    timeout : float, optional
-        Time limit for engines and commands that honour it.
+    name : str
+        Lower-case name, as given to ``--planner``.
+    target : str
+        The factory, imported on first use; it returns a :class:`Planner`.
+    summary : str
+        One line saying what it is.
+    argument : {None, "plan_file", "command"}
+        For sources that take an argument rather than a name.
+    kwargs : mapping, optional
+        Extra keyword arguments of the factory.
+    installed : callable, optional
+        ``installed() -> bool``; by default always installed.
+    install : str
+        What to install when it is not.
 
     Raises
     ------
     PlannerError
-        More than one source, or an engine that is not installed.
+        If ``name`` is taken by another target.
+    """
+    spec = PlannerSpec(name, target, summary, argument, tuple(sorted((kwargs or {}).items())),
+                       installed or (lambda: True), install)
+    old = _REGISTRY.get(name)
+    if old is not None and (old.target, old.kwargs) != (spec.target, spec.kwargs):
+        raise PlannerError(f"planner name {name!r} is taken by {old.target}")
+    _REGISTRY[name] = spec
+
+
+class _Names(Mapping):
+    """A read-only view of the registry, in registration order."""
+
+    def __getitem__(self, name: str) -> PlannerSpec:
+        return _REGISTRY[name]
+
+    def __iter__(self):
+        return iter(_REGISTRY)
+
+    def __len__(self) -> int:
+        return len(_REGISTRY)
+
+    def __repr__(self) -> str:
+        return f"PLANNERS({', '.join(_REGISTRY)})"
+
+
+#: Every registered plan source by name (a live, read-only mapping to :class:`PlannerSpec`).
+PLANNERS: Mapping[str, PlannerSpec] = _Names()
+
+
+def installed_planners() -> tuple[str, ...]:
+    """The registered planners chosen by name (not plan files or commands) that can run here."""
+    return tuple(n for n, s in _REGISTRY.items() if s.argument is None and s.installed())
+
+
+def describe_planners() -> str:
+    """One phrase for help texts: every planner by name, and which are installed.
+
+    >>> "tamer" in describe_planners()
+    True
+    """
+    names = [n for n, s in _REGISTRY.items() if s.argument is None]
+    have = set(installed_planners())
+    return ", ".join(n if n in have else f"{n} (not installed: {_REGISTRY[n].install})" for n in names)
+
+
+def make_planner(name: str | None = None, plan_file: str | Path | None = None,
+                 command: str | None = None, timeout: float | None = None) -> Planner:
+    """Return the planner asked for: an engine by name (default ``tamer``), a plan file, or a command.
+
+    The front door to the registry (:data:`PLANNERS`).
+
+    Parameters
+    ----------
+    name : str, optional
+        A registered planner (``tamer``, ``aries``, ``lpg``) or any other
+        unified-planning oneshot engine installed.
+    plan_file : str or Path, optional
+    command : str, optional
+        A command template with ``{domain}`` and ``{problem}`` (and optionally ``{plan}``).
+    timeout : float, optional
+        Time limit of one call, in seconds, for planners that honour it (tamer does not).
+
+    Raises
+    ------
+    PlannerError
+        More than one source, an unknown planner, or one that is not installed.
 
     >>> make_planner().name
     'tamer'
@@ -761,19 +1245,30 @@ def make_planner(name: str | None = None, plan_file: str | Path | None = None,
     if len(given) > 1:
         raise PlannerError("expected one plan source: a planner name, a plan file or a planner command")
     if plan_file is not None:
-        return PlanFilePlanner(plan_file)
+        return _REGISTRY["file"].create(plan_file, timeout=timeout)
     if command is not None:
-        return CommandPlanner(command, timeout)
+        return _REGISTRY["command"].create(command, timeout=timeout)
     engine = (name or "tamer").strip().lower()
-    if engine == "lpg":
-        if lpg_binary() is None:
-            raise PlannerError("planner lpg is not installed: pip install 'olisipo_pgm[lpg]' (up-lpg)")
-        return LPGPlanner(timeout=timeout)
-    from unified_planning.shortcuts import get_environment
+    spec = _REGISTRY.get(engine)
+    if spec is not None and spec.argument is None:
+        return spec.create(timeout=timeout)
+    if spec is None and engine not in ("file", "command") and _up_engine_installed(engine):
+        return UPPlanner(engine, timeout)
+    raise PlannerError(f"unknown planner {engine!r}: expected one of {describe_planners()}")
 
-    _quiet_up()
-    names = list(get_environment().factory.engines)
-    if engine not in names:
-        raise PlannerError(f"unknown planner {engine!r}: expected one of {', '.join(available_engines())}"
-                           " (aries needs up-aries, lpg needs up-lpg)")
-    return UPPlanner(engine, timeout)
+
+# The project's own plan sources, peers in one table.
+register_planner("tamer", "olisipo_pgm.planning:UPPlanner",
+                 "unified-planning's Tamer engine (up-tamer, a dependency); ignores timeouts",
+                 kwargs={"engine": "tamer"}, installed=lambda: _up_engine_installed("tamer"),
+                 install="pip install up-tamer")
+register_planner("aries", "olisipo_pgm.planning:UPPlanner",
+                 "unified-planning's Aries engine", kwargs={"engine": "aries"},
+                 installed=lambda: _up_engine_installed("aries"), install="pip install up-aries")
+register_planner("lpg", "olisipo_pgm.planning:LPGPlanner",
+                 "LPG-td 1.4, the binary up-lpg ships, run directly (seed 1)",
+                 installed=lambda: lpg_binary() is not None, install="pip install 'olisipo_pgm[lpg]'")
+register_planner("file", "olisipo_pgm.planning:PlanFilePlanner",
+                 "a plan file in the POPF/OPTIC/LPG format (cannot replan)", argument="plan_file")
+register_planner("command", "olisipo_pgm.planning:CommandPlanner",
+                 "an external planner command with {domain} {problem} [{plan}] fields", argument="command")

@@ -4,15 +4,18 @@ from __future__ import annotations
 
 import shlex
 import sys
+from fractions import Fraction
 from pathlib import Path
 
 import pytest
 
-from olisipo_pgm.errors import PlanError, PlannerError
+from olisipo_pgm.errors import InputError, PlanError, PlannerError
 from olisipo_pgm.pddl import Happening, load_problem
-from olisipo_pgm.planning import (CachedPlanner, CommandPlanner, LPGPlanner, PlanFilePlanner, PlanStep,
-                                  TimedPlan, UPPlanner, available_engines, lpg_binary, make_planner,
-                                  parse_plan_text, problem_from_state, read_plan_file, validate_plan)
+from olisipo_pgm.planning import (PLANNERS, CachedPlanner, CommandPlanner, LPGPlanner, NoPlan, PlanFilePlanner,
+                                  Planner, PlannerSpec, PlanStep, SupportsPlan, TimedPlan, UPPlanner,
+                                  available_engines, describe_planners, installed_planners, lpg_binary,
+                                  make_planner, parse_plan_text, problem_from_state, read_plan_file,
+                                  register_planner, sort_simultaneous_steps, validate_plan)
 
 DATA = Path(__file__).parent / "data"
 needs_lpg = pytest.mark.skipif(lpg_binary() is None, reason="up-lpg (the lpg extra) is not installed")
@@ -393,3 +396,192 @@ def test_cached_planner(af3, sf3):
     none_state = frozenset({"(robot_at m1)"})
     assert cached.plan(af3, none_state) is None and cached.plan(af3, none_state) is None
     assert inner.n == 4
+
+
+# -- the planner base ------------------------------------------------------------------------------
+
+
+class _Fixed(Planner):
+    """An adapter that returns a fixed plan text, as a planner would print it."""
+
+    def __init__(self, text, sort=False, timeout=None):
+        super().__init__(timeout)
+        self.text = text
+        self.name = "fixed"
+        self.sort_simultaneous = sort
+
+    def _plan(self, request):
+        if self.text is None:
+            return NoPlan("fixed: nothing to say")
+        return parse_plan_text(self.text, request.problem, self.name)
+
+
+def test_the_base_validates_every_adapter(af3):
+    # an adapter that never calls validate_plan still cannot return an invalid plan
+    bad = _Fixed("0: (maintain_machine m2) [1]\n")
+    with pytest.raises(PlanError, match=r"condition \(robot_at m2\) does not hold"):
+        bad.plan(af3)
+    assert bad.plan(af3, in_trial=True) is None
+    assert "robot_at m2" in bad.last_failure and bad.calls == 2 and bad.seconds > 0
+    good = _Fixed(AF3_PLAN)
+    assert len(good.plan(af3).steps) == 5 and good.last_failure is None
+
+
+def test_no_plan_carries_its_reason(af3):
+    p = _Fixed(None)
+    assert p.plan(af3) is None and p.last_failure == "fixed: nothing to say"
+
+
+def test_the_base_sorts_simultaneous_steps_only_when_asked(toy):
+    text = "0: (slow) [2]\n0: (add_p) [1]\n1.01: (over_p) [1]\n2.1: (use_p)\n"
+    kept = _Fixed(text).plan(toy)
+    assert [s.action for s in kept.steps][:2] == ["(slow)", "(add_p)"]
+    ordered = _Fixed(text, sort=True).plan(toy)
+    assert [s.action for s in ordered.steps][:2] == ["(add_p)", "(slow)"]
+    assert sort_simultaneous_steps(kept) == ordered
+
+
+def test_the_base_refuses_unknown_facts_before_planning(af3):
+    p = _Fixed(AF3_PLAN)
+    with pytest.raises(InputError, match=r"unknown fact \(robot_at m9\)"):
+        p.plan(af3, frozenset({"(robot_at m9)"}))
+    assert p.calls == 0
+
+
+def test_tolerant_wrapper_turns_failures_into_no_plan(af3, tmp_path):
+    crash = _fake_planner(tmp_path, "import sys\nsys.stderr.write('boom\\n')\nsys.exit(3)\n")
+    planner = make_planner(command=crash + " {domain} {problem}")
+    with pytest.raises(PlannerError):
+        planner.plan(af3)
+    tolerant = planner.tolerant()
+    assert isinstance(tolerant, SupportsPlan) and tolerant.name == planner.name
+    assert tolerant.plan(af3) is None
+    assert "failed with status 3: boom" in tolerant.last_failure
+    # a cache over it keeps the reason with the answer
+    cached = CachedPlanner(tolerant)
+    assert cached.plan(af3) is None and cached.plan(af3) is None
+    assert cached.hits == 1 and "boom" in cached.last_failure
+
+
+def test_timestamps_of_the_public_step_accessor(toy):
+    plan = parse_plan_text("0.1: (slow) [2.2]\n2.3: (use_p)", toy)
+    got = [(x.time, str(x.happening), x.step) for x in plan.happenings(toy)]
+    assert got == [(Fraction(1, 10), "start (slow)", 0), (Fraction(23, 10), "end (slow)", 0),
+                   (Fraction(23, 10), "(use_p)", 1)]
+    assert plan.order(toy) == tuple(x.happening for x in plan.happenings(toy))
+
+
+# -- the registry ----------------------------------------------------------------------------------
+
+
+def test_registry_lists_every_source_and_what_is_installed():
+    assert {"tamer", "aries", "lpg", "file", "command"} <= set(PLANNERS)
+    installed = installed_planners()
+    assert "tamer" in installed and "file" not in installed and "command" not in installed
+    assert ("aries" in installed) == ("aries" in available_engines())
+    text = describe_planners()
+    for name in ("tamer", "aries", "lpg"):
+        assert name in text
+    if "aries" not in installed:
+        assert "aries (not installed: pip install up-aries)" in text
+
+
+def test_a_registered_planner_that_is_not_installed(monkeypatch):
+    from olisipo_pgm import planning
+
+    monkeypatch.setitem(planning._REGISTRY, "ghost", PlannerSpec(
+        "ghost", "olisipo_pgm.planning:UPPlanner", "a planner nobody has", installed=lambda: False,
+        install="pip install ghost"))
+    with pytest.raises(PlannerError, match=r"planner ghost is not installed: pip install ghost;"
+                                           r" installed: .*tamer"):
+        make_planner("ghost")
+    assert "ghost (not installed: pip install ghost)" in describe_planners()
+
+
+def test_register_planner_refuses_a_taken_name(monkeypatch):
+    from olisipo_pgm import planning
+
+    monkeypatch.setattr(planning, "_REGISTRY", dict(planning._REGISTRY))
+    register_planner("mine", "tests.test_planning:_Fixed", "mine")
+    register_planner("mine", "tests.test_planning:_Fixed", "mine again")  # same target: fine
+    with pytest.raises(PlannerError, match="taken"):
+        register_planner("mine", "olisipo_pgm.planning:LPGPlanner", "another")
+    with pytest.raises(PlannerError, match="unknown planner 'file'"):
+        make_planner("file")
+
+
+def test_planner_timeout_must_be_positive():
+    with pytest.raises(PlannerError, match="positive number of seconds"):
+        make_planner("tamer", timeout=0)
+
+
+# -- failing planners (issue 8) --------------------------------------------------------------------
+
+
+def _fake_lpg(tmp_path: Path, monkeypatch, body: str) -> None:
+    """Put a fake LPG binary (a Python script) where LPGPlanner looks for it."""
+    from olisipo_pgm import planning
+
+    script = tmp_path / "lpg"
+    script.write_text(f"#!{sys.executable}\n" + body)
+    script.chmod(0o755)
+    monkeypatch.setattr(planning, "lpg_binary", lambda: str(script))
+
+
+def test_lpg_no_solution_plan_file_is_no_plan(af3, tmp_path, monkeypatch):
+    # what LPG-td 1.4 writes when the goals cannot be reached
+    _fake_lpg(tmp_path, monkeypatch,
+              "import sys\nout = sys.argv[sys.argv.index('-out') + 1]\n"
+              "open(out, 'w').write('\\n; Version LPG-td-1.4\\n; NrActions 0\\n\\n\\nno solution')\n"
+              "print('Goals of the planning problem can not be reached.')\nsys.exit(1)\n")
+    planner = LPGPlanner()
+    assert planner.plan(af3) is None
+    assert planner.last_failure == "planner lpg: no solution"
+
+
+def test_lpg_segfault_is_no_plan_with_its_reason(af3, tmp_path, monkeypatch):
+    _fake_lpg(tmp_path, monkeypatch,
+              "import os, signal\nprint('Computing mutex...', flush=True)\nos.kill(os.getpid(), signal.SIGSEGV)\n")
+    planner = LPGPlanner()
+    assert planner.plan(af3) is None
+    assert planner.last_failure.startswith("planner lpg died on SIGSEGV without a plan")
+    assert "Computing mutex" in planner.last_failure
+
+
+def test_lpg_gets_absolute_paths(af3, tmp_path, monkeypatch):
+    _fake_lpg(tmp_path, monkeypatch,
+              "import os, sys\nargs = sys.argv\n"
+              "assert os.path.isabs(args[args.index('-o') + 1]) and os.path.isabs(args[args.index('-f') + 1])\n"
+              "open(args[args.index('-out') + 1], 'w').write('0: (maintain_machine m1) [1]\\n"
+              "1.01: (go_to_machine m1 m2) [1]\\n2.02: (maintain_machine m2) [1]\\n"
+              "3.03: (go_to_machine m2 m3) [1]\\n4.04: (maintain_machine m3) [1]\\n')\n")
+    assert len(LPGPlanner().plan(af3).steps) == 5
+
+
+def test_command_planner_gets_absolute_paths(tmp_path, monkeypatch):
+    import shutil
+
+    for f in ("domain.pddl", "problem.pddl"):
+        shutil.copy(DATA / "toy" / f, tmp_path / f)
+    monkeypatch.chdir(tmp_path)
+    problem = load_problem("domain.pddl", "problem.pddl")   # relative paths
+    body = ("import os, sys\n"
+            "assert all(os.path.isabs(a) and os.path.isfile(a) for a in sys.argv[1:3]), sys.argv\n"
+            "print('0: (add_p) [1]')\nprint('1.01: (over_p) [1]')\nprint('1.02: (use_p)')\n")
+    plan = make_planner(command=_fake_planner(tmp_path, body) + " {domain} {problem}").plan(problem)
+    assert [s.action for s in plan.steps] == ["(add_p)", "(over_p)", "(use_p)"]
+
+
+def test_command_planner_timeout_is_no_plan_with_its_reason(af3, tmp_path):
+    slow = _fake_planner(tmp_path, "import time\ntime.sleep(30)\n") + " {domain} {problem}"
+    planner = make_planner(command=slow, timeout=0.5)
+    assert planner.plan(af3) is None
+    assert "timed out after 0.5 s" in planner.last_failure
+
+
+def test_command_planner_killed_by_a_signal_is_no_plan_with_its_reason(af3, tmp_path):
+    body = "import os, signal\nos.kill(os.getpid(), signal.SIGSEGV)\n"
+    # exec: the shell is replaced by the planner, so the signal reaches the return code
+    planner = make_planner(command="exec " + _fake_planner(tmp_path, body) + " {domain} {problem}")
+    assert planner.plan(af3) is None
+    assert "died on SIGSEGV" in planner.last_failure
