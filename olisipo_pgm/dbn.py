@@ -862,19 +862,36 @@ def _quote(s: str) -> str:
     return '"' + s.replace("\\", "\\\\").replace('"', '\\"') + '"'
 
 
+#: What each kind of node looks like, for the legends of both drawings.
+NODE_KIND_LEGEND = ((FACT, "fact (one per layer)"), (HAPPENING, "happening (success of its attempt)"),
+                    (OVERALL, "over-all requirement of an executing action"), (GOAL, "goal G"))
+
+
 def to_dot(dbn: PlanDBN, colours: Mapping[str, str] | None = None,
            edge_colours: Mapping[tuple[str, str], str] | None = None,
-           extra_edges: Iterable[tuple[str, str]] = ()) -> str:
+           extra_edges: Iterable[tuple[str, str]] = (), legend: bool = False,
+           colour_meanings: Mapping[str, str] | None = None) -> str:
     """Return DOT text for the network, one column per layer.
 
     Facts are boxes, happenings ellipses, over-all nodes dashed ellipses and
     the goal a double octagon; evidence nodes are drawn bold.  ``colours`` and
     ``edge_colours`` colour nodes and edges (e.g. what a pruning rule
     removed); ``extra_edges`` are drawn dashed (removed edges, for instance).
+
+    Parameters
+    ----------
+    legend : bool
+        Add a ``legend`` cluster (node kinds, evidence, and ``colour_meanings``);
+        off by default so that the DOT text holds the network's nodes only.
+    colour_meanings : mapping, optional
+        ``{colour: meaning}`` for the legend, e.g. ``{"lightgrey": "removed by rule 1"}``
+        (see :func:`pruning_colours`).
     """
     colours = colours or {}
     edge_colours = edge_colours or {}
     lines = ["digraph plan_dbn {", "  rankdir=LR;", "  node [fontname=Helvetica, fontsize=10];"]
+    if legend:
+        lines += _dot_legend(colour_meanings or {})
     by_layer: dict[int, list[str]] = {}
     for n in dbn.nodes:
         by_layer.setdefault(dbn.layers[n], []).append(n)
@@ -882,7 +899,7 @@ def to_dot(dbn: PlanDBN, colours: Mapping[str, str] | None = None,
         lines.append(f"  subgraph cluster_{layer} {{ label={_quote(f'S{layer}')}; color=lightgrey;")
         for n in by_layer[layer]:
             kind = dbn.kinds[n]
-            shape = {FACT: "box", HAPPENING: "ellipse", OVERALL: "ellipse", GOAL: "doubleoctagon"}[kind]
+            shape = _DOT_SHAPES[kind]
             attrs = [f"shape={shape}", f"label={_quote(dbn.labels[n] if kind != GOAL else 'G')}"]
             style = []
             if kind == OVERALL:
@@ -905,6 +922,60 @@ def to_dot(dbn: PlanDBN, colours: Mapping[str, str] | None = None,
         lines.append(f"  {_quote(p)} -> {_quote(c)} [style=dashed, color={_quote(col)}];")
     lines.append("}")
     return "\n".join(lines) + "\n"
+
+
+_DOT_SHAPES = {FACT: "box", HAPPENING: "ellipse", OVERALL: "ellipse", GOAL: "doubleoctagon"}
+
+
+def _dot_legend(colour_meanings: Mapping[str, str]) -> list[str]:
+    """The lines of a DOT cluster that explains shapes, evidence and colours (no edges)."""
+    out = ['  subgraph cluster_legend { label="legend"; color=grey; fontsize=10;']
+    for i, (kind, text) in enumerate(NODE_KIND_LEGEND):
+        style = ', style="dashed"' if kind == OVERALL else ""
+        out.append(f"    {_quote(f'legend {i}')} [shape={_DOT_SHAPES[kind]}, label={_quote(text)}{style}];")
+    out.append(f"    {_quote('legend evidence')} [shape=box, style=\"bold\","
+               f" label={_quote('observed (evidence, =T / =F)')}];")
+    for i, (colour, text) in enumerate(colour_meanings.items()):
+        out.append(f"    {_quote(f'legend colour {i}')} [shape=box, style=\"filled\","
+                   f" fillcolor={_quote(colour)}, label={_quote(text)}];")
+    out.append("  }")
+    return out
+
+
+def pruning_colours(records) -> tuple[dict[str, str], dict[tuple[str, str], str], dict[str, str]]:
+    """Colours that show what the pruning rules removed, with their meanings for a legend.
+
+    Parameters
+    ----------
+    records : iterable of Pruning
+        As returned by :func:`prune`.
+
+    Returns
+    -------
+    colours, edge_colours, colour_meanings : dict
+        For :func:`draw_matplotlib`, :func:`to_dot` and :func:`draw_dbn`:
+        removed nodes light grey, facts fixed by evidence pale green, each
+        rule's removed edges in its own colour.
+    """
+    rule_colours = ("tab:blue", "tab:orange", "tab:purple", "tab:brown")
+    colours: dict[str, str] = {}
+    edge_colours: dict[tuple[str, str], str] = {}
+    meanings: dict[str, str] = {}
+    for r in records:
+        if r.removed_nodes:
+            meanings["lightgrey"] = "node removed by a pruning rule"
+        for n in r.removed_nodes:
+            colours[n] = "lightgrey"
+        if r.fixed:
+            meanings["palegreen"] = "fact fixed by evidence"
+        for n in r.fixed:
+            colours[n] = "palegreen"
+        if r.removed_edges:
+            col = rule_colours[(r.rule - 1) % len(rule_colours)]
+            meanings[col] = f"edge cut by rule {r.rule} ({r.name})"
+            for e in r.removed_edges:
+                edge_colours[e] = col
+    return colours, edge_colours, meanings
 
 
 def layered_positions(dbn: PlanDBN) -> tuple[dict[str, tuple[float, float]], dict[str, float]]:
@@ -934,12 +1005,24 @@ def layered_positions(dbn: PlanDBN) -> tuple[dict[str, tuple[float, float]], dic
 def draw_matplotlib(dbn: PlanDBN, ax=None, colours: Mapping[str, str] | None = None,
                     edge_colours: Mapping[tuple[str, str], str] | None = None,
                     extra_edges: Iterable[tuple[str, str]] = (), font_size: int = 7,
-                    title: str | None = None):
+                    title: str | None = None, legend: bool = True,
+                    colour_meanings: Mapping[str, str] | None = None):
     """Draw the network on a matplotlib axis with networkx, in the paper's layout.
 
     Squares are facts (one row each), circles happenings (top row, labelled)
     and over-all nodes (a row per action), the octagon the goal; evidence
     nodes have a thick black border.  ``extra_edges`` are drawn dashed.
+
+    Parameters
+    ----------
+    legend : bool
+        Draw a legend of the node kinds, evidence and ``colour_meanings`` to the right.
+    colour_meanings : mapping, optional
+        ``{colour: meaning}`` of the node and edge colours (see :func:`pruning_colours`).
+
+    Returns
+    -------
+    matplotlib.axes.Axes
     """
     import matplotlib.pyplot as plt
     import networkx as nx
@@ -995,40 +1078,100 @@ def draw_matplotlib(dbn: PlanDBN, ax=None, colours: Mapping[str, str] | None = N
     if title:
         ax.set_title(title, fontsize=font_size + 3, y=1.02)
     ax.set_axis_off()
+    if legend:
+        _legend_matplotlib(ax, dbn, colour_meanings or {}, font_size)
     return ax
+
+
+def _legend_matplotlib(ax, dbn: PlanDBN, colour_meanings: Mapping[str, str], font_size: int) -> None:
+    """A legend right of the drawing: the node kinds present, evidence, and the colours' meanings."""
+    from matplotlib.lines import Line2D
+    from matplotlib.patches import Patch
+
+    markers = {FACT: ("s", 8), HAPPENING: ("o", 8), OVERALL: ("o", 6), GOAL: ("8", 8)}
+    present = {dbn.kinds[n] for n in dbn.nodes}
+    handles = [Line2D([], [], linestyle="none", marker=markers[k][0], markersize=markers[k][1],
+                      markerfacecolor="white", markeredgecolor="grey", label=text)
+               for k, text in NODE_KIND_LEGEND if k in present]
+    if dbn.evidence:
+        handles.append(Line2D([], [], linestyle="none", marker="s", markersize=8, markerfacecolor="white",
+                              markeredgecolor="black", markeredgewidth=2.0,
+                              label="observed (evidence; T / F below)"))
+    handles += [Patch(facecolor=c, edgecolor="grey", label=text) for c, text in colour_meanings.items()]
+    ax.legend(handles=handles, loc="upper left", bbox_to_anchor=(1.0, 1.0), fontsize=font_size + 1,
+              frameon=False)
 
 
 def draw_dbn(dbn: PlanDBN, path: str | Path, **kwargs) -> str:
     """Draw the network to ``path``: DOT text for ``.dot``; an image otherwise.
 
     Images use the graphviz Python package and its ``dot`` program when both
-    are available, else matplotlib (networkx, layered layout).  Returns the
-    method used: ``"dot"``, ``"graphviz"`` or ``"matplotlib"``.
+    are available, else matplotlib (networkx, layered layout); both carry a
+    legend (node kinds, evidence, and ``colour_meanings`` if given).
+
+    Parameters
+    ----------
+    dbn : PlanDBN
+    path : str or Path
+        ``.dot`` / ``.gv`` for DOT text; any other suffix is an image format
+        (``.png``, ``.svg``, ``.pdf``).
+    **kwargs
+        Passed to :func:`to_dot` or :func:`draw_matplotlib` (``colours``,
+        ``edge_colours``, ``extra_edges``, ``colour_meanings``, ``legend``).
+
+    Returns
+    -------
+    str
+        The method used: ``"dot"``, ``"graphviz"`` or ``"matplotlib"``.
+
+    Raises
+    ------
+    InputError
+        If the file cannot be written or its format is not one matplotlib writes.
     """
+    from .errors import InputError
+
     path = Path(path)
-    dot = to_dot(dbn, **kwargs)
     if path.suffix.lower() in (".dot", ".gv"):
-        path.write_text(dot)
+        _write(path, to_dot(dbn, **kwargs))
         return "dot"
+    fmt = path.suffix.lstrip(".").lower() or "png"
     try:
         import graphviz
+    except ImportError:   # the graphviz package is optional: the matplotlib fallback below
+        graphviz = None
+    if graphviz is not None:
+        try:
+            data = graphviz.Source(to_dot(dbn, **{"legend": True, **kwargs})).pipe(format=fmt)
+        except (graphviz.ExecutableNotFound, graphviz.CalledProcessError, ValueError):
+            pass      # no dot program, or one that cannot write this format: matplotlib
+        else:
+            _write(path, data)
+            return "graphviz"
+    from matplotlib.figure import Figure
 
-        src = graphviz.Source(dot)
-        fmt = path.suffix.lstrip(".").lower() or "png"
-        data = src.pipe(format=fmt)
-        path.write_bytes(data)
-        return "graphviz"
-    except Exception:   # no graphviz package or no dot binary: the matplotlib fallback
-        import matplotlib
+    # A Figure of its own (no pyplot): drawing to a file leaves the user's backend alone.
+    fig = Figure()
+    pos, rows = layered_positions(dbn)
+    n_layers = len(dbn.order) + 1
+    fig.set_size_inches(2.5 + 1.1 * n_layers, 1.5 + 0.45 * (len(rows) + 3))
+    draw_matplotlib(dbn, ax=fig.add_subplot(), **kwargs)
+    try:
+        fig.savefig(path, dpi=120, bbox_inches="tight", format=fmt)
+    except ValueError as exc:   # matplotlib: "Format 'xyz' is not supported"
+        raise InputError(f"cannot draw to {fmt!r}: {exc}; expected .dot, .png, .svg or .pdf", str(path)) from None
+    except OSError as exc:
+        raise InputError(f"cannot write the drawing: {exc.strerror}", str(path)) from None
+    return "matplotlib"
 
-        if matplotlib.get_backend().lower() not in ("agg", "pdf", "svg", "ps"):
-            try:
-                matplotlib.use("Agg")
-            except Exception:
-                pass
-        import matplotlib.pyplot as plt
 
-        ax = draw_matplotlib(dbn, **kwargs)
-        ax.figure.savefig(path, dpi=120, bbox_inches="tight")
-        plt.close(ax.figure)
-        return "matplotlib"
+def _write(path: Path, data: str | bytes) -> None:
+    from .errors import InputError
+
+    try:
+        if isinstance(data, str):
+            path.write_text(data)
+        else:
+            path.write_bytes(data)
+    except OSError as exc:
+        raise InputError(f"cannot write the drawing: {exc.strerror}", str(path)) from None

@@ -24,8 +24,11 @@ class OlisipoError(Exception):
     """Root of every error olisipo_pgm raises on bad input or an impossible request."""
 
 
-class InputError(OlisipoError):
+class InputError(OlisipoError, ValueError):
     """An input file or value is malformed.
+
+    It is also a :class:`ValueError`, the exception Python code expects for a
+    bad value, so that callers that catch ``ValueError`` keep working.
 
     Parameters
     ----------

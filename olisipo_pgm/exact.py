@@ -35,6 +35,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .dbn import PlanDBN, build_dbn, build_pruned_dbn, prune, release_open_actions
+from .errors import InputError
 from .model import ProbabilityModel
 from .pddl import GroundProblem, Happening
 
@@ -186,17 +187,17 @@ def joint_probability(dbn: PlanDBN, evidence: Mapping[str, int], method: str = "
 
     Raises
     ------
-    ValueError
+    InputError
         On an unknown method or a node not in the network.
     """
     for x in evidence:
         if x not in dbn.parents:
-            raise ValueError(f"evidence names node {x!r}, which is not in the network")
+            raise InputError(f"evidence names node {x!r}, which is not in the network")
     if method == "ve":
         return _joint_ve(dbn, evidence, None)[0]
     if method == "einsum":
         return _joint_einsum(dbn, evidence)
-    raise ValueError(f"unknown exact method {method!r}; expected one of {', '.join(METHODS)}")
+    raise InputError(f"unknown exact method {method!r}; expected one of {', '.join(METHODS)}")
 
 
 def evaluate_dbn(dbn: PlanDBN, method: str = "ve", pruned: bool | None = None) -> ExactEvaluation:
@@ -207,7 +208,7 @@ def evaluate_dbn(dbn: PlanDBN, method: str = "ve", pruned: bool | None = None) -
         p_a = _joint_einsum(dbn, dbn.evidence)
         p_g = _joint_einsum(dbn, dbn.evidence_success())
     else:
-        raise ValueError(f"unknown exact method {method!r}; expected one of {', '.join(METHODS)}")
+        raise InputError(f"unknown exact method {method!r}; expected one of {', '.join(METHODS)}")
     return ExactEvaluation(p_a, p_g, len(dbn.nodes), sum(len(p) for p in dbn.parents.values()),
                            method, bool(pruned) if pruned is not None else _looks_pruned(dbn))
 

@@ -43,6 +43,7 @@ from types import MappingProxyType
 
 import numpy as np
 
+from .errors import InputError
 from .model import ProbabilityModel, dump_model_yaml
 from .pddl import GroundProblem
 
@@ -119,7 +120,7 @@ _AF_DOMAIN = """\
 def _check_kind(kind: str) -> str:
     k = str(kind).lower()
     if k not in FACTORY_KINDS:
-        raise ValueError(f"expected a factory kind 'sf' or 'af', found {kind!r}")
+        raise InputError(f"expected a factory kind 'sf' or 'af', found {kind!r}")
     return k
 
 
@@ -151,7 +152,7 @@ def factory_problem(kind: str, machines: int, name: str | None = None) -> str:
     """
     k = _check_kind(kind)
     if int(machines) != machines or machines < 1:
-        raise ValueError(f"expected a positive number of machines, found {machines!r}")
+        raise InputError(f"expected a positive number of machines, found {machines!r}")
     ms = [f"m{i}" for i in range(1, int(machines) + 1)]
     init = [f"(machine_is_working {m})" for m in ms]
     if k == "af":
@@ -188,7 +189,7 @@ class ModelRanges:
         for name in ("success", "effect", "appear", "disappear"):
             lo, hi = getattr(self, name)
             if not (0.0 <= lo <= hi <= 1.0):
-                raise ValueError(f"ModelRanges.{name}: expected 0 <= low <= high <= 1, found {(lo, hi)}")
+                raise InputError(f"ModelRanges.{name}: expected 0 <= low <= high <= 1, found {(lo, hi)}")
 
 
 def _predicate(fact: str) -> str:
@@ -291,11 +292,11 @@ def dump_model_text(model: ProbabilityModel, problem: GroundProblem) -> str:
 
     Raises
     ------
-    ValueError
+    InputError
         If the model cannot be written in this format.
     """
     if model.initial:
-        raise ValueError("the text format has no initial belief; write YAML instead")
+        raise InputError("the text format has no initial belief; write YAML instead")
     lines = []
     for f in sorted(set(model.appears) | set(model.disappears)):
         lines.append(f"{_hash_name(f)} {model.appear(f):.3f} {model.disappear(f):.3f}")
@@ -307,7 +308,7 @@ def dump_model_text(model: ProbabilityModel, problem: GroundProblem) -> str:
         effs = []
         for pred, vals in sorted(by_pred.items()):
             if len(vals) != 1:
-                raise ValueError(f"{name} has different effect probabilities on {pred}:"
+                raise InputError(f"{name} has different effect probabilities on {pred}:"
                                  " the text format keys effects by predicate; write YAML instead")
             (v,) = vals
             if v != 1.0:
@@ -350,7 +351,7 @@ def write_models(directory: str | Path, problem: GroundProblem, configs: int = 1
         As in :func:`random_model`.
     """
     if fmt not in ("yaml", "text"):
-        raise ValueError(f"expected fmt 'yaml' or 'text', found {fmt!r}")
+        raise InputError(f"expected fmt 'yaml' or 'text', found {fmt!r}")
     out = Path(directory)
     out.mkdir(parents=True, exist_ok=True)
     paths = []

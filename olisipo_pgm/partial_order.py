@@ -58,6 +58,7 @@ from fractions import Fraction
 
 import networkx as nx
 
+from .errors import InputError
 from .pddl import GroundProblem, Happening, HappeningKind, Literal
 from .planning import TimedPlan
 
@@ -97,10 +98,10 @@ class PlanGraph:
     relaxed: bool = False
 
     def happening(self, node: int) -> Happening:
-        """Return the happening of a node (``ValueError`` for node 0)."""
+        """Return the happening of a node (:class:`~olisipo_pgm.errors.InputError` for node 0)."""
         h = self.graph.nodes[node]["happening"]
         if h is None:
-            raise ValueError("node 0 is the plan start, not a happening")
+            raise InputError("node 0 is the plan start, not a happening")
         return h
 
     def time(self, node: int) -> float:
@@ -305,7 +306,7 @@ class IncrementalSTN:
                 w = -int(Fraction(repr(float(d["lower"]))) * denom) * k - (1 if d["strict"] else 0)
                 self._arc(v, u, w)
             elif d["lower"] != -INF:
-                raise ValueError(f"edge {u}->{v}: lower bound {d['lower']} is not finite")
+                raise InputError(f"edge {u}->{v}: lower bound {d['lower']} is not finite")
         self._pi: list[int] = [0] * n_nodes
         self._in_prefix = [False] * n_nodes
         self._prefix: list[int] = []
@@ -330,13 +331,13 @@ class IncrementalSTN:
 
         Raises
         ------
-        ValueError
+        InputError
             If the node is already in the prefix or not in the graph.
         """
         if not 0 <= node < len(self._in_prefix) or node not in self.graph.graph:
-            raise ValueError(f"node {node} is not in the plan graph")
+            raise InputError(f"node {node} is not in the plan graph")
         if self._in_prefix[node]:
-            raise ValueError(f"node {node} is already in the prefix")
+            raise InputError(f"node {node} is already in the prefix")
         pi, inp = self._pi, self._in_prefix
         log: list[tuple[int, int]] = [(node, pi[node])]
         prev = self._prefix[-1] if self._prefix else None

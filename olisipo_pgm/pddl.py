@@ -76,7 +76,7 @@ def parse_fact(text: str) -> str:
     else:
         toks = _tokens(body.replace(",", " "))
     if not toks or not all(toks):
-        raise ValueError(f"expected a fact such as (pred a1 a2), found {text!r}")
+        raise InputError(f"expected a fact such as (pred a1 a2), found {text!r}")
     return canonical_fact(toks[0], toks[1:])
 
 
@@ -153,7 +153,7 @@ class Happening:
             if low.startswith(kind.value) and body[len(kind.value):].lstrip().startswith("("):
                 return cls(kind, parse_fact(body[len(kind.value):]))
         if not body.startswith("("):
-            raise ValueError(
+            raise InputError(
                 f"expected a happening 'start (a ...)', 'end (a ...)' or '(a ...)', found {text!r}")
         return cls(HappeningKind.INSTANT, parse_fact(body))
 
@@ -194,7 +194,7 @@ class Action:
     @property
     def end(self) -> Happening:
         if not self.durative:
-            raise ValueError(f"{self.name} is instantaneous and has no end")
+            raise InputError(f"{self.name} is instantaneous and has no end")
         return Happening(HappeningKind.END, self.name)
 
     def happenings(self) -> tuple[Happening, ...]:
@@ -272,23 +272,23 @@ class GroundProblem:
 
         Raises
         ------
-        ValueError
+        InputError
             If the string is malformed, names an unknown action, or the kind does
             not match the action (``start`` of an instantaneous action).
         """
         h = text if isinstance(text, Happening) else Happening.parse(text)
         if h.action not in self.actions:
-            raise ValueError(f"unknown action {h.action} in happening {str(h)!r}")
+            raise InputError(f"unknown action {h.action} in happening {str(h)!r}")
         if self.actions[h.action].durative == (h.kind is HappeningKind.INSTANT):
-            raise ValueError(f"{h.action} is {'durative' if h.kind is HappeningKind.INSTANT else 'instantaneous'}:"
+            raise InputError(f"{h.action} is {'durative' if h.kind is HappeningKind.INSTANT else 'instantaneous'}:"
                              f" {str(h)!r} is not one of its happenings")
         return h
 
     def fact(self, text: str) -> str:
-        """Return the canonical fact for ``text``, raising ``ValueError`` if the problem lacks it."""
+        """Return the canonical fact for ``text``, raising :class:`~olisipo_pgm.errors.InputError` if the problem lacks it."""
         f = parse_fact(text)
         if f not in self.fact_index:
-            raise ValueError(f"unknown fact {f}")
+            raise InputError(f"unknown fact {f}")
         return f
 
     def facts_of(self, predicate: str) -> tuple[str, ...]:

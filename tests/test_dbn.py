@@ -175,3 +175,36 @@ def test_dot_and_drawings(sf3p1, overlapping_order, tmp_path):
     method = draw_dbn(pruned, tmp_path / "p.png")
     assert method in ("graphviz", "matplotlib")
     assert (tmp_path / "p.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+def test_drawings_have_a_legend_of_kinds_and_pruning_colours(sf3p1, overlapping_order, tmp_path):
+    from olisipo_pgm.dbn import draw_matplotlib, pruning_colours, to_dot
+    from olisipo_pgm.errors import InputError
+
+    problem, model = sf3p1
+    full = build_dbn(problem, model, overlapping_order)
+    _, records = prune(full)
+    colours, edge_colours, meanings = pruning_colours(records)
+    assert meanings["lightgrey"] == "node removed by a pruning rule"
+    assert any(m.startswith("edge cut by rule") for m in meanings.values())
+    assert set(colours.values()) | set(edge_colours.values()) <= set(meanings)
+    # DOT: a legend cluster on request, with no edges of its own; none by default
+    dot = to_dot(full, colours=colours, edge_colours=edge_colours, legend=True, colour_meanings=meanings)
+    assert "cluster_legend" in dot and "node removed by a pruning rule" in dot and "goal G" in dot
+    assert dot.count("->") == len(full.edges)
+    assert "cluster_legend" not in to_dot(full)
+    # matplotlib: the legend names the node kinds and what each colour means
+    ax = draw_matplotlib(full, colours=colours, edge_colours=edge_colours, colour_meanings=meanings)
+    texts = [t.get_text() for t in ax.get_legend().get_texts()]
+    assert "fact (one per layer)" in texts and "node removed by a pruning rule" in texts
+    assert draw_matplotlib(full, legend=False).get_legend() is None
+    import matplotlib.pyplot as plt
+
+    plt.close("all")
+    assert draw_dbn(full, tmp_path / "f.png", colours=colours, colour_meanings=meanings) in ("graphviz",
+                                                                                              "matplotlib")
+    # a format nothing can write, and a directory that does not exist: one-line input errors
+    with pytest.raises(InputError, match="cannot draw to 'xyz'"):
+        draw_dbn(full, tmp_path / "f.xyz")
+    with pytest.raises(InputError, match="cannot write the drawing"):
+        draw_dbn(full, tmp_path / "missing" / "f.dot")

@@ -10,6 +10,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
+from olisipo_pgm.errors import InputError
 from olisipo_pgm.data import bundled
 from olisipo_pgm.dbn import build_dbn, build_pruned_dbn, prune, prune_barren, prune_conditions, prune_effects
 from olisipo_pgm.evaluator import evaluate_order
@@ -118,9 +119,9 @@ def test_joint_probability_of_single_facts(sf3p1):
     dbn = build_dbn(problem, model, [])
     assert joint_probability(dbn, {"(machine_is_working m1)@0": 1}) == pytest.approx(1.0)
     assert joint_probability(dbn, {"(machine_is_working m1)@0": 0}, "einsum") == pytest.approx(0.0)
-    with pytest.raises(ValueError, match="not in the network"):
+    with pytest.raises(InputError, match="not in the network"):
         joint_probability(dbn, {"(nothing)@0": 1})
-    with pytest.raises(ValueError, match="unknown exact method"):
+    with pytest.raises(InputError, match="unknown exact method"):
         evaluate_dbn(dbn, "guess")
 
 

@@ -5,6 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
+from olisipo_pgm.errors import InputError
 from olisipo_pgm.data import bundled
 from olisipo_pgm.generator import (ModelRanges, dump_model_text, factory_domain, factory_problem,
                                    random_model, write_factory, write_models)
@@ -52,11 +53,11 @@ def test_sequential_plan_of_the_generated_af_problem_is_valid(tmp_path):
 
 
 def test_bad_arguments():
-    with pytest.raises(ValueError, match="factory kind"):
+    with pytest.raises(InputError, match="factory kind"):
         factory_domain("xf")
-    with pytest.raises(ValueError, match="positive number"):
+    with pytest.raises(InputError, match="positive number"):
         factory_problem("sf", 0)
-    with pytest.raises(ValueError, match="ModelRanges.success"):
+    with pytest.raises(InputError, match="ModelRanges.success"):
         ModelRanges(success=(0.9, 0.1))
 
 
@@ -104,11 +105,11 @@ def test_text_format_refuses_what_it_cannot_hold(load_bundled):
     p = load_bundled("af3")
     m = load_model(bundled("af3/p1").model, p)
     from dataclasses import replace
-    with pytest.raises(ValueError, match="initial belief"):
+    with pytest.raises(InputError, match="initial belief"):
         dump_model_text(replace(m, initial={"(robot_at m1)": 0.5}), p)
     effects = dict(m.effects)
     effects[("(go_to_machine m1 m2)", "(robot_at m1)")] = 0.5  # differs from (robot_at m2)
-    with pytest.raises(ValueError, match="keys effects by predicate"):
+    with pytest.raises(InputError, match="keys effects by predicate"):
         dump_model_text(replace(m, effects=effects), p)
 
 
@@ -119,5 +120,5 @@ def test_write_models_is_prefix_stable(tmp_path, load_bundled):
     assert [x.name for x in a] == ["p1.txt", "p2.txt"]
     assert a[0].read_text() == b[0].read_text() and a[1].read_text() == b[1].read_text()
     assert b[2].read_text() != b[3].read_text()
-    with pytest.raises(ValueError, match="fmt"):
+    with pytest.raises(InputError, match="fmt"):
         write_models(tmp_path, p, fmt="json")

@@ -15,6 +15,7 @@ from hypothesis import strategies as st
 
 from strategies import problems
 
+from olisipo_pgm.errors import InputError
 from olisipo_pgm.partial_order import (EDGE_KINDS, IncrementalSTN, PlanGraph, build_plan_graph,
                                        graph_to_json, is_consistent, relax, to_dot)
 from olisipo_pgm.pddl import Happening, HappeningKind, load_problem
@@ -113,7 +114,7 @@ def test_sf3_graph(sf3):
     assert len(g) == 7 and g.count("duration") == 3
     assert g.count("causal") == 0 and g.count("interference") == 0
     assert g.time(0) == 0.0 and g.graph.nodes[0]["happening"] is None
-    with pytest.raises(ValueError):
+    with pytest.raises(InputError):
         g.happening(0)
 
 
@@ -208,9 +209,9 @@ def test_push_pop_restore(af3):
     assert not stn2.push(nodes[0])           # start (maintain m1) after the move that breaks it
     assert stn2.prefix() == (start_go,) and stn2.schedule() == snap
     assert nodes[0] not in stn2 and start_go in stn2
-    with pytest.raises(ValueError, match="already in the prefix"):
+    with pytest.raises(InputError, match="already in the prefix"):
         stn.push(nodes[0])
-    with pytest.raises(ValueError, match="not in the plan graph"):
+    with pytest.raises(InputError, match="not in the plan graph"):
         stn.push(99)
     stn.pop()
     stn.pop()

@@ -89,7 +89,7 @@ def test_variable_durations_and_instantaneous_actions():
     assert p.action("(slow)").duration == (2.0, 5.0)
     use = p.action("(use_p)")
     assert not use.durative and use.start == Happening(HappeningKind.INSTANT, "(use_p)")
-    with pytest.raises(ValueError, match="instantaneous"):
+    with pytest.raises(InputError, match="instantaneous"):
         use.end
     assert str(use.start) == "(use_p)" and use.happenings() == (use.start,)
 
@@ -116,7 +116,7 @@ def test_parse_fact_forms():
     assert parse_fact("robot_at#r1#wp2") == "(robot_at r1 wp2)"
     assert parse_fact("(p)") == "(p)"
     for bad in ("", "()", "a##b"):
-        with pytest.raises(ValueError):
+        with pytest.raises(InputError):
             parse_fact(bad)
 
 
@@ -132,14 +132,14 @@ def test_happenings(af3):
     h = Happening.parse("  start   (Go_To_Machine M1 M2) ")
     assert h == Happening(HappeningKind.START, "(go_to_machine m1 m2)") and h.is_start and not h.is_end
     assert str(Happening.parse("end (maintain_machine m1)")) == "end (maintain_machine m1)"
-    with pytest.raises(ValueError, match="expected a happening"):
+    with pytest.raises(InputError, match="expected a happening"):
         Happening.parse("begin (a)")
-    with pytest.raises(ValueError, match="unknown action"):
+    with pytest.raises(InputError, match="unknown action"):
         af3.happening("start (fly m1)")
-    with pytest.raises(ValueError, match="is durative"):
+    with pytest.raises(InputError, match="is durative"):
         af3.happening("(maintain_machine m1)")
     toy = load_problem(DATA / "toy" / "domain.pddl", DATA / "toy" / "problem.pddl")
-    with pytest.raises(ValueError, match="is instantaneous"):
+    with pytest.raises(InputError, match="is instantaneous"):
         toy.happening("start (use_p)")
     with pytest.raises(KeyError, match="unknown action"):
         af3.action("(fly m1)")
@@ -148,7 +148,7 @@ def test_happenings(af3):
 def test_facts_of_and_fact(af3):
     assert af3.facts_of("robot_at") == ("(robot_at m1)", "(robot_at m2)", "(robot_at m3)")
     assert af3.fact("ROBOT_AT#M2") == "(robot_at m2)"
-    with pytest.raises(ValueError, match="unknown fact"):
+    with pytest.raises(InputError, match="unknown fact"):
         af3.fact("(robot_at m7)")
 
 
@@ -322,3 +322,15 @@ def test_problem_of_another_domain(tmp_path):
     with pytest.raises(PDDLError, match="the problem is for domain 'other'") as e:
         load_problem(d, p)
     assert (e.value.path, e.value.line) == (str(p), 2)
+
+
+def test_bad_values_are_input_errors_and_value_errors(sf3):
+    # InputError is the library's one error for bad input (the CLI prints it as one line), and a
+    # ValueError, so code that catches ValueError keeps working
+    from olisipo_pgm.errors import OlisipoError
+
+    for bad in (lambda: sf3.fact("(robot_at m9)"), lambda: sf3.happening("start (nope)"),
+                lambda: Happening.parse("nope")):
+        with pytest.raises(InputError) as e:
+            bad()
+        assert isinstance(e.value, OlisipoError) and isinstance(e.value, ValueError)
