@@ -1,8 +1,10 @@
 """Tables and figures of an experiment, and the side-by-side with the paper's own trials.
 
-* :func:`table_markdown` / :func:`write_table_csv`: Table 1 of the paper (success
-  rate with its Wilson interval per dispatcher, the improvement interval, mean
-  replans on successes, mean happenings on successes and on failures).
+* :func:`table_markdown` / :func:`write_table_csv`: Table 1 of the paper (the
+  observed success rate ``k/n`` with its Wilson interval ``[lo, hi]`` per
+  dispatcher, the improvement interval, the mean number of replans over the
+  successful trials, and the mean number of happenings over the successful and
+  over the failed trials).
 * :func:`plot_distributions`: Figures 4-6 (distributions of replans on successes,
   of happenings on successes and of happenings on failures, per problem and
   dispatcher), drawn as discrete violins: the metrics are small integers, so
@@ -30,7 +32,7 @@ from typing import Any
 from .data import DATA_DIR
 from .experiment import (ExperimentResult, ProblemSummary, improvement_interval, summarise_outcomes)
 
-__all__ = ["DIFFERENCES", "table_rows", "table_markdown", "write_table_csv", "paper_summaries",
+__all__ = ["DIFFERENCES", "TABLE_NOTE", "MEAN_COLUMNS", "table_rows", "table_markdown", "write_table_csv", "paper_summaries",
            "comparison_markdown", "comparison_rows", "plot_distributions", "write_report", "read_paper_trials"]
 
 RESULTS_DIR = DATA_DIR / "results"
@@ -56,11 +58,31 @@ def _fmt(x: float | None, nd: int = 3) -> str:
     return "-" if x is None or (isinstance(x, float) and math.isnan(x)) else f"{x:.{nd}f}"
 
 
-def _ci(w: tuple[float, float]) -> str:
-    lo, hi = w
-    if math.isnan(lo):
+def _rate_cell(successes: int, trials: int, wilson: tuple[float, float]) -> str:
+    """``k/n = rate [lo, hi]``: the observed rate, then its Wilson interval (not its centre).
+
+    >>> _rate_cell(100, 100, (0.963, 1.0))
+    '100/100 = 1.0000 [0.9630, 1.0000]'
+    """
+    lo, hi = wilson
+    if not trials or math.isnan(lo):
         return "-"
-    return f"{(lo + hi) / 2:.4f} ± {(hi - lo) / 2:.4f}"
+    return f"{successes}/{trials} = {successes / trials:.4f} [{lo:.4f}, {hi:.4f}]"
+
+
+def _summary_cell(x) -> str:
+    return _rate_cell(x.successes, x.trials, x.wilson)
+
+
+#: Column names of the means in the Markdown tables (what each is a mean over).
+MEAN_COLUMNS = (("mean_replans_success", "mean replans over successes"),
+                ("mean_happenings_success", "mean happenings over successes"),
+                ("mean_happenings_failure", "mean happenings over failures"))
+
+#: The line under every Markdown table that says how to read it.
+TABLE_NOTE = ("Success: k/n = observed rate [95% Wilson interval, z = 1.9599]. Improvement: the"
+              " paper's interval [lo_O - hi_E, hi_O - lo_E]. Replans and happenings: means over the"
+              " successful trials only, or over the failed trials only, as the column says.")
 
 
 def _dispatchers(summaries: Sequence[ProblemSummary]) -> list[str]:
@@ -112,30 +134,39 @@ def write_table_csv(summaries: Sequence[ProblemSummary], path: str | Path) -> Pa
     return path
 
 
-def table_markdown(summaries: Sequence[ProblemSummary], title: str | None = None) -> str:
-    """Return Table 1 as Markdown: success rate (Wilson centre ± half-width), improvement, M2, M3.
+def table_markdown(summaries: Sequence[ProblemSummary], title: str | None = None, note: bool = True) -> str:
+    """Return Table 1 as Markdown: success ``k/n = rate [Wilson lo, hi]``, improvement, M2, M3.
+
+    Parameters
+    ----------
+    summaries : sequence of ProblemSummary
+    title : str, optional
+        A bold line above the table.
+    note : bool
+        Add :data:`TABLE_NOTE` under the table.
 
     Examples
     --------
     >>> from olisipo_pgm.experiment import summarise, TrialOutcome
     >>> outs = [TrialOutcome("p", d, k, k % 2 == 0, 0, 6) for d in ("esterel", "olisipo") for k in range(4)]
-    >>> print(table_markdown(summarise(outs)).splitlines()[2])
-    | p | 0.5000 ± 0.3500 | 0.5000 ± 0.3500 | [-0.6999, 0.6999] | 0.000 | 0.000 | 6.000 | 6.000 | 6.000 | 6.000 |
+    >>> print(table_markdown(summarise(outs)).splitlines()[2])   # doctest: +NORMALIZE_WHITESPACE
+    | p | 2/4 = 0.5000 [0.1500, 0.8500] | 2/4 = 0.5000 [0.1500, 0.8500] | [-0.6999, 0.6999] | 0.000 | 0.000 |
+      6.000 | 6.000 | 6.000 | 6.000 |
     """
     ds = _dispatchers(summaries)
     base = [d for d in ds if d != "olisipo"]
     has_o = "olisipo" in ds
-    head = ["problem"] + [f"{d} success" for d in ds]
+    head = ["problem"] + [f"{d} success k/n = rate [Wilson]" for d in ds]
     if has_o:
         head += [f"improvement vs {b}" for b in base]
-    for m in ("replans (succ.)", "happenings (succ.)", "happenings (fail.)"):
-        head += [f"{m} {d}" for d in ds]
+    for _, label in MEAN_COLUMNS:
+        head += [f"{label} {d}" for d in ds]
     lines = []
     if title:
         lines += [f"**{title}**", ""]
     lines += ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
     for s in summaries:
-        cells = [s.name] + [_ci(s.dispatchers[d].wilson) if d in s.dispatchers else "-" for d in ds]
+        cells = [s.name] + [_summary_cell(s.dispatchers[d]) if d in s.dispatchers else "-" for d in ds]
         if has_o:
             for b in base:
                 if "olisipo" in s.dispatchers and b in s.dispatchers:
@@ -143,9 +174,11 @@ def table_markdown(summaries: Sequence[ProblemSummary], title: str | None = None
                     cells.append(f"[{lo:.4f}, {hi:.4f}]")
                 else:
                     cells.append("-")
-        for metric in ("mean_replans_success", "mean_happenings_success", "mean_happenings_failure"):
+        for metric, _ in MEAN_COLUMNS:
             cells += [_fmt(getattr(s.dispatchers[d], metric)) if d in s.dispatchers else "-" for d in ds]
         lines.append("| " + " | ".join(cells) + " |")
+    if note:
+        lines += ["", TABLE_NOTE]
     return "\n".join(lines) + "\n"
 
 
@@ -212,6 +245,8 @@ def comparison_rows(ours: Sequence[ProblemSummary], paper: Sequence[ProblemSumma
                 continue
             o, p = s.dispatchers[d], t.dispatchers[d]
             row.update({f"{d}_rate_paper": p.rate, f"{d}_rate_ours": o.rate,
+                        f"{d}_successes_paper": p.successes, f"{d}_successes_ours": o.successes,
+                        f"{d}_trials_paper": p.trials, f"{d}_trials_ours": o.trials,
                         f"{d}_wilson_paper": p.wilson, f"{d}_wilson_ours": o.wilson,
                         f"{d}_replans_success_paper": p.mean_replans_success,
                         f"{d}_replans_success_ours": o.mean_replans_success,
@@ -232,10 +267,11 @@ def comparison_markdown(ours: Sequence[ProblemSummary], paper: Sequence[ProblemS
     rows = comparison_rows(ours, paper)
     if not rows:
         return "(no problem of this run has paper data: the paper ran sf3/p1-p10 and af3/p1-p8)\n"
-    head = ["problem", "Esterel paper", "Esterel ours", "Olisipo paper", "Olisipo ours",
-            "improvement paper", "improvement ours", "replans (succ.) E/O paper", "replans (succ.) E/O ours",
-            "actions (succ.) E/O paper", "happenings (succ.) E/O ours",
-            "actions (fail.) E/O paper", "happenings (fail.) E/O ours"]
+    head = ["problem", "Esterel success paper", "Esterel success ours", "Olisipo success paper",
+            "Olisipo success ours", "improvement paper", "improvement ours",
+            "mean replans over successes E/O paper", "mean replans over successes E/O ours",
+            "mean actions over successes E/O paper", "mean happenings over successes E/O ours",
+            "mean actions over failures E/O paper", "mean happenings over failures E/O ours"]
     lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
 
     def pair(r, key):
@@ -244,7 +280,7 @@ def comparison_markdown(ours: Sequence[ProblemSummary], paper: Sequence[ProblemS
     for r in rows:
         def rate(d, who):
             w = r.get(f"{d}_wilson_{who}")
-            return _ci(w) if w is not None else "-"
+            return "-" if w is None else _rate_cell(r[f"{d}_successes_{who}"], r[f"{d}_trials_{who}"], w)
 
         def imp(who):
             v = r.get(f"improvement_{who}")
@@ -256,7 +292,7 @@ def comparison_markdown(ours: Sequence[ProblemSummary], paper: Sequence[ProblemS
                  pair(r, "{}_actions_success_paper"), pair(r, "{}_happenings_success_ours"),
                  pair(r, "{}_actions_failure_paper"), pair(r, "{}_happenings_failure_ours")]
         lines.append("| " + " | ".join(cells) + " |")
-    text = "\n".join(lines) + "\n"
+    text = "\n".join(lines) + "\n\n" + TABLE_NOTE.replace("happenings", "happenings (the paper: actions)") + "\n"
     if explain:
         text += "\n" + DIFFERENCES + "\n"
     return text
@@ -267,9 +303,13 @@ def comparison_markdown(ours: Sequence[ProblemSummary], paper: Sequence[ProblemS
 # ------------------------------------------------------------------------------------------------
 
 _COLORS = {"esterel": "#d95f02", "olisipo": "#1b9e77", "sequential": "#7570b3"}
-_FIGURES = (("fig4_replans_success", "replans_success", "replans on successful trials"),
-            ("fig5_happenings_success", "happenings_success", "happenings on successful trials"),
-            ("fig6_happenings_failure", "happenings_failure", "happenings on failed trials"))
+#: (file stem, summary attribute, what is counted, on which trials).
+_FIGURES = (("fig4_replans_success", "replans_success", "replans", "successful trials"),
+            ("fig5_happenings_success", "happenings_success", None, "successful trials"),
+            ("fig6_happenings_failure", "happenings_failure", None, "failed trials"))
+#: Resolution of the figures: with the minimum width below they are at least 880 pixels wide.
+FIGURE_DPI = 110
+FIGURE_MIN_WIDTH = 8.0   # inches
 
 
 def _group(name: str) -> str:
@@ -277,8 +317,29 @@ def _group(name: str) -> str:
 
 
 def plot_distributions(summaries: Sequence[ProblemSummary], outdir: str | Path, suffix: str = "",
-                       title: str | None = None) -> list[Path]:
-    """Draw Figures 4-6 as PNGs, one per metric and problem group (``sf3``, ``af3``, ...).
+                       title: str | None = None, counted: str = "happenings",
+                       domains: Mapping[str, str] | None = None) -> list[Path]:
+    """Draw Figures 4-6 as PNGs, one per metric and problem group (``sf3``, ``af3``, a domain).
+
+    Each value of a metric gets a bar whose width is its frequency (a discrete
+    violin); a black line marks the mean, and the legend says so.
+
+    Parameters
+    ----------
+    summaries : sequence of ProblemSummary
+    outdir : path
+    suffix : str
+        Added to every file name (``"_paper"`` for the paper's trials).
+    title : str, optional
+        Put before every figure's title (``"this run"``, ``"paper"``).
+    counted : str
+        What Figures 5 and 6 count: ``"happenings"`` (ours, MODEL.md section 5)
+        or ``"actions"`` (what the paper counted, ROSPlan actions).
+    domains : mapping, optional
+        ``{problem name: domain name}``: groups those problems by their domain
+        and names it in the titles (for problems of your own files, whose names
+        such as ``p01/probs`` say nothing of the domain).  Other names are
+        grouped by their prefix (``sf3/p1`` -> ``sf3``).
 
     Returns
     -------
@@ -289,18 +350,23 @@ def plot_distributions(summaries: Sequence[ProblemSummary], outdir: str | Path, 
 
     matplotlib.use("Agg", force=False)
     import matplotlib.pyplot as plt
-    from matplotlib.patches import Patch
+    from matplotlib.lines import Line2D
+    from matplotlib.patches import Patch, Rectangle
 
+    domains = dict(domains or {})
     outdir = Path(outdir)
     outdir.mkdir(parents=True, exist_ok=True)
     groups: dict[str, list[ProblemSummary]] = {}
     for s in summaries:
-        groups.setdefault(_group(s.name), []).append(s)
+        groups.setdefault(domains.get(s.name) or _group(s.name), []).append(s)
     ds = _dispatchers(summaries)
     paths = []
-    for fname, attr, label in _FIGURES:
+    for fname, attr, what, trials in _FIGURES:
+        label = f"{what or counted} on {trials}"
         for g, items in groups.items():
-            fig, ax = plt.subplots(figsize=(max(4.0, 1.1 * len(items) * max(1, len(ds)) / 2 + 1.5), 3.6))
+            by_domain = any(s.name in domains for s in items)
+            width_in = max(FIGURE_MIN_WIDTH, 0.9 * len(items) * max(1, len(ds)) + 2.0)
+            fig, ax = plt.subplots(figsize=(width_in, 5.0))
             width = 0.8 / max(1, len(ds))
             for i, s in enumerate(items):
                 for j, d in enumerate(ds):
@@ -313,26 +379,28 @@ def plot_distributions(summaries: Sequence[ProblemSummary], outdir: str | Path, 
                     peak = max(dist.values())
                     for v, c in dist.items():
                         half = 0.45 * width * c / peak
-                        ax.add_patch(matplotlib.patches.Rectangle((x0 - half, v - 0.4), 2 * half, 0.8,
-                                                                  color=_COLORS.get(d, "0.5"), alpha=0.8,
-                                                                  linewidth=0))
+                        ax.add_patch(Rectangle((x0 - half, v - 0.4), 2 * half, 0.8, color=_COLORS.get(d, "0.5"),
+                                               alpha=0.8, linewidth=0))
                     mean = sum(v * c for v, c in dist.items()) / total
-                    ax.plot([x0 - 0.45 * width, x0 + 0.45 * width], [mean, mean], color="black", lw=1.2)
+                    ax.plot([x0 - 0.45 * width, x0 + 0.45 * width], [mean, mean], color="black", lw=1.5)
             ax.set_xticks(range(len(items)))
-            ax.set_xticklabels([s.name.split("/", 1)[-1] for s in items])
+            ax.set_xticklabels([s.name if by_domain else s.name.split("/", 1)[-1] for s in items], fontsize=10)
             ax.set_xlim(-0.6, len(items) - 0.4)
             ymax = max([v for s in items for d in ds if d in s.dispatchers
                         for v in getattr(s.dispatchers[d], attr)] or [1])
             ax.set_ylim(-0.8, ymax + 0.8)
-            ax.set_ylabel(label)
-            ax.set_xlabel(f"{g} configuration")
-            ax.set_title((title + ": " if title else "") + f"{g.upper()}, {label}", fontsize=10)
-            ax.legend(handles=[Patch(color=_COLORS.get(d, "0.5"), label=d) for d in ds], fontsize=8,
-                      loc="upper right")
+            ax.set_ylabel(label, fontsize=11)
+            ax.set_xlabel("problem" if by_domain else f"{g} configuration", fontsize=11)
+            name = f"domain {g}" if by_domain else g.upper()
+            ax.set_title((title + ": " if title else "") + f"{name}, {label}", fontsize=12)
+            handles = [Patch(color=_COLORS.get(d, "0.5"), label=d) for d in ds]
+            handles.append(Line2D([], [], color="black", lw=1.5, label="mean"))
+            ax.legend(handles=handles, fontsize=10, loc="upper right")
+            ax.tick_params(labelsize=10)
             ax.grid(axis="y", alpha=0.3)
             fig.tight_layout()
-            path = outdir / f"{fname}_{g.replace('/', '_')}{suffix}.png"
-            fig.savefig(path, dpi=110)
+            path = outdir / f"{fname}_{re.sub(r'[^A-Za-z0-9_.-]+', '_', g)}{suffix}.png"
+            fig.savefig(path, dpi=FIGURE_DPI)
             plt.close(fig)
             paths.append(path)
     return paths
@@ -344,8 +412,8 @@ def plot_distributions(summaries: Sequence[ProblemSummary], outdir: str | Path, 
 
 
 def write_report(result: ExperimentResult | Sequence[ProblemSummary], outdir: str | Path,
-                 compare: bool = True, plots: bool = True, extra: Mapping[str, Any] | None = None
-                 ) -> dict[str, Any]:
+                 compare: bool = True, plots: bool = True, extra: Mapping[str, Any] | None = None,
+                 domains: Mapping[str, str] | None = None) -> dict[str, Any]:
     """Write ``table.md``, ``table.csv``, ``summary.json``, ``comparison.md`` and the figures.
 
     Parameters
@@ -358,6 +426,9 @@ def write_report(result: ExperimentResult | Sequence[ProblemSummary], outdir: st
         Draw Figures 4-6 (ours and, with ``compare``, the paper's from its raw trials).
     extra : mapping, optional
         Added to ``summary.json`` (for instance timings and settings).
+    domains : mapping, optional
+        ``{problem name: domain name}`` for the figures' groups and titles
+        (see :func:`plot_distributions`).
 
     Returns
     -------
@@ -388,9 +459,10 @@ def write_report(result: ExperimentResult | Sequence[ProblemSummary], outdir: st
     out["summary"] = outdir / "summary.json"
     figs: list[Path] = []
     if plots:
-        figs += plot_distributions(summaries, outdir, title="this run")
+        figs += plot_distributions(summaries, outdir, title="this run", domains=domains)
         if paper:
-            figs += plot_distributions(paper, outdir, suffix="_paper", title="paper")
+            # the paper counted ROSPlan actions where we count happenings (DIFFERENCES)
+            figs += plot_distributions(paper, outdir, suffix="_paper", title="paper", counted="actions")
     out["figures"] = figs
     return out
 

@@ -4,11 +4,12 @@ from __future__ import annotations
 
 import csv
 import json
+from pathlib import Path
 
 import pytest
 
 from olisipo_pgm.experiment import TrialOutcome, summarise
-from olisipo_pgm.report import (DIFFERENCES, comparison_markdown, comparison_rows, paper_summaries,
+from olisipo_pgm.report import (DIFFERENCES, TABLE_NOTE, comparison_markdown, comparison_rows, paper_summaries,
                                 plot_distributions, read_paper_trials, table_markdown, table_rows,
                                 write_report, write_table_csv)
 
@@ -30,11 +31,11 @@ def test_paper_trials_are_bundled():
 
 
 def test_table_has_the_shape_of_table1():
-    md = table_markdown(fake())
+    md = table_markdown(fake(), note=False)
     head, rule, row = md.splitlines()
     # Esterel before Olisipo, as in the paper, whatever order the run used.
     assert head.index("esterel success") < head.index("olisipo success") < head.index("improvement vs esterel")
-    assert row.startswith("| sf3/p1 | 0.2")
+    assert row.startswith("| sf3/p1 | 10/40 = 0.2500 [")
     cells = [c.strip() for c in row.strip("|").split("|")]
     assert len(cells) == len(head.strip("|").split("|"))
     (r,) = table_rows(fake())
@@ -55,7 +56,8 @@ def test_comparison_with_the_paper():
     assert len(rows) == 1 and rows[0]["esterel_rate_paper"] == pytest.approx(250 / 2000)
     assert rows[0]["olisipo_rate_ours"] == pytest.approx(0.5)
     md = comparison_markdown(ours, paper_summaries())
-    assert "0.1257 ± 0.0145" in md and "rand()" in md and DIFFERENCES in md
+    assert "250/2000 = 0.1250 [0.1112, 0.1402]" in md and "rand()" in md and DIFFERENCES in md
+    assert "±" not in md and "mean replans over successes" in md
     assert "no problem of this run" in comparison_markdown(fake("delivery/w4_m3_g2"), paper_summaries())
 
 
@@ -79,3 +81,56 @@ def test_write_report(tmp_path):
     assert any(p.name.endswith("_paper.png") for p in rep["figures"])
     rep2 = write_report(fake("mine/x"), tmp_path / "b", plots=False)
     assert rep2["figures"] == [] and "comparison" not in rep2
+
+
+def test_tables_show_the_observed_rate_not_the_wilson_centre():
+    outs = [TrialOutcome("p", d, k, True, k % 2, 6) for d in ("esterel", "olisipo") for k in range(100)]
+    md = table_markdown(summarise(outs))
+    # 100/100 used to print as 0.9815 ± 0.0185, the interval's centre and half-width
+    assert md.count("100/100 = 1.0000 [0.9630, 1.0000]") == 2 and "0.9815" not in md
+    assert "mean replans over successes olisipo" in md and "mean happenings over failures esterel" in md
+    assert TABLE_NOTE in md and "over the successful trials only" in TABLE_NOTE
+
+
+def _capture_figures(monkeypatch):
+    """Record the title, axis labels, legend and pixel size of every figure saved."""
+    from matplotlib.figure import Figure
+
+    seen = []
+    original = Figure.savefig
+
+    def savefig(fig, path, *args, **kwargs):
+        ax = fig.axes[0]
+        w, h = fig.get_size_inches() * kwargs.get("dpi", fig.dpi)
+        seen.append({"path": Path(path).name, "title": ax.get_title(), "ylabel": ax.get_ylabel(),
+                     "ticks": [t.get_text() for t in ax.get_xticklabels()],
+                     "legend": [t.get_text() for t in ax.get_legend().get_texts()], "px": (w, h)})
+        return original(fig, path, *args, **kwargs)
+
+    monkeypatch.setattr(Figure, "savefig", savefig)
+    return seen
+
+
+def test_figures_are_readable_as_they_are(tmp_path, monkeypatch):
+    seen = _capture_figures(monkeypatch)
+    write_report(fake(), tmp_path)
+    ours = [f for f in seen if not f["path"].endswith("_paper.png")]
+    paper = [f for f in seen if f["path"].endswith("_paper.png")]
+    assert len(ours) == len(paper) == 3
+    for f in seen:
+        assert "mean" in f["legend"] and {"olisipo", "esterel"} <= set(f["legend"])
+        assert f["px"][0] >= 800 and f["px"][1] >= 500
+    # the paper counted actions, we count happenings
+    assert [f["ylabel"] for f in paper] == ["replans on successful trials", "actions on successful trials",
+                                            "actions on failed trials"]
+    assert [f["ylabel"] for f in ours][1:] == ["happenings on successful trials", "happenings on failed trials"]
+    assert all("happenings" not in f["title"] for f in paper)
+
+
+def test_figures_of_your_own_domain_name_it(tmp_path, monkeypatch):
+    seen = _capture_figures(monkeypatch)
+    paths = plot_distributions(fake("p01/probs"), tmp_path, title="this run", domains={"p01/probs": "factory"})
+    assert sorted(p.name for p in paths) == sorted(f"{f}_factory.png" for f in (
+        "fig4_replans_success", "fig5_happenings_success", "fig6_happenings_failure"))
+    assert seen[0]["title"] == "this run: domain factory, replans on successful trials"
+    assert seen[0]["ticks"] == ["p01/probs"]
