@@ -11,6 +11,7 @@ from __future__ import annotations
 __all__ = [
     "OlisipoError",
     "InputError",
+    "UnknownNameError",
     "PDDLError",
     "UnsupportedFeatureError",
     "PlanError",
@@ -53,6 +54,17 @@ class InputError(OlisipoError, ValueError):
         parts = [p for p in (self.path, self.line, self.col) if p is not None]
         prefix = ":".join(str(p) for p in parts)
         return f"{prefix}: {self.message}" if prefix else self.message
+
+    def __str__(self) -> str:
+        return self.located()
+
+
+class UnknownNameError(InputError, KeyError):
+    """A name (a bundled problem, a pattern) is not known; also a :class:`KeyError`.
+
+    >>> str(UnknownNameError("no bundled problem 'x'"))
+    "no bundled problem 'x'"
+    """
 
 
 class PDDLError(InputError):

@@ -45,6 +45,7 @@ __all__ = [
     "GroundProblem",
     "OrderCheck",
     "load_problem",
+    "domain_name",
     "canonical_fact",
     "parse_fact",
     "parse_literal",
@@ -788,7 +789,7 @@ def load_problem(domain: str | Path, problem: str | Path) -> GroundProblem:
     objects = {o.name.lower(): _type_name(o.type) for o in upp.all_objects}
     return GroundProblem(
         name=upp.name,
-        domain_name=_domain_name(domain),
+        domain_name=domain_name(domain),
         facts=tuple(sorted(facts)),
         actions=MappingProxyType(dict(sorted(actions.items()))),
         init=frozenset(init),
@@ -813,13 +814,22 @@ def _check_domain_name(domain: str, problem: str) -> None:
     for n, line in enumerate(text.splitlines(), 1):
         m = re.search(r"\(\s*:domain\s+([^\s()]+)", line.split(";", 1)[0], re.IGNORECASE)
         if m:
-            want = _domain_name(domain)
+            want = domain_name(domain)
             if m.group(1).lower() != want:
                 raise PDDLError(f"the problem is for domain {m.group(1).lower()!r}, but {domain} defines"
                                 f" domain {want!r}", problem, n, m.start(1) + 1)
             return
 
 
-def _domain_name(path: str) -> str:
+def domain_name(path: str | Path) -> str:
+    """Return the name a PDDL domain file declares, ``(define (domain NAME) ...)``, in lower case.
+
+    Read with a regular expression, without parsing the file (for titles and
+    labels); the file's stem when no name is found.
+
+    >>> from olisipo_pgm.data import bundled
+    >>> domain_name(bundled("af3").domain)
+    'factory_robot'
+    """
     m = re.search(r"\(\s*domain\s+([^\s()]+)", Path(path).read_text(errors="replace"), re.IGNORECASE)
     return m.group(1).lower() if m else Path(path).stem

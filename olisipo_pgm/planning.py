@@ -781,6 +781,11 @@ def _up_engine_installed(name: str) -> bool:
     return name in get_environment().factory.engines
 
 
+def _module_installed(module: str) -> bool:
+    """Whether ``module`` can be imported (found without importing it: listing planners stays fast)."""
+    return importlib.util.find_spec(module) is not None
+
+
 def _first_line(text: str, default: str) -> str:
     text = str(text).strip()
     return text.splitlines()[0] if text else default
@@ -1260,11 +1265,11 @@ def make_planner(name: str | None = None, plan_file: str | Path | None = None,
 # The project's own plan sources, peers in one table.
 register_planner("tamer", "olisipo_pgm.planning:UPPlanner",
                  "unified-planning's Tamer engine (up-tamer, a dependency); ignores timeouts",
-                 kwargs={"engine": "tamer"}, installed=lambda: _up_engine_installed("tamer"),
+                 kwargs={"engine": "tamer"}, installed=lambda: _module_installed("up_tamer"),
                  install="pip install up-tamer")
 register_planner("aries", "olisipo_pgm.planning:UPPlanner",
                  "unified-planning's Aries engine", kwargs={"engine": "aries"},
-                 installed=lambda: _up_engine_installed("aries"), install="pip install up-aries")
+                 installed=lambda: _module_installed("up_aries"), install="pip install up-aries")
 register_planner("lpg", "olisipo_pgm.planning:LPGPlanner",
                  "LPG-td 1.4, the binary up-lpg ships, run directly (seed 1)",
                  installed=lambda: lpg_binary() is not None, install="pip install 'olisipo_pgm[lpg]'")

@@ -44,8 +44,13 @@ def test_plan_sf3_table(capsys):
 def test_plan_json(capsys):
     code, out, _ = run(capsys, "plan", "af3", "--json")
     assert code == 0
-    steps = json.loads(out)
+    js = json.loads(out)
+    assert set(js) == {"problem", "planner", "source", "steps", "makespan", "solve_seconds", "validated"}
+    assert js["problem"] == "af3" and js["planner"] == "tamer" and js["validated"] is True
+    assert js["solve_seconds"] > 0 and js["makespan"] == pytest.approx(5.04, abs=0.5)
+    steps = js["steps"]
     assert [set(s) for s in steps] == [{"time", "action", "duration"}] * len(steps)
+    assert [s["time"] for s in steps] == sorted(s["time"] for s in steps)   # in time order
     assert {s["action"] for s in steps} >= {"(maintain_machine m1)", "(maintain_machine m2)",
                                              "(maintain_machine m3)"}
 
@@ -60,7 +65,9 @@ def test_plan_paths_and_plan_file(capsys, tmp_path):
                     "4.04: (maintain_machine m2) [1]\n")
     code, out, _ = run(capsys, "plan", str(b.domain), str(b.problem), "--plan", str(plan), "--json")
     assert code == 0
-    assert [s["action"] for s in json.loads(out)][:2] == ["(maintain_machine m1)", "(go_to_machine m1 m3)"]
+    js = json.loads(out)
+    assert [s["action"] for s in js["steps"]][:2] == ["(maintain_machine m1)", "(go_to_machine m1 m3)"]
+    assert js["planner"] == js["source"] == str(plan)
 
 
 @pytest.mark.skipif(lpg_binary() is None, reason="up-lpg (the lpg extra) is not installed")
@@ -215,7 +222,7 @@ def test_plan_from_state(capsys, tmp_path):
                      "(machine_is_working m3) (machine_is_maintained m1)\n")
     code, out, _ = run(capsys, "plan", "af3", "--from-state", str(state), "--json")
     assert code == 0
-    actions = [s["action"] for s in json.loads(out)]
+    actions = [s["action"] for s in json.loads(out)["steps"]]
     assert "(maintain_machine m1)" not in actions and "(maintain_machine m2)" in actions
 
 
@@ -223,18 +230,26 @@ def test_plan_from_a_hopeless_state(capsys, tmp_path):
     state = tmp_path / "state.txt"
     state.write_text("(robot_at m1)\n")
     code, out, _ = run(capsys, "plan", "af3", "--from-state", str(state))
-    assert code == 1 and out.strip() == "no plan found for af3"
+    # the planner's reason is kept
+    assert code == 1 and out.strip() == "no plan found for af3: planner tamer: unsolvable incompletely"
+    code, out, _ = run(capsys, "plan", "af3", "--state", str(state), "--json")
+    js = json.loads(out)
+    assert code == 1 and js["steps"] is None and js["reason"] == "planner tamer: unsolvable incompletely"
 
 
 @pytest.mark.parametrize("text, message, line, col", [
     ("(robot_at m2)\n(robot_at m9)\n", "unknown fact (robot_at m9)", 2, 1),
-    ("(robot_at m2) robot_at m3\n", "expected facts such as (pred a1 a2), found 'robot_at m3'", 1, 15),
+    ("(robot_at m2) robot_at m3\n", "expected facts such as (pred a1 a2) or a YAML list, found 'robot_at m3'",
+     1, 15),
+    ("- (robot_at m2)\n- (robot_at m9)\n", "unknown fact (robot_at m9)", None, None),
+    ("[(robot_at m2)\n", "YAML syntax error", 2, 1),
 ])
 def test_plan_from_a_bad_state_file(capsys, tmp_path, text, message, line, col):
     state = tmp_path / "state.txt"
     state.write_text(text)
     code, _, err = run(capsys, "plan", "af3", "--from-state", str(state))
-    assert code == 2 and err.strip() == f"{state}:{line}:{col}: " + err.strip().split(": ", 1)[1]
+    where = str(state) if line is None else f"{state}:{line}:{col}"
+    assert code == 2 and err.strip() == f"{where}: " + err.strip().split(": ", 1)[1]
     assert message in err
 
 

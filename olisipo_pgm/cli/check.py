@@ -43,12 +43,14 @@ def run(args: argparse.Namespace) -> int:
                         "appear": len(model.appears), "disappear": len(model.disappears),
                         "initial": len(model.initial), "deterministic": model.is_deterministic()}
     if args.plan or args.planner or args.planner_cmd:
-        plan = planner_from_args(args, spec).plan(problem)
-        out["plan"] = None if plan is None else {"source": plan.source, "steps": len(plan.steps),
-                                                 "makespan": plan.makespan(problem), "valid": True}
+        planner = planner_from_args(args, spec)
+        plan = planner.plan(problem)
+        out["plan"] = ({"found": False, "reason": planner.last_failure} if plan is None else
+                       {"found": True, "source": plan.source, "steps": len(plan.steps),
+                        "makespan": plan.makespan(problem), "valid": True})
     if args.json:
         emit_json(out)
-        return 0 if out.get("plan", True) is not None else 1
+        return 0 if out.get("plan", {"found": True})["found"] else 1
     print(f"{spec.name}: {out['facts']} facts, {out['actions']} ground actions"
           f" ({out['durative_actions']} durative), {len(out['init'])} facts in :init,"
           f" goal {' '.join(out['goal'])}")
@@ -58,8 +60,9 @@ def run(args: argparse.Namespace) -> int:
               f" appear {m['appear']} / disappear {m['disappear']} facts, {m['initial']} initial beliefs"
               + (" (deterministic)" if m["deterministic"] else ""))
     if "plan" in out:
-        if out["plan"] is None:
-            print("no plan found")
+        if not out["plan"]["found"]:
+            why = out["plan"]["reason"]
+            print("no plan found" + (f": {why}" if why else ""))
             return 1
         pl = out["plan"]
         print(f"plan from {pl['source']}: {pl['steps']} actions, makespan {pl['makespan']:g}: valid")

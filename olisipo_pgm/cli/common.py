@@ -3,12 +3,27 @@
 Problems are given as ``DOMAIN PROBLEM`` paths or as one bundled name
 (``sf3``, ``af3/p5``, ``delivery/w4_m3_g2``; see :mod:`olisipo_pgm.data`).  A
 bundled name with a configuration (``sf3/p1``) also supplies ``--model``.
+
+The rules every command follows:
+
+* ``--model``: the commands that compute probabilities (``evaluate``,
+  ``search``, ``simulate``, ``experiment``) need a model: a probability file,
+  a bundled configuration name such as ``sf3/p1`` (given as the problem, it
+  supplies its own), or ``deterministic`` (every happening and effect
+  succeeds, nothing changes on its own).  ``check`` takes one optionally, to
+  validate it; ``plan`` and ``graph`` use none.
+* a state (``--state``): a file, ``-`` for standard input, or the facts inline;
+  as PDDL-like text ``(robot_at m2) (machine_is_working m2)`` or as a YAML or
+  JSON list ``["(robot_at m2)"]`` (:func:`read_state`).
+* ``--planner``: the names of :data:`olisipo_pgm.planning.PLANNERS`, with
+  what is installed on this machine; ``--planner-timeout`` limits each call.
 """
 
 from __future__ import annotations
 
 import argparse
 import json
+import re
 import sys
 from dataclasses import dataclass
 from pathlib import Path
@@ -18,8 +33,21 @@ from ..data import Bundled, bundled, is_bundled
 from ..errors import InputError
 
 __all__ = ["ProblemSpec", "add_problem_args", "add_plan_args", "add_model_arg", "add_json_arg",
-           "problem_spec", "load_problem_from_args", "load_model_from_args", "planner_from_args",
-           "plan_from_args", "emit_json", "resolve_path"]
+           "add_state_arg", "problem_spec", "load_problem_from_args", "load_model_from_args",
+           "planner_from_args", "plan_from_args", "emit_json", "resolve_path", "read_state",
+           "parse_state_text", "no_plan_message", "plain_text", "DETERMINISTIC", "MODEL_REQUIRED_HELP",
+           "domain_names"]
+
+#: The ``--model`` value that asks for the deterministic model.
+DETERMINISTIC = "deterministic"
+
+#: The ``--model`` help of the commands that need probabilities.
+MODEL_REQUIRED_HELP = ("the probability model: a probability file (YAML or the original text format, see"
+                       " docs/MODEL.md, section 6), a"
+                       " bundled configuration such as sf3/p1, or 'deterministic'; required unless the"
+                       " problem is a bundled configuration such as sf3/p1, which supplies its own")
+
+_BUNDLED_EXAMPLES = "sf3, sf3/p1, af3/p5, delivery/w4_m3_g2, skip_door/r1_w3"
 
 
 @dataclass(frozen=True, slots=True)
@@ -34,24 +62,48 @@ class ProblemSpec:
 
 
 def add_problem_args(p: argparse.ArgumentParser) -> None:
-    p.add_argument("pddl", nargs="+", metavar="DOMAIN PROBLEM",
-                   help="the domain and problem files, or one bundled name (sf3, af3/p5, delivery/w4_m3_g2)")
+    """Add the positional ``DOMAIN PROBLEM`` (or one bundled ``NAME``)."""
+    p.add_argument("pddl", metavar="DOMAIN|NAME",
+                   help=f"the domain file, or one bundled name ({_BUNDLED_EXAMPLES})")
+    p.add_argument("pddl_problem", metavar="PROBLEM", nargs="?",
+                   help="the problem file (with a DOMAIN file; not with a bundled name)")
 
 
-def add_plan_args(p: argparse.ArgumentParser) -> None:
+def add_plan_args(p: argparse.ArgumentParser, timeout: bool = True) -> None:
+    """Add the plan source (``--planner``, ``--plan``, ``--planner-cmd``) and, with ``timeout``, ``--planner-timeout``."""
+    from ..planning import DEFAULT_PLANNER_TIMEOUT, describe_planners
+
     g = p.add_argument_group("plan source (one of)")
     g = g.add_mutually_exclusive_group()
     g.add_argument("--planner", metavar="NAME",
-                   help="a unified-planning temporal engine: tamer (default), aries, lpg")
-    g.add_argument("--plan", metavar="FILE", help="a plan file in the POPF/OPTIC/LPG format")
+                   help=f"a planner by name: {describe_planners()} (default: tamer, lpg for the delivery"
+                        " problems)")
+    g.add_argument("--plan", metavar="FILE", help="a plan file in the POPF/OPTIC/LPG format (cannot replan)")
     g.add_argument("--planner-cmd", metavar="CMD",
-                   help='an external planner command, e.g. "popf {domain} {problem}"')
+                   help='an external planner command, e.g. "popf {domain} {problem}" (given absolute'
+                        " paths; with {plan} it writes its plan there, else its output is read)")
+    if not timeout:
+        return
+    p.add_argument("--planner-timeout", metavar="SECONDS", type=float, default=DEFAULT_PLANNER_TIMEOUT,
+                   help=f"wall-clock limit of each planner call, replans included; a planner out of time"
+                        f" found no plan (default {DEFAULT_PLANNER_TIMEOUT:g}; tamer ignores it)")
 
 
 def add_model_arg(p: argparse.ArgumentParser, required: bool = True) -> None:
+    """Add ``--model``; ``required`` says whether the command needs probabilities (see the module)."""
     p.add_argument("--model", metavar="FILE",
-                   help="a probability file (YAML or the original text format) or a bundled name such as"
-                        " sf3/p1" + ("" if required else " (default: deterministic)"))
+                   help=MODEL_REQUIRED_HELP if required else
+                   "a probability file (YAML or the original text format) or a bundled configuration"
+                   " such as sf3/p1, to validate against the problem (optional; a bundled configuration"
+                   " given as the problem is checked too)")
+
+
+def add_state_arg(p: argparse.ArgumentParser, what: str, default: str) -> None:
+    """Add ``--state`` in the one format every command reads (:func:`read_state`)."""
+    p.add_argument("--state", metavar="STATE",
+                   help=f"{what}: a file ('-': standard input) or the facts inline, as"
+                        " '(robot_at m2) (machine_is_working m2)' or a YAML/JSON list"
+                        f' \'["(robot_at m2)"]\' (default: {default})')
 
 
 def add_json_arg(p: argparse.ArgumentParser) -> None:
@@ -59,18 +111,21 @@ def add_json_arg(p: argparse.ArgumentParser) -> None:
 
 
 def problem_spec(args: argparse.Namespace) -> ProblemSpec:
-    """Resolve ``args.pddl`` (two paths or one bundled name)."""
-    items = list(args.pddl)
-    if len(items) == 1:
-        if not is_bundled(items[0]):
-            raise InputError(f"expected DOMAIN PROBLEM or a bundled name (sf3, af3/p5,"
-                             f" delivery/w4_m3_g2, skip_door/r1_w3), found {items[0]!r}", items[0])
-        b: Bundled = bundled(items[0])
+    """Resolve the positional arguments (two paths or one bundled name)."""
+    first = args.pddl
+    second = getattr(args, "pddl_problem", None)
+    if isinstance(first, list):   # a namespace built by hand with the old list form
+        first, second = (first + [None])[:2] if len(first) <= 2 else (None, None)
+        if first is None:
+            raise InputError(f"expected DOMAIN PROBLEM or one bundled name, found {len(args.pddl)} arguments")
+    if second is None:
+        if not is_bundled(first):
+            raise InputError(f"expected DOMAIN PROBLEM or a bundled name ({_BUNDLED_EXAMPLES}),"
+                             f" found {first!r}", first)
+        b: Bundled = bundled(first)
         return ProblemSpec(str(b.domain), str(b.problem), None if b.model is None else str(b.model),
                            b.planner, b.name)
-    if len(items) != 2:
-        raise InputError(f"expected DOMAIN PROBLEM or one bundled name, found {len(items)} arguments")
-    return ProblemSpec(items[0], items[1], None, None, Path(items[1]).stem)
+    return ProblemSpec(first, second, None, None, Path(second).stem)
 
 
 def resolve_path(value: str) -> str:
@@ -91,6 +146,13 @@ def load_problem_from_args(args: argparse.Namespace):
 
 
 def load_model_from_args(args: argparse.Namespace, spec: ProblemSpec, problem, required: bool = True):
+    """The model ``--model`` names, else the bundled configuration's, else (not ``required``) the deterministic one.
+
+    Raises
+    ------
+    InputError
+        If the command needs a model and none was given.
+    """
     from ..model import ProbabilityModel, load_model
 
     path = getattr(args, "model", None)
@@ -98,25 +160,160 @@ def load_model_from_args(args: argparse.Namespace, spec: ProblemSpec, problem, r
         path = spec.model
     if path is None:
         if required:
-            raise InputError("expected --model FILE (a probability file) or a bundled name such as sf3/p1")
+            raise InputError(f"expected --model FILE (a probability file), a bundled configuration such as"
+                             f" sf3/p1, or --model {DETERMINISTIC}: this command computes probabilities")
+        return ProbabilityModel.default(problem)
+    if path == DETERMINISTIC and not Path(path).exists():
         return ProbabilityModel.default(problem)
     return load_model(resolve_path(path), problem)
 
 
 def planner_from_args(args: argparse.Namespace, spec: ProblemSpec):
-    """The planner the arguments ask for (an engine, a plan file or a command)."""
+    """The planner the arguments ask for (an engine, a plan file or a command), with its timeout."""
     from ..planning import make_planner
 
     return make_planner(name=getattr(args, "planner", None) or (None if getattr(args, "plan", None)
                                                                  or getattr(args, "planner_cmd", None)
                                                                  else spec.planner),
                         plan_file=getattr(args, "plan", None),
-                        command=getattr(args, "planner_cmd", None))
+                        command=getattr(args, "planner_cmd", None),
+                        timeout=getattr(args, "planner_timeout", None))
 
 
-def plan_from_args(args: argparse.Namespace, spec: ProblemSpec, problem):
-    """Plan the problem from ``:init`` as the arguments ask, validated."""
-    return planner_from_args(args, spec).plan(problem)
+def plan_from_args(args: argparse.Namespace, spec: ProblemSpec, problem, state=None):
+    """Plan the problem from ``:init`` (or ``state``) as the arguments ask, validated.
+
+    Returns
+    -------
+    (TimedPlan or None, Planner)
+        The plan, and the planner (whose ``last_failure`` says why there is no plan).
+    """
+    planner = planner_from_args(args, spec)
+    return planner.plan(problem, state), planner
+
+
+def no_plan_message(spec: ProblemSpec, planner) -> str:
+    """``no plan found for NAME: why`` (the planner's reason where it gave one)."""
+    why = getattr(planner, "last_failure", None)
+    return f"no plan found for {spec.name}" + (f": {why}" if why else "")
+
+
+# ------------------------------------------------------------------------------------------------
+# States: one format for every option
+# ------------------------------------------------------------------------------------------------
+
+_FACT = re.compile(r"\([^()]*\)")
+
+
+def read_state(value: str, problem, option: str = "--state") -> frozenset[str]:
+    """Read an observed state (its true facts) from a file, standard input or inline text.
+
+    ``value`` is a path, ``-`` for standard input, or the facts themselves
+    (text with a parenthesis or a bracket that is not an existing file).  The
+    text is read by :func:`parse_state_text`.
+
+    Raises
+    ------
+    InputError
+        A file that cannot be read, a malformed state or an unknown fact, with
+        the file (or the option), line and column.
+    """
+    if value == "-":
+        return parse_state_text(sys.stdin.read(), problem, "<stdin>")
+    path = Path(value)
+    if path.is_file():
+        try:
+            text = path.read_text()
+        except (OSError, UnicodeDecodeError) as exc:
+            raise InputError(f"cannot read the state file: {getattr(exc, 'strerror', None) or exc}",
+                             value) from None
+        return parse_state_text(text, problem, value)
+    if path.is_dir():
+        raise InputError("is a directory: expected a state file, '-' or the facts inline", value)
+    if "(" in value or "[" in value:
+        return parse_state_text(value, problem, option)
+    raise InputError("no such file: expected a state file, '-' or the facts inline, e.g."
+                     " '(robot_at m2) (machine_is_working m2)'", value)
+
+
+def parse_state_text(text: str, problem, source: str) -> frozenset[str]:
+    """Parse a state: PDDL-like facts ``(f a) (g b)`` or a YAML / JSON list of facts.
+
+    The first line that is neither blank nor a comment decides: one starting
+    with ``[`` or ``-`` is a YAML (or JSON) list, with ``#`` comments;
+    otherwise the text is facts in parentheses, with ``;`` comments.
+
+    >>> from olisipo_pgm.data import bundled
+    >>> from olisipo_pgm.pddl import load_problem
+    >>> p = load_problem(*bundled("af3").pddl_paths())
+    >>> sorted(parse_state_text("(robot_at m2) ; here\\n(machine_is_working m2)", p, "s"))
+    ['(machine_is_working m2)', '(robot_at m2)']
+    >>> sorted(parse_state_text('["(robot_at m2)", "(machine_is_working m2)"]', p, "s"))
+    ['(machine_is_working m2)', '(robot_at m2)']
+    >>> sorted(parse_state_text('- (robot_at m2)\\n- machine_is_working#m2', p, "s"))
+    ['(machine_is_working m2)', '(robot_at m2)']
+    """
+    first = next((ln.strip() for ln in text.splitlines()
+                  if ln.strip() and not ln.strip().startswith(("#", ";"))), "")
+    if first.startswith(("[", "-")):
+        return _state_yaml(text, problem, source)
+    facts = []
+    for n, line in enumerate(text.splitlines(), 1):
+        code = line.split(";", 1)[0]
+        # blank out the facts (same length, so columns stay right) and complain about what is left
+        rest = _FACT.sub(lambda m: " " * len(m.group(0)), code)
+        if rest.strip():
+            raise InputError(f"expected facts such as (pred a1 a2) or a YAML list, found"
+                             f" {' '.join(rest.split())!r}", source, n, len(rest) - len(rest.lstrip()) + 1)
+        for m in _FACT.finditer(code):
+            try:
+                facts.append(problem.fact(m.group(0)))
+            except InputError as exc:
+                raise InputError(f"{exc.message}: expected a fact of problem {problem.name}", source, n,
+                                 m.start() + 1) from None
+    return frozenset(facts)
+
+
+def _state_yaml(text: str, problem, source: str) -> frozenset[str]:
+    import yaml
+
+    try:
+        data = yaml.safe_load(text)
+    except yaml.YAMLError as exc:
+        mark = getattr(exc, "problem_mark", None)
+        raise InputError(f"YAML syntax error: {getattr(exc, 'problem', exc)}", source,
+                         mark.line + 1 if mark else None, mark.column + 1 if mark else None) from None
+    if data is None:
+        data = []
+    if not isinstance(data, list) or not all(isinstance(x, str) for x in data):
+        raise InputError(f"expected a list of facts such as [\"(pred a1)\"], found {type(data).__name__}",
+                         source)
+    return problem.check_state(data, source=source)
+
+
+def domain_names(configs) -> dict[str, str]:
+    """``{name: PDDL domain name}`` of the configurations that are not bundled (for figure titles)."""
+    from ..pddl import domain_name
+
+    return {c.name: domain_name(c.domain) for c in configs if not is_bundled(c.name)}
+
+
+_ROLE = re.compile(r":(?:func|class|meth|mod|data|attr|exc):`~?([^`]+)`")
+
+
+def plain_text(doc: str) -> str:
+    r"""Return a docstring as the plain text argparse prints: no reStructuredText markup.
+
+    ````x```` becomes ``x``, a role such as ``:func:`~pkg.mod.name``` becomes
+    ``name``, and a literal block's ``::`` becomes ``:``.
+
+    >>> plain_text("Runs ``--trials`` trials (:func:`~olisipo_pgm.experiment.run_experiment`).\n\nExamples::")
+    'Runs --trials trials (run_experiment).\n\nExamples:'
+    """
+    text = _ROLE.sub(lambda m: m.group(1).rsplit(".", 1)[-1], doc)
+    text = text.replace("``", "")
+    text = re.sub(r"(\S)::$", r"\1:", text, flags=re.MULTILINE)
+    return text.strip()
 
 
 def emit_json(obj: Any) -> None:

@@ -12,6 +12,7 @@ from __future__ import annotations
 import argparse
 import os
 
+from .common import plain_text
 from .experiment import add_run_args, execute
 
 ORDER = 5
@@ -22,7 +23,7 @@ DEMO_NAMES = ("sf3/p1", "sf3/p6", "af3/p1", "af3/p5")
 
 def register(sub) -> None:
     p = sub.add_parser("demo", help="compare Olisipo with Esterel on four of the paper's problems (~1 min)",
-                       description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+                       description=plain_text(__doc__), formatter_class=argparse.RawDescriptionHelpFormatter)
     add_run_args(p, 500, "olisipo-demo", "parallel worker processes (default: up to 2)")
     p.set_defaults(func=run)
 

@@ -7,8 +7,9 @@ import time
 from pathlib import Path
 
 from ..errors import InputError
-from .common import (add_json_arg, add_model_arg, add_plan_args, add_problem_args, emit_json,
-                     load_model_from_args, load_problem_from_args, plan_from_args)
+from .common import (add_json_arg, add_model_arg, add_plan_args, add_problem_args, add_state_arg, emit_json,
+                     load_model_from_args, load_problem_from_args, no_plan_message, plan_from_args,
+                     read_state)
 
 ORDER = 30
 
@@ -16,7 +17,7 @@ ORDER = 30
 def register(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser(
         "evaluate", help="P(A) and P(A ∩ G) of an order of happenings (fast evaluator and exact DBN)",
-        description="Evaluate a total order of happenings on its plan DBN (MODEL.md section 3): the"
+        description="Evaluate a total order of happenings on its plan DBN (docs/MODEL.md, section 3): the"
                     " probability P(A) that every happening succeeds and P(A ∩ G) that the goal holds"
                     " as well. Without --order the plan's own happenings are used, sorted by time (ties:"
                     " ends before starts, then plan order).")
@@ -29,9 +30,7 @@ def register(sub: argparse._SubParsersAction) -> None:
                         ' "start (go_maintain_machine m1)" "end (go_maintain_machine m1)"')
     g.add_argument("--order-file", metavar="FILE",
                    help="a file with one happening per line (blank lines and ; or # comments ignored)")
-    p.add_argument("--state", metavar="FILE",
-                   help="the observed state at layer 0: a YAML or JSON list of the true facts"
-                        " (default: the model's belief over :init)")
+    add_state_arg(p, "the observed state at layer 0, its true facts", "the model's belief over :init")
     p.add_argument("--executing", metavar="ACTION", nargs="+", action="extend", default=[],
                    help="actions executing at layer 0")
     p.add_argument("--method", choices=("fast", "exact", "both"), default="both",
@@ -83,15 +82,15 @@ def run(args: argparse.Namespace) -> int:
     elif args.order_file:
         order = read_order_file(args.order_file, problem)
     else:
-        plan = plan_from_args(args, spec, problem)
+        plan, planner = plan_from_args(args, spec, problem)
         if plan is None:
-            print(f"no plan found for {spec.name}: give --order or --order-file")
+            print(no_plan_message(spec, planner) + "; give --order or --order-file")
             return 1
         order = list(plan.order(problem))
     belief = None
     executing: frozenset[str] = frozenset()
     if args.state is not None or args.executing:
-        from .search import read_executing, read_state
+        from .search import read_executing
 
         if args.state is not None:
             from ..model import belief_from_state

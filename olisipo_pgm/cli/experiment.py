@@ -21,7 +21,7 @@ from pathlib import Path
 
 from ..dispatch import DISPATCHERS
 from ..errors import InputError
-from .common import add_json_arg, add_plan_args, emit_json, resolve_path
+from .common import DETERMINISTIC, add_json_arg, add_plan_args, domain_names, emit_json, plain_text, resolve_path
 
 ORDER = 60
 
@@ -35,21 +35,24 @@ def add_run_args(p: argparse.ArgumentParser, trials: int, out: str, workers_help
     p.add_argument("--seed", type=int, default=0, metavar="S", help="master seed (default 0)")
     p.add_argument("--workers", type=int, default=None, metavar="W", help=workers_help)
     p.add_argument("--out", default=out, metavar="DIR", help=f"results directory (default {out})")
-    p.add_argument("--max-replans", type=int, default=10, help="replan budget per trial (default 10)")
-    p.add_argument("--max-happenings", type=int, default=200, help="happening budget per trial (default 200)")
+    p.add_argument("--max-replans", type=int, default=10, metavar="N", help="replan budget per trial (default 10)")
+    p.add_argument("--max-happenings", type=int, default=200, metavar="N", help="happening budget per trial (default 200)")
     p.add_argument("--no-plots", action="store_true", help="do not draw Figures 4-6")
     add_json_arg(p)
 
 
 def register(sub) -> None:
     p = sub.add_parser("experiment", help="run the paper's experiment: dispatchers in the perturbed world",
-                       description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+                       description=plain_text(__doc__), formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("names", nargs="*", metavar="NAME",
                    help="bundled configurations or patterns: sf3/p1, 'af3/*', 'sf3/p[1-5]'")
     p.add_argument("--domain", metavar="FILE", help="a PDDL domain (with --problem and --model)")
     p.add_argument("--problem", metavar="FILE", help="a PDDL problem")
-    p.add_argument("--model", metavar="FILE", help="its probability file (default: deterministic)")
-    add_plan_args(p)
+    p.add_argument("--model", metavar="FILE",
+                   help="the probability model of --domain/--problem, required with them: a probability"
+                        " file, a bundled configuration such as sf3/p1, or 'deterministic' (bundled names"
+                        " supply their own)")
+    add_plan_args(p, timeout=False)
     add_run_args(p, 100, "olisipo-results", "parallel worker processes (default: every core)")
     p.add_argument("--backend", choices=["loky", "dask"], default="loky",
                    help="joblib backend: local processes (loky, default) or a Dask cluster")
@@ -67,10 +70,7 @@ def configs_from_args(args: argparse.Namespace) -> list:
     out = []
     planner = getattr(args, "planner", None)
     if args.names:
-        try:
-            names = expand_names(args.names)
-        except KeyError as exc:
-            raise InputError(str(exc.args[0])) from None
+        names = expand_names(args.names)
         if getattr(args, "plan", None) or getattr(args, "planner_cmd", None):
             raise InputError("--plan and --planner-cmd go with --domain/--problem, not bundled names")
         out += [bundled_config(n, planner) for n in names]
@@ -80,7 +80,10 @@ def configs_from_args(args: argparse.Namespace) -> list:
         for f in (args.domain, args.problem):
             if not Path(f).is_file():
                 raise InputError("no such file", f)
-        model = resolve_path(args.model) if args.model else None
+        if args.model is None:
+            raise InputError("expected --model FILE with --domain and --problem (a probability file, a bundled"
+                             f" configuration such as sf3/p1, or --model {DETERMINISTIC})")
+        model = None if args.model == DETERMINISTIC and not Path(args.model).exists() else resolve_path(args.model)
         if model is not None and not Path(model).is_file():
             raise InputError("no such file: expected a probability file", model)
         out.append(file_config(args.domain, args.problem, model, planner=planner, plan_file=args.plan,
@@ -88,7 +91,7 @@ def configs_from_args(args: argparse.Namespace) -> list:
     elif args.model:
         raise InputError("--model goes with --domain and --problem; a bundled name such as sf3/p1 has its own")
     if not out:
-        raise InputError("expected bundled names (sf3/p1, 'af3/*') or --domain FILE --problem FILE [--model FILE]")
+        raise InputError("expected bundled names (sf3/p1, 'af3/*') or --domain FILE --problem FILE --model FILE")
     return out
 
 
@@ -149,7 +152,7 @@ def execute(args: argparse.Namespace, configs, resume: bool, overwrite: bool, ba
                      "timing": result.timing.to_json(),
                      "planner_cache": "plans cached per observed state in each worker process"
                                       " (the planners are deterministic)"}}
-    rep = write_report(result, out, plots=not args.no_plots, extra=extra)
+    rep = write_report(result, out, plots=not args.no_plots, extra=extra, domains=domain_names(configs))
     if args.json:
         emit_json({**result.to_json(), "results": str(result.results_file),
                    "files": {k: str(v) for k, v in rep.items() if k in ("table_md", "table_csv", "summary",

@@ -7,7 +7,7 @@ from pathlib import Path
 
 from ..errors import InputError
 from .common import (add_json_arg, add_plan_args, add_problem_args, emit_json, load_problem_from_args,
-                     plan_from_args)
+                     no_plan_message, plan_from_args)
 
 ORDER = 20
 
@@ -15,7 +15,7 @@ ORDER = 20
 def register(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser(
         "graph", help="print the partially-ordered plan (causal, interference, duration edges)",
-        description="Plan the problem (as `olisipo plan` does) and print the plan graph Π of the"
+        description="Plan the problem (as 'olisipo plan' does) and print the plan graph Π of the"
                     " offline phase, or Π^f (no causal edges) with --relaxed.  Edge bounds mean"
                     " lower <= t(target) - t(source) <= upper; '(0' is the strict bound epsilon.")
     add_problem_args(p)
@@ -59,9 +59,9 @@ def run(args: argparse.Namespace) -> int:
     from ..partial_order import build_plan_graph, graph_to_json, relax, to_dot
 
     spec, problem = load_problem_from_args(args)
-    plan = plan_from_args(args, spec, problem)
+    plan, planner = plan_from_args(args, spec, problem)
     if plan is None:
-        print(f"no plan found for {spec.name}")
+        print(no_plan_message(spec, planner))
         return 1
     graph = build_plan_graph(problem, plan)
     if args.relaxed:

@@ -3,9 +3,10 @@
 from __future__ import annotations
 
 import argparse
+import time
 
 from .common import (add_json_arg, add_plan_args, add_problem_args, emit_json, load_problem_from_args,
-                     plan_from_args)
+                     no_plan_message, planner_from_args, read_state)
 
 ORDER = 10
 
@@ -13,52 +14,29 @@ ORDER = 10
 def register(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser(
         "plan", help="plan a problem and print the validated time-triggered plan",
-        description="Plan DOMAIN PROBLEM (or a bundled name such as sf3) with a unified-planning engine,"
-                    " read a plan file, or run a planner command; the plan is validated against the"
-                    " problem and printed.")
+        description="Plan DOMAIN PROBLEM (or a bundled name such as sf3) with a planner by name, read a"
+                    " plan file, or run a planner command; the plan is validated against the problem and"
+                    " printed. --json prints an object: the steps in time order, the makespan, the"
+                    " planner and the time it took.")
     add_problem_args(p)
     add_plan_args(p)
-    p.add_argument("--from-state", metavar="FILE",
-                   help="plan from this state instead of :init: a file of the true facts, e.g."
-                        " '(robot_at m2) (machine_is_working m2)' ('-': standard input)")
+    p.add_argument("--state", "--from-state", dest="state", metavar="STATE",
+                   help="plan from this observed state instead of :init: a file ('-': standard input) or"
+                        " the facts inline, as '(robot_at m2) (machine_is_working m2)' or a YAML/JSON list"
+                        ' \'["(robot_at m2)"]\' (--from-state is the old name)')
     add_json_arg(p)
     p.set_defaults(func=run)
 
 
-def read_state(path: str, problem) -> frozenset[str]:
-    """Read the true facts of a state from a file (``-``: standard input); ``;`` starts a comment."""
-    import re
-    import sys
-    from pathlib import Path
-
-    from ..errors import InputError
-
-    try:
-        text = sys.stdin.read() if path == "-" else Path(path).read_text()
-    except OSError as exc:
-        raise InputError(f"cannot read the state file: {exc.strerror}", path) from None
-    facts = []
-    for n, line in enumerate(text.splitlines(), 1):
-        code = line.split(";", 1)[0]
-        # blank out the facts (same length, so columns stay right) and complain about what is left
-        rest = re.sub(r"\([^()]*\)", lambda m: " " * len(m.group(0)), code)
-        if rest.strip():
-            raise InputError(f"expected facts such as (pred a1 a2), found {' '.join(rest.split())!r}",
-                             path, n, len(rest) - len(rest.lstrip()) + 1)
-        for m in re.finditer(r"\([^()]*\)", code):
-            try:
-                facts.append(problem.fact(m.group(0)))
-            except ValueError as exc:
-                raise InputError(f"{exc}: expected a fact of problem {problem.name}", path, n,
-                                 m.start() + 1) from None
-    return frozenset(facts)
+def time_ordered(plan) -> list:
+    """The plan's steps sorted by start time (ties in plan order)."""
+    return sorted(plan.steps, key=lambda s: s.time)
 
 
 def format_plan(plan, problem) -> str:
     """Return the plan as a readable table (time, action, duration)."""
     rows = [(f"{s.time:.4f}".rstrip("0").rstrip(".") if s.time else "0", s.action,
-             "-" if s.duration is None else f"{s.duration:g}") for s in sorted(
-                 plan.steps, key=lambda s: s.time)]
+             "-" if s.duration is None else f"{s.duration:g}") for s in time_ordered(plan)]
     w0 = max([len("time")] + [len(r[0]) for r in rows])
     w1 = max([len("action")] + [len(r[1]) for r in rows])
     lines = [f"{'time':>{w0}}  {'action':<{w1}}  duration"]
@@ -66,25 +44,30 @@ def format_plan(plan, problem) -> str:
     return "\n".join(lines)
 
 
-def run(args: argparse.Namespace) -> int:
-    from .common import planner_from_args
-
-    spec, problem = load_problem_from_args(args)
-    if args.from_state is not None:
-        plan = planner_from_args(args, spec).plan(problem, read_state(args.from_state, problem))
-    else:
-        plan = plan_from_args(args, spec, problem)
+def plan_json(spec, plan, problem, planner, seconds: float) -> dict:
+    """The ``--json`` object of ``olisipo plan`` (``steps`` None, with a ``reason``, when there is no plan)."""
+    out = {"problem": spec.name, "planner": planner.name, "solve_seconds": round(seconds, 6)}
     if plan is None:
-        if args.json:
-            emit_json(None)
-        else:
-            print(f"no plan found for {spec.name}")
-        return 1
+        return {**out, "steps": None, "makespan": None, "reason": planner.last_failure}
+    steps = [{"time": s.time, "action": s.action, "duration": s.duration} for s in time_ordered(plan)]
+    return {**out, "source": plan.source, "steps": steps, "makespan": plan.makespan(problem), "validated": True}
+
+
+def run(args: argparse.Namespace) -> int:
+    spec, problem = load_problem_from_args(args)
+    state = None if args.state is None else read_state(args.state, problem)
+    planner = planner_from_args(args, spec)
+    t0 = time.perf_counter()
+    plan = planner.plan(problem, state)
+    seconds = time.perf_counter() - t0
     if args.json:
-        emit_json(plan.to_json())
-        return 0
+        emit_json(plan_json(spec, plan, problem, planner, seconds))
+        return 0 if plan is not None else 1
+    if plan is None:
+        print(no_plan_message(spec, planner))
+        return 1
     n = len(plan.steps)
     print(f"plan for {spec.name} from {plan.source}: {n} action{'s' * (n != 1)},"
-          f" makespan {plan.makespan(problem):g} (validated)")
+          f" makespan {plan.makespan(problem):g} (validated, {seconds:.2f} s)")
     print(format_plan(plan, problem))
     return 0

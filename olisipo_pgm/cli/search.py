@@ -3,11 +3,11 @@
 from __future__ import annotations
 
 import argparse
-from pathlib import Path
 
 from ..errors import InputError
-from .common import (add_json_arg, add_model_arg, add_plan_args, add_problem_args, emit_json,
-                     load_model_from_args, load_problem_from_args, plan_from_args)
+from .common import (add_json_arg, add_model_arg, add_plan_args, add_problem_args, add_state_arg, emit_json,
+                     load_model_from_args, load_problem_from_args, no_plan_message, plan_from_args,
+                     read_state)
 
 ORDER = 40
 
@@ -22,9 +22,7 @@ def register(sub: argparse._SubParsersAction) -> None:
     add_problem_args(p)
     add_plan_args(p)
     add_model_arg(p)
-    p.add_argument("--state", metavar="FILE",
-                   help="the observed state: a YAML or JSON list of the true facts, e.g."
-                        ' ["(machine_is_working m1)"] (default: the problem\'s :init)')
+    add_state_arg(p, "the observed state, its true facts", "the problem's :init")
     p.add_argument("--executing", metavar="ACTION", nargs="+", action="extend", default=[],
                    help='actions executing at the observation, e.g. "(go_maintain_machine m1)"')
     p.add_argument("--budget", metavar="SECONDS", type=float,
@@ -34,29 +32,6 @@ def register(sub: argparse._SubParsersAction) -> None:
                    help="enumerate every valid order instead (for checking; grows factorially)")
     add_json_arg(p)
     p.set_defaults(func=run)
-
-
-def read_state(path: str, problem) -> frozenset[str]:
-    """Read an observed state: a YAML (or JSON) list of canonical facts."""
-    import yaml
-
-    try:
-        text = Path(path).read_text()
-    except FileNotFoundError:
-        raise InputError("no such file: expected a state file (a YAML or JSON list of facts)", path) from None
-    except (IsADirectoryError, UnicodeDecodeError) as exc:
-        raise InputError(f"cannot read the state file: {exc}", path) from None
-    try:
-        data = yaml.safe_load(text)
-    except yaml.YAMLError as exc:
-        mark = getattr(exc, "problem_mark", None)
-        raise InputError(f"YAML syntax error: {getattr(exc, 'problem', exc)}", path,
-                         mark.line + 1 if mark else None, mark.column + 1 if mark else None) from None
-    if data is None:
-        data = []
-    if not isinstance(data, list) or not all(isinstance(x, str) for x in data):
-        raise InputError(f"expected a list of facts such as [\"(pred a1)\"], found {type(data).__name__}", path)
-    return problem.check_state(data, source=path)
 
 
 def read_executing(names: list[str], problem) -> frozenset[str]:
@@ -97,14 +72,15 @@ def run(args: argparse.Namespace) -> int:
 
     spec, problem = load_problem_from_args(args)
     model = load_model_from_args(args, spec, problem)
-    state = problem.init if args.state is None else read_state(args.state, problem)
+    # None: PGen starts from :init (and the model's layer-0 belief, where PGen reads one)
+    state = None if args.state is None else read_state(args.state, problem)
     executing = read_executing(args.executing, problem)
-    plan = plan_from_args(args, spec, problem)
+    plan, planner = plan_from_args(args, spec, problem)
     if plan is None:
         if args.json:
-            emit_json(None)
+            emit_json({"problem": spec.name, "found": False, "reason": planner.last_failure})
         else:
-            print(f"no plan found for {spec.name}")
+            print(no_plan_message(spec, planner))
         return 1
     graph = relax(build_plan_graph(problem, plan))
     if args.exhaustive:

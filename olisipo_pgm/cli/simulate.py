@@ -14,14 +14,15 @@ import argparse
 from ..dispatch import DISPATCHERS, make_dispatcher
 from ..errors import InputError
 from .common import (add_json_arg, add_model_arg, add_plan_args, add_problem_args, emit_json,
-                     load_model_from_args, load_problem_from_args, plan_from_args, planner_from_args)
+                     load_model_from_args, load_problem_from_args, plain_text, plan_from_args,
+                     planner_from_args)
 
 ORDER = 50
 
 
 def register(sub) -> None:
     p = sub.add_parser("simulate", help="run the perturbed world open-loop (against the DBN) or closed-loop",
-                       description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+                       description=plain_text(__doc__), formatter_class=argparse.RawDescriptionHelpFormatter)
     add_problem_args(p)
     add_plan_args(p)
     add_model_arg(p)
@@ -35,8 +36,8 @@ def register(sub) -> None:
                         " (default: the plan's time order)")
     p.add_argument("--trials", type=int, default=1000, metavar="N", help="number of trials (default 1000)")
     p.add_argument("--seed", type=int, default=0, metavar="S", help="master seed (default 0)")
-    p.add_argument("--max-replans", type=int, default=10, help="closed loop: replan budget (default 10)")
-    p.add_argument("--max-happenings", type=int, default=200,
+    p.add_argument("--max-replans", type=int, default=10, metavar="N", help="closed loop: replan budget (default 10)")
+    p.add_argument("--max-happenings", type=int, default=200, metavar="N",
                    help="closed loop: happening budget (default 200)")
     add_json_arg(p)
     p.set_defaults(func=run)
@@ -51,9 +52,10 @@ def _order(args, spec, problem):
             except ValueError as exc:
                 raise InputError(f"--order: {exc}") from None
         return tuple(out)
-    plan = plan_from_args(args, spec, problem)
+    plan, planner = plan_from_args(args, spec, problem)
     if plan is None:
-        raise InputError(f"the planner found no plan for {spec.problem}: give --order or --plan", spec.problem)
+        why = f" ({planner.last_failure})" if planner.last_failure else ""
+        raise InputError(f"the planner found no plan{why}: give --order or --plan", spec.problem)
     return tuple(plan.order(problem))
 
 
@@ -86,9 +88,10 @@ def _open_loop(args, spec, problem, model) -> int:
 
         lo, hi = wilson_interval(r.successes, r.trials, 3.2905)
         print("order:", " ; ".join(out["order"]))
-        print(f"trials {r.trials}, successes {r.successes}: p_success {r.p_success:.4f}"
-              f" (99.9% Wilson [{lo:.4f}, {hi:.4f}]), DBN P(A ∩ G) {ev.p_success:.4f}")
-        print(f"every happening succeeded in {r.all_succeeded}: {r.p_actions:.4f}, DBN P(A) {ev.p_actions:.4f}")
+        print(f"goal reached in {r.successes}/{r.trials} = {r.p_success:.4f} [99.9% Wilson {lo:.4f},"
+              f" {hi:.4f}]; the DBN's P(A ∩ G) = {ev.p_success:.4f}")
+        print(f"every happening succeeded in {r.all_succeeded}/{r.trials} = {r.p_actions:.4f};"
+              f" the DBN's P(A) = {ev.p_actions:.4f}")
     return 0
 
 
@@ -96,7 +99,12 @@ def _closed_loop(args, spec, problem, model) -> int:
     from ..experiment import run_trial, summarise_outcomes, trial_seed
     from ..planning import CachedPlanner
 
-    planner = CachedPlanner(planner_from_args(args, spec))
+    inner = planner_from_args(args, spec)
+    # A planner that cannot run on the problem at all is the user's input: it raises here, before
+    # the first trial.  Inside the trials a failing planner gives no plan for that call, with its
+    # reason in the outcome (MODEL.md section 8).
+    inner.plan(problem)
+    planner = CachedPlanner(inner.tolerant())
     outcomes = []
     for k in range(args.trials):
         o = run_trial(problem, model,
@@ -111,11 +119,11 @@ def _closed_loop(args, spec, problem, model) -> int:
     if args.json:
         emit_json(out)
     else:
-        print(f"{spec.name}, {args.dispatcher}: {s.successes}/{s.trials} successes,"
-              f" Wilson [{s.wilson[0]:.4f}, {s.wilson[1]:.4f}]")
+        print(f"{spec.name}, {args.dispatcher}: success {s.successes}/{s.trials} = {s.rate:.4f}"
+              f" [95% Wilson {s.wilson[0]:.4f}, {s.wilson[1]:.4f}]")
         fmt = lambda v: "-" if v is None else f"{v:.3f}"  # noqa: E731
-        print(f"mean replans on successes {fmt(s.mean_replans_success)}, happenings on successes"
-              f" {fmt(s.mean_happenings_success)}, on failures {fmt(s.mean_happenings_failure)}")
+        print(f"mean replans over successes {fmt(s.mean_replans_success)}, mean happenings over successes"
+              f" {fmt(s.mean_happenings_success)}, over failures {fmt(s.mean_happenings_failure)}")
         for o in outcomes[:20]:
             print(f"  trial {o.trial}: {'success' if o.success else 'failure'}, {o.replans} replans,"
                   f" {o.happenings} happenings" + (f" ({o.reason})" if o.reason else ""))

@@ -27,6 +27,8 @@ import re
 from dataclasses import dataclass
 from pathlib import Path
 
+from ..errors import UnknownNameError
+
 __all__ = ["DATA_DIR", "Bundled", "bundled", "bundled_names", "is_bundled", "expand_names"]
 
 DATA_DIR = Path(__file__).resolve().parent
@@ -90,18 +92,23 @@ def bundled(name: str) -> Bundled:
 
     Raises
     ------
-    KeyError
-        If there is no such name.
+    UnknownNameError
+        If there is no such name (an :class:`~olisipo_pgm.errors.InputError` and a ``KeyError``).
     """
     try:
         return _names()[str(name).lower()]
     except KeyError:
-        raise KeyError(f"no bundled problem {name!r}; names look like sf3, sf3/p1, af3/p5,"
+        raise UnknownNameError(f"no bundled problem {name!r}; names look like sf3, sf3/p1, af3/p5,"
                        " delivery/w4_m3_g2, skip_door/r1_w3") from None
 
 
 def expand_names(patterns: list[str], with_model: bool = False) -> list[str]:
     """Expand shell-style patterns such as ``af3/*`` over the bundled names.
+
+    Raises
+    ------
+    UnknownNameError
+        If a pattern matches no bundled name.
 
     >>> expand_names(["sf3/p1", "af3/p[12]"])
     ['sf3/p1', 'af3/p1', 'af3/p2']
@@ -111,6 +118,6 @@ def expand_names(patterns: list[str], with_model: bool = False) -> list[str]:
         hits = [n for n in _names() if fnmatch.fnmatchcase(n, pat.lower())
                 and (not with_model or _names()[n].model is not None)]
         if not hits:
-            raise KeyError(f"no bundled problem matches {pat!r}")
+            raise UnknownNameError(f"no bundled problem matches {pat!r}")
         out.extend(h for h in hits if h not in out)
     return out

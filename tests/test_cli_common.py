@@ -1,0 +1,190 @@
+"""Rules every command shares (cli/common.py): the state format, --model, usage and help texts, planners."""
+
+from __future__ import annotations
+
+import io
+import json
+import re
+import shlex
+import sys
+from pathlib import Path
+
+import pytest
+
+from olisipo_pgm.cli import build_parser, main
+from olisipo_pgm.cli.common import parse_state_text, plain_text, read_state
+from olisipo_pgm.data import bundled
+from olisipo_pgm.errors import InputError
+from olisipo_pgm.planning import DEFAULT_PLANNER_TIMEOUT, installed_planners
+
+ROOT = Path(__file__).resolve().parents[1]
+STATE = frozenset({"(robot_at m2)", "(machine_is_working m2)", "(machine_is_working m3)",
+                   "(machine_is_maintained m1)"})
+COMMANDS = ("plan", "graph", "check", "evaluate", "search", "simulate", "experiment", "demo")
+
+
+def run(capsys, *argv: str) -> tuple[int, str, str]:
+    code = main(list(argv))
+    out, err = capsys.readouterr()
+    return code, out, err
+
+
+def _help(command: str) -> str:
+    """The command's --help, with argparse's line wrapping undone."""
+    sub = build_parser()._subparsers._group_actions[0].choices[command]
+    return " ".join(sub.format_help().split())
+
+
+# -- one state format ------------------------------------------------------------------------------
+
+
+@pytest.mark.parametrize("text", [
+    "(robot_at m2) (machine_is_working m2)\n; comment\n(machine_is_working m3) (machine_is_maintained m1)\n",
+    '["(robot_at m2)", "(machine_is_working m2)", "(machine_is_working m3)", "(machine_is_maintained m1)"]',
+    "# YAML\n- (robot_at m2)\n- (machine_is_working m2)\n- machine_is_working#m3\n- (machine_is_maintained m1)\n",
+])
+def test_every_state_format_from_a_file_inline_or_stdin(af3, tmp_path, monkeypatch, text):
+    f = tmp_path / "state"
+    f.write_text(text)
+    assert read_state(str(f), af3) == STATE
+    assert read_state(text, af3) == STATE      # inline
+    monkeypatch.setattr(sys, "stdin", io.StringIO(text))
+    assert read_state("-", af3) == STATE
+
+
+def test_a_state_that_is_neither_a_file_nor_facts(af3, tmp_path):
+    with pytest.raises(InputError, match="no such file: expected a state file, '-' or the facts inline") as e:
+        read_state("state.yaml", af3)
+    assert e.value.path == "state.yaml"
+    with pytest.raises(InputError, match="unknown fact") as e:
+        read_state("(robot_at m2) (robot_at m9)", af3, "--state")
+    assert (e.value.path, e.value.line, e.value.col) == ("--state", 1, 15)
+    with pytest.raises(InputError, match="is a directory"):
+        read_state(str(tmp_path), af3)
+    assert parse_state_text("; nothing\n", af3, "s") == frozenset()
+
+
+@pytest.mark.parametrize("command", ["plan", "search", "evaluate"])
+def test_every_state_option_takes_the_same_formats(capsys, tmp_path, command):
+    pddl_like = "(robot_at m2) (machine_is_working m2) (machine_is_working m3) (machine_is_maintained m1)"
+    yaml_file = tmp_path / "s.yaml"
+    yaml_file.write_text("\n".join(f"- {f}" for f in sorted(STATE)) + "\n")
+    extra = {"plan": [], "search": ["--model", "deterministic"], "evaluate": ["--model", "deterministic"]}
+    outs = []
+    for state in (pddl_like, str(yaml_file)):
+        code, out, err = run(capsys, command, "af3", "--state", state, *extra[command], "--json")
+        assert code == 0, err
+        outs.append(json.loads(out))
+    assert _without_times(outs[0]) == _without_times(outs[1])
+    assert "(robot_at m2)" in _help(command) and "YAML/JSON list" in _help(command)
+
+
+def _without_times(js):
+    if isinstance(js, dict):
+        return {k: _without_times(v) for k, v in js.items() if k not in ("seconds", "solve_seconds", "stats")}
+    return js
+
+
+# -- --model -----------------------------------------------------------------------------------------
+
+
+@pytest.mark.parametrize("command", ["evaluate", "search", "simulate"])
+def test_commands_that_compute_probabilities_need_a_model(capsys, command):
+    code, _, err = run(capsys, command, "sf3")
+    assert code == 2 and "expected --model FILE" in err and "--model deterministic" in err
+    assert len(err.strip().splitlines()) == 1
+    # a bundled configuration supplies its own; 'deterministic' is the model where nothing fails
+    assert "required unless the problem is a bundled configuration" in _help(command)
+
+
+def test_deterministic_model_gives_probability_one(capsys):
+    code, out, _ = run(capsys, "evaluate", "sf3", "--model", "deterministic", "--method", "fast", "--json")
+    assert code == 0 and json.loads(out)["fast"]["p_success"] == 1.0
+
+
+def test_experiment_on_files_needs_a_model_too(capsys, tmp_path):
+    b = bundled("sf3")
+    code, _, err = run(capsys, "experiment", "--domain", str(b.domain), "--problem", str(b.problem),
+                       "--out", str(tmp_path))
+    assert code == 2 and "expected --model FILE with --domain and --problem" in err
+    code, out, _ = run(capsys, "experiment", "--domain", str(b.domain), "--problem", str(b.problem),
+                       "--model", "deterministic", "--trials", "2", "--workers", "1", "--dispatchers",
+                       "esterel", "--out", str(tmp_path), "--no-plots", "--json")
+    assert code == 0 and json.loads(out)["problems"][0]["dispatchers"]["esterel"]["successes"] == 2
+    assert "required with them" in _help("experiment")
+
+
+def test_check_takes_a_model_optionally(capsys):
+    assert run(capsys, "check", "sf3")[0] == 0
+    assert "optional" in _help("check")
+
+
+# -- usage and help texts ----------------------------------------------------------------------------
+
+
+@pytest.mark.parametrize("command", COMMANDS)
+def test_usage_and_help_texts_are_plain(command):
+    text = _help(command)
+    assert "[DOMAIN PROBLEM ...]" not in text          # one pair, not several
+    assert "``" not in text and not re.search(r":(func|class|mod|meth):", text), text
+    if command not in ("experiment", "demo"):
+        assert "DOMAIN|NAME [PROBLEM]" in text
+
+
+def test_plain_text_drops_rst():
+    assert plain_text("See ``a`` and :class:`~x.y.Z`.\n\nExamples::\n") == "See a and Z.\n\nExamples:"
+
+
+def test_two_pairs_are_refused(capsys):
+    b = bundled("sf3")
+    with pytest.raises(SystemExit):
+        main(["plan", str(b.domain), str(b.problem), str(b.domain)])
+    assert "unrecognized arguments" in capsys.readouterr().err
+
+
+# -- planners ----------------------------------------------------------------------------------------
+
+
+def test_planner_help_and_errors_say_what_is_installed(capsys):
+    text = " ".join(_help("plan").split())
+    for name in installed_planners():
+        assert f"{name}," in text or f"{name} (default" in text or f"{name} " in text
+    if "aries" not in installed_planners():
+        assert "aries (not installed: pip install up-aries)" in text
+        code, _, err = run(capsys, "plan", "sf3", "--planner", "aries")
+        assert code == 2 and "planner aries is not installed: pip install up-aries; installed:" in err
+    code, _, err = run(capsys, "plan", "sf3", "--planner", "nope")
+    assert code == 2 and "expected one of tamer" in err
+
+
+def test_planner_timeout_reaches_the_planner_and_its_replans(af3, tmp_path):
+    from olisipo_pgm.cli.common import planner_from_args, problem_spec
+
+    args = build_parser().parse_args(["plan", "af3"])
+    assert args.planner_timeout == DEFAULT_PLANNER_TIMEOUT
+    assert f"default {DEFAULT_PLANNER_TIMEOUT:g}" in " ".join(_help("simulate").split())
+    script = tmp_path / "slow.py"
+    script.write_text("import time\ntime.sleep(30)\n")
+    cmd = f"{shlex.quote(sys.executable)} {shlex.quote(str(script))} {{domain}} {{problem}}"
+    args = build_parser().parse_args(["plan", "af3", "--planner-cmd", cmd, "--planner-timeout", "0.3"])
+    planner = planner_from_args(args, problem_spec(args))
+    assert planner.timeout == 0.3
+    assert planner.plan(af3, STATE) is None and "timed out after 0.3 s" in planner.last_failure
+
+
+def test_plan_prints_why_there_is_no_plan(capsys, tmp_path):
+    script = tmp_path / "slow.py"
+    script.write_text("import time\ntime.sleep(30)\n")
+    cmd = f"{shlex.quote(sys.executable)} {shlex.quote(str(script))} {{domain}} {{problem}}"
+    code, out, _ = run(capsys, "plan", "af3", "--planner-cmd", cmd, "--planner-timeout", "0.3")
+    assert code == 1 and out.startswith("no plan found for af3: planner command") and "timed out" in out
+
+
+# -- the clone stays clean ---------------------------------------------------------------------------
+
+
+def test_default_output_folders_are_ignored_by_git():
+    ignored = (ROOT / ".gitignore").read_text().splitlines()
+    for cmd, folder in (("demo", "olisipo-demo"), ("experiment", "olisipo-results")):
+        assert build_parser().parse_args([cmd] + (["sf3/p1"] if cmd == "experiment" else [])).out == folder
+        assert f"/{folder}/" in ignored
