@@ -188,3 +188,13 @@ def test_default_output_folders_are_ignored_by_git():
     for cmd, folder in (("demo", "olisipo-demo"), ("experiment", "olisipo-results")):
         assert build_parser().parse_args([cmd] + (["sf3/p1"] if cmd == "experiment" else [])).out == folder
         assert f"/{folder}/" in ignored
+
+
+@pytest.mark.parametrize("text, message", [
+    ("a: 1\n", "expected a list of facts such as"),
+    ("robot_at m2\n", "expected a list of facts such as"),
+    ("(robot_at m2) robot_at m3\n", "expected facts such as (pred a1 a2), found 'robot_at m3'"),
+])
+def test_the_first_line_says_which_format(af3, text, message):
+    with pytest.raises(InputError, match=re.escape(message)):
+        parse_state_text(text, af3, "s")

@@ -239,8 +239,7 @@ def test_plan_from_a_hopeless_state(capsys, tmp_path):
 
 @pytest.mark.parametrize("text, message, line, col", [
     ("(robot_at m2)\n(robot_at m9)\n", "unknown fact (robot_at m9)", 2, 1),
-    ("(robot_at m2) robot_at m3\n", "expected facts such as (pred a1 a2) or a YAML list, found 'robot_at m3'",
-     1, 15),
+    ("(robot_at m2) robot_at m3\n", "expected facts such as (pred a1 a2), found 'robot_at m3'", 1, 15),
     ("- (robot_at m2)\n- (robot_at m9)\n", "unknown fact (robot_at m9)", None, None),
     ("[(robot_at m2)\n", "YAML syntax error", 2, 1),
 ])

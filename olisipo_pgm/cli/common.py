@@ -240,8 +240,9 @@ def parse_state_text(text: str, problem, source: str) -> frozenset[str]:
     """Parse a state: PDDL-like facts ``(f a) (g b)`` or a YAML / JSON list of facts.
 
     The first line that is neither blank nor a comment decides: one starting
-    with ``[`` or ``-`` is a YAML (or JSON) list, with ``#`` comments;
-    otherwise the text is facts in parentheses, with ``;`` comments.
+    with ``(`` begins facts in parentheses, with ``;`` comments; anything else
+    is read as YAML (or JSON, a subset), with ``#`` comments, and must be a
+    list of facts.
 
     >>> from olisipo_pgm.data import bundled
     >>> from olisipo_pgm.pddl import load_problem
@@ -255,7 +256,7 @@ def parse_state_text(text: str, problem, source: str) -> frozenset[str]:
     """
     first = next((ln.strip() for ln in text.splitlines()
                   if ln.strip() and not ln.strip().startswith(("#", ";"))), "")
-    if first.startswith(("[", "-")):
+    if first and not first.startswith("("):
         return _state_yaml(text, problem, source)
     facts = []
     for n, line in enumerate(text.splitlines(), 1):
@@ -263,7 +264,7 @@ def parse_state_text(text: str, problem, source: str) -> frozenset[str]:
         # blank out the facts (same length, so columns stay right) and complain about what is left
         rest = _FACT.sub(lambda m: " " * len(m.group(0)), code)
         if rest.strip():
-            raise InputError(f"expected facts such as (pred a1 a2) or a YAML list, found"
+            raise InputError(f"expected facts such as (pred a1 a2), found"
                              f" {' '.join(rest.split())!r}", source, n, len(rest) - len(rest.lstrip()) + 1)
         for m in _FACT.finditer(code):
             try:
@@ -286,8 +287,8 @@ def _state_yaml(text: str, problem, source: str) -> frozenset[str]:
     if data is None:
         data = []
     if not isinstance(data, list) or not all(isinstance(x, str) for x in data):
-        raise InputError(f"expected a list of facts such as [\"(pred a1)\"], found {type(data).__name__}",
-                         source)
+        raise InputError(f"expected a list of facts such as [\"(pred a1)\"] or facts (pred a1) (pred a2),"
+                         f" found {type(data).__name__}", source)
     return problem.check_state(data, source=source)
 
 
