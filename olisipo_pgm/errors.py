@@ -11,6 +11,7 @@ from __future__ import annotations
 __all__ = [
     "OlisipoError",
     "InputError",
+    "UnknownNameError",
     "PDDLError",
     "UnsupportedFeatureError",
     "PlanError",
@@ -24,8 +25,11 @@ class OlisipoError(Exception):
     """Root of every error olisipo_pgm raises on bad input or an impossible request."""
 
 
-class InputError(OlisipoError):
+class InputError(OlisipoError, ValueError):
     """An input file or value is malformed.
+
+    It is also a :class:`ValueError`, the exception Python code expects for a
+    bad value, so that callers that catch ``ValueError`` keep working.
 
     Parameters
     ----------
@@ -50,6 +54,17 @@ class InputError(OlisipoError):
         parts = [p for p in (self.path, self.line, self.col) if p is not None]
         prefix = ":".join(str(p) for p in parts)
         return f"{prefix}: {self.message}" if prefix else self.message
+
+    def __str__(self) -> str:
+        return self.located()
+
+
+class UnknownNameError(InputError, KeyError):
+    """A name (a bundled problem, a pattern) is not known; also a :class:`KeyError`.
+
+    >>> str(UnknownNameError("no bundled problem 'x'"))
+    "no bundled problem 'x'"
+    """
 
 
 class PDDLError(InputError):

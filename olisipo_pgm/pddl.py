@@ -45,6 +45,7 @@ __all__ = [
     "GroundProblem",
     "OrderCheck",
     "load_problem",
+    "domain_name",
     "canonical_fact",
     "parse_fact",
     "parse_literal",
@@ -76,7 +77,7 @@ def parse_fact(text: str) -> str:
     else:
         toks = _tokens(body.replace(",", " "))
     if not toks or not all(toks):
-        raise ValueError(f"expected a fact such as (pred a1 a2), found {text!r}")
+        raise InputError(f"expected a fact such as (pred a1 a2), found {text!r}")
     return canonical_fact(toks[0], toks[1:])
 
 
@@ -153,7 +154,7 @@ class Happening:
             if low.startswith(kind.value) and body[len(kind.value):].lstrip().startswith("("):
                 return cls(kind, parse_fact(body[len(kind.value):]))
         if not body.startswith("("):
-            raise ValueError(
+            raise InputError(
                 f"expected a happening 'start (a ...)', 'end (a ...)' or '(a ...)', found {text!r}")
         return cls(HappeningKind.INSTANT, parse_fact(body))
 
@@ -194,7 +195,7 @@ class Action:
     @property
     def end(self) -> Happening:
         if not self.durative:
-            raise ValueError(f"{self.name} is instantaneous and has no end")
+            raise InputError(f"{self.name} is instantaneous and has no end")
         return Happening(HappeningKind.END, self.name)
 
     def happenings(self) -> tuple[Happening, ...]:
@@ -272,23 +273,23 @@ class GroundProblem:
 
         Raises
         ------
-        ValueError
+        InputError
             If the string is malformed, names an unknown action, or the kind does
             not match the action (``start`` of an instantaneous action).
         """
         h = text if isinstance(text, Happening) else Happening.parse(text)
         if h.action not in self.actions:
-            raise ValueError(f"unknown action {h.action} in happening {str(h)!r}")
+            raise InputError(f"unknown action {h.action} in happening {str(h)!r}")
         if self.actions[h.action].durative == (h.kind is HappeningKind.INSTANT):
-            raise ValueError(f"{h.action} is {'durative' if h.kind is HappeningKind.INSTANT else 'instantaneous'}:"
+            raise InputError(f"{h.action} is {'durative' if h.kind is HappeningKind.INSTANT else 'instantaneous'}:"
                              f" {str(h)!r} is not one of its happenings")
         return h
 
     def fact(self, text: str) -> str:
-        """Return the canonical fact for ``text``, raising ``ValueError`` if the problem lacks it."""
+        """Return the canonical fact for ``text``, raising :class:`~olisipo_pgm.errors.InputError` if the problem lacks it."""
         f = parse_fact(text)
         if f not in self.fact_index:
-            raise ValueError(f"unknown fact {f}")
+            raise InputError(f"unknown fact {f}")
         return f
 
     def facts_of(self, predicate: str) -> tuple[str, ...]:
@@ -788,7 +789,7 @@ def load_problem(domain: str | Path, problem: str | Path) -> GroundProblem:
     objects = {o.name.lower(): _type_name(o.type) for o in upp.all_objects}
     return GroundProblem(
         name=upp.name,
-        domain_name=_domain_name(domain),
+        domain_name=domain_name(domain),
         facts=tuple(sorted(facts)),
         actions=MappingProxyType(dict(sorted(actions.items()))),
         init=frozenset(init),
@@ -813,13 +814,22 @@ def _check_domain_name(domain: str, problem: str) -> None:
     for n, line in enumerate(text.splitlines(), 1):
         m = re.search(r"\(\s*:domain\s+([^\s()]+)", line.split(";", 1)[0], re.IGNORECASE)
         if m:
-            want = _domain_name(domain)
+            want = domain_name(domain)
             if m.group(1).lower() != want:
                 raise PDDLError(f"the problem is for domain {m.group(1).lower()!r}, but {domain} defines"
                                 f" domain {want!r}", problem, n, m.start(1) + 1)
             return
 
 
-def _domain_name(path: str) -> str:
+def domain_name(path: str | Path) -> str:
+    """Return the name a PDDL domain file declares, ``(define (domain NAME) ...)``, in lower case.
+
+    Read with a regular expression, without parsing the file (for titles and
+    labels); the file's stem when no name is found.
+
+    >>> from olisipo_pgm.data import bundled
+    >>> domain_name(bundled("af3").domain)
+    'factory_robot'
+    """
     m = re.search(r"\(\s*domain\s+([^\s()]+)", Path(path).read_text(errors="replace"), re.IGNORECASE)
     return m.group(1).lower() if m else Path(path).stem
