@@ -24,7 +24,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from .dispatch import DEFAULT_MAX_HAPPENINGS, DEFAULT_MAX_REPLANS, Decision, Observation
+from .dispatch import DEFAULT_MAX_HAPPENINGS, DEFAULT_MAX_REPLANS, Decision, Observation, no_plan_reason
 from .partial_order import PlanGraph, build_plan_graph
 from .pddl import GroundProblem, Happening, HappeningKind
 
@@ -79,7 +79,8 @@ class _PlanningDispatcher:
         self.plans += 1
         plan = self.planner.plan(self.problem, obs.state)
         if plan is None:
-            return Decision("failure", reason="the planner found no plan from the observed state")
+            return Decision("failure", reason=no_plan_reason(self.planner, "the planner found no plan from the"
+                                                                            " observed state"))
         key = plan.steps
         sched = self._cache.get(key)
         if sched is None:

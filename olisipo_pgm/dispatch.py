@@ -32,7 +32,7 @@ from .errors import InputError
 
 __all__ = ["Observation", "Decision", "Dispatcher", "DispatcherSpec", "DISPATCHERS", "DEFAULT_MAX_REPLANS",
            "DEFAULT_MAX_HAPPENINGS", "register_dispatcher", "make_dispatcher", "describe_dispatcher",
-           "dispatcher_names"]
+           "dispatcher_names", "no_plan_reason"]
 
 #: Replans a trial may make (MODEL.md section 5); needing one more is a failure.
 DEFAULT_MAX_REPLANS = 10
@@ -167,6 +167,23 @@ class _Names(Mapping):
 
 #: Every registered dispatcher by name (a live, read-only mapping to :class:`DispatcherSpec`).
 DISPATCHERS: Mapping[str, DispatcherSpec] = _Names()
+
+
+def no_plan_reason(planner, reason: str) -> str:
+    """The reason of a failed trial whose planner gave no plan (MODEL.md section 8).
+
+    A planner that simply found no plan leaves ``reason`` as it is; one whose
+    "no plan" stands for an error inside the trial (an invalid plan, a crash, a
+    timeout: the tolerant planners of :mod:`olisipo_pgm.planning` record it in
+    ``last_error``) has the error appended, so that the outcome says why.
+
+    >>> class P:
+    ...     last_error = "planner lpg died on SIGSEGV"
+    >>> no_plan_reason(P(), "the planner found no plan")
+    'the planner found no plan: planner lpg died on SIGSEGV'
+    """
+    err = getattr(planner, "last_error", None)
+    return reason if not err else f"{reason}: {err}"
 
 
 def dispatcher_names() -> tuple[str, ...]:

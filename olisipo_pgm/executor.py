@@ -56,7 +56,8 @@ from collections import Counter
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 
-from .dispatch import DEFAULT_MAX_HAPPENINGS, DEFAULT_MAX_REPLANS, Decision, Dispatcher, Observation
+from .dispatch import (DEFAULT_MAX_HAPPENINGS, DEFAULT_MAX_REPLANS, Decision, Dispatcher, Observation,
+                       no_plan_reason)
 from .errors import ExecutionError
 from .evaluator import required_literals
 from .model import ProbabilityModel
@@ -353,7 +354,8 @@ class OlisipoExecutor:
             self.plans += 1
             plan = self._obtain_plan(state, executing, first=True)
             if plan is None:
-                return self._end(step, obs, Decision("failure", reason="the planner found no plan"))
+                return self._end(step, obs, Decision(
+                    "failure", reason=no_plan_reason(self.planner, "the planner found no plan")))
             self._use_plan(plan)
 
         if self.problem.goal_holds(state) and not executing:
@@ -380,7 +382,8 @@ class OlisipoExecutor:
                 plan = self._obtain_plan(state, frozenset(), first=False)
                 if plan is None:
                     return self._end(step, obs, Decision(
-                        "failure", reason="the planner found no plan from the observed state"), replanned=True)
+                        "failure", reason=no_plan_reason(self.planner, "the planner found no plan from the"
+                                                         " observed state")), replanned=True)
                 if plan == last_plan:
                     # The planner gave this plan from this very state already and PGen found no
                     # order of it with P(A ∩ G) > 0: asking again would only spend the budget.

@@ -135,6 +135,7 @@ class ProblemConfig:
     planner: str | None = "tamer"
     plan_file: str | None = None
     planner_cmd: str | None = None
+    planner_timeout: float | None = None
 
 
 def bundled_config(name: str, planner: str | None = None) -> ProblemConfig:
@@ -253,6 +254,14 @@ class _TimedPlanner:
                 self.calls += 1
 
     @property
+    def last_failure(self) -> str | None:
+        return getattr(self.inner, "last_failure", None)
+
+    @property
+    def last_error(self) -> str | None:
+        return getattr(self.inner, "last_error", None)
+
+    @property
     def misses(self) -> int:
         return getattr(self.inner, "misses", self.calls)
 
@@ -348,7 +357,12 @@ _WORKER_LOCK = threading.Lock()
 
 
 def _load(config: ProblemConfig):
-    """Load a problem, its model and a cached planner once per worker process."""
+    """Load a problem, its model and a cached planner once per worker process.
+
+    Inside trials the planner is tolerant (MODEL.md section 8): an invalid plan,
+    a crash or a timeout is "no plan" for that call, its reason recorded in the
+    trial's outcome, and the run goes on.
+    """
     with _WORKER_LOCK:
         hit = _WORKER.get(config)
         if hit is None:
@@ -359,10 +373,27 @@ def _load(config: ProblemConfig):
             problem = load_problem(config.domain, config.problem)
             model = (ProbabilityModel.default(problem) if config.model is None
                      else load_model(config.model, problem))
-            planner = _TimedPlanner(CachedPlanner(make_planner(name=config.planner, plan_file=config.plan_file,
-                                                               command=config.planner_cmd)))
+            inner = make_planner(name=config.planner, plan_file=config.plan_file, command=config.planner_cmd,
+                                 timeout=config.planner_timeout)
+            planner = _TimedPlanner(CachedPlanner(inner.tolerant() if hasattr(inner, "tolerant") else inner))
             hit = _WORKER[config] = (problem, model, planner)
         return hit
+
+
+def check_config(config: ProblemConfig) -> None:
+    """Load ``config`` and plan it once from ``:init``: any error is the user's input, before a trial.
+
+    Raises
+    ------
+    OlisipoError
+        The files cannot be read, the model does not fit the problem, or the
+        planner cannot plan the problem (an error, or an invalid plan).
+    """
+    problem, _, _ = _load(config)
+    from .planning import make_planner
+
+    make_planner(name=config.planner, plan_file=config.plan_file, command=config.planner_cmd,
+                 timeout=config.planner_timeout).plan(problem)
 
 
 def _run_chunk(config: ProblemConfig, dispatcher: str, trials: Sequence[int], seed: int,
@@ -576,6 +607,11 @@ def run_experiment(configs: Sequence[ProblemConfig], dispatchers: Sequence[str] 
     names = [c.name for c in configs]
     if len(set(names)) != len(names):
         raise InputError("two problem configurations have the same name: " + ", ".join(names))
+    # MODEL.md section 8: an error in the user's input (a file, a model that does not fit, a
+    # planner that cannot plan the problem at all) stops the run before its first trial; inside
+    # the trials a failing planner is "no plan" for that call.
+    for c in configs:
+        check_config(c)
     outdir = Path(out)
     outdir.mkdir(parents=True, exist_ok=True)
     path = outdir / "trials.jsonl"

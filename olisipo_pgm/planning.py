@@ -607,6 +607,9 @@ class Planner(abc.ABC):
     timeout : float or None
     last_failure : str or None
         Why the last call gave no plan; None after a call that returned a plan.
+    last_error : str or None
+        With ``in_trial``: the error behind the last "no plan" (an invalid plan,
+        a planner that cannot run); None when the planner simply found no plan.
     calls : int
         Calls to :meth:`plan`.
     seconds : float
@@ -623,6 +626,7 @@ class Planner(abc.ABC):
             raise PlannerError(f"planner timeout: expected a positive number of seconds, found {timeout}")
         self.timeout = timeout
         self.last_failure: str | None = None
+        self.last_error: str | None = None
         self.calls = 0
         self.seconds = 0.0
 
@@ -655,7 +659,7 @@ class Planner(abc.ABC):
             The state names facts the problem lacks.
         """
         request = PlanRequest(problem, None if state is None else problem.check_state(state))
-        self.last_failure = None
+        self.last_failure = self.last_error = None
         t0 = time.perf_counter()
         try:
             out = self._plan(request)
@@ -668,7 +672,7 @@ class Planner(abc.ABC):
         except (PlanError, PlannerError) as exc:
             if not in_trial:
                 raise
-            self.last_failure = str(exc)
+            self.last_failure = self.last_error = str(exc)
             return None
         finally:
             self.calls += 1
@@ -713,6 +717,11 @@ class TolerantPlanner:
     def last_failure(self) -> str | None:
         """Why the last call gave no plan (None after a plan)."""
         return self.planner.last_failure
+
+    @property
+    def last_error(self) -> str | None:
+        """The error behind the last "no plan" (None when the planner simply found none)."""
+        return self.planner.last_error
 
 
 def sort_simultaneous_steps(plan: TimedPlan) -> TimedPlan:
@@ -1054,6 +1063,8 @@ class CachedPlanner:
         Calls to :meth:`plan`, answered from the cache, and passed on.
     last_failure : str or None
         Why the last call (cached or not) gave no plan.
+    last_error : str or None
+        The error behind it, for a tolerant planner (see :attr:`Planner.last_error`).
     """
 
     def __init__(self, planner: SupportsPlan):
@@ -1063,8 +1074,9 @@ class CachedPlanner:
         self.hits = 0
         self.misses = 0
         self.last_failure: str | None = None
+        self.last_error: str | None = None
         self._cache: dict[tuple[int, frozenset[str] | None],
-                          tuple[GroundProblem, TimedPlan | None, str | None]] = {}
+                          tuple[GroundProblem, TimedPlan | None, str | None, str | None]] = {}
 
     def __repr__(self) -> str:
         return f"CachedPlanner({self.planner!r})"
@@ -1076,14 +1088,15 @@ class CachedPlanner:
         hit = self._cache.get(key)
         if hit is not None and hit[0] is problem:
             self.hits += 1
-            self.last_failure = hit[2]
+            self.last_failure, self.last_error = hit[2], hit[3]
             return hit[1]
         self.misses += 1
         plan = self.planner.plan(problem, state)
         self.last_failure = None if plan is not None else (
             getattr(self.planner, "last_failure", None) or f"planner {self.name} found no plan")
+        self.last_error = None if plan is not None else getattr(self.planner, "last_error", None)
         # the problem is kept so that its id is not reused
-        self._cache[key] = (problem, plan, self.last_failure)
+        self._cache[key] = (problem, plan, self.last_failure, self.last_error)
         return plan
 
     def clear(self) -> None:

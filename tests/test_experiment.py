@@ -12,8 +12,8 @@ from statsmodels.stats.proportion import proportion_confint
 from olisipo_pgm import experiment as E
 from olisipo_pgm.data import DATA_DIR
 from olisipo_pgm.errors import InputError
-from olisipo_pgm.experiment import (TrialOutcome, bundled_config, improvement_interval, make_dispatcher,
-                                    read_outcomes, run_experiment, run_trial, summarise, trial_seed,
+from olisipo_pgm.experiment import (TrialOutcome, bundled_config, file_config, improvement_interval,
+                                    make_dispatcher, read_outcomes, run_experiment, run_trial, summarise, trial_seed,
                                     wilson_interval)
 from olisipo_pgm.model import ProbabilityModel
 from olisipo_pgm.planning import CachedPlanner, make_planner
@@ -193,3 +193,39 @@ def test_dask_backend_needs_a_scheduler(tmp_path):
     pytest.importorskip("distributed")
     with pytest.raises(InputError, match="scheduler"):
         run_experiment([bundled_config("sf3/p1")], ["esterel"], trials=2, backend="dask", out=tmp_path)
+
+
+def _sf3_plan_text(sf3) -> str:
+    from olisipo_pgm.planning import make_planner
+
+    plan = make_planner("tamer").plan(sf3)
+    return "".join(f"{s.time}: {s.action} [{s.duration}]\n" for s in plan.steps)
+
+
+def test_a_planner_that_fails_inside_trials_is_no_plan_and_the_run_goes_on(tmp_path, sf3):
+    # MODEL.md section 8: the first plan (from the original files) is fine; every replan (from a
+    # problem file written for the observed state) crashes.  Each trial that needs a replan fails
+    # with the planner's error as its reason; the run completes every trial.
+    import sys
+
+    from olisipo_pgm.data import bundled
+
+    plan = tmp_path / "good.plan"
+    plan.write_text(_sf3_plan_text(sf3))
+    script = tmp_path / "planner.py"
+    original = str(bundled("sf3").problem)
+    script.write_text(
+        "import sys, shutil\n"
+        f"if sys.argv[2] == {original!r}:\n"
+        f"    print(open({str(plan)!r}).read())\n"
+        "else:\n"
+        "    sys.stderr.write('segmentation fault (simulated)\\n'); sys.exit(139)\n")
+    b = bundled("sf3/p1")
+    config = file_config(str(b.domain), str(b.problem), str(b.model), name="sf3/crashing",
+                         planner_cmd=f"{sys.executable} {script} {{domain}} {{problem}}")
+    r = run_experiment([config], ["olisipo", "esterel"], trials=30, seed=1, out=tmp_path / "out")
+    assert len(r.outcomes) == 60
+    failed = [o for o in r.outcomes if not o.success and o.replans > 0]
+    assert failed, "some trial must have needed a replan"
+    assert all("segmentation fault (simulated)" in (o.reason or "") or "status 139" in (o.reason or "")
+               for o in failed)
