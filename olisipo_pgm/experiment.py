@@ -58,7 +58,7 @@ __all__ = [
     "Z_PAPER", "DISPATCHERS", "ProblemConfig", "TrialOutcome", "DispatcherSummary", "ProblemSummary",
     "ExperimentResult", "Timing", "wilson_interval", "improvement_interval", "trial_seed", "run_trial",
     "make_dispatcher", "summarise", "summarise_outcomes", "run_experiment", "read_outcomes",
-    "bundled_config", "file_config", "chunked",
+    "bundled_config", "file_config", "chunked", "Ceiling", "compute_ceiling", "check_config",
 ]
 
 #: z of the paper's Wilson intervals (Eq. 4).
@@ -397,7 +397,7 @@ def check_config(config: ProblemConfig) -> None:
 
 
 def _run_chunk(config: ProblemConfig, dispatcher: str, trials: Sequence[int], seed: int,
-               max_replans: int, max_happenings: int) -> tuple[list[dict], dict]:
+               max_replans: int, max_happenings: int, options: tuple = ()) -> tuple[list[dict], dict]:
     """Run a chunk of trials in a worker; return their outcomes (as JSON) and the timing."""
     problem, model, planner = _load(config)
     timing = Timing()
@@ -405,7 +405,8 @@ def _run_chunk(config: ProblemConfig, dispatcher: str, trials: Sequence[int], se
     out = []
     for k in trials:
         def make():
-            return make_dispatcher(dispatcher, problem, model, planner, max_replans, max_happenings)
+            return make_dispatcher(dispatcher, problem, model, planner, max_replans, max_happenings,
+                                   **dict(options))
         o = run_trial(problem, model, make, trial_seed(seed, config.name, k), name=config.name, trial=k,
                       master_seed=seed, timing=timing, planner=planner)
         out.append(o.to_json())
@@ -478,10 +479,27 @@ def summarise_outcomes(rows: Iterable[tuple[bool, int, int]], z: float = Z_PAPER
 
 @dataclass(frozen=True, slots=True)
 class ProblemSummary:
-    """Every dispatcher's summary on one problem."""
+    """Every dispatcher's summary on one problem, and the ceiling where it was computed.
+
+    Attributes
+    ----------
+    name : str
+    dispatchers : Mapping[str, DispatcherSummary]
+    ceiling : Ceiling or None
+        The optimal policy's success probability on this problem (MODEL.md section 7).
+    """
 
     name: str
     dispatchers: Mapping[str, DispatcherSummary]
+    ceiling: Ceiling | None = None
+
+    def ratio(self, dispatcher: str) -> float | None:
+        """The dispatcher's observed success rate over ``p_optimal_give_up`` (None without a ceiling)."""
+        c = self.ceiling
+        d = self.dispatchers.get(dispatcher)
+        if c is None or c.p_optimal_give_up is None or not c.p_optimal_give_up or d is None or not d.trials:
+            return None
+        return d.rate / c.p_optimal_give_up
 
     def improvement(self, baseline: str = "esterel", ours: str = "olisipo") -> tuple[float, float] | None:
         """Table 1's improvement interval of ``ours`` over ``baseline`` (None if either is missing)."""
@@ -495,12 +513,68 @@ class ProblemSummary:
         imp = self.improvement()
         if imp is not None:
             out["improvement"] = list(imp)
+        if self.ceiling is not None:
+            out["ceiling"] = self.ceiling.to_json()
+            out["ratio_to_ceiling"] = {d: self.ratio(d) for d in self.dispatchers}
         return out
 
 
+@dataclass(frozen=True, slots=True)
+class Ceiling:
+    """The ceiling of one configuration (:func:`olisipo_pgm.optimal.solve_optimum`), or why there is none.
+
+    Attributes
+    ----------
+    p_optimal_give_up : float or None
+        The best success probability of a policy that fails in dead ends, as every executor here does.
+    horizon : int
+        ``max_happenings``.
+    states : int or None
+    seconds : float
+    error : str or None
+        Why it was not computed (e.g. the problem is above the size limit).
+    """
+
+    p_optimal_give_up: float | None
+    horizon: int
+    states: int | None = None
+    seconds: float = 0.0
+    error: str | None = None
+
+    def to_json(self) -> dict[str, Any]:
+        return asdict(self)
+
+    @classmethod
+    def from_json(cls, obj: Mapping[str, Any]) -> Ceiling:
+        return cls(obj.get("p_optimal_give_up"), int(obj["horizon"]), obj.get("states"),
+                   float(obj.get("seconds", 0.0)), obj.get("error"))
+
+
+def compute_ceiling(config: ProblemConfig, horizon: int) -> Ceiling:
+    """Solve the give-up ceiling of ``config`` (in this process); a problem too large gets its reason.
+
+    Raises
+    ------
+    OlisipoError
+        On a file that cannot be read (a problem above the size limit is not an error).
+    """
+    from .optimal import OptimumTooLargeError, solve_optimum
+
+    problem, model, _ = _load(config)
+    try:
+        r = solve_optimum(problem, model, horizon=horizon, give_up=True, keep_policy=False)
+    except OptimumTooLargeError as exc:
+        return Ceiling(None, horizon, None, 0.0, str(exc))
+    return Ceiling(r.p_optimal_give_up, horizon, r.states, r.seconds)
+
+
 def summarise(outcomes: Iterable[TrialOutcome], problems: Sequence[str] | None = None,
-              dispatchers: Sequence[str] | None = None) -> list[ProblemSummary]:
-    """Group outcomes by problem and dispatcher (in the given orders, else first-seen) and summarise them."""
+              dispatchers: Sequence[str] | None = None,
+              ceilings: Mapping[str, Ceiling] | None = None) -> list[ProblemSummary]:
+    """Group outcomes by problem and dispatcher (in the given orders, else first-seen) and summarise them.
+
+    ``ceilings`` (by problem name) are attached to the summaries they belong to.
+    """
     groups: dict[str, dict[str, list[tuple[bool, int, int]]]] = {}
     for o in outcomes:
         groups.setdefault(o.problem, {}).setdefault(o.dispatcher, []).append((o.success, o.replans, o.happenings))
@@ -509,7 +583,8 @@ def summarise(outcomes: Iterable[TrialOutcome], problems: Sequence[str] | None =
     for n in names:
         g = groups.get(n, {})
         ds = list(dispatchers) if dispatchers is not None else list(g)
-        out.append(ProblemSummary(n, {d: summarise_outcomes(g.get(d, [])) for d in ds}))
+        out.append(ProblemSummary(n, {d: summarise_outcomes(g.get(d, [])) for d in ds},
+                                  None if ceilings is None else ceilings.get(n)))
     return out
 
 
@@ -558,7 +633,8 @@ def run_experiment(configs: Sequence[ProblemConfig], dispatchers: Sequence[str] 
                    scheduler: str | None = None, out: str | Path = "olisipo-results", resume: bool = False,
                    overwrite: bool = False, max_replans: int = 10, max_happenings: int = 200,
                    chunk_size: int | None = None,
-                   progress: Callable[[int], None] | None = None) -> ExperimentResult:
+                   progress: Callable[[int], None] | None = None, ceiling: bool = False,
+                   dispatcher_options: Mapping[str, Any] | None = None) -> ExperimentResult:
     """Run ``trials`` trials of every dispatcher on every configuration; write and summarise them.
 
     Parameters
@@ -590,6 +666,16 @@ def run_experiment(configs: Sequence[ProblemConfig], dispatchers: Sequence[str] 
         loses little and tasks stay large enough for process overhead not to matter).
     progress : callable, optional
         Called with the number of trials each time a chunk finishes.
+    ceiling : bool
+        Also compute each configuration's ceiling (the optimal policy's
+        ``p_optimal_give_up``, MODEL.md section 7) and attach it to the
+        summaries; kept in ``out/ceiling.json``.  Exact value iteration: about a
+        second for SF3, minutes for AF3; a problem above the size limit gets
+        no ceiling, with the reason.
+    dispatcher_options : mapping, optional
+        Options for the dispatchers that take them (e.g. ``{"budget": 1.0}``,
+        seconds per PGen call; see :func:`olisipo_pgm.dispatch.make_dispatcher`),
+        recorded in ``settings.json``.
 
     Raises
     ------
@@ -616,6 +702,9 @@ def run_experiment(configs: Sequence[ProblemConfig], dispatchers: Sequence[str] 
     outdir.mkdir(parents=True, exist_ok=True)
     path = outdir / "trials.jsonl"
     settings = {"seed": int(seed), "max_replans": max_replans, "max_happenings": max_happenings}
+    options = tuple(sorted((dispatcher_options or {}).items()))
+    if options:   # recorded only when given, so that earlier results folders still resume
+        settings["dispatcher_options"] = dict(options)
     meta_path = outdir / "settings.json"
     old = read_outcomes(path) if path.exists() else []
     if old and not (resume or overwrite):
@@ -656,7 +745,8 @@ def run_experiment(configs: Sequence[ProblemConfig], dispatchers: Sequence[str] 
     if resume:
         path.write_text("".join(json.dumps(o.to_json()) + "\n" for o in read_outcomes(path)))
     with open(path, mode) as fh:
-        for rows, tj in _execute(tasks, seed, max_replans, max_happenings, workers, backend, scheduler):
+        for rows, tj in _execute(tasks, seed, max_replans, max_happenings, workers, backend, scheduler,
+                                 options):
             for r in rows:
                 fh.write(json.dumps(r) + "\n")
             fh.flush()
@@ -672,21 +762,43 @@ def run_experiment(configs: Sequence[ProblemConfig], dispatchers: Sequence[str] 
                                list(dispatchers).index(o.dispatcher) if o.dispatcher in dispatchers else 99,
                                o.trial))
     wanted = [o for o in allout if o.problem in by_config and o.dispatcher in dispatchers and o.trial < trials]
-    summaries = tuple(summarise(wanted, names, dispatchers))
+    ceilings = _ceilings(configs, outdir, max_happenings) if ceiling else None
+    summaries = tuple(summarise(wanted, names, dispatchers, ceilings))
     return ExperimentResult(summaries, tuple(wanted), path, ran, seconds, timing)
 
 
-def _execute(tasks, seed, max_replans, max_happenings, workers, backend, scheduler) -> Iterator:
+def _ceilings(configs: Sequence[ProblemConfig], outdir: Path, horizon: int) -> dict[str, Ceiling]:
+    """The ceiling of every configuration, kept in ``OUT/ceiling.json`` so that a resume reuses it."""
+    path = outdir / "ceiling.json"
+    known: dict[str, Any] = {}
+    if path.exists():
+        try:
+            known = json.loads(path.read_text())
+        except json.JSONDecodeError:
+            known = {}
+    out = {}
+    for c in configs:
+        key = json.dumps([c.name, c.domain, c.problem, c.model, horizon])
+        hit = known.get(key)
+        out[c.name] = Ceiling.from_json(hit) if hit is not None else compute_ceiling(c, horizon)
+        known[key] = out[c.name].to_json()
+    tmp = path.with_suffix(".json.tmp")
+    tmp.write_text(json.dumps(known, indent=1, sort_keys=True) + "\n")
+    os.replace(tmp, path)
+    return out
+
+
+def _execute(tasks, seed, max_replans, max_happenings, workers, backend, scheduler, options=()) -> Iterator:
     """Yield ``(rows, timing)`` per chunk as chunks finish."""
     if not tasks:
         return
     if workers == 1 and backend == "loky":
         for c, d, ch in tasks:
-            yield _run_chunk(c, d, ch, seed, max_replans, max_happenings)
+            yield _run_chunk(c, d, ch, seed, max_replans, max_happenings, options)
         return
     from joblib import Parallel, delayed, parallel_config
 
-    calls = (delayed(_run_chunk)(c, d, ch, seed, max_replans, max_happenings) for c, d, ch in tasks)
+    calls = (delayed(_run_chunk)(c, d, ch, seed, max_replans, max_happenings, options) for c, d, ch in tasks)
     if backend == "dask":
         client = None
         try:

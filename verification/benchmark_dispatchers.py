@@ -16,8 +16,12 @@ the 99th percentile per dispatcher.  Timings are printed, never asserted.
 
 Usage::
 
-    python verification/benchmark_dispatchers.py            # 300 trials per problem and dispatcher
-    python verification/benchmark_dispatchers.py --quick    # 60 trials, fewer problems
+    python verification/benchmark_dispatchers.py            # 100 trials per problem and dispatcher
+    python verification/benchmark_dispatchers.py --quick    # 20 trials, fewer problems
+
+With a PGen budget in seconds (``--pgen-budget``, needed on the delivery
+problems, where an unbounded PGen call takes seconds) the decisions depend on
+the machine's speed, so these figures are not bit-reproducible.
 """
 
 from __future__ import annotations
@@ -82,12 +86,12 @@ class _Timed:
             self.times.append(time.perf_counter() - t0)
 
 
-def compare(label: str, problem, model, planner, trials: int, seed: int) -> dict:
+def compare(label: str, problem, model, planner, trials: int, seed: int, budget: float | None) -> dict:
     row = {"problem": label}
     for d in DISPATCHERS:
         k = 0
         for t in range(trials):
-            o = run_trial(problem, model, lambda: make_dispatcher(d, problem, model, planner),
+            o = run_trial(problem, model, lambda: make_dispatcher(d, problem, model, planner, budget=budget),
                           trial_seed(seed, label, t))
             k += o.success
         row[d] = k
@@ -105,27 +109,31 @@ def main(argv=None) -> int:
     ap.add_argument("--quick", action="store_true")
     ap.add_argument("--trials", type=int, default=None)
     ap.add_argument("--seed", type=int, default=0)
+    ap.add_argument("--pgen-budget", type=float, default=0.5,
+                    help="seconds per PGen call on the delivery and factory problems (default 0.5; PGen is"
+                         " not proven optimal there within seconds, see benchmark_search.py)")
     args = ap.parse_args(argv)
-    trials = args.trials or (60 if args.quick else 300)
+    trials = args.trials or (20 if args.quick else 100)
     rows = []
     work = Path(tempfile.mkdtemp(prefix="olisipo-bench-disp-"))
     delivery = sorted(n for n in bundled_names() if n.startswith("delivery/"))
     if args.quick:
-        delivery = ["delivery/w4_m3_g2", "delivery/w4_m3_g3"]
+        delivery = ["delivery/w4_m3_g2"]
     lpg = _Tolerant(CachedPlanner(make_planner("lpg")))
     for name in delivery:
         b = bundled(name)
         problem = load_problem(*b.pddl_paths())
         (path,) = write_models(work / name.replace("/", "_"), problem, configs=1, seed=args.seed,
                                ranges=DELIVERY_RANGES, change_static=False)
-        rows.append(compare(name, problem, load_model(path, problem), lpg, trials, args.seed))
+        rows.append(compare(name, problem, load_model(path, problem), lpg, trials, args.seed, args.pgen_budget))
         print(rows[-1], flush=True)
     tamer = CachedPlanner(make_planner("tamer"))
     factories = [("sf", 4), ("af", 4)] if args.quick else [("sf", 4), ("sf", 5), ("sf", 6), ("af", 4), ("af", 5)]
     for kind, m in factories:
         g = write_factory(work / f"{kind}{m}", kind, m, configs=1, seed=args.seed)
         problem = load_problem(g.domain, g.problem)
-        rows.append(compare(f"{kind}{m}/p1", problem, load_model(g.models[0], problem), tamer, trials, args.seed))
+        rows.append(compare(f"{kind}{m}/p1", problem, load_model(g.models[0], problem), tamer, trials, args.seed,
+                            args.pgen_budget))
         print(rows[-1], flush=True)
 
     print(f"\n## Successes (seed {args.seed}, {trials} trials per problem and dispatcher)\n")
