@@ -80,6 +80,8 @@ __all__ = ["OlisipoPlusExecutor", "PlanChoice", "goal_problem", "goal_orders", "
 DEFAULT_MAX_ORDERS = 6
 #: Time between two stages of a staged plan (the separation tamer itself uses).
 STAGE_SEPARATION = 0.01
+#: Decimal digits of the times of a staged plan.
+TIME_DIGITS = 6
 #: Monte Carlo runs per candidate plan.
 DEFAULT_ROLLOUTS = 512
 #: Happenings a run may use at most (the remaining budget, when smaller): runs that have not
@@ -170,12 +172,14 @@ def staged_plan(problem: GroundProblem, planner, state: frozenset[str],
         part = planner.plan(sub, s)
         if part is None:
             return None
+        # Times are rounded to the planners' printed precision, so that a stage's times keep the
+        # relations the planner gave them (a sum of floats such as 3.03 + 1.0 can land a hair off).
         for st in part.steps:
-            steps.append(PlanStep(st.time + offset, st.action, st.duration))
+            steps.append(PlanStep(round(st.time + offset, TIME_DIGITS), st.action, st.duration))
         if part.steps:
             run = problem.run(part.order(problem), state=s, require_goal=False)
             s = run.state
-            offset += part.makespan(problem) + STAGE_SEPARATION
+            offset = round(offset + part.makespan(problem) + STAGE_SEPARATION, TIME_DIGITS)
     plan = TimedPlan(tuple(steps), f"{planner.name} (goals in order: {' '.join(map(str, order))})")
     try:
         return validate_plan(plan, problem, frozenset(state))
