@@ -81,16 +81,33 @@ MEAN_COLUMNS = (("mean_replans_success", "mean replans over successes"),
 
 #: The line under every Markdown table that says how to read it.
 TABLE_NOTE = ("Success: k/n = observed rate [95% Wilson interval, z = 1.9599]. Improvement: the"
-              " paper's interval [lo_O - hi_E, hi_O - lo_E]. Replans and happenings: means over the"
+              " paper's interval [lo_O - hi_E, hi_O - lo_E]. Ceiling: the optimal policy's success"
+              " probability when it gives up in dead ends (docs/MODEL.md section 7), and each"
+              " dispatcher's observed rate over it. Replans and happenings: means over the"
               " successful trials only, or over the failed trials only, as the column says.")
+
+
+#: Dispatchers compared against the baselines in the improvement columns (Table 1's "ours").
+OURS = ("olisipo", "olisipo-plus")
+#: Column order: baselines first, then the paper's Olisipo, then the refinements and the ceiling's policy.
+_RANK = {"olisipo": 1, "olisipo-plus": 2, "optimal": 3}
 
 
 def _dispatchers(summaries: Sequence[ProblemSummary]) -> list[str]:
     out: list[str] = []
     for s in summaries:
         out.extend(d for d in s.dispatchers if d not in out)
-    # Baselines first, Olisipo last, as in Table 1.
-    return sorted(out, key=lambda d: (d == "olisipo", out.index(d)))
+    return sorted(out, key=lambda d: (_RANK.get(d, 0), out.index(d)))
+
+
+def _pairs(ds: Sequence[str]) -> list[tuple[str, str]]:
+    """The (ours, baseline) pairs of the improvement columns."""
+    base = [d for d in ds if d not in _RANK]
+    return [(o, b) for o in ds if o in OURS for b in base]
+
+
+def _has_ceiling(summaries: Sequence[ProblemSummary]) -> bool:
+    return any(getattr(s, "ceiling", None) is not None for s in summaries)
 
 
 def table_rows(summaries: Sequence[ProblemSummary]) -> list[dict[str, Any]]:
@@ -106,14 +123,21 @@ def table_rows(summaries: Sequence[ProblemSummary]) -> list[dict[str, Any]]:
             lo, hi = x.wilson
             row.update({f"{d}_trials": x.trials, f"{d}_successes": x.successes,
                         f"{d}_rate": x.rate, f"{d}_wilson_low": lo, f"{d}_wilson_high": hi})
-        for b in ds:
-            if b != "olisipo" and "olisipo" in s.dispatchers and b in s.dispatchers:
-                lo, hi = improvement_interval(s.dispatchers["olisipo"].wilson, s.dispatchers[b].wilson)
-                row[f"improvement_vs_{b}_low"], row[f"improvement_vs_{b}_high"] = lo, hi
+        for o, b in _pairs(ds):
+            if o in s.dispatchers and b in s.dispatchers:
+                lo, hi = improvement_interval(s.dispatchers[o].wilson, s.dispatchers[b].wilson)
+                prefix = "improvement" if o == "olisipo" else f"improvement_{o}"
+                row[f"{prefix}_vs_{b}_low"], row[f"{prefix}_vs_{b}_high"] = lo, hi
         for metric in ("mean_replans_success", "mean_happenings_success", "mean_happenings_failure"):
             for d in ds:
                 if d in s.dispatchers:
                     row[f"{d}_{metric}"] = getattr(s.dispatchers[d], metric)
+        c = getattr(s, "ceiling", None)
+        if c is not None:
+            row["ceiling_p_optimal_give_up"] = c.p_optimal_give_up
+            for d in ds:
+                if d in s.dispatchers:
+                    row[f"{d}_ratio_to_ceiling"] = s.ratio(d)
         rows.append(row)
     return rows
 
@@ -154,11 +178,12 @@ def table_markdown(summaries: Sequence[ProblemSummary], title: str | None = None
       6.000 | 6.000 | 6.000 | 6.000 |
     """
     ds = _dispatchers(summaries)
-    base = [d for d in ds if d != "olisipo"]
-    has_o = "olisipo" in ds
+    pairs = _pairs(ds)
+    ceiling = _has_ceiling(summaries)
     head = ["problem"] + [f"{d} success k/n = rate [Wilson]" for d in ds]
-    if has_o:
-        head += [f"improvement vs {b}" for b in base]
+    head += [f"improvement {o} vs {b}" for o, b in pairs]
+    if ceiling:
+        head += ["ceiling p_optimal_give_up"] + [f"{d} / ceiling" for d in ds]
     for _, label in MEAN_COLUMNS:
         head += [f"{label} {d}" for d in ds]
     lines = []
@@ -167,13 +192,20 @@ def table_markdown(summaries: Sequence[ProblemSummary], title: str | None = None
     lines += ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
     for s in summaries:
         cells = [s.name] + [_summary_cell(s.dispatchers[d]) if d in s.dispatchers else "-" for d in ds]
-        if has_o:
-            for b in base:
-                if "olisipo" in s.dispatchers and b in s.dispatchers:
-                    lo, hi = improvement_interval(s.dispatchers["olisipo"].wilson, s.dispatchers[b].wilson)
-                    cells.append(f"[{lo:.4f}, {hi:.4f}]")
-                else:
-                    cells.append("-")
+        for o, b in pairs:
+            if o in s.dispatchers and b in s.dispatchers:
+                lo, hi = improvement_interval(s.dispatchers[o].wilson, s.dispatchers[b].wilson)
+                cells.append(f"[{lo:.4f}, {hi:.4f}]")
+            else:
+                cells.append("-")
+        if ceiling:
+            c = getattr(s, "ceiling", None)
+            if c is None or c.p_optimal_give_up is None:
+                cells.append("-" if c is None else f"- ({c.error})")
+                cells += ["-"] * len(ds)
+            else:
+                cells.append(f"{c.p_optimal_give_up:.4f}")
+                cells += [_fmt(s.ratio(d)) if d in s.dispatchers else "-" for d in ds]
         for metric, _ in MEAN_COLUMNS:
             cells += [_fmt(getattr(s.dispatchers[d], metric)) if d in s.dispatchers else "-" for d in ds]
         lines.append("| " + " | ".join(cells) + " |")

@@ -34,13 +34,35 @@ def test_table_has_the_shape_of_table1():
     md = table_markdown(fake(), note=False)
     head, rule, row = md.splitlines()
     # Esterel before Olisipo, as in the paper, whatever order the run used.
-    assert head.index("esterel success") < head.index("olisipo success") < head.index("improvement vs esterel")
+    assert head.index("esterel success") < head.index("olisipo success") < head.index("improvement olisipo vs esterel")
     assert row.startswith("| sf3/p1 | 10/40 = 0.2500 [")
     cells = [c.strip() for c in row.strip("|").split("|")]
     assert len(cells) == len(head.strip("|").split("|"))
     (r,) = table_rows(fake())
     assert r["esterel_successes"] == 10 and r["olisipo_successes"] == 20
     assert r["improvement_vs_esterel_low"] < r["improvement_vs_esterel_high"]
+
+
+def test_table_with_plus_and_the_ceiling():
+    from olisipo_pgm.experiment import Ceiling, ProblemSummary
+
+    outs = [TrialOutcome("af3/p1", d, k, k % r == 0, 0, 9)
+            for d, r in (("esterel", 4), ("olisipo", 3), ("olisipo-plus", 2)) for k in range(40)]
+    (s,) = summarise(outs)
+    s = ProblemSummary(s.name, s.dispatchers, Ceiling(0.5, 200, 1000, 1.0))
+    head, rule, row = table_markdown([s], note=False).splitlines()
+    cols = [c.strip() for c in head.strip("|").split("|")]
+    cells = dict(zip(cols, (c.strip() for c in row.strip("|").split("|"))))
+    assert cols.index("esterel success k/n = rate [Wilson]") < cols.index("olisipo success k/n = rate [Wilson]")
+    assert "improvement olisipo-plus vs esterel" in cols and "improvement olisipo vs esterel" in cols
+    assert cells["ceiling p_optimal_give_up"] == "0.5000"
+    assert cells["olisipo-plus / ceiling"] == "1.000" and cells["esterel / ceiling"] == "0.500"
+    (r,) = table_rows([s])
+    assert r["ceiling_p_optimal_give_up"] == 0.5 and r["olisipo-plus_ratio_to_ceiling"] == 1.0
+    assert r["improvement_olisipo-plus_vs_esterel_low"] < r["improvement_olisipo-plus_vs_esterel_high"]
+    # a configuration above the ceiling's size limit says why
+    s2 = ProblemSummary("big", s.dispatchers, Ceiling(None, 200, None, 0.0, "too large"))
+    assert "- (too large)" in table_markdown([s2], note=False)
 
 
 def test_csv_round_trip(tmp_path):

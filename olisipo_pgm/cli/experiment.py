@@ -15,6 +15,7 @@ Examples::
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import os
 import sys
 from pathlib import Path
@@ -37,8 +38,26 @@ def add_run_args(p: argparse.ArgumentParser, trials: int, out: str, workers_help
     p.add_argument("--out", default=out, metavar="DIR", help=f"results directory (default {out})")
     p.add_argument("--max-replans", type=int, default=10, metavar="N", help="replan budget per trial (default 10)")
     p.add_argument("--max-happenings", type=int, default=200, metavar="N", help="happening budget per trial (default 200)")
+    p.add_argument("--pgen-budget", type=_seconds, default=None, metavar="SECONDS",
+                   help="seconds per PGen call for the dispatchers that search (olisipo, olisipo-plus);"
+                        " default none (each search is proven optimal; with a budget the results depend"
+                        " on the machine's speed)")
+    p.add_argument("--ceiling", action="store_true",
+                   help="also compute each configuration's ceiling, the optimal policy's success"
+                        " probability (as olisipo optimum; about 1 s for SF3, minutes for AF3), and print"
+                        " every dispatcher's ratio to it")
     p.add_argument("--no-plots", action="store_true", help="do not draw Figures 4-6")
     add_json_arg(p)
+
+
+def _seconds(text: str) -> float:
+    try:
+        x = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a number of seconds, found {text!r}") from None
+    if not (x > 0 and x < float("inf")):
+        raise argparse.ArgumentTypeError(f"expected a positive, finite number of seconds, found {text!r}")
+    return x
 
 
 def register(sub) -> None:
@@ -52,7 +71,7 @@ def register(sub) -> None:
                    help="the probability model of --domain/--problem, required with them: a probability"
                         " file, a bundled configuration such as sf3/p1, or 'deterministic' (bundled names"
                         " supply their own)")
-    add_plan_args(p, timeout=False)
+    add_plan_args(p)
     add_run_args(p, 100, "olisipo-results", "parallel worker processes (default: every core)")
     p.add_argument("--backend", choices=["loky", "dask"], default="loky",
                    help="joblib backend: local processes (loky, default) or a Dask cluster")
@@ -88,6 +107,9 @@ def configs_from_args(args: argparse.Namespace) -> list:
             raise InputError("no such file: expected a probability file", model)
         out.append(file_config(args.domain, args.problem, model, planner=planner, plan_file=args.plan,
                                planner_cmd=args.planner_cmd))
+    timeout = getattr(args, "planner_timeout", None)
+    if timeout is not None:
+        out = [dataclasses.replace(c, planner_timeout=timeout) for c in out]
     elif args.model:
         raise InputError("--model goes with --domain and --problem; a bundled name such as sf3/p1 has its own")
     if not out:
@@ -113,6 +135,8 @@ def execute(args: argparse.Namespace, configs, resume: bool, overwrite: bool, ba
     if args.trials < 1:
         raise InputError(f"--trials: expected a positive number, found {args.trials}")
     dispatchers = parse_dispatchers(args.dispatchers)
+    budget = getattr(args, "pgen_budget", None)
+    options = {} if budget is None else {"budget": budget}
     workers = args.workers if args.workers is not None else (os.cpu_count() or 1)
     if workers < 1:
         raise InputError(f"--workers: expected a positive number, found {workers}")
@@ -131,7 +155,9 @@ def execute(args: argparse.Namespace, configs, resume: bool, overwrite: bool, ba
         result = run_experiment(configs, dispatchers, trials=args.trials, seed=args.seed, workers=workers,
                                 backend=backend, scheduler=scheduler, out=out, resume=resume,
                                 overwrite=overwrite, max_replans=args.max_replans,
-                                max_happenings=args.max_happenings, progress=progress)
+                                max_happenings=args.max_happenings, progress=progress,
+                                ceiling=getattr(args, "ceiling", False),
+                                dispatcher_options=options)
     except KeyboardInterrupt:
         if bar is not None:
             bar.close()
@@ -146,7 +172,7 @@ def execute(args: argparse.Namespace, configs, resume: bool, overwrite: bool, ba
             bar.close()
     extra = {"settings": {"trials": args.trials, "seed": args.seed, "dispatchers": dispatchers,
                           "max_replans": args.max_replans, "max_happenings": args.max_happenings,
-                          "workers": workers, "backend": backend,
+                          "pgen_budget": budget, "workers": workers, "backend": backend,
                           "problems": [c.name for c in configs]},
              "run": {"trials_run": result.ran, "seconds": round(result.seconds, 3),
                      "timing": result.timing.to_json(),
