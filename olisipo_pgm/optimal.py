@@ -1,0 +1,1004 @@
+"""The ceiling: exact finite-horizon value iteration of the world of MODEL.md section 4 (section 7).
+
+The optimal closed-loop policy observes, after every happening, the true
+facts, the executing actions and which of them carry a recorded over-all
+violation, and may dispatch any happening the world allows, whether or not
+its conditions hold.  Its success probability within ``max_happenings``
+happenings bounds every executor of the project (MODEL.md section 7).  This
+module computes it exactly for problems small enough to enumerate, keeps the
+policy, and offers it as the ``optimal`` dispatcher.
+
+It shares no code with :mod:`olisipo_pgm.world` or
+:mod:`olisipo_pgm.evaluator` (only :class:`~olisipo_pgm.pddl.GroundProblem`
+and :class:`~olisipo_pgm.model.ProbabilityModel`), so that it checks them.
+
+The state and the recursion
+---------------------------
+A state is ``(x, c)``: ``x`` the vector of true facts, ``c = (E, V)`` the
+*configuration*, ``E`` the executing actions and ``V ⊆ E`` those with a
+recorded over-all violation.  ``V_k(x, c)`` is the best success probability
+with ``k`` happenings left:
+
+* ``V_k = 1`` when every goal literal holds in ``x`` and ``E`` is empty
+  (success is absorbing: the run stops, MODEL.md section 5);
+* in the give-up variant ``V_k = 0`` in a dead end (below);
+* ``V_0 = 0`` otherwise, and ``V_k = max_h Q_k(h, x, c)`` over the
+  happenings available in ``c``: the start of every durative action not in
+  ``E``, the end of every action in ``E``, every instantaneous action.
+
+``Q_k(h, x, c) = p_h(x) · S_h W(c⁺) (x) + (1 - p_h(x)) · F W(c⁻) (x)``, with
+``p_h`` the success probability of section 4 step 1, ``c⁺``/``c⁻`` the
+configuration after success / failure *before* the over-all check (section 4
+step 3), ``W(c')(x') = V_{k-1}(x', E', V' ∪ {b ∈ E' : an over-all literal of
+b fails in x'})`` (step 4), ``F`` the spontaneous change of every fact and
+``S_h`` the effect draws of ``h`` on its effect facts with the spontaneous
+change of every other fact (step 2).  Both are products of per-fact 2x2
+operators: the expectation over next fact vectors is a sequence of mode
+products on ``W`` reshaped to ``(2,)*n``, never an enumeration of successors.
+
+How it is computed (the hot loop, isolated in :class:`_Tables` and
+:func:`_iterate`)
+------------------------------------------------------------------------------
+* Values are float64 arrays ``(configuration, variant, 2**n)``; fact ``i`` of
+  ``problem.facts`` is bit ``n-1-i`` of the index, axis ``i`` of ``(2,)*n``.
+* ``W`` for every pre-check configuration is one gather from ``V_{k-1}``
+  through a precomputed index (the over-all check is a deterministic function
+  of the next facts).
+* ``F W`` (shared by every happening with the same next configuration) is
+  computed once per step, as Kronecker blocks of the per-fact transition
+  matrices applied by matrix products.
+* ``S_h W = E_h K_e⁻¹ F W``: the effect draw ``E_f`` of a fact is rank one,
+  so ``E_f K_f⁻¹`` is one row ``r = [1-p-d, p-a] / (1-a-d)`` applied on the
+  effect's axis of ``F W``.  Where ``|1-a-d| < 0.5`` (a fact nearly
+  forgetting its value every layer) the inverse is not used: ``S_h W`` is
+  then computed directly from ``W``.  ``tests/test_optimal.py`` checks both
+  paths, and the whole recursion, against a slow reference that enumerates
+  successor states one by one.
+
+Decisions where MODEL.md section 7 is silent
+--------------------------------------------
+* The horizon counts every happening dispatched, failed ones included
+  (MODEL.md section 5), and success is checked before each decision and after
+  the last happening.
+* Configurations: only those reachable from nothing executing are built, at
+  the configuration level (a start may succeed when ``success(a) > 0`` and its
+  at-start literals are consistent; it may fail when ``success(a) < 1`` or it
+  has a condition; any executing action with an over-all literal may become
+  violated).  Every fact vector is kept for each configuration; ``states``
+  counts the pairs ``(x, c)`` consistent with the over-all check (every
+  executing, non-violated action's over-all literals hold in ``x``), the only
+  ones a run can be in.
+* Dead ends (give-up variant): ``(x, E)`` is a dead end when, under the
+  deterministic semantics (every effect takes place, nothing changes on its
+  own, a start or instantaneous action succeeds exactly when its conditions
+  hold, whatever its ``success``; an end needs its action executing and its
+  at-end literals; over-all literals and recorded violations ignored), no
+  sequence of happenings reaches a state where the goal holds and nothing
+  executes, neither from ``(x, E)`` nor from ``(x, ∅)``.  It is computed
+  exactly by a backward fixpoint over every ``(x, E)``.  It does not depend
+  on ``V``.
+* Ties: happenings are tried in the order of ``problem.actions`` (sorted
+  canonical names; each action has exactly one happening available in a
+  configuration: its start or its end, or itself); a later one replaces the
+  best only when its value exceeds it by more than ``1e-12``.  The values
+  reported are those of this tie-broken policy (within ``1e-12`` per step of
+  the exact maximum), so the dispatcher's success rate estimates them.
+* The policy is kept for the give-up variant (the one the ``optimal``
+  dispatcher follows) when it is computed, else for the other.  Consecutive
+  equal layers are stored once.
+* Size limit: the value arrays have ``configurations × 2**n`` entries per
+  variant; above :data:`MAX_STATES` (``2**21``) the problem is refused with
+  :class:`OptimumTooLargeError`.  AF3 has 1728 configurations × 512 fact
+  vectors = 884,736, and about 20 s at horizon 200; the policy takes at most
+  ``horizon × configurations × 2**n`` bytes.
+* The initial value is the expectation of ``V_H(x, ∅)`` under the layer-0
+  belief (independent facts, ``model.belief``).
+
+Examples
+--------
+>>> from olisipo_pgm.data import bundled
+>>> from olisipo_pgm.pddl import load_problem
+>>> from olisipo_pgm.model import load_model
+>>> b = bundled("sf3/p1")
+>>> problem = load_problem(*b.pddl_paths())
+>>> r = solve_optimum(problem, load_model(b.model, problem), horizon=50)
+>>> r.configurations, r.fact_vectors
+(27, 64)
+>>> round(r.p_optimal, 4), round(r.p_optimal_give_up, 4)
+(0.0, 0.0)
+>>> str(r.policy.decide(problem.init, frozenset(), frozenset(), 50))
+'start (go_maintain_machine m1)'
+"""
+
+from __future__ import annotations
+
+import time
+from collections import OrderedDict
+from collections.abc import Iterable, Mapping, Sequence
+from dataclasses import dataclass, field
+from types import MappingProxyType
+from typing import Any
+
+import numpy as np
+
+from .dispatch import DEFAULT_MAX_HAPPENINGS, DEFAULT_MAX_REPLANS, Decision, Observation
+from .errors import InputError
+from .model import ProbabilityModel
+from .pddl import GroundProblem, Happening, HappeningKind, Literal
+
+__all__ = ["MAX_STATES", "REPORTED_HORIZONS", "OptimumTooLargeError", "HorizonValue", "OptimalPolicy",
+           "OptimumResult", "solve_optimum", "OptimalDispatcher", "cached_optimum"]
+
+#: Largest ``configurations × 2**n`` the value iteration accepts (per variant: 16 MiB of float64).
+MAX_STATES = 1 << 23
+#: Horizons at which the initial value is reported (those not above the horizon, and the horizon).
+REPORTED_HORIZONS = (20, 50, 100, 200)
+#: A later happening replaces the best one only when it is better by more than this.
+TIE_TOLERANCE = 1e-12
+# The inverse of a fact's spontaneous-change matrix is used only when its determinant 1-a-d is at
+# least this (the inverse then amplifies rounding errors by at most 1/_INVERSE_MIN).
+_INVERSE_MIN = 0.5
+# Largest number of facts per Kronecker block of the spontaneous-change operator.
+_BLOCK = 5
+# Give-up variant first, then the variant without stopping rule.
+GIVE_UP, NO_GIVE_UP = 0, 1
+
+
+class OptimumTooLargeError(InputError):
+    """The problem's state space is above the documented limit of the exact ceiling."""
+
+
+@dataclass(frozen=True, slots=True)
+class HorizonValue:
+    """The ceiling from the initial belief with a given number of happenings.
+
+    Attributes
+    ----------
+    p_optimal, p_optimal_give_up : float or None
+        None for a variant that was not computed.
+    """
+
+    p_optimal: float | None
+    p_optimal_give_up: float | None
+
+
+# ------------------------------------------------------------------------------------------------
+# Tables: statuses, happenings, masks (built once per problem and model)
+# ------------------------------------------------------------------------------------------------
+
+IDLE, RUNNING, VIOLATED = 0, 1, 2
+
+
+def _consistent(lits: Iterable[Literal]) -> bool:
+    """Whether a conjunction of literals can hold (no fact required both true and false)."""
+    pos = {lit.fact for lit in lits if lit.positive}
+    return not any(lit.fact in pos for lit in lits if not lit.positive)
+
+
+@dataclass(frozen=True, slots=True)
+class _Happening:
+    """One happening compiled: its success probability, conditions and effects."""
+
+    happening: Happening
+    action: int                              # index into the action list
+    p: float                                 # success probability when the conditions hold
+    cube: tuple[tuple[int, int], ...] | None  # conditions as (fact index, value); None: inconsistent
+    effects: tuple[tuple[int, float], ...]   # (fact index, P(f = T) after success)
+    add_mask: int                            # deterministic semantics, on fact-vector indices
+    del_mask: int
+
+
+def _cube(lits: Iterable[Literal], fi: Mapping[str, int]) -> tuple[tuple[int, int], ...] | None:
+    lits = tuple(lits)
+    if not _consistent(lits):
+        return None
+    return tuple(sorted({(fi[lit.fact], int(lit.positive)) for lit in lits}))
+
+
+class _Tables:
+    """Everything the value iteration needs (built once per problem and model).
+
+    The configuration space is the product, over the durative actions that can
+    start (``success > 0`` and consistent at-start literals), of their status:
+    idle, running, and (for an action with over-all literals) running with a
+    recorded violation.  From nothing executing every combination is
+    reachable at the configuration level, so the product is the reachable set.
+    Value arrays have shape ``statuses + (variants,) + (2,)*n``: a happening of
+    action ``a`` changes only axis ``a`` and the fact axes, so every
+    successor configuration is a slice, never a gather.
+
+    Attributes
+    ----------
+    n : int
+        Number of facts; fact ``i`` of ``problem.facts`` is axis ``i`` of ``(2,)*n``
+        and bit ``n-1-i`` of a fact-vector index.
+    axes : list of int
+        The action index of each status axis.
+    shape_s : tuple of int
+        The number of statuses of each axis (2 or 3).
+    """
+
+    def __init__(self, problem: GroundProblem, model: ProbabilityModel, limit: int = MAX_STATES):
+        self.problem = problem
+        self.model = model
+        facts = problem.facts
+        n = self.n = len(facts)
+        # Fact axes: the facts most often cut by a happening's cube or effects go outermost, so
+        # that the views the sweep works on keep long contiguous runs.
+        use = {f: 0 for f in facts}
+        for a in problem.actions.values():
+            for lits in (a.start_conditions, a.end_conditions, a.start_effects, a.end_effects):
+                for lit in lits:
+                    use[lit.fact] += 1
+        self.order = sorted(facts, key=lambda f: (-use[f], problem.fact_index[f]))
+        fi = self.fact_axis = {f: k for k, f in enumerate(self.order)}
+        if n > 40 or (1 << n) > limit:
+            raise OptimumTooLargeError(
+                f"problem {problem.name}: {n} facts give 2**{n} fact vectors, above the exact ceiling's"
+                f" limit of {limit:,} states (configurations × fact vectors)")
+        X = self.X = 1 << n
+        self.actions = acts = list(problem.actions.values())
+        self.action_index = {a.name: i for i, a in enumerate(acts)}
+        self.appear = np.array([model.appear(f) for f in self.order], dtype=float)
+        self.disappear = np.array([model.disappear(f) for f in self.order], dtype=float)
+        self.belief = np.array([model.belief(f) for f in self.order], dtype=float)
+
+        def compile_h(h: Happening, i: int) -> _Happening:
+            a = acts[i]
+            p = 1.0 if h.kind is HappeningKind.END else model.success(a.name)
+            lits = problem.effects(h)
+            adds = {lit.fact for lit in lits if lit.positive}
+            effs: dict[int, float] = {}
+            add = dele = 0
+            for lit in lits:
+                if not lit.positive and lit.fact in adds:
+                    continue                      # the add wins (MODEL.md section 3)
+                j = fi[lit.fact]
+                e = model.effect(a.name, lit.fact)
+                effs[j] = e if lit.positive else 1.0 - e
+                if lit.positive:
+                    add |= 1 << (n - 1 - j)
+                else:
+                    dele |= 1 << (n - 1 - j)
+            return _Happening(h, i, p, _cube(problem.conditions(h), fi), tuple(sorted(effs.items())), add, dele)
+
+        self.start_h = [compile_h(a.start, i) for i, a in enumerate(acts)]
+        self.end_h = [compile_h(a.end, i) if a.durative else None for i, a in enumerate(acts)]
+        self.axes: list[int] = []
+        shape: list[int] = []
+        self.axis_of: dict[int, int] = {}
+        for i, a in enumerate(acts):
+            if a.durative and model.success(a.name) > 0 and self.start_h[i].cube is not None:
+                self.axis_of[i] = len(self.axes)
+                self.axes.append(i)
+                shape.append(3 if a.overall_conditions else 2)
+        self.m = len(self.axes)
+        self.shape_s = tuple(shape)
+        self.C = int(np.prod(shape, dtype=np.int64)) if shape else 1
+        if self.C * X > limit:
+            raise OptimumTooLargeError(
+                f"problem {problem.name}: {self.C:,} configurations × {X:,} fact vectors ="
+                f" {self.C * X:,} states, above the exact ceiling's limit of {limit:,}")
+        # The over-all literals of each violable axis, as a cube (None: they can never hold).
+        self.inv = {j: _cube(acts[i].overall_conditions, fi) for j, i in enumerate(self.axes)
+                    if shape[j] == 3}
+        xs = np.arange(X, dtype=np.int64)
+        self.bits = ((xs[:, None] >> (n - 1 - np.arange(n))[None, :]) & 1).astype(bool)   # (X, n)
+        self.goal = self.holds(_cube(problem.goal, fi))
+        self.p0 = np.prod(np.where(self.bits, self.belief[None, :], 1.0 - self.belief[None, :]), axis=1)
+        self.K = [np.array([[1 - a_, a_], [d_, 1 - d_]]) for a_, d_ in zip(self.appear, self.disappear)]
+        # Kronecker blocks of the spontaneous change: the last _BLOCK facts as one matrix product on
+        # contiguous rows, the others in blocks of 4 (a batched product over long inner runs).
+        self.blocks: list[tuple[int, int, np.ndarray]] = []   # (first fact, number of facts, matrix)
+        tail = max(0, n - _BLOCK)
+        bounds = [(s_, min(4, tail - s_)) for s_ in range(0, tail, 4)] + ([(tail, n - tail)] if n else [])
+        for start, size in bounds:
+            if all(self.appear[j] == 0 and self.disappear[j] == 0 for j in range(start, start + size)):
+                continue
+            M = np.ones((1, 1))
+            for j in range(start, start + size):
+                M = np.kron(M, self.K[j])
+            self.blocks.append((start, size, M))
+        self._waiting()
+        self._dead_ends()
+
+    # -- masks ------------------------------------------------------------------------------------
+
+    def holds(self, cube: tuple[tuple[int, int], ...] | None) -> np.ndarray:
+        """Boolean mask over fact-vector indices: the literals of ``cube`` hold."""
+        if cube is None:
+            return np.zeros(self.X, dtype=bool)
+        ok = np.ones(self.X, dtype=bool)
+        for f, v in cube:
+            ok &= self.bits[:, f] == bool(v)
+        return ok
+
+    def fact_nd(self, mask: np.ndarray) -> np.ndarray:
+        return mask.reshape((2,) * self.n)
+
+    def _status_axis(self, j: int, values: np.ndarray) -> np.ndarray:
+        """Reshape per-status values of axis ``j`` to broadcast over the status axes."""
+        shape = [1] * self.m
+        shape[j] = self.shape_s[j]
+        return values.reshape(shape)
+
+    def _waiting(self) -> None:
+        """Where some happening is sure to fail without changing the configuration, and the first such.
+
+        A start of an idle action (or an instantaneous action) whose conditions do not
+        hold, or that can never succeed, fails and leaves the configuration as it was:
+        its value is the "wait" value ``F W`` of the configuration itself.
+        """
+        X, m = self.X, self.m
+        first = np.full(self.shape_s + (X,), 255, dtype=np.uint8)
+        for i, a in enumerate(self.actions):
+            h = self.start_h[i]
+            fails = ~self.holds(h.cube) if h.p > 0 else np.ones(X, dtype=bool)
+            if i in self.axis_of:
+                j = self.axis_of[i]
+                idle = self._status_axis(j, np.arange(self.shape_s[j]) == IDLE)
+                where = idle[..., None] & fails.reshape((1,) * m + (X,))
+            else:
+                where = np.broadcast_to(fails.reshape((1,) * m + (X,)), first.shape)
+            np.copyto(first, np.uint8(i), where=where & (first == 255))
+        self.wait_first = first                      # 255 where no happening is sure to fail
+        self.waitable = first != 255
+
+    def consistent_count(self) -> int:
+        """States consistent with the over-all check (running, non-violated actions' over-all literals hold)."""
+        counts = np.ones(self.X, dtype=np.int64)
+        for j, size in enumerate(self.shape_s):
+            if size == 3:
+                counts *= 2 + self.holds(self.inv[j]).astype(np.int64)
+            else:
+                counts *= size
+        return int(counts.sum())
+
+    # -- deterministic semantics ------------------------------------------------------------------
+
+    def _dead_ends(self) -> None:
+        """Backward fixpoint on the deterministic graph over ``(E, x)`` (module docstring).
+
+        The executing sets range over every durative action with consistent at-start
+        literals (deterministically a start succeeds whenever its conditions hold).
+        """
+        acts, X, n = self.actions, self.X, self.n
+        det = [i for i, a in enumerate(acts) if a.durative and self.start_h[i].cube is not None]
+        md = len(det)
+        if (1 << md) * X > 4 * MAX_STATES:
+            raise OptimumTooLargeError(
+                f"problem {self.problem.name}: 2**{md} executing sets × {X:,} fact vectors for the"
+                f" dead-end check, above the exact ceiling's limit")
+        xs = np.arange(X, dtype=np.int64)
+        R = np.zeros((2,) * md + (X,), dtype=bool)
+        R[(0,) * md] = self.goal
+        moves = []      # (index of the source slice, index of the target slice, condition, successor)
+        for i, a in enumerate(acts):
+            hs = []
+            if not a.durative:
+                hs.append((self.start_h[i], (Ellipsis,), (Ellipsis,)))
+            elif i in det:
+                k = det.index(i)
+                src = (slice(None),) * k + (0,)
+                dst = (slice(None),) * k + (1,)
+                hs.append((self.start_h[i], src, dst))
+                hs.append((self.end_h[i], dst, src))
+            for h, src, dst in hs:
+                cond = self.holds(h.cube)
+                if cond.any():
+                    moves.append((src, dst, cond, (xs & ~h.del_mask) | h.add_mask))
+        changed = True
+        while changed:
+            changed = False
+            for src, dst, cond, succ in moves:
+                old = R[src]
+                new = old | (R[dst][..., succ] & cond)
+                if not np.array_equal(new, old):
+                    R[src] = new
+                    changed = True
+        dead = ~(R | R[(0,) * md])
+        # Map the status axes onto the executing bits: idle -> 0, running / violated -> 1.
+        index = []
+        for k, i in enumerate(det):
+            if i in self.axis_of:
+                j = self.axis_of[i]
+                index.append(self._status_axis(j, np.minimum(np.arange(self.shape_s[j]), 1)))
+            else:
+                index.append(np.zeros([1] * self.m, dtype=np.int64))
+        self.det_actions = det
+        self.dead_det = dead
+        full = dead[tuple(index)] if md else dead
+        self.dead = np.broadcast_to(full, self.shape_s + (X,)).reshape(self.shape_s + (2,) * n)
+
+    # -- conversions ------------------------------------------------------------------------------
+
+    def index_of_state(self, state: Iterable[str]) -> int:
+        fi, n = self.fact_axis, self.n
+        out = 0
+        for f in state:
+            try:
+                out |= 1 << (n - 1 - fi[f])
+            except KeyError:
+                raise ValueError(f"unknown fact {f} of problem {self.problem.name}") from None
+        return out
+
+    def actions_of(self, names: Iterable[str]) -> set[int]:
+        out = set()
+        for a in names:
+            try:
+                out.add(self.action_index[a])
+            except KeyError:
+                raise ValueError(f"unknown action {a} of problem {self.problem.name}") from None
+        return out
+
+    def statuses(self, executing: Iterable[str], violated: Iterable[str]) -> tuple[int, ...]:
+        """The status index of a configuration; ``ValueError`` if it cannot be reached."""
+        ex, vi = self.actions_of(executing), self.actions_of(violated)
+        out = []
+        for j, i in enumerate(self.axes):
+            if i in ex:
+                out.append(VIOLATED if (i in vi and self.shape_s[j] == 3) else RUNNING)
+            else:
+                out.append(IDLE)
+        if ex - set(self.axes):
+            raise ValueError(f"executing {sorted(self.actions[i].name for i in ex - set(self.axes))}: cannot"
+                             f" be started in problem {self.problem.name}")
+        return tuple(out)
+
+
+# ------------------------------------------------------------------------------------------------
+# The hot loop
+# ------------------------------------------------------------------------------------------------
+
+
+def _spontaneous(t: _Tables, W: np.ndarray) -> np.ndarray:
+    """Apply the spontaneous change of every fact to ``W`` of shape ``(rows, 2**n)`` (a new array)."""
+    n = t.n
+    out = W
+    for start, size, M in t.blocks:
+        B = 1 << size
+        Rr = 1 << (n - start - size)
+        if Rr == 1:
+            out = (out.reshape(-1, B) @ M.T).reshape(W.shape)
+        else:
+            out = np.matmul(M, out.reshape(-1, B, Rr)).reshape(W.shape)
+    return out if out is not W else W.copy()
+
+
+class _Sweep:
+    """One backup ``V_{k-1} -> V_k`` over every state, as views of the value arrays.
+
+    Indices are tuples over ``statuses + (variant,) + facts``; cubes are written
+    as slices of length one so that every view keeps every axis and
+    broadcasting lines the views up.
+    """
+
+    def __init__(self, t: _Tables, nv: int, keep: int | None):
+        self.t, self.nv, self.keep = t, nv, keep
+        self.m, self.n = t.m, t.n
+
+    def at(self, status: Mapping[int, int], cube: Iterable[tuple[int, int]] = ()) -> tuple:
+        idx: list[Any] = [slice(None)] * (self.m + 1 + self.n)
+        for j, s in status.items():
+            idx[j] = slice(s, s + 1)
+        for f, v in cube:
+            idx[self.m + 1 + f] = slice(v, v + 1)
+        return tuple(idx)
+
+    def policy_at(self, index: tuple) -> tuple:
+        return index[:self.m] + index[self.m + 1:]
+
+    def accumulate(self, B: np.ndarray, arg: np.ndarray | None, index: tuple, q: np.ndarray, i: int) -> None:
+        """``B[index] = max(B[index], q)``; the kept variant's arg moves only on a gain above the tolerance."""
+        m = self.m
+        Bv = B[index]
+        for k in range(self.nv):
+            sel = (slice(None),) * m + (slice(k, k + 1),)
+            b = Bv[sel]
+            qq = np.broadcast_to(q[sel], b.shape)
+            if k == self.keep and arg is not None:
+                better = qq > b + TIE_TOLERANCE
+                np.copyto(b, qq, where=better)
+                np.copyto(arg[self.policy_at(index)], np.uint8(i), where=better.reshape(arg[self.policy_at(index)].shape))
+            else:
+                np.maximum(b, qq, out=b)
+
+
+def _effects(t: _Tables, h: _Happening, G: np.ndarray, m: int) -> np.ndarray:
+    """Apply the effect draws of ``h`` to ``G`` (a view of ``F W`` after ``K_f⁻¹``, see the module docstring).
+
+    Returns an array with a length-one axis on every effect fact (the result no
+    longer depends on it).
+    """
+    out = G
+    for f, p in h.effects:
+        a, d = t.appear[f], t.disappear[f]
+        det = 1.0 - a - d
+        ax = m + 1 + f
+        lo = [slice(None)] * out.ndim
+        hi = [slice(None)] * out.ndim
+        lo[ax], hi[ax] = slice(0, 1), slice(1, 2)
+        out = ((1.0 - p - d) / det) * out[tuple(lo)] + ((p - a) / det) * out[tuple(hi)]
+    return out
+
+
+def _effects_direct(t: _Tables, h: _Happening, W: np.ndarray, m: int) -> np.ndarray:
+    """``S_h W`` without the inverse: spontaneous change on every other fact, then the effect draws."""
+    eff = dict(h.effects)
+    out = np.array(W, copy=True)
+    for f in range(t.n):
+        ax = m + 1 + f
+        lo = [slice(None)] * out.ndim
+        hi = [slice(None)] * out.ndim
+        lo[ax], hi[ax] = slice(0, 1), slice(1, 2)
+        a0, a1 = out[tuple(lo)], out[tuple(hi)]
+        if f in eff:
+            out = (1.0 - eff[f]) * a0 + eff[f] * a1
+        elif t.appear[f] or t.disappear[f]:
+            K = t.K[f]
+            out = np.concatenate([K[0, 0] * a0 + K[0, 1] * a1, K[1, 0] * a0 + K[1, 1] * a1], axis=ax)
+    return out
+
+
+def _success_value(t: _Tables, sw: _Sweep, h: _Happening, FW: np.ndarray, W: np.ndarray, status: dict,
+                   cube: tuple) -> np.ndarray:
+    """``S_h W`` on the successor slice ``status``, restricted to the non-effect facts of ``cube``."""
+    eff = {f for f, _ in h.effects}
+    free_cube = tuple((f, v) for f, v in cube if f not in eff)
+    if all(abs(1 - t.appear[f] - t.disappear[f]) >= _INVERSE_MIN for f in eff):
+        return _effects(t, h, FW[sw.at(status, free_cube)], sw.m)
+    full = _effects_direct(t, h, W[sw.at(status)], sw.m)
+    idx = list(sw.at({}, free_cube))
+    for f in eff:
+        idx[sw.m + 1 + f] = slice(None)
+    return full[tuple(idx)]
+
+
+def _backup(t: _Tables, sw: _Sweep, V: np.ndarray, B: np.ndarray, arg: np.ndarray | None) -> None:
+    """Write ``V_k`` into ``B`` (and the kept variant's best happening into ``arg``) from ``V = V_{k-1}``."""
+    m, X, nv = t.m, t.X, sw.nv
+    # Step 4 of the world: a running action whose over-all literals fail becomes violated.
+    W = V.copy()
+    for j, cube in t.inv.items():
+        fails = t.fact_nd(~t.holds(cube))
+        np.copyto(W[sw.at({j: RUNNING})], W[sw.at({j: VIOLATED})], where=fails)
+    FW = _spontaneous(t, W.reshape(-1, X)).reshape(W.shape)
+    # Waiting (a happening sure to fail): the configuration's own F W.
+    wait = t.waitable.reshape(t.shape_s + (1,) + (2,) * t.n)
+    B[...] = -1.0
+    np.copyto(B, FW, where=wait)
+    if arg is not None:
+        arg[...] = t.wait_first.reshape(arg.shape)
+    for i, a in enumerate(t.actions):
+        j = t.axis_of.get(i)
+        if not a.durative or j is not None:
+            h = t.start_h[i]
+            src = {} if j is None else {j: IDLE}
+            dst = {} if j is None else {j: RUNNING}
+            if h.p > 0 and h.cube is not None:
+                # On the conditions' cube: success with h.p; off it the start fails (waiting).
+                cube = h.cube
+                Gs = _success_value(t, sw, h, FW, W, dst, cube)
+                if h.p < 1:
+                    Gs = h.p * Gs + (1.0 - h.p) * FW[sw.at(src, cube)]
+                sw.accumulate(B, arg, sw.at(src, cube), Gs, i)
+        if j is not None:
+            h = t.end_h[i]
+            src, dst = {j: RUNNING}, {j: IDLE}
+            inv = t.inv.get(j)
+            # The end of a violated action fails: every fact changes spontaneously, the action leaves.
+            if t.shape_s[j] == 3:
+                sw.accumulate(B, arg, sw.at({j: VIOLATED}), FW[sw.at(dst)], i)
+            if h.cube is not None:
+                Gs = _success_value(t, sw, h, FW, W, dst, h.cube)
+                sw.accumulate(B, arg, sw.at(src, h.cube), Gs, i)
+            # Off the at-end cube the end fails; skip the parts no run can be in (over-all literal false).
+            cond = h.cube or ()
+            for k in range(len(cond) if h.cube is not None else 1):
+                off = cond[:k] + ((cond[k][0], 1 - cond[k][1]),) if h.cube is not None else ()
+                if inv is not None and any((f, 1 - v) in inv for f, v in off):
+                    continue
+                sw.accumulate(B, arg, sw.at(src, off), FW[sw.at(dst, off)], i)
+
+
+def _iterate(t: _Tables, horizon: int, variants: Sequence[int], keep_policy: int | None,
+             report: Sequence[int]) -> tuple[dict[int, list[float]], "_PolicyLayers | None"]:
+    """Run the value iteration; return the initial values at ``report`` and the kept policy."""
+    m, n, nv = t.m, t.n, len(variants)
+    shape = t.shape_s + (nv,) + (2,) * n
+    V = np.zeros(shape)
+    zero = (0,) * m
+    goal = t.fact_nd(t.goal)
+    V[zero][:, goal] = 1.0
+    give_up_pos = [k for k, v in enumerate(variants) if v == GIVE_UP]
+    sw = _Sweep(t, nv, keep_policy)
+
+    def initial(Vk: np.ndarray) -> list[float]:
+        return [float(t.p0 @ Vk[zero][k].reshape(-1)) for k in range(nv)]
+
+    values: dict[int, list[float]] = {}
+    if 0 in report:
+        values[0] = initial(V)
+    layers = _PolicyLayers(t.shape_s + (2,) * n) if keep_policy is not None else None
+    B = np.empty(shape)
+    arg = np.empty(t.shape_s + (2,) * n, dtype=np.uint8) if keep_policy is not None else None
+    for k in range(1, horizon + 1):
+        _backup(t, sw, V, B, arg)
+        V, B = B, V
+        V[zero][:, goal] = 1.0
+        for kpos in give_up_pos:
+            V[(slice(None),) * m + (kpos,)][t.dead] = 0.0
+        if layers is not None:
+            layers.append(arg)
+        if k in report:
+            values[k] = initial(V)
+    return values, layers
+
+
+class _PolicyLayers:
+    """The best happening per state for ``1 … horizon`` steps left, stored compactly.
+
+    A layer is kept whole when it differs from the previous one in more than an
+    eighth of its entries, else as the sorted flat indices and new values of
+    its changes; a look-up walks back to the nearest whole layer.
+    """
+
+    def __init__(self, shape: tuple[int, ...]):
+        self.shape = shape
+        self.full: dict[int, np.ndarray] = {}
+        self.diffs: dict[int, tuple[np.ndarray, np.ndarray]] = {}
+        self._last: np.ndarray | None = None
+        self.count = 0
+
+    def append(self, arg: np.ndarray) -> None:
+        flat = arg.reshape(-1)
+        k = self.count
+        if self._last is None:
+            self.full[k] = flat.copy()
+        else:
+            changed = np.flatnonzero(flat != self._last)
+            if changed.size > flat.size // 8:
+                self.full[k] = flat.copy()
+            elif changed.size:
+                self.diffs[k] = (changed.astype(np.int64 if flat.size > 2**31 - 1 else np.int32),
+                                 flat[changed].copy())
+        self._last = flat.copy()
+        self.count += 1
+
+    def finish(self) -> None:
+        self._last = None
+
+    def lookup(self, k: int, flat_index: int) -> int:
+        """The entry ``flat_index`` of layer ``k`` (0-based: ``k + 1`` steps left)."""
+        for j in range(k, -1, -1):
+            if j in self.full:
+                return int(self.full[j][flat_index])
+            d = self.diffs.get(j)
+            if d is not None:
+                pos = int(np.searchsorted(d[0], flat_index))
+                if pos < d[0].size and int(d[0][pos]) == flat_index:
+                    return int(d[1][pos])
+        raise AssertionError("no whole policy layer below a diff")   # layer 0 is always whole
+
+    @property
+    def nbytes(self) -> int:
+        return (sum(a.nbytes for a in self.full.values())
+                + sum(a.nbytes + b.nbytes for a, b in self.diffs.values()))
+
+
+# ------------------------------------------------------------------------------------------------
+# Results and the policy
+# ------------------------------------------------------------------------------------------------
+
+
+@dataclass(frozen=True, slots=True, eq=False)
+class OptimalPolicy:
+    """The optimal policy of one variant, by steps left.
+
+    Attributes
+    ----------
+    give_up : bool
+        True for the give-up variant (it stops in dead ends).
+    horizon : int
+        The largest number of steps left it knows.
+    """
+
+    tables: _Tables = field(repr=False)
+    give_up: bool
+    horizon: int
+    layers: _PolicyLayers = field(repr=False)
+
+    def is_success(self, state: Iterable[str], executing: Iterable[str]) -> bool:
+        """Return whether every goal literal holds and nothing is executing."""
+        t = self.tables
+        return not frozenset(executing) and bool(t.goal[t.index_of_state(state)])
+
+    def is_dead_end(self, state: Iterable[str], executing: Iterable[str]) -> bool:
+        """Return whether ``(state, executing)`` is a dead end (module docstring).
+
+        Raises
+        ------
+        ValueError
+            For an unknown fact or action, or an action that can never execute.
+        """
+        t = self.tables
+        ex = t.actions_of(executing)
+        det = t.det_actions
+        if ex - set(det):
+            raise ValueError(f"executing {sorted(t.actions[i].name for i in ex - set(det))}: cannot be"
+                             f" started in problem {t.problem.name}")
+        index = tuple(int(i in ex) for i in det)
+        return bool(t.dead_det[index + (t.index_of_state(state),)])
+
+    def decide(self, state: Iterable[str], executing: Iterable[str], violated: Iterable[str],
+               steps_left: int) -> Happening | None:
+        """Return the best happening, or None in success, in a dead end (give-up) or with no step left.
+
+        Parameters
+        ----------
+        state : iterable of str
+            The true facts.
+        executing, violated : iterable of str
+            The executing actions, and those of them with a recorded over-all violation.
+        steps_left : int
+            Happenings that may still be dispatched (at most ``horizon``).
+
+        Raises
+        ------
+        ValueError
+            For unknown facts or actions, an action that can never execute, or
+            ``steps_left`` above the horizon.
+        """
+        t = self.tables
+        executing = frozenset(executing)
+        if self.is_success(state, executing) or steps_left <= 0:
+            return None
+        if steps_left > self.horizon:
+            raise ValueError(f"steps_left {steps_left} is above the policy's horizon {self.horizon}")
+        if self.give_up and self.is_dead_end(state, executing):
+            return None
+        status = t.statuses(executing, violated)
+        cfg = int(np.ravel_multi_index(status, t.shape_s)) if t.m else 0
+        i = self.layers.lookup(steps_left - 1, cfg * t.X + t.index_of_state(state))
+        a = t.actions[i]
+        if not a.durative:
+            return a.start
+        return a.end if i in t.actions_of(executing) else a.start
+
+    @property
+    def nbytes(self) -> int:
+        """Memory held by the policy layers."""
+        return self.layers.nbytes
+
+
+@dataclass(frozen=True, slots=True)
+class OptimumResult:
+    """The ceiling of one problem and model.
+
+    Attributes
+    ----------
+    problem : str
+        The problem's name.
+    horizon : int
+        ``max_happenings``.
+    p_optimal, p_optimal_give_up : float or None
+        The optimal success probability without stopping rule, and with the
+        run failing in dead ends (None for a variant not computed).
+    by_horizon : Mapping[int, HorizonValue]
+        Both values with fewer happenings (``REPORTED_HORIZONS`` up to ``horizon``, and ``horizon``).
+    states : int
+        States ``(x, configuration)`` consistent with the over-all check.
+    configurations : int
+        ``(executing, violated)`` configurations.
+    fact_vectors : int
+        ``2**n``.
+    seconds : float
+        Wall-clock time of the solution, tables included.
+    policy : OptimalPolicy or None
+        The kept policy (give-up variant when computed).
+    """
+
+    problem: str
+    horizon: int
+    p_optimal: float | None
+    p_optimal_give_up: float | None
+    by_horizon: Mapping[int, HorizonValue]
+    states: int
+    configurations: int
+    fact_vectors: int
+    seconds: float
+    policy: OptimalPolicy | None = field(default=None, repr=False, compare=False)
+
+    def to_json(self) -> dict[str, Any]:
+        """The machine-readable form (the keys of ``olisipo optimum --json``)."""
+        return {"problem": self.problem, "horizon": self.horizon, "p_optimal": self.p_optimal,
+                "p_optimal_give_up": self.p_optimal_give_up,
+                "by_horizon": {str(k): {"p_optimal": v.p_optimal, "p_optimal_give_up": v.p_optimal_give_up}
+                               for k, v in self.by_horizon.items()},
+                "states": self.states, "configurations": self.configurations,
+                "fact_vectors": self.fact_vectors, "seconds": self.seconds}
+
+
+def solve_optimum(problem: GroundProblem, model: ProbabilityModel, horizon: int = DEFAULT_MAX_HAPPENINGS,
+                  give_up: bool | str = "both", keep_policy: bool = True,
+                  limit: int = MAX_STATES) -> OptimumResult:
+    """Compute the ceiling of MODEL.md section 7 by exact value iteration.
+
+    Parameters
+    ----------
+    problem : GroundProblem
+    model : ProbabilityModel
+    horizon : int
+        ``max_happenings``: happenings that may be dispatched, failed ones included.
+    give_up : bool or "both"
+        True: only ``p_optimal_give_up``; False: only ``p_optimal``; "both" (default).
+    keep_policy : bool
+        Keep the policy (of the give-up variant when it is computed).
+    limit : int
+        Largest ``configurations × 2**n`` accepted (default :data:`MAX_STATES`).
+
+    Returns
+    -------
+    OptimumResult
+
+    Raises
+    ------
+    OptimumTooLargeError
+        Above ``limit``.
+    InputError
+        For a negative horizon or an unknown ``give_up``.
+
+    Examples
+    --------
+    >>> from olisipo_pgm.data import bundled
+    >>> from olisipo_pgm.pddl import load_problem
+    >>> from olisipo_pgm.model import load_model
+    >>> b = bundled("sf3/p1")
+    >>> problem = load_problem(*b.pddl_paths())
+    >>> r = solve_optimum(problem, load_model(b.model, problem), horizon=50)
+    >>> sorted(r.by_horizon)
+    [20, 50]
+    """
+    t0 = time.perf_counter()
+    if not isinstance(horizon, (int, np.integer)) or isinstance(horizon, bool) or horizon < 0:
+        raise InputError(f"horizon: expected a non-negative number of happenings, found {horizon!r}")
+    if give_up == "both":
+        variants = [GIVE_UP, NO_GIVE_UP]
+    elif give_up is True:
+        variants = [GIVE_UP]
+    elif give_up is False:
+        variants = [NO_GIVE_UP]
+    else:
+        raise InputError(f"give_up: expected True, False or 'both', found {give_up!r}")
+    t = _tables(problem, model, limit)
+    report = sorted({h for h in REPORTED_HORIZONS if h <= horizon} | {int(horizon)})
+    values, layers = _iterate(t, int(horizon), variants, 0 if keep_policy else None, report)
+
+    def value(k: int, variant: int) -> float | None:
+        return values[k][variants.index(variant)] if variant in variants else None
+
+    by_h = MappingProxyType({k: HorizonValue(value(k, NO_GIVE_UP), value(k, GIVE_UP)) for k in report})
+    policy = None
+    if layers is not None:
+        layers.finish()
+        policy = OptimalPolicy(t, variants[0] == GIVE_UP, int(horizon), layers)
+    return OptimumResult(problem=problem.name, horizon=int(horizon), p_optimal=value(horizon, NO_GIVE_UP),
+                         p_optimal_give_up=value(horizon, GIVE_UP), by_horizon=by_h,
+                         states=t.consistent_count(), configurations=t.C, fact_vectors=t.X,
+                         seconds=time.perf_counter() - t0, policy=policy)
+
+
+_TABLE_CACHE: OrderedDict[tuple[int, int, int], _Tables] = OrderedDict()
+
+
+def _tables(problem: GroundProblem, model: ProbabilityModel, limit: int) -> _Tables:
+    """The tables of ``(problem, model)``, cached by identity (both are immutable)."""
+    key = (id(problem), id(model), limit)
+    t = _TABLE_CACHE.get(key)
+    if t is None or t.problem is not problem or t.model is not model:
+        t = _Tables(problem, model, limit)
+        _TABLE_CACHE[key] = t
+        while len(_TABLE_CACHE) > 2:
+            _TABLE_CACHE.popitem(last=False)
+    return t
+
+
+# ------------------------------------------------------------------------------------------------
+# The dispatcher
+# ------------------------------------------------------------------------------------------------
+
+_OPTIMA: OrderedDict[tuple[int, int, int], tuple[GroundProblem, ProbabilityModel, OptimumResult]] = OrderedDict()
+#: Solved policies kept per process (an experiment builds a fresh dispatcher per trial).
+CACHED_OPTIMA = 4
+
+
+def cached_optimum(problem: GroundProblem, model: ProbabilityModel, horizon: int) -> OptimumResult:
+    """Return the give-up ceiling of ``(problem, model, horizon)``, solved once per process.
+
+    The cache holds the last :data:`CACHED_OPTIMA` triples, keyed by the
+    identity of the problem and the model (both immutable).
+    """
+    key = (id(problem), id(model), int(horizon))
+    hit = _OPTIMA.get(key)
+    if hit is not None and hit[0] is problem and hit[1] is model:
+        _OPTIMA.move_to_end(key)
+        return hit[2]
+    r = solve_optimum(problem, model, horizon, give_up=True)
+    _OPTIMA[key] = (problem, model, r)
+    while len(_OPTIMA) > CACHED_OPTIMA:
+        _OPTIMA.popitem(last=False)
+    return r
+
+
+class OptimalDispatcher:
+    """Follow the optimal give-up policy of MODEL.md section 7 (the ceiling as a dispatcher).
+
+    It observes the state and the executing actions and keeps the violated set
+    itself: after every observation, an executing action whose over-all literals
+    fail in the observed state is violated until it leaves the executing set
+    (the world records violations the same way, on the initial state too).  It
+    declares success when the goal holds with nothing executing, fails in a
+    dead end, and otherwise dispatches the policy's happening for
+    ``max_happenings - happenings`` steps left.  It never replans.
+
+    Parameters
+    ----------
+    problem : GroundProblem
+    model : ProbabilityModel
+    max_happenings : int
+        The horizon of the policy.
+
+    Examples
+    --------
+    >>> from olisipo_pgm.data import bundled
+    >>> from olisipo_pgm.pddl import load_problem
+    >>> from olisipo_pgm.model import load_model
+    >>> b = bundled("sf3/p1")
+    >>> problem = load_problem(*b.pddl_paths())
+    >>> d = OptimalDispatcher(problem, load_model(b.model, problem), max_happenings=30)
+    >>> dec = d.next(Observation(problem.init, frozenset()))
+    >>> dec.kind, str(dec.happening), d.happenings
+    ('dispatch', 'start (go_maintain_machine m1)', 1)
+    """
+
+    name = "optimal"
+    OPTIONS: tuple[str, ...] = ()
+
+    @classmethod
+    def create(cls, problem: GroundProblem, model: ProbabilityModel, planner: Any = None, *,
+               max_replans: int = DEFAULT_MAX_REPLANS,
+               max_happenings: int = DEFAULT_MAX_HAPPENINGS) -> OptimalDispatcher:
+        """The registry's factory (:mod:`olisipo_pgm.dispatch`); the planner and replan budget are unused."""
+        return cls(problem, model, max_happenings=max_happenings)
+
+    def __init__(self, problem: GroundProblem, model: ProbabilityModel,
+                 max_happenings: int = DEFAULT_MAX_HAPPENINGS):
+        self.problem = problem
+        self.model = model
+        self.max_happenings = int(max_happenings)
+        self.policy = cached_optimum(problem, model, self.max_happenings).policy
+        self.happenings = 0
+        self.replans = 0
+        self.plans = 0
+        self._violated: frozenset[str] = frozenset()
+
+    def next(self, observation: Observation) -> Decision:
+        """Return the next decision given what the world shows after the last dispatch."""
+        obs = observation
+        state, executing = frozenset(obs.state), frozenset(obs.executing)
+        inv = self.problem.invariants
+        self._violated = frozenset(a for a in executing
+                                   if a in self._violated or not all(lit.holds(state) for lit in inv(a)))
+        if self.problem.goal_holds(state) and not executing:
+            return Decision("success")
+        if self.policy.is_dead_end(state, executing):
+            return Decision("failure", reason="dead end: no sequence of happenings reaches the goal"
+                                              " from the observed state")
+        left = self.max_happenings - self.happenings
+        if left <= 0:
+            return Decision("failure", reason=f"more than {self.max_happenings} happenings needed")
+        h = self.policy.decide(state, executing, self._violated, left)
+        if h is None:       # only at success or in a dead end, both handled above
+            raise RuntimeError(f"the optimal policy has no happening for {sorted(state)}, {sorted(executing)}")
+        self.happenings += 1
+        return Decision("dispatch", h)
