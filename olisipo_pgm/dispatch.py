@@ -212,3 +212,5 @@ register_dispatcher("esterel", "olisipo_pgm.baselines:EsterelDispatcher",
                     "ROSPlan's Esterel dispatcher as the paper ran it (MODEL.md section 5)")
 register_dispatcher("sequential", "olisipo_pgm.baselines:SequentialDispatcher",
                     "the plan's happenings in time order, no checks, a replan on any failure")
+register_dispatcher("optimal", "olisipo_pgm.optimal:OptimalDispatcher",
+                    "the ceiling: the optimal closed-loop give-up policy of the world (MODEL.md section 7)")

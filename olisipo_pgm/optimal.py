@@ -105,9 +105,9 @@ Examples
 >>> r.configurations, r.fact_vectors
 (27, 64)
 >>> round(r.p_optimal, 4), round(r.p_optimal_give_up, 4)
-(0.0, 0.0)
+(0.7769, 0.5547)
 >>> str(r.policy.decide(problem.init, frozenset(), frozenset(), 50))
-'start (go_maintain_machine m1)'
+'start (go_maintain_machine m3)'
 """
 
 from __future__ import annotations
@@ -127,7 +127,8 @@ from .model import ProbabilityModel
 from .pddl import GroundProblem, Happening, HappeningKind, Literal
 
 __all__ = ["MAX_STATES", "REPORTED_HORIZONS", "OptimumTooLargeError", "HorizonValue", "OptimalPolicy",
-           "OptimumResult", "solve_optimum", "OptimalDispatcher", "cached_optimum"]
+           "OptimumResult", "solve_optimum", "OptimalDispatcher", "cached_optimum", "NominalStep",
+           "nominal_decisions"]
 
 #: Largest ``configurations × 2**n`` the value iteration accepts (per variant: 16 MiB of float64).
 MAX_STATES = 1 << 23
@@ -958,7 +959,7 @@ class OptimalDispatcher:
     >>> d = OptimalDispatcher(problem, load_model(b.model, problem), max_happenings=30)
     >>> dec = d.next(Observation(problem.init, frozenset()))
     >>> dec.kind, str(dec.happening), d.happenings
-    ('dispatch', 'start (go_maintain_machine m1)', 1)
+    ('dispatch', 'start (go_maintain_machine m3)', 1)
     """
 
     name = "optimal"
@@ -1002,3 +1003,54 @@ class OptimalDispatcher:
             raise RuntimeError(f"the optimal policy has no happening for {sorted(state)}, {sorted(executing)}")
         self.happenings += 1
         return Decision("dispatch", h)
+
+
+@dataclass(frozen=True, slots=True)
+class NominalStep:
+    """One decision of :func:`nominal_decisions`."""
+
+    happening: Happening
+    steps_left: int
+    succeeded: bool
+
+
+def nominal_decisions(problem: GroundProblem, policy: OptimalPolicy, state: Iterable[str] | None = None,
+                      limit: int = 30) -> tuple[tuple[NominalStep, ...], str]:
+    """Follow the policy from ``state`` assuming every happening takes all its effects.
+
+    The start is the most likely initial state (every fact whose layer-0 belief
+    is at least 0.5) unless ``state`` is given.  A happening whose conditions do
+    not hold fails (and nothing changes: no spontaneous change here).
+
+    Returns
+    -------
+    (tuple of NominalStep, str)
+        The decisions and why they stop: ``"success"``, ``"dead end"``,
+        ``"horizon"`` or ``"limit"`` (``limit`` decisions shown).
+    """
+    t = policy.tables
+    if state is None:
+        state = frozenset(f for f in problem.facts if t.model.belief(f) >= 0.5)
+    s, ex, vi = frozenset(state), frozenset(), frozenset()
+    out: list[NominalStep] = []
+    for k in range(policy.horizon, 0, -1):
+        if len(out) >= limit:
+            return tuple(out), "limit"
+        h = policy.decide(s, ex, vi, k)
+        if h is None:
+            break
+        ok = all(lit.holds(s) for lit in problem.conditions(h))
+        if h.kind is HappeningKind.END:
+            ok = ok and h.action not in vi
+            ex, vi = ex - {h.action}, vi - {h.action}
+        elif ok and h.kind is HappeningKind.START:
+            ex = ex | {h.action}
+        if ok:
+            s = problem.successor(s, h)
+        vi = vi | {a for a in ex if not all(lit.holds(s) for lit in problem.invariants(a))}
+        out.append(NominalStep(h, k, ok))
+    if policy.is_success(s, ex):
+        return tuple(out), "success"
+    if policy.give_up and policy.is_dead_end(s, ex):
+        return tuple(out), "dead end"
+    return tuple(out), "horizon"

@@ -1,0 +1,61 @@
+"""``olisipo optimum``: the ceiling of MODEL.md section 7, the best success probability of any executor.
+
+Exact value iteration of the world (:mod:`olisipo_pgm.optimal`) from the
+layer-0 belief: ``p_optimal`` (never giving up) and ``p_optimal_give_up``
+(failing, as every executor here does, where no deterministic plan reaches
+the goal), with ``--horizon`` happenings (default 200, failed ones included),
+the values at shorter horizons, the number of states, the time, and the
+policy's first decisions from the most likely initial state, every happening
+assumed to take all its effects.
+"""
+
+from __future__ import annotations
+
+import argparse
+
+from ..dispatch import DEFAULT_MAX_HAPPENINGS
+from ..errors import InputError
+from .common import add_json_arg, add_model_arg, add_problem_args, emit_json, load_model_from_args, \
+    load_problem_from_args
+
+ORDER = 45
+
+
+def register(sub) -> None:
+    p = sub.add_parser("optimum", help="the ceiling: the optimal policy's success probability (exact)",
+                       description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    add_problem_args(p)
+    add_model_arg(p)
+    p.add_argument("--horizon", type=int, default=DEFAULT_MAX_HAPPENINGS, metavar="H",
+                   help=f"happenings that may be dispatched, failed ones included (default {DEFAULT_MAX_HAPPENINGS})")
+    add_json_arg(p)
+    p.set_defaults(func=run)
+
+
+def run(args: argparse.Namespace) -> int:
+    from ..optimal import nominal_decisions, solve_optimum
+
+    if args.horizon < 0:
+        raise InputError(f"--horizon: expected a non-negative number of happenings, found {args.horizon}")
+    spec, problem = load_problem_from_args(args)
+    model = load_model_from_args(args, spec, problem)
+    r = solve_optimum(problem, model, horizon=args.horizon)
+    steps, end = nominal_decisions(problem, r.policy)
+    out = {"problem": spec.name, **{k: v for k, v in r.to_json().items() if k != "problem"},
+           "first_decisions": [{"happening": str(s.happening), "steps_left": s.steps_left,
+                                "succeeded": s.succeeded} for s in steps],
+           "first_decisions_end": end}
+    if args.json:
+        emit_json(out)
+        return 0
+    print(f"{spec.name}: {r.states:,} states ({r.configurations:,} configurations × {r.fact_vectors:,} fact"
+          f" vectors, consistent ones), horizon {r.horizon}, {r.seconds:.2f} s")
+    print(f"p_optimal_give_up {r.p_optimal_give_up:.6f}   (failing in dead ends, as every executor here)")
+    print(f"p_optimal {r.p_optimal:.6f}   (never giving up)")
+    print("by horizon:  " + "  ".join(f"{k}: {v.p_optimal_give_up:.4f} / {v.p_optimal:.4f}"
+                                      for k, v in r.by_horizon.items()) + "   (give up / never)")
+    print("first decisions from the most likely initial state, every effect taking place:")
+    for s in steps:
+        print(f"  {s.steps_left:4d} left: {s.happening}" + ("" if s.succeeded else "   (fails: conditions false)"))
+    print(f"  -> {end}")
+    return 0

@@ -1,0 +1,4 @@
+(define (problem ceiling1)
+(:domain ceiling)
+(:init (ready))
+(:goal (done)))
