@@ -140,7 +140,7 @@ TIE_TOLERANCE = 1e-12
 # least this (the inverse then amplifies rounding errors by at most 1/_INVERSE_MIN).
 _INVERSE_MIN = 0.5
 # Largest number of facts per Kronecker block of the spontaneous-change operator.
-_BLOCK = 5
+_BLOCK = 6
 # Give-up variant first, then the variant without stopping rule.
 GIVE_UP, NO_GIVE_UP = 0, 1
 
@@ -289,10 +289,11 @@ class _Tables:
         self.p0 = np.prod(np.where(self.bits, self.belief[None, :], 1.0 - self.belief[None, :]), axis=1)
         self.K = [np.array([[1 - a_, a_], [d_, 1 - d_]]) for a_, d_ in zip(self.appear, self.disappear)]
         # Kronecker blocks of the spontaneous change: the last _BLOCK facts as one matrix product on
-        # contiguous rows, the others in blocks of 4 (a batched product over long inner runs).
+        # contiguous rows, the others in blocks of 3 (a batched product over inner runs of 64 or more;
+        # measured the fastest split on AF3).
         self.blocks: list[tuple[int, int, np.ndarray]] = []   # (first fact, number of facts, matrix)
         tail = max(0, n - _BLOCK)
-        bounds = [(s_, min(4, tail - s_)) for s_ in range(0, tail, 4)] + ([(tail, n - tail)] if n else [])
+        bounds = [(s_, min(3, tail - s_)) for s_ in range(0, tail, 3)] + ([(tail, n - tail)] if n else [])
         for start, size in bounds:
             if all(self.appear[j] == 0 and self.disappear[j] == 0 for j in range(start, start + size)):
                 continue
@@ -452,18 +453,37 @@ class _Tables:
 # ------------------------------------------------------------------------------------------------
 
 
-def _spontaneous(t: _Tables, W: np.ndarray) -> np.ndarray:
-    """Apply the spontaneous change of every fact to ``W`` of shape ``(rows, 2**n)`` (a new array)."""
+class _Scratch:
+    """Named work buffers reused across the sweep (fresh large arrays cost page faults every step)."""
+
+    def __init__(self) -> None:
+        self._buf: dict[str, np.ndarray] = {}
+
+    def get(self, name: str, shape: tuple[int, ...], dtype=np.float64) -> np.ndarray:
+        size = int(np.prod(shape, dtype=np.int64))
+        buf = self._buf.get(name)
+        if buf is None or buf.size < size or buf.dtype != dtype:
+            buf = self._buf[name] = np.empty(max(size, 1), dtype=dtype)
+        return buf[:size].reshape(shape)
+
+
+def _spontaneous(t: _Tables, W: np.ndarray, scratch: _Scratch) -> np.ndarray:
+    """Apply the spontaneous change of every fact to ``W`` (shape ``(rows, 2**n)``); returns a scratch array."""
     n = t.n
     out = W
-    for start, size, M in t.blocks:
+    for k, (start, size, M) in enumerate(t.blocks):
         B = 1 << size
         Rr = 1 << (n - start - size)
+        dst = scratch.get("spont%d" % (k % 2), W.shape)
         if Rr == 1:
-            out = (out.reshape(-1, B) @ M.T).reshape(W.shape)
+            np.matmul(out.reshape(-1, B), M.T, out=dst.reshape(-1, B))
         else:
-            out = np.matmul(M, out.reshape(-1, B, Rr)).reshape(W.shape)
-    return out if out is not W else W.copy()
+            np.matmul(M, out.reshape(-1, B, Rr), out=dst.reshape(-1, B, Rr))
+        out = dst
+    if out is W:
+        out = scratch.get("spont0", W.shape)
+        np.copyto(out, W)
+    return out
 
 
 class _Sweep:
@@ -474,8 +494,8 @@ class _Sweep:
     broadcasting lines the views up.
     """
 
-    def __init__(self, t: _Tables, nv: int, keep: int | None):
-        self.t, self.nv, self.keep = t, nv, keep
+    def __init__(self, t: _Tables, nv: int, keep: int | None, scratch: _Scratch):
+        self.t, self.nv, self.keep, self.scratch = t, nv, keep, scratch
         self.m, self.n = t.m, t.n
 
     def at(self, status: Mapping[int, int], cube: Iterable[tuple[int, int]] = ()) -> tuple:
@@ -490,7 +510,7 @@ class _Sweep:
         return index[:self.m] + index[self.m + 1:]
 
     def accumulate(self, B: np.ndarray, arg: np.ndarray | None, index: tuple, q: np.ndarray, i: int) -> None:
-        """``B[index] = max(B[index], q)``; the kept variant's arg moves only on a gain above the tolerance."""
+        """``B[index] = max(B[index], q)``; the kept variant moves only on a gain above the tolerance."""
         m = self.m
         Bv = B[index]
         for k in range(self.nv):
@@ -498,28 +518,48 @@ class _Sweep:
             b = Bv[sel]
             qq = np.broadcast_to(q[sel], b.shape)
             if k == self.keep and arg is not None:
-                better = qq > b + TIE_TOLERANCE
+                tmp = self.scratch.get("acc", b.shape)
+                better = self.scratch.get("better", b.shape, bool)
+                np.add(b, TIE_TOLERANCE, out=tmp)
+                np.greater(qq, tmp, out=better)
                 np.copyto(b, qq, where=better)
-                np.copyto(arg[self.policy_at(index)], np.uint8(i), where=better.reshape(arg[self.policy_at(index)].shape))
+                av = arg[self.policy_at(index)]
+                np.copyto(av, np.uint8(i), where=better.reshape(av.shape))
             else:
                 np.maximum(b, qq, out=b)
 
 
-def _effects(t: _Tables, h: _Happening, G: np.ndarray, m: int) -> np.ndarray:
-    """Apply the effect draws of ``h`` to ``G`` (a view of ``F W`` after ``K_f⁻¹``, see the module docstring).
+def _reduce_axis(G: np.ndarray, ax: int, c0: float, c1: float, out: np.ndarray, tmp: np.ndarray) -> np.ndarray:
+    """``c0 G[x_f=0] + c1 G[x_f=1]`` along axis ``ax`` (kept with length one), into ``out``."""
+    lo = [slice(None)] * G.ndim
+    hi = [slice(None)] * G.ndim
+    lo[ax], hi[ax] = slice(0, 1), slice(1, 2)
+    np.multiply(G[tuple(lo)], c0, out=out)
+    np.multiply(G[tuple(hi)], c1, out=tmp)
+    out += tmp
+    return out
 
-    Returns an array with a length-one axis on every effect fact (the result no
-    longer depends on it).
+
+def _effects(t: _Tables, h: _Happening, G: np.ndarray, m: int, scratch: _Scratch, scale: float = 1.0) -> np.ndarray:
+    """``scale`` times the effect draws of ``h`` applied to ``G`` (a view of ``F W``; module docstring).
+
+    Each effect fact ``f`` is the row ``[1-p-d, p-a] / (1-a-d)`` (the draw after undoing the
+    spontaneous change of ``f`` in ``F W``).  Returns a scratch array with a length-one axis on
+    every effect fact (the result no longer depends on it).
     """
     out = G
-    for f, p in h.effects:
+    for k, (f, p) in enumerate(h.effects):
         a, d = t.appear[f], t.disappear[f]
         det = 1.0 - a - d
         ax = m + 1 + f
-        lo = [slice(None)] * out.ndim
-        hi = [slice(None)] * out.ndim
-        lo[ax], hi[ax] = slice(0, 1), slice(1, 2)
-        out = ((1.0 - p - d) / det) * out[tuple(lo)] + ((p - a) / det) * out[tuple(hi)]
+        shape = out.shape[:ax] + (1,) + out.shape[ax + 1:]
+        dst = scratch.get("eff%d" % (k % 2), shape)
+        c = scale if k == 0 else 1.0
+        out = _reduce_axis(out, ax, c * (1.0 - p - d) / det, c * (p - a) / det, dst, scratch.get("efftmp", shape))
+    if out is G and scale != 1.0:
+        dst = scratch.get("eff0", G.shape)
+        np.multiply(G, scale, out=dst)
+        out = dst
     return out
 
 
@@ -542,32 +582,38 @@ def _effects_direct(t: _Tables, h: _Happening, W: np.ndarray, m: int) -> np.ndar
 
 
 def _success_value(t: _Tables, sw: _Sweep, h: _Happening, FW: np.ndarray, W: np.ndarray, status: dict,
-                   cube: tuple) -> np.ndarray:
-    """``S_h W`` on the successor slice ``status``, restricted to the non-effect facts of ``cube``."""
+                   cube: tuple, p: float = 1.0, fail: np.ndarray | None = None) -> np.ndarray:
+    """``p S_h W + (1 - p) fail`` on the successor slice ``status``, on the non-effect facts of ``cube``."""
     eff = {f for f, _ in h.effects}
     free_cube = tuple((f, v) for f, v in cube if f not in eff)
     if all(abs(1 - t.appear[f] - t.disappear[f]) >= _INVERSE_MIN for f in eff):
-        return _effects(t, h, FW[sw.at(status, free_cube)], sw.m)
-    full = _effects_direct(t, h, W[sw.at(status)], sw.m)
-    idx = list(sw.at({}, free_cube))
-    for f in eff:
-        idx[sw.m + 1 + f] = slice(None)
-    return full[tuple(idx)]
+        out = _effects(t, h, FW[sw.at(status, free_cube)], sw.m, sw.scratch, p)
+    else:
+        full = _effects_direct(t, h, W[sw.at(status)], sw.m)
+        idx = list(sw.at({}, free_cube))
+        for f in eff:
+            idx[sw.m + 1 + f] = slice(None)
+        out = p * full[tuple(idx)]
+    if p < 1.0:
+        tmp = sw.scratch.get("mix", fail.shape)
+        np.multiply(fail, 1.0 - p, out=tmp)
+        out = out + tmp if out.shape != tmp.shape else np.add(out, tmp, out=tmp)
+    return out
 
 
 def _backup(t: _Tables, sw: _Sweep, V: np.ndarray, B: np.ndarray, arg: np.ndarray | None) -> None:
     """Write ``V_k`` into ``B`` (and the kept variant's best happening into ``arg``) from ``V = V_{k-1}``."""
-    m, X, nv = t.m, t.X, sw.nv
+    X = t.X
     # Step 4 of the world: a running action whose over-all literals fail becomes violated.
-    W = V.copy()
+    W = sw.scratch.get("W", V.shape)
+    np.copyto(W, V)
     for j, cube in t.inv.items():
         fails = t.fact_nd(~t.holds(cube))
         np.copyto(W[sw.at({j: RUNNING})], W[sw.at({j: VIOLATED})], where=fails)
-    FW = _spontaneous(t, W.reshape(-1, X)).reshape(W.shape)
+    FW = _spontaneous(t, W.reshape(-1, X), sw.scratch).reshape(W.shape)
     # Waiting (a happening sure to fail): the configuration's own F W.
-    wait = t.waitable.reshape(t.shape_s + (1,) + (2,) * t.n)
     B[...] = -1.0
-    np.copyto(B, FW, where=wait)
+    np.copyto(B, FW, where=t.waitable.reshape(t.shape_s + (1,) + (2,) * t.n))
     if arg is not None:
         arg[...] = t.wait_first.reshape(arg.shape)
     for i, a in enumerate(t.actions):
@@ -578,11 +624,8 @@ def _backup(t: _Tables, sw: _Sweep, V: np.ndarray, B: np.ndarray, arg: np.ndarra
             dst = {} if j is None else {j: RUNNING}
             if h.p > 0 and h.cube is not None:
                 # On the conditions' cube: success with h.p; off it the start fails (waiting).
-                cube = h.cube
-                Gs = _success_value(t, sw, h, FW, W, dst, cube)
-                if h.p < 1:
-                    Gs = h.p * Gs + (1.0 - h.p) * FW[sw.at(src, cube)]
-                sw.accumulate(B, arg, sw.at(src, cube), Gs, i)
+                q = _success_value(t, sw, h, FW, W, dst, h.cube, h.p, FW[sw.at(src, h.cube)])
+                sw.accumulate(B, arg, sw.at(src, h.cube), q, i)
         if j is not None:
             h = t.end_h[i]
             src, dst = {j: RUNNING}, {j: IDLE}
@@ -591,8 +634,8 @@ def _backup(t: _Tables, sw: _Sweep, V: np.ndarray, B: np.ndarray, arg: np.ndarra
             if t.shape_s[j] == 3:
                 sw.accumulate(B, arg, sw.at({j: VIOLATED}), FW[sw.at(dst)], i)
             if h.cube is not None:
-                Gs = _success_value(t, sw, h, FW, W, dst, h.cube)
-                sw.accumulate(B, arg, sw.at(src, h.cube), Gs, i)
+                q = _success_value(t, sw, h, FW, W, dst, h.cube)
+                sw.accumulate(B, arg, sw.at(src, h.cube), q, i)
             # Off the at-end cube the end fails; skip the parts no run can be in (over-all literal false).
             cond = h.cube or ()
             for k in range(len(cond) if h.cube is not None else 1):
@@ -604,35 +647,75 @@ def _backup(t: _Tables, sw: _Sweep, V: np.ndarray, B: np.ndarray, arg: np.ndarra
 
 def _iterate(t: _Tables, horizon: int, variants: Sequence[int], keep_policy: int | None,
              report: Sequence[int]) -> tuple[dict[int, list[float]], "_PolicyLayers | None"]:
-    """Run the value iteration; return the initial values at ``report`` and the kept policy."""
-    m, n, nv = t.m, t.n, len(variants)
-    shape = t.shape_s + (nv,) + (2,) * n
-    V = np.zeros(shape)
+    """Run the value iteration; return the initial values at ``report`` and the kept policy.
+
+    A variant whose values come out bitwise equal to the previous step's has
+    reached the fixpoint of the (deterministic) backup: every later step would
+    repeat it exactly, so it leaves the arrays and its values and policy are
+    carried forward unchanged.
+    """
+    m, n = t.m, t.n
     zero = (0,) * m
     goal = t.fact_nd(t.goal)
+    active = list(range(len(variants)))             # positions in ``variants`` still iterated
+    frozen: dict[int, float] = {}
+    keep = keep_policy
+    scratch = _Scratch()
+
+    def fresh(nv: int) -> np.ndarray:
+        return np.zeros(t.shape_s + (nv,) + (2,) * n)
+
+    V = fresh(len(active))
     V[zero][:, goal] = 1.0
-    give_up_pos = [k for k, v in enumerate(variants) if v == GIVE_UP]
-    sw = _Sweep(t, nv, keep_policy)
+    sw = _Sweep(t, len(active), keep, scratch)
 
     def initial(Vk: np.ndarray) -> list[float]:
-        return [float(t.p0 @ Vk[zero][k].reshape(-1)) for k in range(nv)]
+        out = []
+        for pos in range(len(variants)):
+            if pos in frozen:
+                out.append(frozen[pos])
+            else:
+                out.append(float(t.p0 @ Vk[zero][active.index(pos)].reshape(-1)))
+        return out
 
     values: dict[int, list[float]] = {}
     if 0 in report:
         values[0] = initial(V)
     layers = _PolicyLayers(t.shape_s + (2,) * n) if keep_policy is not None else None
-    B = np.empty(shape)
+    B = np.empty_like(V)
     arg = np.empty(t.shape_s + (2,) * n, dtype=np.uint8) if keep_policy is not None else None
     for k in range(1, horizon + 1):
-        _backup(t, sw, V, B, arg)
+        if not active:
+            if layers is not None:
+                layers.append_same()
+            if k in report:
+                values[k] = initial(V)
+            continue
+        _backup(t, sw, V, B, arg if keep is not None else None)
         V, B = B, V
         V[zero][:, goal] = 1.0
-        for kpos in give_up_pos:
-            V[(slice(None),) * m + (kpos,)][t.dead] = 0.0
+        for kpos, pos in enumerate(active):
+            if variants[pos] == GIVE_UP:
+                V[(slice(None),) * m + (kpos,)][t.dead] = 0.0
         if layers is not None:
-            layers.append(arg)
+            if keep is not None:
+                layers.append(arg)
+            else:
+                layers.append_same()
         if k in report:
             values[k] = initial(V)
+        done = [kpos for kpos in range(len(active)) if k > 1 and np.array_equal(
+            V[(slice(None),) * m + (kpos,)], B[(slice(None),) * m + (kpos,)])]
+        if done:
+            for kpos in done:
+                frozen[active[kpos]] = float(t.p0 @ V[zero][kpos].reshape(-1))
+            still = [kpos for kpos in range(len(active)) if kpos not in done]
+            if keep is not None:
+                keep = None if keep in done else still.index(keep)
+            active = [active[kpos] for kpos in still]
+            V = np.ascontiguousarray(V[(slice(None),) * m + (still,)]) if still else V
+            B = np.empty_like(V)
+            sw = _Sweep(t, len(active), keep, scratch)
     return values, layers
 
 
@@ -664,6 +747,10 @@ class _PolicyLayers:
                 self.diffs[k] = (changed.astype(np.int64 if flat.size > 2**31 - 1 else np.int32),
                                  flat[changed].copy())
         self._last = flat.copy()
+        self.count += 1
+
+    def append_same(self) -> None:
+        """Record a layer equal to the previous one."""
         self.count += 1
 
     def finish(self) -> None:
