@@ -36,38 +36,50 @@ change of every other fact (step 2).  Both are products of per-fact 2x2
 operators: the expectation over next fact vectors is a sequence of mode
 products on ``W`` reshaped to ``(2,)*n``, never an enumeration of successors.
 
-How it is computed (the hot loop, isolated in :class:`_Tables` and
-:func:`_iterate`)
-------------------------------------------------------------------------------
-* Values are float64 arrays ``(configuration, variant, 2**n)``; fact ``i`` of
-  ``problem.facts`` is bit ``n-1-i`` of the index, axis ``i`` of ``(2,)*n``.
-* ``W`` for every pre-check configuration is one gather from ``V_{k-1}``
-  through a precomputed index (the over-all check is a deterministic function
-  of the next facts).
+How it is computed (the hot loop: :class:`_Tables`, :func:`_backup`, :func:`_iterate`)
+------------------------------------------------------------------------------------
+* Configurations are a product: each durative action that can start
+  (``success > 0``, consistent at-start literals) has an axis of statuses
+  idle / running / running-violated (the last only with over-all literals).
+  From nothing executing every combination is reachable at the configuration
+  level, so the product is exactly the reachable set.  Values are float64
+  arrays ``statuses + (variant,) + (2,)*n``; a happening of action ``a``
+  changes axis ``a`` only, so every successor configuration is a *slice*
+  (a view), never a gather.  Fact axes are ordered by how often a happening
+  cuts them (most often outermost) to keep contiguous runs long.
+* ``W``: the over-all check is, per violable action ``b``, "running becomes
+  violated where ``b``'s over-all cube fails": one masked copy per ``b``.
 * ``F W`` (shared by every happening with the same next configuration) is
   computed once per step, as Kronecker blocks of the per-fact transition
   matrices applied by matrix products.
 * ``S_h W = E_h K_e⁻¹ F W``: the effect draw ``E_f`` of a fact is rank one,
-  so ``E_f K_f⁻¹`` is one row ``r = [1-p-d, p-a] / (1-a-d)`` applied on the
+  so ``E_f K_f⁻¹`` is one row ``[1-p-d, p-a] / (1-a-d)`` applied on the
   effect's axis of ``F W``.  Where ``|1-a-d| < 0.5`` (a fact nearly
   forgetting its value every layer) the inverse is not used: ``S_h W`` is
-  then computed directly from ``W``.  ``tests/test_optimal.py`` checks both
-  paths, and the whole recursion, against a slow reference that enumerates
-  successor states one by one.
+  then computed directly from ``W``.
+* Conditions are cubes: a start is evaluated on its conditions' cube only;
+  off it the start fails and leaves the configuration unchanged ("waiting"),
+  whose value ``F W`` of the configuration itself is entered once for all.
+* A variant whose values repeat bit for bit from one step to the next has
+  reached the fixpoint of the (deterministic) backup: later steps would
+  repeat it exactly, so it stops being iterated (the give-up variant usually
+  does well before 200 steps).
+* ``tests/test_optimal.py`` checks both paths for ``S_h W``, and the whole
+  recursion, the policy and the dead ends, against a slow reference that
+  enumerates successor states one by one, on five problems.
 
 Decisions where MODEL.md section 7 is silent
 --------------------------------------------
 * The horizon counts every happening dispatched, failed ones included
-  (MODEL.md section 5), and success is checked before each decision and after
+  (MODEL.md section 5); success is checked before each decision and after
   the last happening.
-* Configurations: only those reachable from nothing executing are built, at
-  the configuration level (a start may succeed when ``success(a) > 0`` and its
-  at-start literals are consistent; it may fail when ``success(a) < 1`` or it
-  has a condition; any executing action with an over-all literal may become
-  violated).  Every fact vector is kept for each configuration; ``states``
-  counts the pairs ``(x, c)`` consistent with the over-all check (every
-  executing, non-violated action's over-all literals hold in ``x``), the only
-  ones a run can be in.
+* Every ground action is available, the moves of AF3 from a machine to
+  itself included (``(go_to_machine m1 m1)``: success and effect 1, as the
+  probability file leaves them at the default): the world allows them.  AF3
+  thus has 2**9 × 3**3 = 13,824 configurations × 512 fact vectors.
+* ``states`` counts the pairs ``(x, c)`` consistent with the over-all check
+  (every running, non-violated action's over-all literals hold in ``x``),
+  the only ones a run can be in; values elsewhere are computed but never read.
 * Dead ends (give-up variant): ``(x, E)`` is a dead end when, under the
   deterministic semantics (every effect takes place, nothing changes on its
   own, a start or instantaneous action succeeds exactly when its conditions
@@ -75,22 +87,24 @@ Decisions where MODEL.md section 7 is silent
   at-end literals; over-all literals and recorded violations ignored), no
   sequence of happenings reaches a state where the goal holds and nothing
   executes, neither from ``(x, E)`` nor from ``(x, ∅)``.  It is computed
-  exactly by a backward fixpoint over every ``(x, E)``.  It does not depend
-  on ``V``.
-* Ties: happenings are tried in the order of ``problem.actions`` (sorted
-  canonical names; each action has exactly one happening available in a
-  configuration: its start or its end, or itself); a later one replaces the
-  best only when its value exceeds it by more than ``1e-12``.  The values
-  reported are those of this tie-broken policy (within ``1e-12`` per step of
-  the exact maximum), so the dispatcher's success rate estimates them.
+  exactly by a backward fixpoint over every ``(x, E)`` and does not depend on
+  the violations.
+* Ties: a happening sure to fail without changing the configuration
+  (waiting) is entered first, as the first such happening in the order of
+  ``problem.actions`` (sorted canonical names; each action has exactly one
+  happening available in a configuration); then the others in that order,
+  each replacing the best only when better by more than ``1e-12``.  The
+  values reported are those of this tie-broken policy (within ``1e-12`` per
+  step of the exact maximum), which the dispatcher's success rate estimates.
+  A variant whose policy is not kept takes the exact maximum.
 * The policy is kept for the give-up variant (the one the ``optimal``
-  dispatcher follows) when it is computed, else for the other.  Consecutive
-  equal layers are stored once.
+  dispatcher follows) when it is computed, else for the other; layers that
+  differ little from the previous one are stored as their changes.
 * Size limit: the value arrays have ``configurations × 2**n`` entries per
-  variant; above :data:`MAX_STATES` (``2**21``) the problem is refused with
-  :class:`OptimumTooLargeError`.  AF3 has 1728 configurations × 512 fact
-  vectors = 884,736, and about 20 s at horizon 200; the policy takes at most
-  ``horizon × configurations × 2**n`` bytes.
+  variant; above :data:`MAX_STATES` (``2**23`` = 8,388,608, 64 MiB of float64
+  per variant) the problem is refused with :class:`OptimumTooLargeError`.
+  The work arrays take about 16 copies of that at the largest (AF3: about
+  0.9 GB with both variants, half with one).
 * The initial value is the expectation of ``V_H(x, ∅)`` under the layer-0
   belief (independent facts, ``model.belief``).
 
@@ -301,6 +315,7 @@ class _Tables:
             for j in range(start, start + size):
                 M = np.kron(M, self.K[j])
             self.blocks.append((start, size, M))
+        self.parts: dict[int | None, list[tuple[dict, tuple]]] = {}
         self._waiting()
         self._dead_ends()
 
@@ -345,6 +360,8 @@ class _Tables:
             np.copyto(first, np.uint8(i), where=where & (first == 255))
         self.wait_first = first                      # 255 where no happening is sure to fail
         self.waitable = first != 255
+        self.not_waitable = (~self.waitable).reshape(self.shape_s + (1,) + (2,) * self.n)
+        self.inv_fails = {j: self.fact_nd(~self.holds(cube)) for j, cube in self.inv.items()}
 
     def consistent_count(self) -> int:
         """States consistent with the over-all check (running, non-violated actions' over-all literals hold)."""
@@ -501,7 +518,7 @@ class _Sweep:
     def at(self, status: Mapping[int, int], cube: Iterable[tuple[int, int]] = ()) -> tuple:
         idx: list[Any] = [slice(None)] * (self.m + 1 + self.n)
         for j, s in status.items():
-            idx[j] = slice(s, s + 1)
+            idx[j] = s if isinstance(s, slice) else slice(s, s + 1)
         for f, v in cube:
             idx[self.m + 1 + f] = slice(v, v + 1)
         return tuple(idx)
@@ -601,48 +618,101 @@ def _success_value(t: _Tables, sw: _Sweep, h: _Happening, FW: np.ndarray, W: np.
     return out
 
 
-def _backup(t: _Tables, sw: _Sweep, V: np.ndarray, B: np.ndarray, arg: np.ndarray | None) -> None:
-    """Write ``V_k`` into ``B`` (and the kept variant's best happening into ``arg``) from ``V = V_{k-1}``."""
-    X = t.X
-    # Step 4 of the world: a running action whose over-all literals fail becomes violated.
-    W = sw.scratch.get("W", V.shape)
-    np.copyto(W, V)
+def _merge(*cubes: Iterable[tuple[int, int]] | None) -> tuple[tuple[int, int], ...] | None:
+    """The conjunction of cubes (None if it is contradictory)."""
+    out: dict[int, int] = {}
+    for cube in cubes:
+        if cube is None:
+            return None
+        for f, v in cube:
+            if out.setdefault(f, v) != v:
+                return None
+    return tuple(sorted(out.items()))
+
+
+def _consistent_parts(t: _Tables, exclude: int | None) -> list[tuple[dict, tuple]]:
+    """Split the status axes of violable actions other than ``exclude`` into the parts a run can be in.
+
+    For each such action: idle or violated (every fact vector), or running on its
+    over-all cube.  States outside these parts are never read (module docstring).
+    """
+    parts: list[tuple[dict, tuple]] = [({}, ())]
+    for b, cube in t.inv.items():
+        if b == exclude:
+            continue
+        nxt = []
+        for st, cu in parts:
+            nxt.append(({**st, b: slice(0, 3, 2)}, cu))
+            merged = _merge(cu, cube)
+            if merged is not None:
+                nxt.append(({**st, b: slice(1, 2)}, merged))
+        parts = nxt
+    return parts
+
+
+def _overall_check(t: _Tables, sw: _Sweep, V: np.ndarray) -> None:
+    """Turn ``V_{k-1}`` into ``W`` in place (step 4 of the world).
+
+    A running action whose over-all literals fail in the next facts becomes
+    violated: on its running slice, where its over-all cube fails, take the
+    value of its violated slice.  The updates of different actions commute.
+    """
     for j, cube in t.inv.items():
-        fails = t.fact_nd(~t.holds(cube))
-        np.copyto(W[sw.at({j: RUNNING})], W[sw.at({j: VIOLATED})], where=fails)
+        np.copyto(V[sw.at({j: RUNNING})], V[sw.at({j: VIOLATED})], where=t.inv_fails[j])
+
+
+def _backup(t: _Tables, sw: _Sweep, V: np.ndarray, B: np.ndarray, arg: np.ndarray | None) -> None:
+    """Write ``V_k`` into ``B`` (and the kept variant's best happening into ``arg``) from ``W`` in ``V``."""
+    X = t.X
+    W = V                       # already through the over-all check (_overall_check)
     FW = _spontaneous(t, W.reshape(-1, X), sw.scratch).reshape(W.shape)
-    # Waiting (a happening sure to fail): the configuration's own F W.
-    B[...] = -1.0
-    np.copyto(B, FW, where=t.waitable.reshape(t.shape_s + (1,) + (2,) * t.n))
+    # Waiting (a happening sure to fail): the configuration's own F W; elsewhere below every value.
+    np.copyto(B, FW)
+    np.copyto(B, -1.0, where=t.not_waitable)
     if arg is not None:
         arg[...] = t.wait_first.reshape(arg.shape)
     for i, a in enumerate(t.actions):
         j = t.axis_of.get(i)
-        if not a.durative or j is not None:
-            h = t.start_h[i]
-            src = {} if j is None else {j: IDLE}
-            dst = {} if j is None else {j: RUNNING}
-            if h.p > 0 and h.cube is not None:
-                # On the conditions' cube: success with h.p; off it the start fails (waiting).
-                q = _success_value(t, sw, h, FW, W, dst, h.cube, h.p, FW[sw.at(src, h.cube)])
-                sw.accumulate(B, arg, sw.at(src, h.cube), q, i)
-        if j is not None:
-            h = t.end_h[i]
-            src, dst = {j: RUNNING}, {j: IDLE}
-            inv = t.inv.get(j)
+        if a.durative and j is None:
+            continue                                  # it can never start: waiting only
+        parts = t.parts.get(j)
+        if parts is None:
+            parts = t.parts[j] = _consistent_parts(t, j)
+        h = t.start_h[i]
+        if h.p > 0 and h.cube is not None:
+            # On the conditions' cube: success with h.p; off it the start fails (waiting).
+            for st, cu in parts:
+                cube = _merge(h.cube, cu)
+                if cube is None:
+                    continue
+                src = st if j is None else {**st, j: IDLE}
+                dst = st if j is None else {**st, j: RUNNING}
+                q = _success_value(t, sw, h, FW, W, dst, cube, h.p, FW[sw.at(src, cube)])
+                sw.accumulate(B, arg, sw.at(src, cube), q, i)
+        if j is None:
+            continue
+        h = t.end_h[i]
+        own = t.inv.get(j, ())            # running, not violated: its over-all cube holds
+        for st, cu in parts:
+            src, dst = {**st, j: RUNNING}, {**st, j: IDLE}
             # The end of a violated action fails: every fact changes spontaneously, the action leaves.
             if t.shape_s[j] == 3:
-                sw.accumulate(B, arg, sw.at({j: VIOLATED}), FW[sw.at(dst)], i)
+                sw.accumulate(B, arg, sw.at({**st, j: VIOLATED}, cu), FW[sw.at(dst, cu)], i)
+            if own is None:
+                continue
             if h.cube is not None:
-                q = _success_value(t, sw, h, FW, W, dst, h.cube)
-                sw.accumulate(B, arg, sw.at(src, h.cube), q, i)
-            # Off the at-end cube the end fails; skip the parts no run can be in (over-all literal false).
+                cube = _merge(h.cube, cu, own)
+                if cube is not None:
+                    q = _success_value(t, sw, h, FW, W, dst, cube)
+                    sw.accumulate(B, arg, sw.at(src, cube), q, i)
+            # Off the at-end cube the end fails.
             cond = h.cube or ()
-            for k in range(len(cond) if h.cube is not None else 1):
-                off = cond[:k] + ((cond[k][0], 1 - cond[k][1]),) if h.cube is not None else ()
-                if inv is not None and any((f, 1 - v) in inv for f, v in off):
-                    continue
-                sw.accumulate(B, arg, sw.at(src, off), FW[sw.at(dst, off)], i)
+            offs = [cond[:k] + ((cond[k][0], 1 - cond[k][1]),) for k in range(len(cond))] \
+                if h.cube is not None else [()]
+            for off in offs:
+                cube = _merge(off, cu, own)
+                if cube is not None:
+                    sw.accumulate(B, arg, sw.at(src, cube), FW[sw.at(dst, cube)], i)
 
 
 def _iterate(t: _Tables, horizon: int, variants: Sequence[int], keep_policy: int | None,
@@ -684,6 +754,7 @@ def _iterate(t: _Tables, horizon: int, variants: Sequence[int], keep_policy: int
     layers = _PolicyLayers(t.shape_s + (2,) * n) if keep_policy is not None else None
     B = np.empty_like(V)
     arg = np.empty(t.shape_s + (2,) * n, dtype=np.uint8) if keep_policy is not None else None
+    _overall_check(t, sw, V)                        # V holds W_0 from here on
     for k in range(1, horizon + 1):
         if not active:
             if layers is not None:
@@ -692,23 +763,26 @@ def _iterate(t: _Tables, horizon: int, variants: Sequence[int], keep_policy: int
                 values[k] = initial(V)
             continue
         _backup(t, sw, V, B, arg if keep is not None else None)
-        V, B = B, V
-        V[zero][:, goal] = 1.0
+        # B = V_k; V = W_{k-1}
+        B[zero][:, goal] = 1.0
         for kpos, pos in enumerate(active):
             if variants[pos] == GIVE_UP:
-                V[(slice(None),) * m + (kpos,)][t.dead] = 0.0
+                B[(slice(None),) * m + (kpos,)][t.dead] = 0.0
         if layers is not None:
             if keep is not None:
                 layers.append(arg)
             else:
                 layers.append_same()
         if k in report:
-            values[k] = initial(V)
-        done = [kpos for kpos in range(len(active)) if k > 1 and np.array_equal(
+            values[k] = initial(B)
+        _overall_check(t, sw, B)                    # B = W_k
+        # W_k == W_{k-1} bit for bit: V_{k+1} = V_k for ever after (the backup is deterministic).
+        done = [kpos for kpos in range(len(active)) if np.array_equal(
             V[(slice(None),) * m + (kpos,)], B[(slice(None),) * m + (kpos,)])]
+        V, B = B, V
         if done:
             for kpos in done:
-                frozen[active[kpos]] = float(t.p0 @ V[zero][kpos].reshape(-1))
+                frozen[active[kpos]] = float(t.p0 @ V[zero][kpos].reshape(-1))   # W = V on nothing executing
             still = [kpos for kpos in range(len(active)) if kpos not in done]
             if keep is not None:
                 keep = None if keep in done else still.index(keep)
