@@ -360,8 +360,7 @@ class _Tables:
             np.copyto(first, np.uint8(i), where=where & (first == 255))
         self.wait_first = first                      # 255 where no happening is sure to fail
         self.waitable = first != 255
-        self.not_waitable = (~self.waitable).reshape(self.shape_s + (1,) + (2,) * self.n)
-        self.inv_fails = {j: self.fact_nd(~self.holds(cube)) for j, cube in self.inv.items()}
+        self.not_waitable_index = np.divmod(np.flatnonzero(~self.waitable.reshape(-1)), X)
 
     def consistent_count(self) -> int:
         """States consistent with the over-all check (running, non-violated actions' over-all literals hold)."""
@@ -658,7 +657,10 @@ def _overall_check(t: _Tables, sw: _Sweep, V: np.ndarray) -> None:
     value of its violated slice.  The updates of different actions commute.
     """
     for j, cube in t.inv.items():
-        np.copyto(V[sw.at({j: RUNNING})], V[sw.at({j: VIOLATED})], where=t.inv_fails[j])
+        # Where the cube fails: the disjoint cubes "the first i literals hold, literal i fails".
+        pieces = [()] if cube is None else [cube[:i] + ((cube[i][0], 1 - cube[i][1]),) for i in range(len(cube))]
+        for off in pieces:
+            np.copyto(V[sw.at({j: RUNNING}, off)], V[sw.at({j: VIOLATED}, off)])
 
 
 def _backup(t: _Tables, sw: _Sweep, V: np.ndarray, B: np.ndarray, arg: np.ndarray | None) -> None:
@@ -668,7 +670,9 @@ def _backup(t: _Tables, sw: _Sweep, V: np.ndarray, B: np.ndarray, arg: np.ndarra
     FW = _spontaneous(t, W.reshape(-1, X), sw.scratch).reshape(W.shape)
     # Waiting (a happening sure to fail): the configuration's own F W; elsewhere below every value.
     np.copyto(B, FW)
-    np.copyto(B, -1.0, where=t.not_waitable)
+    if t.not_waitable_index[0].size:
+        c, x = t.not_waitable_index
+        B.reshape(t.C, -1, t.X)[c, :, x] = -1.0
     if arg is not None:
         arg[...] = t.wait_first.reshape(arg.shape)
     for i, a in enumerate(t.actions):
