@@ -126,6 +126,7 @@ Examples
 
 from __future__ import annotations
 
+import math
 import time
 from collections import OrderedDict
 from collections.abc import Iterable, Mapping, Sequence
@@ -225,8 +226,10 @@ class _Tables:
     Attributes
     ----------
     n : int
-        Number of facts; fact ``i`` of ``problem.facts`` is axis ``i`` of ``(2,)*n``
-        and bit ``n-1-i`` of a fact-vector index.
+        Number of facts; fact ``order[k]`` is axis ``k`` of ``(2,)*n`` and bit
+        ``n-1-k`` of a fact-vector index.
+    order : list of str
+        The facts in axis order (most often cut by a happening first).
     axes : list of int
         The action index of each status axis.
     shape_s : tuple of int
@@ -289,7 +292,10 @@ class _Tables:
                 shape.append(3 if a.overall_conditions else 2)
         self.m = len(self.axes)
         self.shape_s = tuple(shape)
-        self.C = int(np.prod(shape, dtype=np.int64)) if shape else 1
+        self.C = math.prod(shape)
+        if len(acts) > 254:      # the policy stores an action index per state in one byte
+            raise OptimumTooLargeError(
+                f"problem {problem.name}: {len(acts)} ground actions, above the exact ceiling's limit of 254")
         if self.C * X > limit:
             raise OptimumTooLargeError(
                 f"problem {problem.name}: {self.C:,} configurations × {X:,} fact vectors ="

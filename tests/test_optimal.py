@@ -351,6 +351,8 @@ def check_monte_carlo(name, p, m, trials, max_happenings=200):
     outcomes = run_optimal(p, m, name, trials, max_happenings)       # the world raises on an illegal happening
     wins = sum(o.success for o in outcomes)
     lo, hi = wilson_interval(wins, trials, Z_WIDE)
+    print(f"{name}: {wins}/{trials} successes, Wilson z={Z_WIDE} [{lo:.4f}, {hi:.4f}],"
+          f" p_optimal_give_up {r.p_optimal_give_up:.4f}")
     assert lo <= r.p_optimal_give_up <= hi, (name, wins, trials, r.p_optimal_give_up)
     assert all(o.happenings <= max_happenings for o in outcomes)
 
