@@ -232,3 +232,5 @@ register_dispatcher("sequential", "olisipo_pgm.baselines:SequentialDispatcher",
 register_dispatcher("olisipo-plus", "olisipo_pgm.plus:OlisipoPlusExecutor",
                     "Olisipo choosing its plan among goal orders and finishing executing actions before a"
                     " replan (olisipo_pgm.plus)")
+register_dispatcher("optimal", "olisipo_pgm.optimal:OptimalDispatcher",
+                    "the ceiling: the optimal closed-loop give-up policy of the world (MODEL.md section 7)")
