@@ -134,6 +134,10 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--workers", type=int, default=2)
     ap.add_argument("--out", default=str(HERE / "reproduction"))
     ap.add_argument("--names", nargs="+", default=["sf3/p*", "af3/p*"])
+    ap.add_argument("--dispatchers", default="olisipo,esterel",
+                    help="comma-separated dispatchers (default olisipo,esterel: the paper's experiment)")
+    ap.add_argument("--ceiling", action="store_true",
+                    help="also compute every configuration's ceiling (olisipo_pgm.optimal) and the ratios to it")
     ap.add_argument("--benchmark-only", action="store_true")
     ap.add_argument("--no-benchmark", action="store_true")
     ap.add_argument("--analyse", nargs="+", metavar="NAME",
@@ -155,25 +159,32 @@ def main(argv: list[str] | None = None) -> int:
 
     names = expand_names(args.names)
     configs = [bundled_config(n) for n in names]
+    ds = [d.strip() for d in args.dispatchers.split(",") if d.strip()]
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
     # Remove what an earlier run generated; hand-written files (ANALYSIS.md) stay.
     for pat in ("fig*.png", "table.*", "summary.json", "timings.json", "trials.jsonl*", "comparison.md",
-                "settings.json", "README.md"):
+                "settings.json", "README.md", "ceiling.json"):
         for f in out.glob(pat):
             f.unlink()
     t0 = time.perf_counter()
     done = [0]
-    total = len(configs) * 2 * args.trials
+    total = len(configs) * len(ds) * args.trials
 
     def progress(n):
         done[0] += n
         if done[0] % max(1, total // 20) < n:
             print(f"  {done[0]}/{total} trials, {time.perf_counter() - t0:.0f} s", flush=True)
 
-    r = run_experiment(configs, ["olisipo", "esterel"], trials=args.trials, seed=args.seed,
+    r = run_experiment(configs, ds, trials=args.trials, seed=args.seed,
                        workers=args.workers, out=out, progress=progress)
     wall = time.perf_counter() - t0
+    ceiling_seconds = None
+    if args.ceiling:   # after the trials, so that the trials' wall time is theirs alone
+        t1 = time.perf_counter()
+        r = run_experiment(configs, ds, trials=args.trials, seed=args.seed, workers=args.workers, out=out,
+                           resume=True, ceiling=True)
+        ceiling_seconds = time.perf_counter() - t1
     reasons: dict = {}
     for o in r.outcomes:
         if not o.success:
@@ -182,7 +193,10 @@ def main(argv: list[str] | None = None) -> int:
     info["load_after"] = os.getloadavg()
     timings["full"] = {"configurations": len(configs), "trials_per_dispatcher": args.trials,
                        "workers": args.workers, "wall_seconds": round(wall, 2), "timing": r.timing.to_json()}
-    extra = {"settings": {"trials": args.trials, "seed": args.seed, "dispatchers": ["olisipo", "esterel"],
+    if ceiling_seconds is not None:
+        timings["ceiling"] = {"wall_seconds": round(ceiling_seconds, 2),
+                              "per_configuration": {s.name: round(s.ceiling.seconds, 2) for s in r.summaries}}
+    extra = {"settings": {"trials": args.trials, "seed": args.seed, "dispatchers": ds,
                           "max_replans": 10, "max_happenings": 200, "workers": args.workers,
                           "problems": names,
                           "command": "python verification/reproduce.py " + " ".join(argv or sys.argv[1:])},
@@ -199,9 +213,10 @@ def main(argv: list[str] | None = None) -> int:
             dst.write((json.dumps(o.to_json()) + "\n").encode())
     raw.unlink()
     (out / "settings.json").unlink(missing_ok=True)
+    (out / "ceiling.json").unlink(missing_ok=True)   # the values are in summary.json
     (out / "timings.json").write_text(json.dumps(timings, indent=1) + "\n")
 
-    lines = [f"full reproduction: {len(configs)} configurations x {args.trials} trials x 2 dispatchers in"
+    lines = [f"full reproduction: {len(configs)} configurations x {args.trials} trials x {len(ds)} dispatchers in"
              f" {wall:.1f} s wall ({args.workers} workers); load average before"
              f" {tuple(round(x, 2) for x in info['load_before'])}, after"
              f" {tuple(round(x, 2) for x in info['load_after'])}",
@@ -210,26 +225,42 @@ def main(argv: list[str] | None = None) -> int:
         b = timings["benchmark_sf3_p1"]
         lines.insert(0, f"benchmark: sf3/p1, {b['trials_per_dispatcher']} olisipo + {b['trials_per_dispatcher']}"
                         f" esterel trials in {b['wall_seconds']} s wall ({b['workers']} workers)")
-    worse = []
-    for s in r.summaries:
-        o, e = s.dispatchers["olisipo"], s.dispatchers["esterel"]
-        lo, hi = s.improvement()
-        flags = []
-        if o.rate < e.rate:
-            flags.append("lower success rate")
-        if lo <= 0 <= hi:
-            flags.append("intervals overlap")
-        if (o.mean_replans_success or 0) > (e.mean_replans_success or 0):
-            flags.append("more replans")
-        if (o.mean_happenings_success or 0) > (e.mean_happenings_success or 0):
-            flags.append("more happenings on successes")
-        if flags:
-            worse.append(f"  {s.name}: olisipo {o.rate:.4f} vs esterel {e.rate:.4f}: " + ", ".join(flags))
-    if worse:
-        lines += ["where Olisipo is not clearly ahead:"] + worse
+    if ceiling_seconds is not None:
+        lines.append(f"ceiling (exact value iteration, give-up variant): {ceiling_seconds:.1f} s wall for"
+                     f" {len(configs)} configurations")
+    for ours in [d for d in ("olisipo", "olisipo-plus") if d in ds]:
+        if "esterel" not in ds:
+            break
+        worse = []
+        for s in r.summaries:
+            o, e = s.dispatchers[ours], s.dispatchers["esterel"]
+            lo, hi = s.improvement(ours=ours)
+            flags = []
+            if o.rate < e.rate:
+                flags.append("lower success rate")
+            if lo <= 0 <= hi:
+                flags.append("intervals overlap")
+            if (o.mean_replans_success or 0) > (e.mean_replans_success or 0):
+                flags.append("more replans")
+            if (o.mean_happenings_success or 0) > (e.mean_happenings_success or 0):
+                flags.append("more happenings on successes")
+            if flags:
+                worse.append(f"  {s.name}: {ours} {o.rate:.4f} vs esterel {e.rate:.4f}: " + ", ".join(flags))
+        if worse:
+            lines += [f"where {ours} is not clearly ahead of esterel:"] + worse
+    if ceiling_seconds is not None:
+        lines.append("ratio of each dispatcher's observed success rate to the ceiling p_optimal_give_up:")
+        for s in r.summaries:
+            c = s.ceiling
+            if c is None or c.p_optimal_give_up is None:
+                lines.append(f"  {s.name}: no ceiling ({None if c is None else c.error})")
+                continue
+            lines.append(f"  {s.name}: ceiling {c.p_optimal_give_up:.4f}; "
+                         + ", ".join(f"{d} {s.ratio(d):.3f}" for d in ds))
     cmd = "python verification/reproduce.py " + " ".join(argv if argv is not None else sys.argv[1:])
     readme = ["# Reproduction of the paper's experiment (generated by verification/reproduce.py)", "",
-              f"Command: `{cmd.strip()}` (seed {args.seed}, {args.trials} trials per dispatcher and configuration,"
+              f"Command: `{cmd.strip()}` (dispatchers {', '.join(ds)}; seed {args.seed}, {args.trials} trials per"
+              " dispatcher and configuration,"
               " budgets 10 replans / 200 happenings, Tamer planner with plans cached per observed state),"
               f" code at commit {info['commit']}.", "",
               "```", *lines, "```", "",
