@@ -1,4 +1,4 @@
-"""Olisipo-plus: the paper's executor with two decisions refined (MODEL.md section 8).
+"""Olisipo-plus: the paper's executor with two decisions refined (docs/MODEL.md section 8).
 
 The paper's Olisipo orders the happenings of *one* plan and, when no order
 of that plan can reach the goal, replans at once, abandoning whatever is
@@ -8,20 +8,30 @@ executing.  Measured against the optimal policy of the same world
 1. **A plan is a route, and PGen cannot change it.**  Π^f keeps the plan's
    interference edges, so the order in which the plan visits its goals is
    fixed (on AF3 the planner's m1 → m2 → m3; the optimum visits m2, whose
-   maintenance decays fastest and reappears on its own, last).  At every
+   maintenance decays fast and reappears on its own, last).  At every
    planning episode (the first plan and every replan) olisipo-plus asks the
    planner for the plan of the whole goal *and* for plans that reach the
    goals in other orders -- stage by stage, each stage planning for the goals
    reached so far plus the next one, from the deterministic end state of the
-   previous stage -- and keeps the plan whose best order (PGen) is best
-   *closed-loop*: the probability that PExec following that order alone
-   reaches the goal in the believed world (:func:`olisipo_pgm.rollout.pexec_value`,
-   Monte Carlo with common random numbers across the candidates; ties go to
-   the higher open-loop ``P(A ∩ G)``, then to the planner's own plan).
-   Open-loop ``P(A ∩ G)`` asks every happening to succeed the first time,
-   which ranks routes poorly once PExec retries and redoes work: on AF3 p4
-   the closed-loop success of the seven first routes (600 trials each) orders
-   them as the PExec value does and not as ``P(A ∩ G)`` does.
+   previous stage.  Each plan gives up to two candidate orders Γ: PGen's best
+   (open-loop) order, and the plan's own time order (a staged plan's goal
+   order, which PGen's open-loop value may undo where Π^f allows it).
+   The candidate kept is the one best *closed-loop*
+   (:func:`olisipo_pgm.rollout.pexec_value`, Monte Carlo in the believed
+   world with common random numbers across the candidates): the probability
+   that PExec following Γ reaches the goal, plus, for the places where runs
+   leave Γ (the most frequent ``leave_states`` of them), the probability of
+   being there times what the executor can still expect there one level
+   deep -- end what is executing (its outcomes enumerated), ask the planner,
+   and follow the new plan's best order by PExec alone.  Ties go to the
+   higher open-loop ``P(A ∩ G)``, then to the planner's own plan.
+   Evidence for the criterion (AF3, 1000 trials per forced first route, the
+   rest of the executor unchanged): on p4 the closed-loop successes of the
+   routes rank as the PExec value ranks them and not as ``P(A ∩ G)`` does;
+   on p2 the route m1 → m3 → m2 succeeds 0.421 and m3 → m1 → m2 0.368,
+   which PExec alone ranks the wrong way round (0.234 against 0.289: it
+   counts a decayed early maintenance as lost) and the one-level value
+   of the places left ranks right (0.341 against 0.330).
 2. **Finish before replanning.**  A replan abandons the executing actions
    (MODEL.md section 4): an abandoned move has already deleted the robot's
    position, which no later plan can restore.  When PGen finds no order,
@@ -47,7 +57,7 @@ Examples
 >>> from olisipo_pgm.planning import make_planner
 >>> b = bundled("af3/p4")
 >>> problem = load_problem(*b.pddl_paths())
->>> ex = OlisipoPlusExecutor(problem, load_model(b.model, problem), make_planner("tamer"))
+>>> ex = OlisipoPlusExecutor(problem, load_model(b.model, problem), make_planner("tamer"), leave_states=8)
 >>> d = ex.next(Observation(problem.init, frozenset()))
 >>> [str(h) for h in ex.gammas[0].order if str(h).startswith("start (maintain")]
 ['start (maintain_machine m3)', 'start (maintain_machine m1)', 'start (maintain_machine m2)']
@@ -65,8 +75,9 @@ from dataclasses import dataclass
 
 from .dispatch import DEFAULT_MAX_HAPPENINGS, DEFAULT_MAX_REPLANS, Observation
 from .errors import OlisipoError
+from .evaluator import evaluate_order
 from .executor import OlisipoExecutor
-from .model import ProbabilityModel
+from .model import ProbabilityModel, belief_from_state
 from .partial_order import build_plan_graph, relax
 from .pddl import GroundProblem, Happening, Literal
 from .planning import PlanStep, TimedPlan, validate_plan
@@ -87,6 +98,10 @@ DEFAULT_ROLLOUTS = 512
 #: Happenings a run may use at most (the remaining budget, when smaller): runs that have not
 #: reached the goal by then rarely do, and a fixed cap lets choices be reused across steps.
 ROLLOUT_HORIZON = 100
+#: Places where runs leave Γ valued per candidate (the most frequent ones; the others count as failures).
+DEFAULT_LEAVE_STATES = 64
+#: Monte Carlo runs of the order searched again at a place where a run left Γ.
+LEAVE_RUNS = 128
 #: Candidates whose first-round value is within this of the best get a second, larger round ...
 RACE_MARGIN = 0.03
 #: ... with this many times the runs.
@@ -201,11 +216,13 @@ class PlanChoice:
     step : int
         The executor's step (call of ``next``) the episode happened at.
     candidates : tuple of (str, float, float)
-        Each candidate's source (the planner, or the goal order), the
-        closed-loop value of its best order (:func:`~olisipo_pgm.rollout.pexec_value`)
-        and that order's ``P(A ∩ G)``.
+        Each candidate: its plan's source (the planner, or the goal order) and
+        which of its orders (PGen's, or the plan's own time order), the
+        closed-loop value of that order (:func:`~olisipo_pgm.rollout.pexec_value`)
+        and its ``P(A ∩ G)``.
     chosen : int
-        Index of the candidate kept (the first of the best).
+        Index of the candidate kept (the best closed-loop value, then the best
+        ``P(A ∩ G)``, then the first); its order is the new Γ.
     """
 
     step: int
@@ -257,6 +274,9 @@ class OlisipoPlusExecutor(OlisipoExecutor):
         Goal orders tried per planning episode (:func:`goal_orders`).
     rollouts : int
         Monte Carlo runs per candidate plan (0: rank candidates by ``P(A ∩ G)`` alone).
+    leave_states : int
+        Places where a candidate's runs leave Γ that are valued by a new
+        order from there (the most frequent ones; 0: leaving Γ counts as failure).
     episode_budget : float, optional
         Seconds a planning episode may spend on alternatives: once spent, no
         further goal order is planned and the second Monte Carlo round is
@@ -275,31 +295,35 @@ class OlisipoPlusExecutor(OlisipoExecutor):
     """
 
     name = "olisipo-plus"
-    OPTIONS = ("budget", "max_orders", "rollouts", "episode_budget")
+    OPTIONS = ("budget", "max_orders", "rollouts", "episode_budget", "leave_states")
 
     @classmethod
     def create(cls, problem: GroundProblem, model: ProbabilityModel, planner, *,
                max_replans: int = DEFAULT_MAX_REPLANS, max_happenings: int = DEFAULT_MAX_HAPPENINGS,
                budget: float | None = None, max_orders: int = DEFAULT_MAX_ORDERS,
-               rollouts: int = DEFAULT_ROLLOUTS, episode_budget: float | None = None) -> OlisipoPlusExecutor:
+               rollouts: int = DEFAULT_ROLLOUTS, episode_budget: float | None = None,
+               leave_states: int = DEFAULT_LEAVE_STATES) -> OlisipoPlusExecutor:
         """The registry's factory (:mod:`olisipo_pgm.dispatch`)."""
         return cls(problem, model, planner, max_replans=max_replans, max_happenings=max_happenings,
-                   budget=budget, max_orders=max_orders, rollouts=rollouts, episode_budget=episode_budget)
+                   budget=budget, max_orders=max_orders, rollouts=rollouts, episode_budget=episode_budget,
+                   leave_states=leave_states)
 
     def __init__(self, problem: GroundProblem, model: ProbabilityModel, planner,
                  max_replans: int = DEFAULT_MAX_REPLANS, max_happenings: int = DEFAULT_MAX_HAPPENINGS,
                  budget: float | None = None, max_orders: int = DEFAULT_MAX_ORDERS,
-                 rollouts: int = DEFAULT_ROLLOUTS, episode_budget: float | None = None):
+                 rollouts: int = DEFAULT_ROLLOUTS, episode_budget: float | None = None,
+                 leave_states: int = DEFAULT_LEAVE_STATES):
         super().__init__(problem, model, planner, max_replans=max_replans, max_happenings=max_happenings,
                          budget=budget)
         self.max_orders = int(max_orders)
         self.rollouts = int(rollouts)
         self.episode_budget = None if episode_budget is None else float(episode_budget)
+        self.leave_states = int(leave_states)
         self.choices: list[PlanChoice] = []
         self.planner_queries = 0
         self.finished = 0
         self._violated: set[str] = set()
-        self._seen_executing: frozenset[str] = frozenset()
+        self._pending: tuple | None = None
 
     # -- the observation: over-all violations the world has recorded --------------------------------
 
@@ -339,7 +363,7 @@ class OlisipoPlusExecutor(OlisipoExecutor):
         horizon = min(self.max_happenings - self.happenings, ROLLOUT_HORIZON)
         violated = frozenset(self._violated & executing)
         key = (id(self.problem), id(self.model), id(self.planner), state, executing, violated, first,
-               horizon, self.max_orders, self.rollouts, self.budget, self.episode_budget)
+               horizon, self.max_orders, self.rollouts, self.budget, self.episode_budget, self.leave_states)
         hit = _CHOICES.get(key)
         if hit is not None and all(x is y for x, y in zip(hit[0], (self.problem, self.model, self.planner))):
             candidates, chosen, queries = hit[1]
@@ -351,9 +375,17 @@ class OlisipoPlusExecutor(OlisipoExecutor):
         self.planner_queries += queries
         if chosen is None:
             return None
-        self.choices.append(PlanChoice(len(self.trace), tuple((c[0].source, c[1], c[2]) for c in candidates),
-                                       chosen))
+        self.choices.append(PlanChoice(len(self.trace),
+                                       tuple((f"{c[0].source}, {c[4]}", c[1], c[2]) for c in candidates), chosen))
+        # the order chosen with the plan is Γ: the executor's next search from this observation returns it
+        self._pending = (state, executing, candidates[chosen][3])
         return candidates[chosen][0]
+
+    def _search(self, state: frozenset[str], executing: frozenset[str], hints) -> SearchResult:
+        pending, self._pending = self._pending, None
+        if pending is not None and pending[0] == state and pending[1] == executing:
+            return pending[2]
+        return super()._search(state, executing, hints)
 
     def _choose(self, state: frozenset[str], executing: frozenset[str], violated: frozenset[str], first: bool,
                 horizon: int):
@@ -378,20 +410,34 @@ class OlisipoPlusExecutor(OlisipoExecutor):
                 alt = None   # a stage the planner cannot solve: that goal order is not a candidate
             if alt is not None and all(alt.steps != p.steps for p in plans):
                 plans.append(alt)
-        results: list[SearchResult] = [
-            _prepared(self.problem, self.model, plan).pgen.search(state, executing, budget=self.budget)
-            for plan in plans]
-        closed = [0.0] * len(plans)
-        if self.rollouts > 0 and len(plans) > 1:
+        # The candidates: each plan with PGen's best order (open-loop) and with the plan's own time
+        # order, when that differs and can succeed -- a staged plan's time order is its goal order,
+        # which PGen's open-loop value may undo where Π^f lets it (SF3: nothing ties the machines).
+        cands: list[tuple[TimedPlan, SearchResult, str]] = []
+        for plan in plans:
+            prep = _prepared(self.problem, self.model, plan)
+            best_order = prep.pgen.search(state, executing, budget=self.budget)
+            cands.append((plan, best_order, "PGen's order"))
+            own_order = _own_order(self.problem, self.model, prep, state, executing)
+            if own_order is not None and own_order.order != best_order.order:
+                cands.append((plan, own_order, "the plan's time order"))
+        closed = [0.0] * len(cands)
+        if self.rollouts > 0 and len(cands) > 1:
             # Two rounds, each with one seed for every candidate (common random numbers: the
-            # comparison is between plans, not between draws): every candidate, then RACE_FACTOR
-            # times as many runs for those within RACE_MARGIN of the best, whose order the first
-            # round cannot tell apart reliably.
+            # comparison is between candidates, not between draws): every candidate, then
+            # RACE_FACTOR times as many runs for those within RACE_MARGIN of the best, whose order
+            # the first round cannot tell apart reliably.
             def value(i: int, runs: int, seed: int) -> float:
-                return pexec_value(self.problem, self.model, results[i].order, state, executing, violated,
-                                   horizon=horizon, runs=runs, seed=seed).p_success
+                r = pexec_value(self.problem, self.model, cands[i][1].order, state, executing, violated,
+                                horizon=horizon, runs=runs, seed=seed, leaves=self.leave_states > 0)
+                # Runs that leave Γ are not lost: the executor searches again there.  Value the most
+                # frequent places they leave at by what a new order would give (one level deep).
+                v = r.p_success
+                for s_leave, e_leave, k in r.leaves[:self.leave_states]:
+                    v += k / runs * self._leave_value(s_leave, e_leave, horizon, counter)
+                return v
 
-            live = [i for i, r in enumerate(results) if r.found]
+            live = [i for i, c in enumerate(cands) if c[1].found]
             for i in live:
                 closed[i] = value(i, self.rollouts, 0)
             if live:
@@ -400,9 +446,40 @@ class OlisipoPlusExecutor(OlisipoExecutor):
                 if len(close) > 1 and not spent():
                     for i in close:
                         closed[i] = value(i, RACE_FACTOR * self.rollouts, 1)
-        scored = tuple((plan, closed[i], results[i].p_success) for i, plan in enumerate(plans))
+        scored = tuple((plan, closed[i], result.p_success, result, label)
+                       for i, (plan, result, label) in enumerate(cands))
         best = max(range(len(scored)), key=lambda i: (scored[i][1], scored[i][2], -i))
         return scored, best, counter.calls
+
+    def _leave_value(self, state: frozenset[str], executing: frozenset[str], horizon: int,
+                     counter: _CountingPlanner) -> float:
+        """What the executor can still expect where a run leaves Γ, one level deep.
+
+        This executor ends what is executing and asks the planner again: the
+        ends' effect outcomes are enumerated with their probabilities (the
+        spontaneous change of that one layer is neglected), and from each the
+        planner's plan is valued by the PExec runs of its best order alone
+        (leaving again counts as failure).  A function of the observation
+        only, so it is computed once per process and observation.
+        """
+        key = (id(self.problem), id(self.model), id(self.planner), state, executing, horizon, self.budget)
+        hit = _LEAVES.get(key)
+        refs = (self.problem, self.model, self.planner)
+        if hit is not None and all(x is y for x, y in zip(hit[0], refs)):
+            return hit[1]
+        value = 0.0
+        for p_out, s_out in _finish_outcomes(self.problem, self.model, state, executing):
+            plan = counter.plan(self.problem, s_out)
+            if plan is None:
+                continue
+            r = _prepared(self.problem, self.model, plan).pgen.search(s_out, frozenset(), budget=self.budget)
+            if r.found:
+                value += p_out * pexec_value(self.problem, self.model, r.order, s_out, (), (), horizon=horizon,
+                                             runs=LEAVE_RUNS, seed=2).p_success
+        _LEAVES[key] = (refs, value)
+        while len(_LEAVES) > 64 * _CACHE_SIZE:
+            _LEAVES.popitem(last=False)
+        return value
 
     def explain(self) -> str:
         """The trace (see :meth:`OlisipoExecutor.explain`), with each planning episode's candidates."""
@@ -411,6 +488,66 @@ class OlisipoPlusExecutor(OlisipoExecutor):
             cands = "; ".join(f"{src}: closed-loop {v:.3f}, P(A∩G) {p:.4g}" for src, v, p in c.candidates)
             lines.append(f"planning at step {c.step}: kept {c.candidates[c.chosen][0]} among {cands}")
         return "\n".join(lines)
+
+
+def _own_order(problem: GroundProblem, model: ProbabilityModel, prep: _Prepared, state: frozenset[str],
+               executing: frozenset[str]) -> SearchResult | None:
+    """The plan's own time order as a Γ from the observation (None when it cannot run or succeed)."""
+    nodes = prep.relaxed.nodes()
+    order = tuple(prep.relaxed.happening(n) for n in nodes)
+    if not problem.run(order, state=state, executing=executing).valid:
+        return None
+    ev = evaluate_order(problem, model, order, belief=belief_from_state(state, problem.facts), executing=executing)
+    if not ev.p_success > 0.0:
+        return None
+    return SearchResult(order, tuple(nodes), ev.p_success, ev.p_actions, optimal=False)
+
+
+#: Effect facts of the ends enumerated by :func:`_finish_outcomes` (beyond: every effect takes place).
+FINISH_FACTS = 6
+
+
+def _finish_outcomes(problem: GroundProblem, model: ProbabilityModel, state: frozenset[str],
+                     executing: frozenset[str]) -> list[tuple[float, frozenset[str]]]:
+    """The states after ending every executing action (sorted by name), with their probabilities.
+
+    An end succeeds when its at-end conditions hold and its over-all literals
+    hold now; then each effect fact is drawn as MODEL.md section 3 says (add →
+    effect(a, f), delete → 1 − effect(a, f)).  Spontaneous change is neglected.
+    """
+    outs = [(1.0, frozenset(state))]
+    n_facts = 0
+    for a in sorted(executing):
+        end = problem.actions[a].end
+        nxt = []
+        for p, s in outs:
+            ok = (all(lit.holds(s) for lit in problem.conditions(end))
+                  and all(lit.holds(s) for lit in problem.invariants(a)))
+            if not ok:
+                nxt.append((p, s))
+                continue
+            effs = problem.effects(end)
+            n_facts += len(effs)
+            if n_facts > FINISH_FACTS:
+                nxt.append((p, problem.successor(s, end)))
+                continue
+            combos = [(p, set(s))]
+            for lit in effs:
+                e = model.effect(a, lit.fact)
+                p_true = e if lit.positive else 1.0 - e
+                grown = []
+                for q, st in combos:
+                    if p_true > 0.0:
+                        grown.append((q * p_true, st | {lit.fact}))
+                    if p_true < 1.0:
+                        grown.append((q * (1.0 - p_true), st - {lit.fact}))
+                combos = grown
+            nxt.extend((q, frozenset(st)) for q, st in combos)
+        outs = nxt
+    return outs
+
+
+_LEAVES: OrderedDict[tuple, tuple[tuple, float]] = OrderedDict()
 
 
 class _CountingPlanner:

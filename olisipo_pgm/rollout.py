@@ -60,12 +60,16 @@ class RolloutValue:
         Runs that left Γ (no compatible layer: the executor would search again).
     happenings : float
         Mean happenings dispatched in the successful runs (nan if none).
+    leaves : tuple of (frozenset, frozenset, int)
+        Where the runs that left Γ were: ``(state, executing, runs)``, most frequent first
+        (filled with ``leaves=True``).
     """
 
     p_success: float
     runs: int
     left: int
     happenings: float
+    leaves: tuple = ()
 
 
 class CompiledOrder:
@@ -198,7 +202,7 @@ class CompiledOrder:
 def pexec_value(problem: GroundProblem, model: ProbabilityModel, order: Sequence[Happening],
                 state: Iterable[str], executing: Iterable[str] = (), violated: Iterable[str] = (),
                 horizon: int = 200, runs: int = 256, seed: int = 0,
-                compiled: CompiledOrder | None = None) -> RolloutValue:
+                compiled: CompiledOrder | None = None, leaves: bool = False) -> RolloutValue:
     """Estimate the probability that PExec over ``order`` alone reaches the goal.
 
     Parameters
@@ -218,6 +222,9 @@ def pexec_value(problem: GroundProblem, model: ProbabilityModel, order: Sequence
         draws (common random numbers), so that orders are compared, not noise.
     compiled : CompiledOrder, optional
         ``CompiledOrder(problem, model, order, executing)``, when the caller keeps one.
+    leaves : bool
+        Also count the observations at which runs left Γ (:attr:`RolloutValue.leaves`),
+        for a caller that values what the executor does there.
 
     Returns
     -------
@@ -232,6 +239,7 @@ def pexec_value(problem: GroundProblem, model: ProbabilityModel, order: Sequence
     succeeded = 0
     left = 0
     spent = []
+    gone: dict[tuple[bytes, bytes], int] = {}
     L = len(c.order)
     for t in range(horizon + 1):
         if active.size == 0:
@@ -250,6 +258,10 @@ def pexec_value(problem: GroundProblem, model: ProbabilityModel, order: Sequence
         stuck = (layer < 0) | (layer >= L)
         if stuck.any():
             left += int(stuck.sum())
+            if leaves:
+                for r in np.flatnonzero(stuck):
+                    key = (s[r].tobytes(), ex[r].tobytes())
+                    gone[key] = gone.get(key, 0) + 1
             keep = ~stuck
             s, ex, viol, active, layer = s[keep], ex[keep], viol[keep], active[keep], layer[keep]
             if active.size == 0:
@@ -261,5 +273,15 @@ def pexec_value(problem: GroundProblem, model: ProbabilityModel, order: Sequence
             rows = layer == k
             s_k, ex_k, viol_k, _ = c.dispatch(int(k), s[rows], ex[rows], viol[rows], u[rows])
             s[rows], ex[rows], viol[rows] = s_k, ex_k, viol_k
+    out_leaves = ()
+    if gone:
+        facts, acts = np.array(problem.facts, dtype=object), np.array(c.actions, dtype=object)
+        decoded = []
+        for (sb, eb), k in gone.items():
+            sv = np.frombuffer(sb, dtype=bool)
+            ev = np.frombuffer(eb, dtype=bool)
+            decoded.append((frozenset(facts[sv].tolist()), frozenset(acts[ev].tolist()), k))
+        decoded.sort(key=lambda x: (-x[2], sorted(x[0]), sorted(x[1])))
+        out_leaves = tuple(decoded)
     return RolloutValue(succeeded / runs if runs else float("nan"), runs, left,
-                        float(np.mean(spent)) if spent else float("nan"))
+                        float(np.mean(spent)) if spent else float("nan"), out_leaves)

@@ -56,11 +56,12 @@ def test_staged_plan_reaches_the_goals_in_the_order_asked(af3, planner):
 
 def test_first_plan_is_chosen_among_goal_orders_and_explained(af3, planner):
     model = load_model(bundled("af3/p4").model, af3)
-    ex = OlisipoPlusExecutor(af3, model, planner, rollouts=256)
+    ex = OlisipoPlusExecutor(af3, model, planner, rollouts=256, leave_states=8)
     d = ex.next(Observation(af3.init, frozenset()))
     assert d.kind == "dispatch"
     choice = ex.choices[0]
-    assert len(choice.candidates) == 7                     # the planner's plan and six goal orders
+    # the planner's plan and six goal orders, each with PGen's order and, where it differs, its own
+    assert 7 <= len(choice.candidates) <= 14
     best = max(v for _, v, _ in choice.candidates)
     assert choice.candidates[choice.chosen][1] == best
     assert ex.planner_queries >= 7 and "planning at step 0" in ex.explain()
@@ -97,13 +98,17 @@ def test_never_dispatches_an_illegal_happening(name, load_bundled, planner):
     problem = load_bundled(name.split("/")[0])
     model = load_model(b.model, problem)
     for k in range(60):
-        o = run_trial(problem, model, lambda: OlisipoPlusExecutor(problem, model, planner, rollouts=64),
+        o = run_trial(problem, model, lambda: OlisipoPlusExecutor(problem, model, planner, rollouts=64,
+                                                                  leave_states=4),
                       trial_seed(3, name, k))
         assert o.dispatcher == "olisipo-plus" and o.happenings <= 200
 
 
 def test_same_seed_same_outcomes_for_any_worker_count(tmp_path):
     configs = [bundled_config("af3/p2")]
-    one = run_experiment(configs, ["olisipo-plus"], trials=40, seed=5, workers=1, out=tmp_path / "a")
-    two = run_experiment(configs, ["olisipo-plus"], trials=40, seed=5, workers=2, out=tmp_path / "b")
+    opts = {"rollouts": 64, "leave_states": 4}
+    one = run_experiment(configs, ["olisipo-plus"], trials=40, seed=5, workers=1, out=tmp_path / "a",
+                         dispatcher_options=opts)
+    two = run_experiment(configs, ["olisipo-plus"], trials=40, seed=5, workers=2, out=tmp_path / "b",
+                         dispatcher_options=opts)
     assert one.outcomes == two.outcomes
