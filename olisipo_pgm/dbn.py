@@ -74,6 +74,10 @@ from typing import Any
 
 import numpy as np
 
+# Belief, executing-set checks and open-action release live in the compiled-model floor; they are
+# re-exported here, where they used to be defined, so that ``dbn.resolve_belief`` keeps working.
+from .compiled import check_executing, compile_model, release_open_actions, resolve_belief
+from .errors import InputError
 from .model import ProbabilityModel
 from .pddl import GroundProblem, Happening, HappeningKind
 
@@ -225,118 +229,6 @@ class Pruning:
 # ------------------------------------------------------------------------------------------------
 
 
-def resolve_belief(problem: GroundProblem, model: ProbabilityModel,
-                   belief: Mapping[str, float] | None = None) -> dict[str, float]:
-    """Return the layer-0 belief of every fact.
-
-    ``None`` means the model's belief for a plan made from ``:init``; a mapping
-    overrides it fact by fact (a fact it does not name keeps the model's belief).
-
-    Raises
-    ------
-    ValueError
-        If the mapping names a fact the problem lacks or a value outside [0, 1].
-
-    >>> from olisipo_pgm.data import bundled
-    >>> from olisipo_pgm.pddl import load_problem
-    >>> p = load_problem(*bundled("sf3").pddl_paths())
-    >>> from olisipo_pgm.model import ProbabilityModel
-    >>> resolve_belief(p, ProbabilityModel.default(p), {"(machine_is_working m1)": 0.5})["(machine_is_working m1)"]
-    0.5
-    """
-    out = model.initial_belief(problem.facts)
-    if belief is not None:
-        for f, v in belief.items():
-            if f not in problem.fact_index:
-                raise ValueError(f"belief names unknown fact {f}")
-            v = float(v)
-            if not 0.0 <= v <= 1.0:
-                raise ValueError(f"belief of {f} must be in [0, 1], found {v}")
-            out[f] = v
-    return out
-
-
-def check_executing(problem: GroundProblem, executing: Iterable[str]) -> tuple[str, ...]:
-    """Return the actions executing at layer 0, sorted and checked.
-
-    Raises
-    ------
-    ValueError
-        On an unknown or an instantaneous action.
-    """
-    out = []
-    for a in executing:
-        if a not in problem.actions:
-            raise ValueError(f"unknown executing action {a}")
-        if not problem.actions[a].durative:
-            raise ValueError(f"executing action {a} is instantaneous")
-        out.append(a)
-    return tuple(sorted(set(out)))
-
-
-def release_open_actions(problem: GroundProblem, model: ProbabilityModel, order: Sequence[Happening],
-                         executing: Iterable[str] = ()):
-    """Restate an order so that actions it leaves open carry no over-all requirement.
-
-    In MODEL.md section 3 an over-all literal constrains ``P(A)`` only through
-    the end of its action.  An order that leaves an action open (started and
-    never ended, or executing at layer 0 and never ended) therefore puts no
-    requirement on that action's over-all literals.  The incremental evaluator
-    and the network built for a prefix require them all the same (the tighter
-    value the search prunes with, see :mod:`olisipo_pgm.evaluator`); evaluating
-    the restated order gives MODEL.md's ``P(H1 = … = HN = T)`` exactly.
-
-    Returns ``(problem, model, order, executing)``: actions executing at layer 0
-    that the order never touches are dropped, and each start left open is
-    replaced by the start of a copy of its action without over-all literals
-    (under the same name when the order has no other occurrence of the action,
-    else under ``(name a1 … ~open)`` with the same success and effect
-    probabilities).  An order that closes every action comes back unchanged.
-
-    >>> from olisipo_pgm.data import bundled
-    >>> from olisipo_pgm.pddl import load_problem
-    >>> p = load_problem(*bundled("sf3").pddl_paths())
-    >>> h = p.happening("start (go_maintain_machine m1)")
-    >>> p2, _, order, _ = release_open_actions(p, ProbabilityModel.default(p), [h])
-    >>> p2.invariants(order[0].action), p.invariants(h.action) != ()
-    ((), True)
-    """
-    import dataclasses
-
-    order = list(order)
-    executing = check_executing(problem, executing)
-    touched = {h.action for h in order}
-    kept_executing = tuple(a for a in executing if a in touched)
-    open_at: dict[str, int] = {}
-    for i, h in enumerate(order):
-        if h.kind is HappeningKind.START:
-            open_at[h.action] = i
-        elif h.kind is HappeningKind.END:
-            open_at.pop(h.action, None)
-    if not open_at and len(kept_executing) == len(executing):
-        return problem, model, order, executing
-    actions = dict(problem.actions)
-    successes, effects = dict(model.successes), dict(model.effects)
-    for a, i in open_at.items():
-        act = problem.actions[a]
-        if not act.overall_conditions:
-            continue
-        alone = sum(1 for h in order if h.action == a) == 1 and a not in kept_executing
-        name = a if alone else a[:-1] + " ~open)"
-        actions[name] = dataclasses.replace(act, name=name, overall_conditions=())
-        if name != a:
-            if a in model.successes:
-                successes[name] = model.successes[a]
-            for (b, f), v in model.effects.items():
-                if b == a:
-                    effects[(name, f)] = v
-            order[i] = Happening(HappeningKind.START, name)
-    problem = dataclasses.replace(problem, actions=MappingProxyType(actions))
-    model = dataclasses.replace(model, successes=MappingProxyType(successes),
-                                effects=MappingProxyType(effects))
-    return problem, model, order, kept_executing
-
-
 def _table(n_parents: int, p_true) -> np.ndarray:
     """A binary CPD from ``p_true(parent_values) -> P(node = 1)``."""
     t = np.empty((2,) * (n_parents + 1))
@@ -361,16 +253,15 @@ def _open_intervals(problem: GroundProblem, order: Sequence[Happening], executin
     start_layer: dict[int, int | None] = {}
     spans: list[tuple[int, int, str]] = []
     for i, h in enumerate(order, 1):
-        problem.happening(h)
         if h.kind is HappeningKind.END:
             if h.action not in open_since:
-                raise ValueError(f"{h} at position {i}: {h.action} is not open")
+                raise InputError(f"{h} at position {i}: {h.action} is not open")
             k = open_since.pop(h.action)
             start_layer[i] = k
             spans.append((k, i - 1, h.action))
         elif h.kind is HappeningKind.START:
             if h.action in open_since:
-                raise ValueError(f"{h} at position {i}: {h.action} is already open")
+                raise InputError(f"{h} at position {i}: {h.action} is already open")
             open_since[h.action] = i
     n = len(order)
     for a, k in open_since.items():
@@ -384,7 +275,8 @@ class _Builder:
             raise ValueError(f"overall must be 'chain' or 'direct', found {overall!r}")
         self.problem = problem
         self.model = model
-        self.order = tuple(problem.happening(h) for h in order)
+        # checked against the problem (InputError on a happening it lacks)
+        self.order = tuple(compile_model(problem, model).happening(h).happening for h in order)
         self.belief = resolve_belief(problem, model, belief)
         self.executing = check_executing(problem, executing)
         self.overall = overall
@@ -410,11 +302,9 @@ class _Builder:
         self.tables[name] = table
 
     def effect_p(self, h: Happening) -> dict[str, float]:
-        out = {}
-        for lit in self.problem.effects(h):
-            e = self.model.effect(h.action, lit.fact)
-            out[lit.fact] = e if lit.positive else 1.0 - e
-        return out
+        """``{fact: P(f = T) after the effect}`` of ``h`` (the compiled model's, by fact name)."""
+        facts = self.problem.facts
+        return {facts[f]: pt for f, pt in compile_model(self.problem, self.model).effect_probabilities(h)}
 
     def goal_facts(self) -> list[str]:
         return list(dict.fromkeys(lit.fact for lit in self.problem.goal))
@@ -459,8 +349,10 @@ def build_dbn(problem: GroundProblem, model: ProbabilityModel, order: Sequence[H
 
     Raises
     ------
-    ValueError
+    InputError
         On an unknown happening, a start of an open action or an end of one that is not open.
+    ValueError
+        On an ``overall`` other than "chain" or "direct" (a caller's argument, not input).
     """
     b = _Builder(problem, model, order, belief, executing, overall)
     p, n = problem, b.n

@@ -57,13 +57,16 @@ from __future__ import annotations
 
 from collections.abc import Hashable, Iterable, Mapping, Sequence
 from dataclasses import dataclass
+from typing import NamedTuple
 
-from .dbn import check_executing as _check_executing
-from .dbn import release_open_actions, resolve_belief
+from .compiled import (CompiledHappening, ReferenceEvaluator, check_executing, compile_model, drift,
+                       release_open_actions, resolve_belief)
+from .errors import InputError
 from .model import ProbabilityModel
 from .pddl import GroundProblem, Happening, HappeningKind, Literal
 
-__all__ = ["IncrementalEvaluator", "Evaluation", "evaluate_order", "required_literals", "resolve_belief"]
+__all__ = ["IncrementalEvaluator", "Evaluation", "ChainState", "evaluate_order", "required_literals",
+           "resolve_belief"]
 
 #: Digits kept of each fact's distribution in :meth:`IncrementalEvaluator.key`, so that two
 #: prefixes reaching the same distributions along different float paths share a key.
@@ -80,17 +83,20 @@ class Evaluation:
     p_success: float
 
 
-@dataclass(frozen=True, slots=True)
-class _Compiled:
-    """A happening in fact indices: (fact, value) pairs and (fact, P(f=T) after the effect)."""
+class ChainState(NamedTuple):
+    """The evaluator's per-fact chain state, for a hot loop to read (never to write).
 
-    kind: HappeningKind
-    action: str
-    happening: Happening
-    success: float
-    conditions: tuple[tuple[int, bool], ...]
-    effects: tuple[tuple[int, float], ...]
-    invariants: tuple[tuple[int, bool], ...]
+    ``P(f_i = T)`` at layer ``n`` is ``q[i]`` when ``n <= last[i]`` or the fact
+    is held (``hold_t[i] or hold_f[i]``), otherwise
+    :func:`olisipo_pgm.compiled.drift` of ``q[i]`` over ``n - last[i]`` layers
+    with the chain's ``π`` and ``λ`` (:attr:`olisipo_pgm.compiled.CompiledModel.pi`,
+    ``.lam``).  The lists are the evaluator's own, updated in place by push and pop.
+    """
+
+    q: list[float]
+    last: list[int]
+    hold_t: list[int]
+    hold_f: list[int]
 
 
 class IncrementalEvaluator:
@@ -109,149 +115,36 @@ class IncrementalEvaluator:
 
     Raises
     ------
-    ValueError
+    InputError
         On an unknown fact or action, or an instantaneous executing action.
+
+    Notes
+    -----
+    The chain parameters and the happenings' index forms come from
+    :func:`olisipo_pgm.compiled.compile_model`; the layer-0 state (belief and the
+    holds of the executing actions) is set up by
+    :class:`olisipo_pgm.compiled.ReferenceEvaluator`, whose per-fact operations
+    :meth:`push_compiled` writes out.
     """
 
-    __slots__ = ("problem", "model", "_q", "_last", "_hold_t", "_hold_f", "_a", "_d", "_pi",
-                 "_lam", "_p", "_r_prod", "_r_zero", "_open", "_order", "_log", "_compiled",
-                 "_goal", "_executing")
+    __slots__ = ("problem", "model", "cm", "_q", "_last", "_hold_t", "_hold_f", "_a", "_d", "_pi",
+                 "_lam", "_p", "_r_prod", "_r_zero", "_open", "_order", "_log", "_goal")
 
     def __init__(self, problem: GroundProblem, model: ProbabilityModel,
                  belief: Mapping[str, float] | None = None, executing: Iterable[str] = ()):
         self.problem = problem
         self.model = model
-        b = resolve_belief(problem, model, belief)
-        facts = problem.facts
-        self._q = [b[f] for f in facts]
-        self._last = [0] * len(facts)
-        self._hold_t = [0] * len(facts)
-        self._hold_f = [0] * len(facts)
-        self._a = [model.appear(f) for f in facts]
-        self._d = [model.disappear(f) for f in facts]
-        self._pi = []
-        self._lam = []
-        for a, d in zip(self._a, self._d):
-            s = a + d
-            self._pi.append(a / s if s > 0.0 else 0.0)
-            self._lam.append(1.0 - s)
-        self._p = 1.0
-        self._r_prod = 1.0   # product of stay_v over held facts with stay_v > 0
-        self._r_zero = 0     # held facts whose stay is 0 (or held both ways)
-        self._open: dict[str, int] = {}
-        self._order: list[_Compiled] = []
+        self.cm = cm = compile_model(problem, model)
+        # Layer 0 through the reference's helpers (the executing actions' holds start there);
+        # the evaluator takes its lists over.
+        ref = ReferenceEvaluator(cm, belief, executing)
+        self._q, self._last, self._hold_t, self._hold_f = ref.q, ref.last, ref.hold_t, ref.hold_f
+        self._p, self._r_prod, self._r_zero = ref.p, ref.r_prod, ref.r_zero
+        self._open: dict[str, int] = ref.open
+        self._a, self._d, self._pi, self._lam = cm.appear, cm.disappear, cm.pi, cm.lam
+        self._order: list[CompiledHappening] = []
         self._log: list[tuple] = []
-        self._compiled: dict[Happening, _Compiled] = {}
-        idx = problem.fact_index
-        groups: dict[int, list[bool]] = {}
-        for lit in problem.goal:
-            groups.setdefault(idx[lit.fact], []).append(lit.positive)
-        self._goal = tuple((f, vals[0] if len(set(vals)) == 1 else None) for f, vals in groups.items())
-        self._executing = _check_executing(problem, executing)
-        for a in self._executing:
-            self._open[a] = 0
-            for f, v in self._invariants(a):
-                self._require(f, v)
-                self._add_hold(f, v)
-
-    # -- compilation -----------------------------------------------------------------------
-
-    def _invariants(self, action: str) -> tuple[tuple[int, bool], ...]:
-        idx = self.problem.fact_index
-        return tuple((idx[lit.fact], lit.positive) for lit in self.problem.invariants(action))
-
-    def _compile(self, h: Happening) -> _Compiled:
-        c = self._compiled.get(h)
-        if c is None:
-            p = self.problem
-            h = p.happening(h)
-            idx = p.fact_index
-            a = h.action
-            effects = []
-            for lit in p.effects(h):
-                e = self.model.effect(a, lit.fact)
-                effects.append((idx[lit.fact], e if lit.positive else 1.0 - e))
-            c = _Compiled(
-                kind=h.kind,
-                action=a,
-                happening=h,
-                success=1.0 if h.kind is HappeningKind.END else self.model.success(a),
-                conditions=tuple((idx[lit.fact], lit.positive) for lit in p.conditions(h)),
-                effects=tuple(effects),
-                invariants=self._invariants(a) if h.kind is not HappeningKind.INSTANT else (),
-            )
-            self._compiled[h] = c
-        return c
-
-    # -- per-fact chain operations (callers log the fact first) ----------------------------
-
-    def _advance(self, f: int, layer: int) -> None:
-        """Bring fact ``f`` to ``layer``; a held fact's decay is already in ``_p``."""
-        k = layer - self._last[f]
-        if k > 0:
-            if not (self._hold_t[f] or self._hold_f[f]):
-                lam = self._lam[f]
-                if lam != 1.0:
-                    pi = self._pi[f]
-                    q = pi + lam ** k * (self._q[f] - pi)
-                    # Round-off may step a hair outside [0, 1] (e.g. a + d > 1).
-                    self._q[f] = 0.0 if q < 0.0 else (1.0 if q > 1.0 else q)
-            self._last[f] = layer
-
-    def _require(self, f: int, value: bool) -> None:
-        """Multiply by ``P(f = value)`` at the fact's current layer and fix it to ``value``."""
-        q = self._q[f]
-        self._p *= q if value else 1.0 - q
-        self._q[f] = 1.0 if value else 0.0
-
-    def _stay(self, f: int) -> float | None:
-        """Per-layer factor of a held fact, or None if the fact is not held."""
-        t, fl = self._hold_t[f], self._hold_f[f]
-        if t and fl:
-            return 0.0
-        if t:
-            return 1.0 - self._d[f]
-        if fl:
-            return 1.0 - self._a[f]
-        return None
-
-    def _r_remove(self, f: int) -> None:
-        s = self._stay(f)
-        if s is not None:
-            if s == 0.0:
-                self._r_zero -= 1
-            else:
-                self._r_prod /= s
-
-    def _r_add(self, f: int) -> None:
-        s = self._stay(f)
-        if s is not None:
-            if s == 0.0:
-                self._r_zero += 1
-            else:
-                self._r_prod *= s
-
-    def _add_hold(self, f: int, value: bool) -> None:
-        self._r_remove(f)
-        if value:
-            self._hold_t[f] += 1
-        else:
-            self._hold_f[f] += 1
-        self._r_add(f)
-
-    def _release_hold(self, f: int, value: bool) -> None:
-        self._r_remove(f)
-        if value:
-            self._hold_t[f] -= 1
-        else:
-            self._hold_f[f] -= 1
-        self._r_add(f)
-
-    def _held_value(self, f: int) -> bool | None:
-        t, fl = self._hold_t[f], self._hold_f[f]
-        if t and fl:
-            return None
-        return bool(t)
+        self._goal = cm.goal
 
     # -- the public interface --------------------------------------------------------------
 
@@ -260,28 +153,31 @@ class IncrementalEvaluator:
 
         Raises
         ------
-        ValueError
+        InputError
             If ``h`` is not a happening of the problem, is the start of an open
             action or the end of an action that is not open.
         """
-        return self.push_compiled(self._compile(h))
+        return self.push_compiled(self.cm.happening(h))
 
-    def compiled(self, h: Happening) -> Hashable:
+    def compiled(self, h: Happening) -> CompiledHappening:
         """Return the compiled form of ``h`` for :meth:`push_compiled` (a hot loop's shortcut).
 
         Raises
         ------
-        ValueError
+        InputError
             If ``h`` is not a happening of the problem.
         """
-        return self._compile(h)
+        return self.cm.happening(h)
 
-    def push_compiled(self, c) -> float:
+    def push_compiled(self, c: CompiledHappening) -> float:
         """:meth:`push` for a happening compiled by :meth:`compiled` (no lookup of ``h``).
 
-        The per-fact operations (:meth:`_advance`, :meth:`_require`, the holds)
-        are written out inline, in the same order and with the same floating-point
-        operations, so the result is bit for bit that of the helper methods.
+        Written out for speed (PGen calls it once per child it evaluates): the
+        per-fact operations of :class:`olisipo_pgm.compiled.ReferenceEvaluator`
+        (``advance``, ``require``, the holds' ``r_remove`` / ``r_add``) and its
+        :func:`~olisipo_pgm.compiled.drift` are inlined here in the same order
+        and with the same floating-point operations, so the result is bit for bit
+        the reference's (``tests/test_compiled.py`` checks it with ``==``).
         """
         q, last, ht, hf = self._q, self._last, self._hold_t, self._hold_f
         lam_of, pi_of = self._lam, self._pi
@@ -293,9 +189,9 @@ class IncrementalEvaluator:
         opened = self._open
         if kind is _END:
             if action not in opened:
-                raise ValueError(f"{c.happening}: {action} is not open")
+                raise InputError(f"{c.happening}: {action} is not open")
         elif kind is _START and action in opened:
-            raise ValueError(f"{c.happening}: {action} is already open")
+            raise InputError(f"{c.happening}: {action} is already open")
         facts_log: list[tuple[int, float, int, int, int]] = []
         log = facts_log.append
         p, r_prod, r_zero = self._p, self._r_prod, self._r_zero
@@ -534,33 +430,21 @@ class IncrementalEvaluator:
         return frozenset(self._open)
 
     def _q_at(self, f: int, layer: int) -> float:
-        k = layer - self._last[f]
-        if k > 0 and not (self._hold_t[f] or self._hold_f[f]):
-            lam = self._lam[f]
-            if lam != 1.0:
-                pi = self._pi[f]
-                q = pi + lam ** k * (self._q[f] - pi)
-                return 0.0 if q < 0.0 else (1.0 if q > 1.0 else q)
-        return self._q[f]
+        """``P(f = T | requirements so far)`` at ``layer`` (a held fact keeps its value)."""
+        if self._hold_t[f] or self._hold_f[f]:
+            return self._q[f]
+        return drift(self._q[f], layer - self._last[f], self._pi[f], self._lam[f])
 
     def p_fact(self, fact: str) -> float:
         """``P(fact = T | every requirement so far)`` at the last layer."""
         return self._q_at(self.problem.fact_index[fact], len(self._order))
 
-    def p_fact_index(self, index: int) -> float:
-        """:meth:`p_fact` of the fact ``problem.facts[index]`` (no lookup of its name)."""
-        return self._q_at(index, len(self._order))
+    def chain_state(self) -> ChainState:
+        """Return the live per-fact chain state for a hot loop to read (:class:`ChainState`).
 
-    def chain_arrays(self) -> tuple[list[float], list[int], list[int], list[int], list[float], list[float]]:
-        """The per-fact lists ``(q, last, hold_t, hold_f, lam, pi)``, live, for a hot loop to read.
-
-        ``P(f_i = T)`` at layer ``n`` is ``q[i]`` when ``n == last[i]``, when the
-        fact is held (``hold_t[i] or hold_f[i]``) or when ``lam[i] == 1``;
-        otherwise ``pi[i] + lam[i] ** (n - last[i]) * (q[i] - pi[i])``, clipped
-        to [0, 1] (:meth:`p_fact_index` computes exactly this).  The lists are
-        updated in place by push and pop; callers must not modify them.
+        The static half of a fact's chain (``π``, ``λ``) is in :attr:`cm`.
         """
-        return self._q, self._last, self._hold_t, self._hold_f, self._lam, self._pi
+        return ChainState(self._q, self._last, self._hold_t, self._hold_f)
 
     def p_success(self) -> float:
         """``P(A ∩ G)`` of the current prefix: ``P(A)`` times the goal at the last layer."""
@@ -591,7 +475,7 @@ def evaluate_order(problem: GroundProblem, model: ProbabilityModel, order: Itera
     """Return ``P(A)`` and ``P(A ∩ G)`` of a total order of happenings, exactly as MODEL.md section 3.
 
     An action the order leaves open puts no requirement on its over-all literals
-    (:func:`olisipo_pgm.dbn.release_open_actions`); the incremental evaluator's
+    (:func:`olisipo_pgm.compiled.release_open_actions`); the incremental evaluator's
     prefix value, which requires them, is the search's bound.
 
     >>> from olisipo_pgm.data import bundled
@@ -628,18 +512,18 @@ def required_literals(problem: GroundProblem, order: Sequence[Happening],
     order = list(order)
     n = len(order)
     required: list[set[Literal]] = [set() for _ in range(n + 1)]
-    open_since: dict[str, int] = {a: 0 for a in _check_executing(problem, executing)}
+    open_since: dict[str, int] = {a: 0 for a in check_executing(problem, executing)}
     for i, h in enumerate(order, 1):
         required[i - 1].update(problem.conditions(h))
         if h.kind is HappeningKind.END:
             k = open_since.pop(h.action, None)
             if k is None:
-                raise ValueError(f"{h}: {h.action} is not open")
+                raise InputError(f"{h}: {h.action} is not open")
             for j in range(k, i):
                 required[j].update(problem.invariants(h.action))
         elif h.kind is HappeningKind.START:
             if h.action in open_since:
-                raise ValueError(f"{h}: {h.action} is already open")
+                raise InputError(f"{h}: {h.action} is already open")
             open_since[h.action] = i
     for a, k in open_since.items():
         for j in range(k, n + 1):

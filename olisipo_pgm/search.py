@@ -568,7 +568,8 @@ class PGen:
             prefix.clear()
 
         loose_terms, first_achievers, action_info, appear_of, disappear_of = self._bound_index
-        ev_q, ev_last, ev_hold_t, ev_hold_f, ev_lam, ev_pi = ev.chain_arrays()
+        ev_q, ev_last, ev_hold_t, ev_hold_f = ev.chain_state()
+        ev_lam, ev_pi = ev.cm.lam, ev.cm.pi
 
         # The landmark part of the goal bound, by (used, open, state): (tests, out, seen, counted).
         # It depends on the evaluator only through the tests "P(f = v) == 0" it made, recorded

@@ -37,8 +37,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .errors import ExecutionError
+from .compiled import compile_model
 from .dispatch import Observation
+from .errors import ExecutionError, InputError
 from .model import ProbabilityModel
 from .pddl import GroundProblem, Happening, HappeningKind
 
@@ -65,7 +66,11 @@ class TraceEntry:
 
 @dataclass(frozen=True, slots=True)
 class _Compiled:
-    """Index arrays of one happening, precomputed once per (problem, model)."""
+    """Index arrays of one happening, precomputed once per (problem, model).
+
+    The numpy form of :class:`olisipo_pgm.compiled.CompiledHappening`: the same
+    indices and the same ``P(f = T)`` after each effect, as arrays for the draws.
+    """
 
     kind: HappeningKind
     action: str
@@ -93,37 +98,28 @@ class WorldTables:
         facts = problem.facts
         self.n = len(facts)
         self.facts = np.array(facts, dtype=object)
-        self.appear = np.array([model.appear(f) for f in facts], dtype=float)
-        self.disappear = np.array([model.disappear(f) for f in facts], dtype=float)
-        self.belief = np.array([model.belief(f) for f in facts], dtype=float)
+        self.cm = cm = compile_model(problem, model)
+        self.appear = np.array(cm.appear, dtype=float)
+        self.disappear = np.array(cm.disappear, dtype=float)
+        self.belief = np.array(cm.belief, dtype=float)
         self._happenings: dict[Happening, _Compiled] = {}
         self._invariants: dict[str, tuple[np.ndarray, np.ndarray]] = {}
-
-    def _idx(self, facts: Iterable[str]) -> np.ndarray:
-        fi = self.problem.fact_index
-        return np.array([fi[f] for f in facts], dtype=np.intp)
 
     def happening(self, h: Happening) -> _Compiled:
         """Return the compiled arrays of ``h`` (validated against the problem once)."""
         c = self._happenings.get(h)
         if c is None:
             try:
-                self.problem.happening(h)
-            except ValueError as exc:
+                ch = self.cm.happening(h)
+            except InputError as exc:
                 raise ExecutionError(f"cannot dispatch {h}: {exc}") from None
-            conds = self.problem.conditions(h)
-            effs = self.problem.effects(h)
-            a = h.action
-            # MODEL.md §3: add -> P(T) = effect(a, f); delete -> P(T) = 1 - effect(a, f).
-            p_true = [self.model.effect(a, lit.fact) if lit.positive else 1.0 - self.model.effect(a, lit.fact)
-                      for lit in effs]
             c = _Compiled(
-                kind=h.kind, action=a,
-                cond_pos=self._idx(lit.fact for lit in conds if lit.positive),
-                cond_neg=self._idx(lit.fact for lit in conds if not lit.positive),
-                eff_idx=self._idx(lit.fact for lit in effs),
-                eff_p_true=np.array(p_true, dtype=float),
-                p_success=1.0 if h.kind is HappeningKind.END else self.model.success(a))
+                kind=ch.kind, action=ch.action,
+                cond_pos=np.array([f for f, v in ch.conditions if v], dtype=np.intp),
+                cond_neg=np.array([f for f, v in ch.conditions if not v], dtype=np.intp),
+                eff_idx=np.array([f for f, _ in ch.effects], dtype=np.intp),
+                eff_p_true=np.array([pt for _, pt in ch.effects], dtype=float),
+                p_success=ch.success)
             self._happenings[h] = c
         return c
 
@@ -131,9 +127,9 @@ class WorldTables:
         """Return the (positive, negative) fact indices of the over-all literals of ``action``."""
         inv = self._invariants.get(action)
         if inv is None:
-            lits = self.problem.invariants(action)
-            inv = (self._idx(lit.fact for lit in lits if lit.positive),
-                   self._idx(lit.fact for lit in lits if not lit.positive))
+            lits = self.cm.invariants(action)
+            inv = (np.array([f for f, v in lits if v], dtype=np.intp),
+                   np.array([f for f, v in lits if not v], dtype=np.intp))
             self._invariants[action] = inv
         return inv
 

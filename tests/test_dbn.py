@@ -8,6 +8,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from olisipo_pgm.data import bundled
+from olisipo_pgm.errors import InputError
 from olisipo_pgm.dbn import (RULES, build_dbn, build_pruned_dbn, draw_dbn, prune, prune_barren,
                              prune_conditions, prune_effects, to_dot)
 from olisipo_pgm.model import load_model
@@ -145,11 +146,11 @@ def test_each_rule_records_only_its_own_kind_of_change(sf3p1, overlapping_order)
 
 def test_invalid_orders_are_refused(sf3p1):
     problem, model = sf3p1
-    with pytest.raises(ValueError, match="not open"):
+    with pytest.raises(InputError, match="not open"):
         build_dbn(problem, model, [H("end " + M.format(1))])
-    with pytest.raises(ValueError, match="already open"):
+    with pytest.raises(InputError, match="already open"):
         build_pruned_dbn(problem, model, [H("start " + M.format(1))] * 2)
-    with pytest.raises(ValueError, match="unknown action"):
+    with pytest.raises(InputError, match="unknown action"):
         build_dbn(problem, model, [H("start (fly m1)")])
     with pytest.raises(ValueError, match="overall"):
         build_dbn(problem, model, [], overall="sideways")

@@ -16,6 +16,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from olisipo_pgm.data import bundled
+from olisipo_pgm.errors import InputError
 from olisipo_pgm.evaluator import (Evaluation, IncrementalEvaluator, evaluate_order,
                                    required_literals)
 from olisipo_pgm.model import ProbabilityModel, belief_from_state, load_model
@@ -212,9 +213,9 @@ def test_executing_action_holds_from_layer_zero(sf3p1):
     ev.push(H("start (go_maintain_machine m2)"))
     assert ev.p_actions == pytest.approx(0.5 * 0.98 * 0.75 * 0.94)
     assert ev.push(H("end (go_maintain_machine m1)")) == pytest.approx(0.5 * 0.98 * 0.75 * 0.94 ** 2)  # m1 released at S2
-    with pytest.raises(ValueError, match="not open"):
+    with pytest.raises(InputError, match="not open"):
         ev.push(H("end (go_maintain_machine m1)"))
-    with pytest.raises(ValueError, match="already open"):
+    with pytest.raises(InputError, match="already open"):
         ev.push(H("start (go_maintain_machine m2)"))
 
 
