@@ -50,7 +50,7 @@ from .errors import InputError
 from .model import ProbabilityModel
 from .pddl import GroundProblem, Happening, HappeningKind, Literal
 
-__all__ = ["chain_parameters", "drift", "p_true_after", "literal_masks", "CompiledHappening",
+__all__ = ["chain_parameters", "closed_form", "drift", "p_true_after", "literal_masks", "CompiledHappening",
            "CompiledModel", "compile_model", "resolve_belief", "check_executing",
            "release_open_actions", "ReferenceEvaluator"]
 
@@ -76,13 +76,30 @@ def chain_parameters(appear: float, disappear: float) -> tuple[float, float]:
     return (appear / s if s > 0.0 else 0.0), 1.0 - s
 
 
-def drift(q: float, k: int, pi: float, lam: float, clip: bool = True) -> float:
+def closed_form(q: float, k: int, pi: float, lam: float) -> float:
+    """Return ``π + λ^k (q - π)``, the chain's ``k``-th power applied to ``P(f = T) = q``, as written.
+
+    The one statement of the closed form.  ``M^k`` of the chain
+    ``M = [[1-a, a], [d, 1-d]]`` maps ``q`` to ``π + λ^k (q - π)``; the formula
+    is exact for ``a + d = 2`` (``λ = -1``) too.  Evaluated as written, with no
+    shortcut and no clipping: use :func:`drift` for a probability.  PGen's goal
+    bound (:mod:`olisipo_pgm.bounds`) uses it directly for the literal ``f = v``
+    (``q`` then ``P(f = v)``, ``pi`` the fixed point of ``v``): an upper bound
+    needs no clipping, and evaluating it exactly as the bound always has keeps
+    the search's decisions where they were, to the bit.
+
+    >>> closed_form(1.0, 3, 0.0, 0.5)
+    0.125
+    """
+    return pi + lam ** k * (q - pi)
+
+
+def drift(q: float, k: int, pi: float, lam: float) -> float:
     """Return ``P(f = T)`` after ``k`` layers of spontaneous change from ``P(f = T) = q``.
 
-    The closed-form power of the chain: ``M^k`` maps ``q`` to
-    ``π + λ^k (q - π)``.  No change for ``k <= 0`` or ``λ = 1`` (``M = I``; the
-    formula is not evaluated, so ``q`` comes back bit for bit).  The formula is
-    exact for ``a + d = 2`` (``λ = -1``) as well.
+    :func:`closed_form`, clipped to [0, 1]: round-off may step a hair outside
+    (e.g. when ``a + d > 1``).  No change for ``k <= 0`` or ``λ = 1``
+    (``M = I``): the formula is not evaluated, so ``q`` comes back bit for bit.
 
     Parameters
     ----------
@@ -91,12 +108,7 @@ def drift(q: float, k: int, pi: float, lam: float, clip: bool = True) -> float:
     k : int
         Layers to advance.
     pi, lam : float
-        The chain's ``π`` and ``λ`` (:func:`chain_parameters`).  For the chain of
-        the literal ``f = F`` pass its own fixed point and the same ``λ``.
-    clip : bool
-        Clip to [0, 1]: round-off may step a hair outside (e.g. ``a + d > 1``).
-        PGen's goal bound uses the unclipped value (an upper bound either way;
-        kept unclipped so that its decisions stay bit for bit those it always made).
+        The chain's ``π`` and ``λ`` (:func:`chain_parameters`).
 
     >>> drift(1.0, 3, 0.0, 0.5)
     0.125
@@ -105,10 +117,8 @@ def drift(q: float, k: int, pi: float, lam: float, clip: bool = True) -> float:
     """
     if k <= 0 or lam == 1.0:
         return q
-    x = pi + lam ** k * (q - pi)
-    if clip:
-        return 0.0 if x < 0.0 else (1.0 if x > 1.0 else x)
-    return x
+    x = closed_form(q, k, pi, lam)
+    return 0.0 if x < 0.0 else (1.0 if x > 1.0 else x)
 
 
 def p_true_after(positive: bool, effect: float) -> float:

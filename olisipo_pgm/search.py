@@ -97,7 +97,11 @@ from __future__ import annotations
 import time
 from collections.abc import Iterable, Iterator, Sequence
 from dataclasses import dataclass, field
+from typing import NamedTuple
 
+from .bounds import GoalBound
+from .compiled import CompiledHappening, compile_model
+from .errors import InputError
 from .evaluator import IncrementalEvaluator, evaluate_order
 from .model import ProbabilityModel, belief_from_state
 from .partial_order import IncrementalSTN, PlanGraph, is_consistent
@@ -197,6 +201,83 @@ class _Budget(Exception):
     """Raised inside the search when the budget is spent."""
 
 
+class _Node(NamedTuple):
+    """One node of Π^f as the child loop reads it (masks over fact indices, one action bit)."""
+
+    index: int
+    kind: int               #: _START, _END or _INSTANT
+    action_bit: int
+    cond_pos: int
+    cond_neg: int
+    keep: int               #: ``~delete``: the deterministic successor is ``(s & keep) | add``
+    add: int
+    success: float          #: the factor it adds to P(A): its start success, 1 for an end
+    compiled: CompiledHappening
+
+
+class _Child(NamedTuple):
+    """An applicable child of a (state, open, used) triple (cached: nothing depends on the observation)."""
+
+    node: int
+    success: float
+    compiled: CompiledHappening
+    state: int
+    open: int
+    used: int
+    solution: bool          #: the goal holds in ``state`` and nothing is open
+    remaining: int          #: nodes left unused
+    bound_key: tuple[int, int, int]   #: ``(used, open, state)``, the goal bound's cache key
+
+
+class _Candidate(NamedTuple):
+    """A child that survived the bound, to be descended into in decreasing ``P(A)``."""
+
+    neg_p: float            #: ``-P(A)``: sorting the tuples puts the largest first (then by node)
+    node: int
+    state: int
+    open: int
+    solution: bool
+    bound: float            #: ``P(A) · goal bound`` of the child
+
+
+class _Counters:
+    """The running counts of one search (what becomes its :class:`SearchStats`)."""
+
+    __slots__ = ("expanded", "pruned_bound", "pruned_temporal", "pruned_inapplicable", "solutions",
+                 "transpositions")
+
+    def __init__(self) -> None:
+        self.expanded = self.pruned_bound = self.pruned_temporal = self.pruned_inapplicable = 0
+        self.solutions = self.transpositions = 0
+
+    def stats(self, seconds: float) -> SearchStats:
+        return SearchStats(self.expanded, self.pruned_bound, self.pruned_temporal, self.pruned_inapplicable,
+                           self.solutions, self.transpositions, seconds)
+
+
+class _Incumbent:
+    """The best solution so far: ``P(A ∩ G)``, ``P(A)`` and its nodes."""
+
+    __slots__ = ("p", "pa", "nodes")
+
+    def __init__(self) -> None:
+        self.p = 0.0
+        self.pa = 0.0
+        self.nodes: tuple[int, ...] | None = None
+
+
+class _Transpositions:
+    """The transposition table of one search and the switch that turns it off when it does not pay."""
+
+    __slots__ = ("table", "met", "enabled", "tries")
+
+    def __init__(self, enabled: bool) -> None:
+        self.table: dict[tuple, float] = {}   # (used, state, open, evaluator key) -> best P(A) explored
+        self.met: set[tuple] = set()          # (used, state, open) met before: only then is a key built
+        self.enabled = enabled
+        self.tries = 0
+
+
 class PGen:
     """Branch and bound over one Π^f, precomputed once and searched from many observations.
 
@@ -209,108 +290,43 @@ class PGen:
 
     Notes
     -----
-    Facts, conditions, effects and over-all conditions are turned into integer
-    bit masks once, so that the applicability test of a happening is a few
-    integer operations.  Two caches, kept across searches, make the hot loop
-    cheaper without changing any decision: the applicable children of a
-    (state, open actions, used nodes) triple, and the landmark part of the
-    goal bound per such triple together with the ``P(f = v) == 0`` tests it
-    depended on (re-run on every reuse; on a mismatch it is recomputed).
-    Many orders of the same happenings reach the same triple, so on the
-    robot-delivery problems nearly every call is answered from them.
+    The happenings' conditions, effects and over-all conditions come from the
+    compiled model (:func:`olisipo_pgm.compiled.compile_model`) as integer bit
+    masks, so that the applicability test of a happening is a few integer
+    operations; the goal bound is a :class:`olisipo_pgm.bounds.GoalBound`.  Two
+    caches, kept across searches, make the hot loop cheaper without changing
+    any decision: the applicable children of a (state, open actions, used
+    nodes) triple, and the bound's landmark part per such triple together with
+    the ``P(f = v) == 0`` tests it depended on (re-run on every reuse; on a
+    mismatch it is recomputed).  Many orders of the same happenings reach the
+    same triple, so on the robot-delivery problems nearly every call is
+    answered from them.
     """
 
     def __init__(self, problem: GroundProblem, model: ProbabilityModel, graph: PlanGraph):
         self.problem = problem
         self.model = model
         self.graph = graph
-        fidx = problem.fact_index
+        self.cm = cm = compile_model(problem, model)
         self._node_ids: tuple[int, ...] = tuple(graph.nodes())
-        haps = [graph.happening(n) for n in self._node_ids]
-        self._haps: tuple[Happening, ...] = tuple(haps)
+        self._haps: tuple[Happening, ...] = tuple(graph.happening(n) for n in self._node_ids)
         self._act_bit: dict[str, int] = {}
-        for h in haps:
+        for h in self._haps:
             self._bit_of(h.action)
-        kinds, actbits, cpos, cneg, adds, dels = [], [], [], [], [], []
-        for h in haps:
-            kinds.append(_START if h.kind is HappeningKind.START else
-                         _END if h.kind is HappeningKind.END else _INSTANT)
-            actbits.append(self._act_bit[h.action])
-            p = n = 0
-            for lit in problem.conditions(h):
-                if lit.positive:
-                    p |= 1 << fidx[lit.fact]
-                else:
-                    n |= 1 << fidx[lit.fact]
-            cpos.append(p)
-            cneg.append(n)
-            a = d = 0
-            for lit in problem.effects(h):
-                if lit.positive:
-                    a |= 1 << fidx[lit.fact]
-                else:
-                    d |= 1 << fidx[lit.fact]
-            adds.append(a)
-            dels.append(d & ~a)  # the add wins (already normalised by pddl.py; kept for safety)
-        self._kind = tuple(kinds)
-        # the success factor a node adds to P(A): its action's success for a start or an
-        # instantaneous action, none for an end
-        self._succ = tuple(1.0 if kd == _END else model.success(h.action) for kd, h in zip(kinds, haps))
-        self._actbit = tuple(actbits)
-        self._cpos, self._cneg = tuple(cpos), tuple(cneg)
-        self._add, self._del = tuple(adds), tuple(dels)
-        gp = gn = 0
-        for lit in problem.goal:
-            if lit.positive:
-                gp |= 1 << fidx[lit.fact]
-            else:
-                gn |= 1 << fidx[lit.fact]
-        self._goal_pos, self._goal_neg = gp, gn
+        nodes = []
+        for k, h in enumerate(self._haps):
+            c = cm.happening(h)
+            kind = _START if h.kind is HappeningKind.START else _END if h.kind is HappeningKind.END else _INSTANT
+            nodes.append(_Node(k, kind, self._act_bit[h.action], c.cond_pos, c.cond_neg, ~c.delete, c.add,
+                               c.success, c))
+        self._nodes: tuple[_Node, ...] = tuple(nodes)
+        self._node_tuples = tuple(tuple(n) for n in nodes)   # for the hot loops (see _branch_and_bound)
         self._inv_cache: dict[int, tuple[int, int]] = {0: (0, 0)}
         self._couple = self._coupling()
         self._stn = IncrementalSTN(graph)
-        self._goal_terms = self._goal_bound_terms()
-        # per literal (fact, value): the nodes that may first make it true, with P(fact = value) after
-        first: dict[tuple[str, bool], list] = {}
-        for fact, achs in self._goal_terms[1].items():
-            for k, pt, a, needs_t, needs_f in achs:
-                for v, needs in ((True, needs_t), (False, needs_f)):
-                    pv = pt if v else 1.0 - pt
-                    if pv > 0.0 and not needs:
-                        first.setdefault((fact, v), []).append((k, pv, a, self._kind[k] == _END))
-        self._first_achievers = {key: tuple(val) for key, val in first.items()}
-        self._appear = {f: model.appear(f) for f in problem.facts}.__getitem__
-        self._disappear = {f: model.disappear(f) for f in problem.facts}.__getitem__
-        self._bound_index = self._index_bound_terms()
-        # caches of the search (see search): static data, so kept across calls
-        self._children_cache: dict[tuple[int, int, int], tuple] = {}
-        self._landmark_cache: dict[tuple[int, int, int], tuple] = {}
-        self._compiled_haps: tuple | None = None
-
-    def _index_bound_terms(self) -> tuple:
-        """The goal bound's static data in fact indices and action bits (the search's hot loop).
-
-        Returns ``(loose, first, actions, appear, disappear)``: ``loose`` is the goal
-        bound's ``loose`` terms with the fact as its index and each achiever's action
-        as its bit; ``first[2 * i + v]`` lists ``(node, P(f_i = v) after, action bit,
-        is end)`` for the first achievers of ``f_i = v``; ``actions[bit]`` is ``(success,
-        start, over-all, end conditions)`` with conditions as ``(index, value)``;
-        ``appear`` and ``disappear`` are per fact index.  The same numbers as
-        :meth:`_goal_bound_terms`, so the bound is the same float.
-        """
-        fidx = self.problem.fact_index
-        loose = tuple((fidx[f], v, toward, lam, piv, own,
-                       tuple((k, table, succ, abit, is_end) for k, table, succ, abit, is_end, _ in achs))
-                      for f, v, toward, lam, piv, own, achs in self._goal_terms[3])
-        first: list[tuple] = [()] * (2 * len(fidx))
-        for (f, v), achs in self._first_achievers.items():
-            first[2 * fidx[f] + int(v)] = tuple((k, pv, self._act_bit[a], is_end) for k, pv, a, is_end in achs)
-        actions = {}
-        for name, (succ, abit, sc, oc, ec) in self._goal_terms[2].items():
-            actions[abit] = (succ, *(tuple((fidx[f], v) for f, v in c) for c in (sc, oc, ec)))
-        appear = tuple(self.model.appear(f) for f in self.problem.facts)
-        disappear = tuple(self.model.disappear(f) for f in self.problem.facts)
-        return loose, tuple(first), actions, appear, disappear
+        self.bound = GoalBound(cm, self._haps, self._act_bit)
+        # applicable children per (state, open, used): static data, so kept across searches
+        self._children_cache: dict[tuple[int, int, int], tuple[_Child, ...]] = {}
 
     # -- precomputation -----------------------------------------------------------------------
 
@@ -325,79 +341,15 @@ class PGen:
         """Combined over-all masks of the open actions (cached by open set)."""
         got = self._inv_cache.get(open_mask)
         if got is None:
-            fidx = self.problem.fact_index
             p = n = 0
             for name, bit in self._act_bit.items():
                 if open_mask & bit:
-                    for lit in self.problem.invariants(name):
-                        if lit.positive:
-                            p |= 1 << fidx[lit.fact]
-                        else:
-                            n |= 1 << fidx[lit.fact]
+                    ip, ineg = self.cm.invariant_masks(name)
+                    p |= ip
+                    n |= ineg
             got = (p, n)
             self._inv_cache[open_mask] = got
         return got
-
-    def _goal_bound_terms(self) -> tuple:
-        """Static data of the goal bound (see :meth:`search`, ``goal_bound``).
-
-        Returns ``(goals, achievers, actions, loose)``: ``goals`` lists ``(fact, value,
-        appear, disappear, shared)`` per goal literal, ``shared`` telling whether
-        an action touching it touches another goal fact; ``achievers[fact]`` lists
-        ``(node index, P(fact = T) after the node's effect, action, needs T, needs F)``
-        for every node with an effect on ``fact``, the flags telling whether the node
-        needs ``fact`` true (false) before its effect; ``actions[name]`` is ``(success, bit,
-        start conditions, over-all conditions, end conditions)`` with conditions
-        as ``(fact, value)`` pairs.
-        """
-        problem, model = self.problem, self.model
-        by_fact: dict[str, list[bool]] = {}
-        for lit in problem.goal:
-            by_fact.setdefault(lit.fact, []).append(lit.positive)
-        achievers: dict[str, list[tuple[int, float, str]]] = {}
-        touching: dict[str, set[str]] = {}
-        for k, h in enumerate(self._haps):
-            for lit in problem.effects(h):
-                e = model.effect(h.action, lit.fact)
-                # the values of the fact that the node needs before its effect takes place
-                before = {c.positive for c in problem.conditions(h) if c.fact == lit.fact}
-                if h.kind is HappeningKind.END:
-                    before |= {c.positive for c in problem.invariants(h.action) if c.fact == lit.fact}
-                achievers.setdefault(lit.fact, []).append((k, e if lit.positive else 1.0 - e, h.action,
-                                                           True in before, False in before))
-                if lit.fact in by_fact:
-                    touching.setdefault(h.action, set()).add(lit.fact)
-        shared_actions = {a for a, fs in touching.items() if len(fs) > 1}
-        goals = []
-        for fact, vals in by_fact.items():
-            if len(set(vals)) != 1:
-                continue  # f and not f: the evaluator gives 0; P(A) bounds it anyway
-            shared = any(a in shared_actions for _, _, a, _, _ in achievers.get(fact, ()))
-            goals.append((fact, vals[0], model.appear(fact), model.disappear(fact), shared))
-        actions = {}
-        for name in self._act_bit:
-            act = problem.actions[name]
-            pairs = lambda lits: tuple((lit.fact, lit.positive) for lit in lits)  # noqa: E731
-            actions[name] = (model.success(name), self._act_bit[name], pairs(act.start_conditions),
-                             pairs(act.overall_conditions), pairs(act.end_conditions))
-        # per goal literal, with each achiever's best value after drifting for k more layers
-        n = len(self._haps)
-        loose = []
-        for fact, v, a_f, d_f, shared in goals:
-            toward, away = (a_f, d_f) if v else (d_f, a_f)
-            s_ = toward + away
-            lam = 1.0 - s_
-            piv = toward / s_ if s_ > 0.0 else None
-            achs = []
-            for k, pt, act, _, _ in achievers.get(fact, ()):
-                pv = pt if v else 1.0 - pt
-                table = tuple(pv if piv is None or lam < 0.0 else max(pv, piv + lam ** j * (pv - piv))
-                              for j in range(n + 1))
-                achs.append((k, table, model.success(act), self._act_bit[act], self._kind[k] == _END, act))
-            loose.append((fact, v, toward, lam, piv, not shared, tuple(achs)))
-        return (tuple(goals), {f: tuple(a) for f, a in achievers.items()},
-                {name: (info[0], info[1], *(tuple(x) for x in info[2:])) for name, info in actions.items()},
-                tuple(loose))
 
     def _coupling(self) -> tuple[int, ...]:
         """For each node, the nodes whose relative schedule with it may depend on a prefix's order.
@@ -424,7 +376,7 @@ class PGen:
                 couple[kb] |= 1 << ka
         return tuple(couple)
 
-    # -- the search ---------------------------------------------------------------------------
+    # -- the parts of the search ---------------------------------------------------------------
 
     def _start_masks(self, state: frozenset[str], executing: frozenset[str]) -> tuple[int, int]:
         fidx = self.problem.fact_index
@@ -432,14 +384,93 @@ class PGen:
         for f in state:
             i = fidx.get(f)
             if i is None:
-                raise ValueError(f"unknown fact {f} in the observed state")
+                raise InputError(f"unknown fact {f} in the observed state")
             s |= 1 << i
         o = 0
         for a in executing:
             if a not in self.problem.actions:
-                raise ValueError(f"unknown executing action {a}")
+                raise InputError(f"unknown executing action {a}")
             o |= self._bit_of(a)
         return s, o
+
+    def _step(self, k: int, s: int, o: int) -> tuple[int, int] | None:
+        """Deterministic successor (state, open) of node ``k``, or None when not applicable."""
+        _, kd, a, c, cn, keep, ad, _, _ = self._nodes[k]
+        if kd == _START:
+            if o & a:
+                return None
+            no = o | a
+        elif kd == _END:
+            if not o & a:
+                return None
+            no = o & ~a
+        else:
+            no = o
+        if s & c != c or s & cn:
+            return None
+        ns = (s & keep) | ad
+        if no:
+            ip, ineg = self._inv_cache.get(no) or self._invariants(no)
+            if ns & ip != ip or ns & ineg:
+                return None
+        return ns, no
+
+    def _applicable_children(self, s: int, o: int, used: int) -> tuple[_Child, ...]:
+        """The applicable children of a prefix in node order, computed once per (state, open, used).
+
+        The applicability test is :meth:`_step`, written out (this runs once per triple, but
+        on a cold cache for nearly every expansion).
+        """
+        key = (s, o, used)
+        got = self._children_cache.get(key)
+        if got is not None:
+            return got
+        inv_cache, invariants = self._inv_cache, self._invariants
+        gpos, gneg = self.cm.goal_pos, self.cm.goal_neg
+        n_nodes = len(self._nodes)
+        kids = []
+        for k, kd, a, c, cn, keep, ad, succ, comp in self._node_tuples:
+            if used >> k & 1:
+                continue
+            if kd == _START:
+                if o & a:
+                    continue
+                no = o | a
+            elif kd == _END:
+                if not o & a:
+                    continue
+                no = o & ~a
+            else:
+                no = o
+            if s & c != c or s & cn:
+                continue
+            ns = (s & keep) | ad
+            if no:
+                ip, ineg = inv_cache.get(no) or invariants(no)
+                if ns & ip != ip or ns & ineg:
+                    continue
+            nused = used | (1 << k)
+            # a _Child, as an exact tuple (see _branch_and_bound)
+            kids.append((k, succ, comp, ns, no, nused, ns & gpos == gpos and not ns & gneg and not no,
+                         n_nodes - nused.bit_count(), (nused, no, ns)))
+        got = tuple(kids)
+        if len(self._children_cache) >= 1 << 18:
+            self._children_cache.clear()   # bounded memory; only speed depends on the cache
+        self._children_cache[key] = got
+        return got
+
+    def _order_independent(self, used: int) -> bool:
+        """Whether the rest's temporal feasibility is independent of the prefix's order (transpositions)."""
+        couple = self._couple
+        u = used
+        while u:
+            low = u & -u
+            if couple[low.bit_length() - 1] & ~used:
+                return False
+            u ^= low
+        return True
+
+    # -- the search ---------------------------------------------------------------------------
 
     def search(self, state: Iterable[str] | None = None, executing: Iterable[str] = (), *,
                budget: float | None = None, max_nodes: int | None = None,
@@ -469,80 +500,61 @@ class PGen:
         Returns
         -------
         SearchResult
+
+        Raises
+        ------
+        InputError
+            If the state names an unknown fact or ``executing`` an unknown action.
         """
         t0 = time.perf_counter()
         problem = self.problem
         state_set = problem.init if state is None else frozenset(state)
+        belief = belief_from_state(state_set, problem.facts)
         ex = frozenset(executing)
         s0, o0 = self._start_masks(state_set, ex)
-        ev = IncrementalEvaluator(problem, self.model, belief=belief_from_state(state_set, problem.facts),
-                                  executing=ex)
+        ev = IncrementalEvaluator(problem, self.model, belief=belief, executing=ex)
         stn = self._stn   # built once per graph; every search leaves it empty
-
-        n_nodes = len(self._node_ids)
-        node_ids, haps = self._node_ids, self._haps
-        kind, actbit = self._kind, self._actbit
-        cpos, cneg, add, dele = self._cpos, self._cneg, self._add, self._del
-        gpos, gneg = self._goal_pos, self._goal_neg
-        inv_cache, invariants = self._inv_cache, self._invariants
-        couple = self._couple
-        ev_push, ev_pop, ev_key, ev_succ = ev.push, ev.pop, ev.key, ev.p_success
-        stn_push, stn_pop = stn.push, stn.pop
-        full = (1 << n_nodes) - 1
-        use_goal_bound = bool(goal_bound)
-        succ_of = self._succ
-        deadline = None if budget is None else t0 + float(budget)
-        node_cap = None if max_nodes is None else int(max_nodes)
-
-        best_p = 0.0
-        best_pa = 0.0
-        best_nodes: tuple[int, ...] | None = None
-        prefix: list[int] = []
-        table: dict[tuple, float] = {}
-        met: set[tuple] = set()
-        use_table = bool(transpositions)
-        # only subtrees with this many nodes left are worth the evaluator's key
-        key_depth = max(3, n_nodes // 2)
-        tries = 0
+        counts = _Counters()
+        inc = _Incumbent()
+        tt = _Transpositions(bool(transpositions))
         frontier: list[float] = []   # bounds of the subtrees a spent budget left unexplored
-        expanded = pruned_bound = pruned_temporal = pruned_inapplicable = solutions = trans = 0
-
-        def step(k: int, s: int, o: int) -> tuple[int, int] | None:
-            """Deterministic successor (state, open) of node k, or None when not applicable."""
-            kd = kind[k]
-            a = actbit[k]
-            if kd == _START:
-                if o & a:
-                    return None
-                no = o | a
-            elif kd == _END:
-                if not o & a:
-                    return None
-                no = o & ~a
-            else:
-                no = o
-            c = cpos[k]
-            if s & c != c or s & cneg[k]:
-                return None
-            ns = (s & ~dele[k]) | add[k]
-            if no:
-                ip, ineg = inv_cache.get(no) or invariants(no)
-                if ns & ip != ip or ns & ineg:
-                    return None
-            return ns, no
+        prefix: list[int] = []
 
         def solution(pa: float) -> None:
-            nonlocal best_p, best_pa, best_nodes, solutions
-            solutions += 1
-            ps = ev_succ()
-            if ps > best_p:
-                best_p, best_pa, best_nodes = ps, pa, tuple(prefix)
+            """Evaluate the prefix as a solution (its P(A) is ``pa``) and keep it if it is the best."""
+            counts.solutions += 1
+            ps = ev.p_success()
+            if ps > inc.p:
+                inc.p, inc.pa, inc.nodes = ps, pa, tuple(prefix)
 
+        gpos, gneg = self.cm.goal_pos, self.cm.goal_neg
         # The empty order: the goal already holds with nothing open.
         if s0 & gpos == gpos and not s0 & gneg and not o0:
             solution(ev.p_actions)
+        self._try_hints(hints, s0, o0, ev, prefix, solution, inc)
+        optimal = True
+        try:
+            self._branch_and_bound(ev, s0, o0, budget, max_nodes, t0, goal_bound, counts, inc, tt,
+                                   frontier, prefix, solution)
+        except _Budget:
+            optimal = False
+        finally:
+            while len(stn):
+                stn.pop()
+        stats = counts.stats(time.perf_counter() - t0)
+        best_p = inc.p
+        p_bound = best_p if optimal else max([best_p, *frontier])
+        node_ids, haps = self._node_ids, self._haps
+        if inc.nodes is None:
+            return SearchResult((), (), 0.0, 0.0, optimal, stats, p_bound)
+        return SearchResult(tuple(haps[k] for k in inc.nodes), tuple(node_ids[k] for k in inc.nodes),
+                            best_p, inc.pa, optimal, stats, p_bound)
 
-        # Incumbents from cheap orders (the plan's own order by default).
+    def _try_hints(self, hints, s0: int, o0: int, ev: IncrementalEvaluator, prefix: list[int],
+                   solution, inc: _Incumbent) -> None:
+        """Incumbents from cheap orders (the plan's own order by default), kept when valid."""
+        node_ids, haps, stn = self._node_ids, self._haps, self._stn
+        gpos, gneg = self.cm.goal_pos, self.cm.goal_neg
         pos = {n: k for k, n in enumerate(node_ids)}
         for hint in ((tuple(node_ids),) if hints is None else hints):
             ks = [pos.get(n) for n in hint]
@@ -550,372 +562,162 @@ class PGen:
                 continue
             s, o, depth, pa = s0, o0, 0, ev.p_actions
             for k in ks:
-                nxt = step(k, s, o)
-                if nxt is None or not stn_push(node_ids[k]):
+                nxt = self._step(k, s, o)
+                if nxt is None or not stn.push(node_ids[k]):
                     break
-                pa = ev_push(haps[k])
+                pa = ev.push(haps[k])
                 prefix.append(k)
                 depth += 1
                 s, o = nxt
-                if pa <= best_p:
+                if pa <= inc.p:
                     break
             else:
                 if s & gpos == gpos and not s & gneg and not o:
                     solution(pa)
             for _ in range(depth):
-                ev_pop()
-                stn_pop()
+                ev.pop()
+                stn.pop()
             prefix.clear()
 
-        loose_terms, first_achievers, action_info, appear_of, disappear_of = self._bound_index
-        ev_q, ev_last, ev_hold_t, ev_hold_f = ev.chain_state()
-        ev_lam, ev_pi = ev.cm.lam, ev.cm.pi
+    def _branch_and_bound(self, ev: IncrementalEvaluator, s0: int, o0: int, budget: float | None,
+                          max_nodes: int | None, t0: float, goal_bound: bool, counts: _Counters,
+                          inc: _Incumbent, tt: _Transpositions, frontier: list[float], prefix: list[int],
+                          solution) -> None:
+        """The depth-first branch and bound from the root; raises :class:`_Budget` when the budget is spent.
 
-        # The landmark part of the goal bound, by (used, open, state): (tests, out, seen, counted).
-        # It depends on the evaluator only through the tests "P(f = v) == 0" it made, recorded
-        # as (f, v, outcome); when they all come out the same again, every decision of the
-        # landmark loop is the same and so are its results (the same floats: the same
-        # multiplications from 1.0 in the same order).  A prefix's used set fixes its layer,
-        # and many orders share a used set, so most calls reuse a result.
-        landmark_cache = self._landmark_cache   # kept across searches: its tests are re-run
-
-        def landmarks(used: int, o: int, s_det: int, layer: int, qs: list[float]) -> tuple:
-            """The landmark loop of :func:`goal_factor`: ``(tests, out, seen, counted)``.
-
-            ``out`` is None when a needed literal can never hold (the bound is 0).
-            """
-            out = 1.0
-            seen = 0
-            counted = 0
-            tests = []
-            stack = None
-            for (f, v, toward, lam, piv, own, achs), q in zip(loose_terms, qs):
-                if toward == 0.0:
-                    zero = (q if v else 1.0 - q) == 0.0
-                    tests.append((f, v, zero))
-                    if zero:
-                        if stack is None:
-                            stack = []
-                        stack.append((f, v))
-            while stack:
-                f, v = stack.pop()
-                if seen >> f & 1:
-                    continue
-                if (s_det >> f & 1) == v:
-                    # f = v holds in the deterministic state, so P(f = v) is (all but degenerate
-                    # models) positive: not a landmark.  Treating it as none only loosens the bound.
-                    continue
-                if (appear_of[f] if v else disappear_of[f]) > 0.0:
-                    continue
-                q = ev_q[f]
-                k = layer - ev_last[f]
-                if k > 0 and not (ev_hold_t[f] or ev_hold_f[f]):
-                    lam_f = ev_lam[f]
-                    if lam_f != 1.0:
-                        pi_f = ev_pi[f]
-                        x = pi_f + lam_f ** k * (q - pi_f)
-                        q = 0.0 if x < 0.0 else (1.0 if x > 1.0 else x)
-                zero = (q if v else 1.0 - q) == 0.0
-                tests.append((f, v, zero))
-                if not zero:
-                    continue
-                seen |= 1 << f
-                best = 0.0
-                first = 0         # the bit of the one action of the unused first achievers, if only one
-                several = has_end = False
-                all_end = True
-                # Only a node that does not need f = v before its own effect can be the first to
-                # make it true; the first requirement of f = v follows the last effect of such a
-                # node, so only these bound the factor of f.
-                for k, pv, a, is_end in first_achievers[2 * f + v]:
-                    if used >> k & 1:
-                        continue
-                    if pv > best:
-                        best = pv
-                    if not first:
-                        first = a
-                    elif a != first:
-                        several = True
-                    if is_end:
-                        has_end = True
-                    else:
-                        all_end = False
-                if best == 0.0:
-                    return tuple(tests), None, seen, counted  # f = v can never hold when the rest needs it
-                out *= best
-                if not several:
-                    succ, sc, oc, ec = action_info[first]
-                    if all_end:
-                        stack.extend(ec)
-                    if not (has_end and o & first):   # a start of the action is needed, whichever node acts
-                        if not counted & first:
-                            counted |= first
-                            out *= succ
-                        stack.extend(sc)
-                        stack.extend(oc)
-            return tuple(tests), out, seen, counted
-
-        def goal_factor(key: tuple[int, int, int], remaining: int, layer: int) -> float:
-            """An upper bound on what the rest of any order can multiply ``P(A)`` by.
-
-            Landmarks first: a literal ``f = v`` the rest must make true (a goal, or a
-            condition of a happening the rest must contain) while ``P(f = v)`` is 0 now
-            and cannot drift up on its own needs an effect of an unused node, so its
-            chain gives at most the best such effect; when every such node belongs to
-            one action, that action is needed too: its start's success (unless it is
-            open) and its conditions, recursively.  Other goal literals give at most
-            the best of drifting on their own and an effect (times the start's success
-            when that action is counted nowhere else).  Facts and starts are separate
-            factors of ``P(A ∩ G)``, each counted once, so the product is a bound.
-
-            Facts are indices, actions bits; ``seen`` (facts) and ``counted`` (actions)
-            are bit masks.  ``P(f = T)`` is read from the evaluator's chains at ``layer``
-            (the evaluator's :meth:`~olisipo_pgm.evaluator.IncrementalEvaluator.p_fact_index`,
-            written out).  The landmark part comes from ``landmark_cache`` when its
-            tests still hold.  ``key`` is ``(used, o, s_det)``: the used nodes, the
-            open actions and the deterministic state of the child.
-            """
-            used, o, s_det = key
-            qs = []
-            for f, v, toward, lam, piv, own, achs in loose_terms:
-                q = ev_q[f]
-                k = layer - ev_last[f]
-                if k > 0 and not (ev_hold_t[f] or ev_hold_f[f]):
-                    lam_f = ev_lam[f]
-                    if lam_f != 1.0:
-                        pi_f = ev_pi[f]
-                        x = pi_f + lam_f ** k * (q - pi_f)
-                        q = 0.0 if x < 0.0 else (1.0 if x > 1.0 else x)
-                qs.append(q)
-            got = landmark_cache.get(key)
-            if got is not None:
-                for f, v, zero in got[0]:
-                    q = ev_q[f]
-                    if q == (0.0 if v else 1.0):
-                        # P(f = v) is 0 at the fact's last layer and no drift leads toward v (every
-                        # test has appear (v true) or disappear (v false) 0, so the chain's fixed
-                        # point is 1 - v, exactly): it is 0 at ``layer`` too, with no power to compute
-                        if not zero:
-                            got = None
-                            break
-                        continue
-                    k = layer - ev_last[f]
-                    if k > 0 and not (ev_hold_t[f] or ev_hold_f[f]):
-                        lam_f = ev_lam[f]
-                        if lam_f != 1.0:
-                            pi_f = ev_pi[f]
-                            x = pi_f + lam_f ** k * (q - pi_f)
-                            q = 0.0 if x < 0.0 else (1.0 if x > 1.0 else x)
-                    if ((q if v else 1.0 - q) == 0.0) is not zero:
-                        got = None
-                        break
-            if got is None:
-                got = landmarks(used, o, s_det, layer, qs)
-                if len(landmark_cache) >= 1 << 18:
-                    landmark_cache.clear()   # bounded memory; only speed depends on the cache
-                landmark_cache[key] = got
-            _, out, seen, counted = got
-            if out is None:
-                return 0.0
-            for (f, v, toward, lam, piv, own, achs), q in zip(loose_terms, qs):
-                if seen >> f & 1:
-                    continue
-                if lam < 0.0:
-                    continue  # an oscillating chain: no bound below 1 from it
-                qv = q if v else 1.0 - q
-                best = qv
-                if piv is not None and remaining:
-                    drift = piv + lam ** remaining * (qv - piv)
-                    if drift > best:
-                        best = drift
-                if best < 1.0:
-                    last = remaining - 1 if remaining > 0 else 0
-                    for k, table, succ, abit, is_end in achs:
-                        if used >> k & 1:
-                            continue
-                        e = table[last]
-                        # the start's success joins the bound of f only if that action touches no
-                        # other goal fact and no landmark counted it already
-                        if own and not (is_end and o & abit) and not counted & abit:
-                            e *= succ
-                        if e > best:
-                            best = e
-                out *= best
-                if out == 0.0:
-                    break
-            return out
-
-        # per node, what the child loop of dfs needs, in one tuple
-        # Compiled happenings depend on the problem and the model only, not on the observation:
-        # compiled once, by the first search's evaluator, and pushed into every later one.
-        if self._compiled_haps is None:
-            self._compiled_haps = tuple(ev.compiled(h) for h in haps)
-        compiled = self._compiled_haps
-        node_info = tuple((k, kind[k], actbit[k], cpos[k], cneg[k], ~dele[k], add[k], succ_of[k], compiled[k])
-                          for k in range(n_nodes))
-        ev_pushc = ev.push_compiled
-
-        # The applicable children of a prefix depend on its (state, open, used) only, and many
-        # orders share those: per triple, the children in node order as (node, start success,
-        # compiled happening, state, open, used, solution, nodes left, goal-bound key).  Kept
-        # across searches (nothing in it depends on the observation).
-        children_cache = self._children_cache
-
-        def applicable_children(s: int, o: int, used: int) -> tuple:
-            key = (s, o, used)
-            got = children_cache.get(key)
-            if got is not None:
-                return got
-            kids = []
-            for k, kd, a, c, cn, keep, ad, succ, comp in node_info:
-                if used >> k & 1:
-                    continue
-                # step(k, s, o), written out: the deterministic successor, or not applicable
-                if kd == _START:
-                    if o & a:
-                        continue
-                    no = o | a
-                elif kd == _END:
-                    if not o & a:
-                        continue
-                    no = o & ~a
-                else:
-                    no = o
-                if s & c != c or s & cn:
-                    continue
-                ns = (s & keep) | ad
-                if no:
-                    ip, ineg = inv_cache.get(no) or invariants(no)
-                    if ns & ip != ip or ns & ineg:
-                        continue
-                nused = used | (1 << k)
-                kids.append((k, succ, comp, ns, no, nused, ns & gpos == gpos and not ns & gneg and not no,
-                             n_nodes - nused.bit_count(), (nused, no, ns)))
-            got = tuple(kids)
-            if len(children_cache) >= 1 << 18:
-                children_cache.clear()   # bounded memory; only speed depends on the cache
-            children_cache[key] = got
-            return got
-
-        def eligible(used: int) -> bool:
-            """Whether the rest's temporal feasibility is independent of the prefix's order."""
-            u = used
-            while u:
-                low = u & -u
-                if couple[low.bit_length() - 1] & ~used:
-                    return False
-                u ^= low
-            return True
+        The hot loop.  ``dfs`` is a closure over local bindings of everything it reads
+        (the evaluator's and the STN's methods, the caches, the goal bound's closure):
+        local and closure-cell reads are the cheapest Python has, and measured faster than
+        the same loop as a method reading attributes.  Records (:class:`_Child`,
+        :class:`_Candidate`) are built and read as exact tuples: CPython's fast paths
+        for unpacking apply to exact tuples only, not to NamedTuple instances (about 10%
+        of a search, measured on generated factory problems).  The incumbent's value is copied into
+        the local ``best_p`` and refreshed whenever it may have changed (after a solution and
+        after a recursive call), and the bound and STN prune counts are kept in per-frame
+        locals that a ``finally`` adds to ``counts`` -- so no ``nonlocal`` is needed and the
+        decisions are exactly those of reading the shared values every time.
+        """
+        stn = self._stn
+        n_nodes = len(self._node_ids)
+        node_ids = self._node_ids
+        compiled = tuple(node.compiled for node in self._nodes)
+        ev_pushc, ev_pop, ev_key = ev.push_compiled, ev.pop, ev.key
+        stn_push, stn_pop = stn.push, stn.pop
+        children_get, applicable_children = self._children_cache.get, self._applicable_children
+        order_independent = self._order_independent
+        full = (1 << n_nodes) - 1
+        goal_factor = self.bound.bind(ev.chain_state()) if goal_bound else None
+        deadline = None if budget is None else t0 + float(budget)
+        node_cap = None if max_nodes is None else int(max_nodes)
+        table, met = tt.table, tt.met
+        # only subtrees with this many nodes left are worth the evaluator's key
+        key_depth = max(3, n_nodes // 2)
 
         def dfs(s: int, o: int, used: int, is_solution: bool) -> None:
-            nonlocal expanded, pruned_bound, pruned_temporal, pruned_inapplicable, trans, use_table, tries
-            expanded += 1
+            counts.expanded += 1
             if (deadline is not None and time.perf_counter() > deadline) or (
-                    node_cap is not None and expanded > node_cap):
+                    node_cap is not None and counts.expanded > node_cap):
                 if not prefix:   # the root itself is unexplored (deeper, the parent records the bound)
                     frontier.append(ev.p_actions)
                 raise _Budget
-            children = []
-            pa_here = ev.p_actions
-            depth = len(prefix) + 1   # the layer of a child in the evaluator
-            kids = applicable_children(s, o, used)
-            for k, succ, comp, ns, no, nused, sol, remaining, gkey in kids:
-                if pa_here * succ <= best_p:
-                    # P(A) of the child is at most this prefix's times the start's success
-                    pruned_bound += 1
-                    continue
-                # The STN is checked when a child is descended into (or recorded as a
-                # solution), so that children cut by the bound cost no STN push.
-                p = ev_pushc(comp)
-                if p <= best_p:
-                    pruned_bound += 1
-                else:
-                    if sol:
-                        if stn_push(node_ids[k]):
-                            prefix.append(k)
-                            solution(p)
-                            prefix.pop()
-                            stn_pop()
-                        else:
-                            pruned_temporal += 1
-                            ev_pop()
-                            continue
-                    if nused == full:
-                        ev_pop()
-                        continue  # nothing left to append: only the solution check above mattered
-                    bound = p * goal_factor(gkey, remaining, depth) if use_goal_bound else p
-                    if bound <= best_p:
+            pruned_bound = pruned_temporal = 0
+            try:
+                best_p = inc.p
+                children = []
+                pa_here = ev.p_actions
+                depth = len(prefix) + 1   # the layer of a child in the evaluator
+                kids = children_get((s, o, used))
+                if kids is None:
+                    kids = applicable_children(s, o, used)
+                for k, succ, comp, ns, no, nused, sol, remaining, gkey in kids:
+                    if pa_here * succ <= best_p:
+                        # P(A) of the child is at most this prefix's times the start's success
+                        pruned_bound += 1
+                        continue
+                    # The STN is checked when a child is descended into (or recorded as a
+                    # solution), so that children cut by the bound cost no STN push.
+                    p = ev_pushc(comp)
+                    if p <= best_p:
                         pruned_bound += 1
                     else:
-                        children.append((-p, k, ns, no, sol, bound))
-                ev_pop()
-            if not kids:
-                if not is_solution:
-                    pruned_inapplicable += 1
-                return
-            children.sort()
-            for i, (negp, k, ns, no, sol, bound) in enumerate(children):
-                p = -negp
-                if bound <= best_p:
-                    pruned_bound += 1
-                    continue
-                nused = used | (1 << k)
-                if not stn_push(node_ids[k]):
-                    pruned_temporal += 1
-                    continue
-                ev_pushc(compiled[k])
-                prefix.append(k)
-                key = None
-                # small subtrees are cheaper to search again than to key (key_depth)
-                if use_table and n_nodes - nused.bit_count() >= key_depth and eligible(nused):
-                    # The evaluator's key costs a pass over every fact: build it only when the
-                    # cheap part (used nodes, state, open actions) has been met before, and stop
-                    # trying when keys hardly ever repeat (skipping a check is always exact).
-                    light = (nused, ns, no)
-                    if light in met:
-                        tries += 1
-                        if tries == 4096 and trans * 100 < tries:
-                            use_table = False
-                        key = (nused, ns, no, ev_key())
-                        seen = table.get(key)
-                        if seen is not None and p <= seen:
-                            trans += 1
-                            prefix.pop()
+                        if sol:
+                            if stn_push(node_ids[k]):
+                                prefix.append(k)
+                                solution(p)
+                                best_p = inc.p
+                                prefix.pop()
+                                stn_pop()
+                            else:
+                                pruned_temporal += 1
+                                ev_pop()
+                                continue
+                        if nused == full:
                             ev_pop()
-                            stn_pop()
-                            continue
-                    else:
-                        met.add(light)
-                try:
-                    dfs(ns, no, nused, sol)
-                except _Budget:
-                    # what is left unexplored at this level bounds the optimum (anytime gap)
-                    for c in children[i:]:
-                        frontier.append(c[5])
-                    raise
-                if key is not None:
-                    seen = table.get(key)
-                    if seen is None or p > seen:
-                        table[key] = p
-                prefix.pop()
-                ev_pop()
-                stn_pop()
+                            continue  # nothing left to append: only the solution check above mattered
+                        bound = p * goal_factor(gkey, remaining, depth) if goal_factor is not None else p
+                        if bound <= best_p:
+                            pruned_bound += 1
+                        else:
+                            children.append((-p, k, ns, no, sol, bound))   # a _Candidate
+                    ev_pop()
+                if not kids:
+                    if not is_solution:
+                        counts.pruned_inapplicable += 1
+                    return
+                children.sort()
+                for i, (negp, k, ns, no, sol, bound) in enumerate(children):
+                    p = -negp
+                    if bound <= best_p:
+                        pruned_bound += 1
+                        continue
+                    nused = used | (1 << k)
+                    if not stn_push(node_ids[k]):
+                        pruned_temporal += 1
+                        continue
+                    ev_pushc(compiled[k])
+                    prefix.append(k)
+                    key = None
+                    # small subtrees are cheaper to search again than to key (key_depth)
+                    if tt.enabled and n_nodes - nused.bit_count() >= key_depth and order_independent(nused):
+                        # The evaluator's key costs a pass over every fact: build it only when the
+                        # cheap part (used nodes, state, open actions) has been met before, and stop
+                        # trying when keys hardly ever repeat (skipping a check is always exact).
+                        light = (nused, ns, no)
+                        if light in met:
+                            tt.tries += 1
+                            if tt.tries == 4096 and counts.transpositions * 100 < tt.tries:
+                                tt.enabled = False
+                            key = (nused, ns, no, ev_key())
+                            seen = table.get(key)
+                            if seen is not None and p <= seen:
+                                counts.transpositions += 1
+                                prefix.pop()
+                                ev_pop()
+                                stn_pop()
+                                continue
+                        else:
+                            met.add(light)
+                    try:
+                        dfs(ns, no, nused, sol)
+                    except _Budget:
+                        # what is left unexplored at this level bounds the optimum (anytime gap)
+                        for _, _, _, _, _, left_bound in children[i:]:
+                            frontier.append(left_bound)
+                        raise
+                    best_p = inc.p
+                    if key is not None:
+                        seen = table.get(key)
+                        if seen is None or p > seen:
+                            table[key] = p
+                    prefix.pop()
+                    ev_pop()
+                    stn_pop()
+            finally:
+                counts.pruned_bound += pruned_bound
+                counts.pruned_temporal += pruned_temporal
 
-        optimal = True
-        try:
-            dfs(s0, o0, 0, s0 & gpos == gpos and not s0 & gneg and not o0)
-        except _Budget:
-            optimal = False
-        finally:
-            while len(stn):
-                stn.pop()
-        stats = SearchStats(expanded, pruned_bound, pruned_temporal, pruned_inapplicable, solutions, trans,
-                            time.perf_counter() - t0)
-        p_bound = best_p if optimal else max([best_p, *frontier])
-        if best_nodes is None:
-            return SearchResult((), (), 0.0, 0.0, optimal, stats, p_bound)
-        return SearchResult(tuple(haps[k] for k in best_nodes), tuple(node_ids[k] for k in best_nodes),
-                            best_p, best_pa, optimal, stats, p_bound)
+        gpos, gneg = self.cm.goal_pos, self.cm.goal_neg
+        dfs(s0, o0, 0, s0 & gpos == gpos and not s0 & gneg and not o0)
 
 
 def pgen(problem: GroundProblem, model: ProbabilityModel, graph: PlanGraph,

@@ -18,7 +18,8 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from olisipo_pgm import dbn
-from olisipo_pgm.compiled import (ReferenceEvaluator, chain_parameters, check_executing, compile_model, drift,
+from olisipo_pgm.compiled import (ReferenceEvaluator, chain_parameters, check_executing, closed_form,
+                                  compile_model, drift,
                                   literal_masks, p_true_after, release_open_actions, resolve_belief)
 from olisipo_pgm.errors import InputError
 from olisipo_pgm.evaluator import IncrementalEvaluator
@@ -91,7 +92,7 @@ def test_drift_is_the_closed_form_power_of_the_chain(a, d, q, k):
         assert got == q    # not evaluated at all: the same float
 
 
-def test_drift_clips_only_when_asked():
+def test_drift_clips_the_closed_form():
     # pi + lam^k (q - pi) of a chain with a + d > 1 can round outside [0, 1]; find such a case
     found = None
     for a in np.linspace(0.5, 1.0, 51):
@@ -99,7 +100,7 @@ def test_drift_clips_only_when_asked():
             pi, lam = chain_parameters(float(a), float(d))
             for q in (0.0, 1.0):
                 for k in range(1, 8):
-                    x = drift(q, k, pi, lam, clip=False)
+                    x = closed_form(q, k, pi, lam)
                     if x < 0.0 or x > 1.0:
                         found = (q, k, pi, lam, x)
     assert found is not None

@@ -1,0 +1,445 @@
+"""PGen's goal/landmark bound: what the rest of an order can still multiply ``P(A)`` by.
+
+PGen (:mod:`olisipo_pgm.search`) prunes a prefix when ``P(A) · bound`` is at
+most the best solution found so far.  ``P(A ∩ G)`` of a completed order is a
+product of start successes and per-fact chain factors (MODEL.md section 3,
+after the pruning rules), so what the rest of an order can contribute is
+bounded fact by fact:
+
+- landmarks first: a literal ``f = v`` the rest must make true (a goal, or a
+  condition of a happening the rest must contain) while ``P(f = v)`` is 0 now
+  and cannot drift up on its own needs an effect of an unused node, so its
+  chain gives at most the best such effect; when every such node belongs to
+  one action, that action is needed too: its start's success (unless it is
+  open) and its conditions, recursively;
+- every other goal literal gives at most the best of drifting on its own
+  (:func:`olisipo_pgm.compiled.closed_form`) and an effect of an unused node
+  (times that start's success when the action touches no other goal fact
+  and no landmark counted it).
+
+Facts and starts are separate factors of ``P(A ∩ G)``, each counted once, so
+the product bounds every completion (``tests/test_bounds.py`` checks it
+against exhaustive enumeration).  As in pyperplan's heuristics, the bound is an
+object built once per problem, model and plan graph, and asked per prefix.
+
+Two implementations, tested bit for bit against each other:
+
+- :meth:`GoalBound.bind` returns the written-out closure PGen's hot loop calls
+  (fact indices, action bits, the chain state read in place, the landmark part
+  cached by ``(used, open, state)``);
+- :meth:`GoalBound.reference` is the same bound, readable and uncached.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Mapping, Sequence
+from typing import NamedTuple
+
+from .compiled import CompiledModel, closed_form, drift
+from .pddl import Happening, HappeningKind
+
+__all__ = ["GoalBound", "LooseTerm", "Achiever", "FirstAchiever", "ActionNeeds", "Landmarks"]
+
+
+class Achiever(NamedTuple):
+    """An unused node's effect on a goal fact, as the loose part of the bound sees it."""
+
+    node: int
+    #: ``table[j]``: the best of ``P(f = v)`` right after the effect and after ``j`` more layers of drift
+    table: tuple[float, ...]
+    success: float      #: its action's start success
+    action_bit: int
+    is_end: bool
+
+
+class LooseTerm(NamedTuple):
+    """One goal literal ``f = v`` (every goal fact that the goal requires one way)."""
+
+    fact: int
+    value: bool
+    toward: float           #: the per-layer probability of drifting to ``v`` (appear for T, disappear for F)
+    lam: float              #: the chain's λ
+    pi: float | None        #: the fixed point of ``v`` (None when the fact never changes on its own)
+    own: bool               #: no action with an effect on ``f`` touches another goal fact
+    achievers: tuple[Achiever, ...]
+
+
+class FirstAchiever(NamedTuple):
+    """A node that may be the first to make ``f = v`` true: it does not need ``f = v`` before its effect."""
+
+    node: int
+    p: float            #: ``P(f = v)`` right after its effect
+    action_bit: int
+    is_end: bool
+
+
+class ActionNeeds(NamedTuple):
+    """What an action needs when a landmark needs it, conditions as ``(fact index, value)``."""
+
+    success: float
+    start: tuple[tuple[int, bool], ...]
+    overall: tuple[tuple[int, bool], ...]
+    end: tuple[tuple[int, bool], ...]
+
+
+class Landmarks(NamedTuple):
+    """The landmark part of the bound for one ``(used, open, state)`` and the tests it depended on."""
+
+    #: ``(fact, value, P(f = v) == 0)`` for every zero test made, in order
+    tests: tuple[tuple[int, bool, bool], ...]
+    out: float | None   #: the product of the landmark factors (None: a needed literal can never hold)
+    seen: int           #: facts counted (bit mask)
+    counted: int        #: actions whose start success was counted (bit mask)
+
+
+class GoalBound:
+    """The goal/landmark bound of one (problem, model, plan graph).
+
+    Parameters
+    ----------
+    cm : CompiledModel
+        The compiled problem and model (:func:`olisipo_pgm.compiled.compile_model`).
+    happenings : sequence of Happening
+        The happening of each node, by node index (PGen's order of Π^f's nodes).
+    action_bits : Mapping[str, int]
+        The bit of each action of the nodes (PGen's open-set masks).
+
+    Notes
+    -----
+    Facts are indices, actions bits, sets of either bit masks.  A prefix is
+    described by ``(used, open, state)``: the used nodes, the open actions and
+    the deterministic state after it.  The landmark part of the bound depends
+    on the evaluator only through the tests ``P(f = v) == 0`` it made; it is
+    cached by ``(used, open, state)`` with those tests, which are re-run on
+    every reuse (all the same: every decision of the landmark loop and every
+    float it multiplies are the same).  The cache is kept across searches.
+    """
+
+    def __init__(self, cm: CompiledModel, happenings: Sequence[Happening], action_bits: Mapping[str, int]):
+        self.cm = cm
+        problem, model = cm.problem, cm.model
+        self.happenings = tuple(happenings)
+        n_nodes = len(self.happenings)
+        goal_values = dict(cm.goal)
+        # per fact index, the nodes with an effect on it: (node, P(f = T) after, action, needs T, needs F),
+        # the flags telling whether the node needs f true (false) before its effect takes place
+        achievers: dict[int, list[tuple[int, float, str, bool, bool]]] = {}
+        touching: dict[str, set[int]] = {}
+        for k, h in enumerate(self.happenings):
+            c = cm.happening(h)
+            needed: dict[int, set[bool]] = {}
+            for f, v in c.conditions:
+                needed.setdefault(f, set()).add(v)
+            if h.kind is HappeningKind.END:
+                for f, v in c.invariants:
+                    needed.setdefault(f, set()).add(v)
+            for f, pt in c.effects:
+                before = needed.get(f, set())
+                achievers.setdefault(f, []).append((k, pt, h.action, True in before, False in before))
+                if f in goal_values:
+                    touching.setdefault(h.action, set()).add(f)
+        shared_actions = {a for a, fs in touching.items() if len(fs) > 1}
+        loose = []
+        for f, v in cm.goal:
+            if v is None:
+                continue  # f and not f: the evaluator gives 0; P(A) bounds it anyway
+            shared = any(a in shared_actions for _, _, a, _, _ in achievers.get(f, ()))
+            a_f, d_f = cm.appear[f], cm.disappear[f]
+            toward, away = (a_f, d_f) if v else (d_f, a_f)
+            s_ = toward + away
+            lam = 1.0 - s_
+            piv = toward / s_ if s_ > 0.0 else None
+            achs = []
+            for k, pt, act, _, _ in achievers.get(f, ()):
+                pv = pt if v else 1.0 - pt
+                table = tuple(pv if piv is None or lam < 0.0 else max(pv, closed_form(pv, j, piv, lam))
+                              for j in range(n_nodes + 1))
+                achs.append(Achiever(k, table, model.success(act), action_bits[act],
+                                     self.happenings[k].kind is HappeningKind.END))
+            loose.append(LooseTerm(f, v, toward, lam, piv, not shared, tuple(achs)))
+        self.loose: tuple[LooseTerm, ...] = tuple(loose)
+        first: list[list[FirstAchiever]] = [[] for _ in range(2 * len(problem.facts))]
+        for f, achs in achievers.items():
+            for k, pt, a, needs_t, needs_f in achs:
+                for v, needs in ((True, needs_t), (False, needs_f)):
+                    pv = pt if v else 1.0 - pt
+                    if pv > 0.0 and not needs:
+                        first[2 * f + int(v)].append(FirstAchiever(
+                            k, pv, action_bits[a], self.happenings[k].kind is HappeningKind.END))
+        #: ``first[2 * f + v]``: the first achievers of ``f = v``
+        self.first: tuple[tuple[FirstAchiever, ...], ...] = tuple(tuple(x) for x in first)
+        idx = problem.fact_index
+        pairs = lambda lits: tuple((idx[lit.fact], lit.positive) for lit in lits)  # noqa: E731
+        #: per action bit, what the action needs
+        self.actions: dict[int, ActionNeeds] = {}
+        for name, bit in action_bits.items():
+            act = problem.actions[name]
+            self.actions[bit] = ActionNeeds(model.success(name), pairs(act.start_conditions),
+                                            pairs(act.overall_conditions), pairs(act.end_conditions))
+        # (used, open, state) -> a Landmarks record as an exact tuple (see bind)
+        self._landmark_cache: dict[tuple[int, int, int], tuple] = {}
+
+    # -- the written-out bound of the hot loop ------------------------------------------------
+
+    def bind(self, chains) -> Callable[[tuple[int, int, int], int, int], float]:
+        """Return ``factor(key, remaining, layer)``, the bound read from one evaluator's chains.
+
+        Parameters
+        ----------
+        chains : olisipo_pgm.evaluator.ChainState
+            The evaluator's live chain state (:meth:`~olisipo_pgm.evaluator.IncrementalEvaluator.chain_state`);
+            the closure reads it at every call, so it follows the evaluator's pushes and pops.
+
+        Returns
+        -------
+        callable
+            ``factor((used, open, state), remaining, layer)``: an upper bound on what any
+            completion of the prefix can multiply its ``P(A)`` by, with ``remaining``
+            nodes left unused and the evaluator at ``layer``.
+
+        Notes
+        -----
+        Written out for speed: PGen calls it once per child that survives ``P(A)``.
+        Every name is a local of the closure; the records are read as exact tuples
+        (``tuple(record)``), because CPython's fast paths for unpacking and indexing
+        apply to exact tuples only, not to NamedTuple instances (measured: about 10%
+        of a search on generated factory problems); ``P(f = T)`` at ``layer`` is
+        :func:`olisipo_pgm.compiled.drift` of the chain state, inlined (the same
+        floating-point operations).
+        :meth:`reference` states the same bound readably; the two are tested
+        bit for bit against each other.
+        """
+        loose_terms = tuple((*t[:-1], tuple(tuple(a) for a in t.achievers)) for t in self.loose)
+        first_achievers = tuple(tuple(tuple(a) for a in achs) for achs in self.first)
+        action_info = {bit: tuple(needs) for bit, needs in self.actions.items()}
+        appear_of, disappear_of = self.cm.appear, self.cm.disappear
+        ev_q, ev_last, ev_hold_t, ev_hold_f = chains
+        ev_lam, ev_pi = self.cm.lam, self.cm.pi
+        landmark_cache = self._landmark_cache
+
+        def landmarks(used: int, o: int, s_det: int, layer: int, qs: list[float]) -> tuple:
+            """The landmark loop: ``(tests, out, seen, counted)`` (``out`` None: the bound is 0)."""
+            out = 1.0
+            seen = 0
+            counted = 0
+            tests = []
+            stack = None
+            for (f, v, toward, lam, piv, own, achs), q in zip(loose_terms, qs):
+                if toward == 0.0:
+                    zero = (q if v else 1.0 - q) == 0.0
+                    tests.append((f, v, zero))
+                    if zero:
+                        if stack is None:
+                            stack = []
+                        stack.append((f, v))
+            while stack:
+                f, v = stack.pop()
+                if seen >> f & 1:
+                    continue
+                if (s_det >> f & 1) == v:
+                    # f = v holds in the deterministic state, so P(f = v) is (all but degenerate
+                    # models) positive: not a landmark.  Treating it as none only loosens the bound.
+                    continue
+                if (appear_of[f] if v else disappear_of[f]) > 0.0:
+                    continue
+                q = ev_q[f]
+                k = layer - ev_last[f]
+                if k > 0 and not (ev_hold_t[f] or ev_hold_f[f]):
+                    lam_f = ev_lam[f]
+                    if lam_f != 1.0:
+                        pi_f = ev_pi[f]
+                        x = pi_f + lam_f ** k * (q - pi_f)      # drift, written out
+                        q = 0.0 if x < 0.0 else (1.0 if x > 1.0 else x)
+                zero = (q if v else 1.0 - q) == 0.0
+                tests.append((f, v, zero))
+                if not zero:
+                    continue
+                seen |= 1 << f
+                best = 0.0
+                first = 0         # the bit of the one action of the unused first achievers, if only one
+                several = has_end = False
+                all_end = True
+                # Only a node that does not need f = v before its own effect can be the first to
+                # make it true; the first requirement of f = v follows the last effect of such a
+                # node, so only these bound the factor of f.
+                for k, pv, a, is_end in first_achievers[2 * f + v]:
+                    if used >> k & 1:
+                        continue
+                    if pv > best:
+                        best = pv
+                    if not first:
+                        first = a
+                    elif a != first:
+                        several = True
+                    if is_end:
+                        has_end = True
+                    else:
+                        all_end = False
+                if best == 0.0:
+                    return (tuple(tests), None, seen, counted)  # f = v can never hold
+                out *= best
+                if not several:
+                    succ, sc, oc, ec = action_info[first]
+                    if all_end:
+                        stack.extend(ec)
+                    if not (has_end and o & first):   # a start of the action is needed, whichever node acts
+                        if not counted & first:
+                            counted |= first
+                            out *= succ
+                        stack.extend(sc)
+                        stack.extend(oc)
+            return (tuple(tests), out, seen, counted)   # a Landmarks, as an exact tuple
+
+        def factor(key: tuple[int, int, int], remaining: int, layer: int) -> float:
+            used, o, s_det = key
+            qs = []
+            for f, v, toward, lam, piv, own, achs in loose_terms:
+                q = ev_q[f]
+                k = layer - ev_last[f]
+                if k > 0 and not (ev_hold_t[f] or ev_hold_f[f]):
+                    lam_f = ev_lam[f]
+                    if lam_f != 1.0:
+                        pi_f = ev_pi[f]
+                        x = pi_f + lam_f ** k * (q - pi_f)      # drift, written out
+                        q = 0.0 if x < 0.0 else (1.0 if x > 1.0 else x)
+                qs.append(q)
+            got = landmark_cache.get(key)
+            if got is not None:
+                for f, v, zero in got[0]:
+                    q = ev_q[f]
+                    if q == (0.0 if v else 1.0):
+                        # P(f = v) is 0 at the fact's last layer and no drift leads toward v (every
+                        # test has appear (v true) or disappear (v false) 0, so the chain's fixed
+                        # point is 1 - v, exactly): it is 0 at ``layer`` too, with no power to compute
+                        if not zero:
+                            got = None
+                            break
+                        continue
+                    k = layer - ev_last[f]
+                    if k > 0 and not (ev_hold_t[f] or ev_hold_f[f]):
+                        lam_f = ev_lam[f]
+                        if lam_f != 1.0:
+                            pi_f = ev_pi[f]
+                            x = pi_f + lam_f ** k * (q - pi_f)  # drift, written out
+                            q = 0.0 if x < 0.0 else (1.0 if x > 1.0 else x)
+                    if ((q if v else 1.0 - q) == 0.0) is not zero:
+                        got = None
+                        break
+            if got is None:
+                got = landmarks(used, o, s_det, layer, qs)
+                if len(landmark_cache) >= 1 << 18:
+                    landmark_cache.clear()   # bounded memory; only speed depends on the cache
+                landmark_cache[key] = got
+            _, out, seen, counted = got
+            if out is None:
+                return 0.0
+            for (f, v, toward, lam, piv, own, achs), q in zip(loose_terms, qs):
+                if seen >> f & 1:
+                    continue
+                if lam < 0.0:
+                    continue  # an oscillating chain: no bound below 1 from it
+                qv = q if v else 1.0 - q
+                best = qv
+                if piv is not None and remaining:
+                    x = piv + lam ** remaining * (qv - piv)    # closed_form, written out
+                    if x > best:
+                        best = x
+                if best < 1.0:
+                    last = remaining - 1 if remaining > 0 else 0
+                    for k, table, succ, abit, is_end in achs:
+                        if used >> k & 1:
+                            continue
+                        e = table[last]
+                        # the start's success joins the bound of f only if that action touches no
+                        # other goal fact and no landmark counted it already
+                        if own and not (is_end and o & abit) and not counted & abit:
+                            e *= succ
+                        if e > best:
+                            best = e
+                out *= best
+                if out == 0.0:
+                    break
+            return out
+
+        return factor
+
+    def __call__(self, ev, used: int, open_mask: int, state: int, remaining: int) -> float:
+        """Return the bound for the prefix held by evaluator ``ev`` (the hot closure, once).
+
+        ``used``, ``open_mask`` and ``state`` are the prefix's used nodes, open
+        actions and deterministic state as bit masks; ``remaining`` the number of
+        unused nodes.
+        """
+        return self.bind(ev.chain_state())((used, open_mask, state), remaining, ev.layer)
+
+    # -- the readable reference ---------------------------------------------------------------
+
+    def reference(self, ev, used: int, open_mask: int, state: int, remaining: int) -> float:
+        """Return the same bound as :meth:`bind`'s closure, computed readably and without a cache.
+
+        ``P(f = T)`` at the evaluator's layer comes from :func:`olisipo_pgm.compiled.drift`;
+        the landmark loop and the loose terms multiply the same factors in the same
+        order, so the result is the same float.
+        """
+        cm = self.cm
+        q_now, last, hold_t, hold_f = ev.chain_state()
+        layer = ev.layer
+
+        def p_true(f: int) -> float:
+            if hold_t[f] or hold_f[f]:
+                return q_now[f]
+            return drift(q_now[f], layer - last[f], cm.pi[f], cm.lam[f])
+
+        def p_value(f: int, v: bool) -> float:
+            q = p_true(f)
+            return q if v else 1.0 - q
+
+        out = 1.0
+        seen = 0        # facts whose factor is counted
+        counted = 0     # actions whose start success is counted
+        # Landmarks: goal literals that cannot drift toward their value and have probability 0 now.
+        stack = [(t.fact, t.value) for t in self.loose if t.toward == 0.0 and p_value(t.fact, t.value) == 0.0]
+        while stack:
+            f, v = stack.pop()
+            if seen >> f & 1 or (state >> f & 1) == v:
+                continue
+            if (cm.appear[f] if v else cm.disappear[f]) > 0.0:
+                continue
+            if p_value(f, v) != 0.0:
+                continue
+            seen |= 1 << f
+            unused = [a for a in self.first[2 * f + v] if not used >> a.node & 1]
+            best = max((a.p for a in unused), default=0.0)
+            if best == 0.0:
+                return 0.0
+            out *= best
+            if len({a.action_bit for a in unused}) == 1:
+                bit = unused[0].action_bit
+                needs = self.actions[bit]
+                if all(a.is_end for a in unused):
+                    stack.extend(needs.end)
+                if not (any(a.is_end for a in unused) and open_mask & bit):
+                    if not counted & bit:
+                        counted |= bit
+                        out *= needs.success
+                    stack.extend(needs.start)
+                    stack.extend(needs.overall)
+        # Every other goal literal: staying, drifting for the rest, or an unused node's effect.
+        for t in self.loose:
+            if seen >> t.fact & 1 or t.lam < 0.0:
+                continue
+            best = p_value(t.fact, t.value)
+            if t.pi is not None and remaining:
+                best = max(best, closed_form(best, remaining, t.pi, t.lam))
+            if best < 1.0:
+                for a in t.achievers:
+                    if used >> a.node & 1:
+                        continue
+                    e = a.table[max(remaining - 1, 0)]
+                    if t.own and not (a.is_end and open_mask & a.action_bit) and not counted & a.action_bit:
+                        e *= a.success
+                    best = max(best, e)
+            out *= best
+            if out == 0.0:
+                break
+        return out
