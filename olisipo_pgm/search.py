@@ -481,7 +481,11 @@ class PGen:
         Parameters
         ----------
         state : iterable of str, optional
-            The observed state (its true facts); ``None`` means ``:init``.
+            The observed state (its true facts): the layer-0 belief is that state,
+            with certainty.  ``None`` means ``:init`` with the model's layer-0
+            belief (a probability file's ``initial`` section over ``:init``, as
+            :func:`olisipo_pgm.evaluator.evaluate_order` uses it); the
+            deterministic semantics start from ``:init`` either way.
         executing : iterable of str
             Actions executing at the observation.
         budget : float, optional
@@ -508,8 +512,11 @@ class PGen:
         """
         t0 = time.perf_counter()
         problem = self.problem
-        state_set = problem.init if state is None else frozenset(state)
-        belief = belief_from_state(state_set, problem.facts)
+        if state is None:
+            state_set, belief = problem.init, None
+        else:
+            state_set = frozenset(state)
+            belief = belief_from_state(state_set, problem.facts)
         ex = frozenset(executing)
         s0, o0 = self._start_masks(state_set, ex)
         ev = IncrementalEvaluator(problem, self.model, belief=belief, executing=ex)
@@ -792,12 +799,13 @@ def exhaustive_search(problem: GroundProblem, model: ProbabilityModel, graph: Pl
 
     Each order is evaluated from scratch with
     :func:`olisipo_pgm.evaluator.evaluate_order`; the first order of largest
-    ``P(A ∩ G)`` is returned, with ``optimal=True``.
+    ``P(A ∩ G)`` is returned, with ``optimal=True``.  ``state`` is read as by
+    :meth:`PGen.search` (``None``: ``:init`` with the model's layer-0 belief).
     """
     t0 = time.perf_counter()
     s0 = problem.init if state is None else frozenset(state)
     ex = frozenset(executing)
-    belief = belief_from_state(s0, problem.facts)
+    belief = None if state is None else belief_from_state(s0, problem.facts)
     best: tuple[float, float, tuple[int, ...]] | None = None
     count = 0
     for nodes in enumerate_orders(problem, graph, s0, ex):

@@ -119,6 +119,25 @@ def test_goal_already_holding_gives_the_empty_order(sf3):
     assert r.found and r.order == () and r.p_success == 1.0 and r.optimal
 
 
+def test_search_from_init_keeps_the_model_layer0_belief_and_agrees_with_evaluate(sf3):
+    """Issue 9's wrong number: without an observed state, PGen's value of Γ is evaluate_order's."""
+    import dataclasses
+    from types import MappingProxyType
+
+    base = load_model(bundled("sf3/p1").model, sf3)
+    model = dataclasses.replace(base, initial=MappingProxyType({"(machine_is_working m1)": 0.9,
+                                                                "(machine_is_maintained m2)": 0.3}))
+    graph = relax(build_plan_graph(sf3, parse_plan_text(SF3_PLAN, sf3)))
+    got = pgen(sf3, model, graph)
+    assert got.found and got.optimal
+    want = evaluate_order(sf3, model, got.order)   # the model's belief, as ``olisipo evaluate`` uses it
+    assert (got.p_success, got.p_actions) == (want.p_success, want.p_actions)
+    # an observed state is certain: the same facts observed give another, larger value
+    observed = pgen(sf3, model, graph, sf3.init)
+    assert observed.p_success > got.p_success
+    assert math.isclose(exhaustive_search(sf3, model, graph).p_success, got.p_success, rel_tol=1e-12)
+
+
 def test_nothing_found(sf3):
     model = ProbabilityModel.default(sf3)
     graph = relax(build_plan_graph(sf3, parse_plan_text(SF3_PLAN, sf3)))
