@@ -117,7 +117,9 @@ def drift(q: float, k: int, pi: float, lam: float) -> float:
     """
     if k <= 0 or lam == 1.0:
         return q
-    x = closed_form(q, k, pi, lam)
+    # closed_form(q, k, pi, lam), inlined: the evaluator's key() and p_success() call drift per
+    # fact, and the second call cost them ~10% (tests/test_compiled.py checks the two are equal)
+    x = pi + lam ** k * (q - pi)
     return 0.0 if x < 0.0 else (1.0 if x > 1.0 else x)
 
 

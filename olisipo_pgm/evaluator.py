@@ -431,9 +431,10 @@ class IncrementalEvaluator:
 
     def _q_at(self, f: int, layer: int) -> float:
         """``P(f = T | requirements so far)`` at ``layer`` (a held fact keeps its value)."""
-        if self._hold_t[f] or self._hold_f[f]:
-            return self._q[f]
-        return drift(self._q[f], layer - self._last[f], self._pi[f], self._lam[f])
+        k = layer - self._last[f]
+        if k > 0 and not (self._hold_t[f] or self._hold_f[f]):   # else no call: key() runs this per fact
+            return drift(self._q[f], k, self._pi[f], self._lam[f])
+        return self._q[f]
 
     def p_fact(self, fact: str) -> float:
         """``P(fact = T | every requirement so far)`` at the last layer."""

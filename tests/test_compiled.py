@@ -90,6 +90,9 @@ def test_drift_is_the_closed_form_power_of_the_chain(a, d, q, k):
     assert got == pytest.approx(want, abs=1e-9)
     if k <= 0 or lam == 1.0:
         assert got == q    # not evaluated at all: the same float
+    else:
+        x = closed_form(q, k, pi, lam)   # drift inlines it: the same float, clipped
+        assert got == (0.0 if x < 0.0 else (1.0 if x > 1.0 else x))
 
 
 def test_drift_clips_the_closed_form():
