@@ -24,7 +24,11 @@ evolve independently, so each fact is tracked on its own:
   layer 0 holds from layer 0, MODEL.md section 3).
 
 Every push is O(conditions + effects + invariants of the happening) and is
-undone by :meth:`IncrementalEvaluator.pop` from a log.
+undone by :meth:`IncrementalEvaluator.pop` from a log.  The chain parameters,
+the closed form and the happenings' index forms are those of
+:mod:`olisipo_pgm.compiled`, whose :class:`~olisipo_pgm.compiled.ReferenceEvaluator`
+states each per-fact operation once; :meth:`IncrementalEvaluator.push_compiled`
+writes them out for speed and is tested against it bit for bit.
 
 For a prefix that leaves actions open, ``P(A)`` also requires the over-all
 literals of the open actions to have held at every layer so far (the end of an

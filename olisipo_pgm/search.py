@@ -42,7 +42,8 @@ Exact improvements over the paper's search:
   it is open) and conditions are needed too, recursively.  Any other goal
   literal gives at most the best of drifting on its own and an effect (times
   the start's success when no other factor counts it).  Each fact and each
-  start is counted once, so the product bounds every completion;
+  start is counted once, so the product bounds every completion
+  (:class:`olisipo_pgm.bounds.GoalBound`, tested on its own);
 * children are expanded in decreasing ``P(A)``, so the first dive is the
   greedy order by ``P(A)`` and good incumbents come early; the STN is
   checked when a child is entered, so children cut by the bound cost no
