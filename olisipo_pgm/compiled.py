@@ -356,6 +356,9 @@ class CompiledModel:
         self.goal = tuple((f, vals[0] if len(set(vals)) == 1 else None) for f, vals in groups.items())
         self.goal_pos, self.goal_neg = literal_masks(problem.goal, idx)
         self._happenings: dict[Happening, CompiledHappening] = {}
+        #: ``known(h)``: the compiled form of ``h`` if :meth:`happening` compiled it already, else
+        #: None -- the cache's own ``dict.get``, so that a hot caller looks up without a Python frame
+        self.known = self._happenings.get
         self._invariants: dict[str, tuple[tuple[int, bool], ...]] = {}
         self._invariant_masks: dict[str, tuple[int, int]] = {}
 

@@ -131,7 +131,7 @@ class IncrementalEvaluator:
     :meth:`push_compiled` writes out.
     """
 
-    __slots__ = ("problem", "model", "cm", "_q", "_last", "_hold_t", "_hold_f", "_a", "_d", "_pi",
+    __slots__ = ("problem", "model", "cm", "_known", "_q", "_last", "_hold_t", "_hold_f", "_a", "_d", "_pi",
                  "_lam", "_p", "_r_prod", "_r_zero", "_open", "_order", "_log", "_goal")
 
     def __init__(self, problem: GroundProblem, model: ProbabilityModel,
@@ -139,6 +139,7 @@ class IncrementalEvaluator:
         self.problem = problem
         self.model = model
         self.cm = cm = compile_model(problem, model)
+        self._known = cm.known
         # Layer 0 through the reference's helpers (the executing actions' holds start there);
         # the evaluator takes its lists over.
         ref = ReferenceEvaluator(cm, belief, executing)
@@ -161,7 +162,8 @@ class IncrementalEvaluator:
             If ``h`` is not a happening of the problem, is the start of an open
             action or the end of an action that is not open.
         """
-        return self.push_compiled(self.cm.happening(h))
+        c = self._known(h)     # the compiled model's cache, read without a call frame
+        return self.push_compiled(self.cm.happening(h) if c is None else c)
 
     def compiled(self, h: Happening) -> CompiledHappening:
         """Return the compiled form of ``h`` for :meth:`push_compiled` (a hot loop's shortcut).
