@@ -73,6 +73,7 @@ from collections import OrderedDict
 from collections.abc import Sequence
 from dataclasses import dataclass
 
+from .compiled import compile_model
 from .dispatch import DEFAULT_MAX_HAPPENINGS, DEFAULT_MAX_REPLANS, Observation
 from .errors import OlisipoError
 from .evaluator import evaluate_order
@@ -513,8 +514,10 @@ def _finish_outcomes(problem: GroundProblem, model: ProbabilityModel, state: fro
 
     An end succeeds when its at-end conditions hold and its over-all literals
     hold now; then each effect fact is drawn as MODEL.md section 3 says (add →
-    effect(a, f), delete → 1 − effect(a, f)).  Spontaneous change is neglected.
+    effect(a, f), delete → 1 − effect(a, f), from :mod:`olisipo_pgm.compiled`).  Spontaneous change
+    is neglected.
     """
+    cm = compile_model(problem, model)
     outs = [(1.0, frozenset(state))]
     n_facts = 0
     for a in sorted(executing):
@@ -532,15 +535,14 @@ def _finish_outcomes(problem: GroundProblem, model: ProbabilityModel, state: fro
                 nxt.append((p, problem.successor(s, end)))
                 continue
             combos = [(p, set(s))]
-            for lit in effs:
-                e = model.effect(a, lit.fact)
-                p_true = e if lit.positive else 1.0 - e
+            for f, p_true in cm.effect_probabilities(end):
+                fact = problem.facts[f]
                 grown = []
                 for q, st in combos:
                     if p_true > 0.0:
-                        grown.append((q * p_true, st | {lit.fact}))
+                        grown.append((q * p_true, st | {fact}))
                     if p_true < 1.0:
-                        grown.append((q * (1.0 - p_true), st - {lit.fact}))
+                        grown.append((q * (1.0 - p_true), st - {fact}))
                 combos = grown
             nxt.extend((q, frozenset(st)) for q, st in combos)
         outs = nxt

@@ -40,6 +40,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from .compiled import compile_model
 from .evaluator import required_literals
 from .model import ProbabilityModel
 from .pddl import GroundProblem, Happening, HappeningKind
@@ -116,31 +117,29 @@ class CompiledOrder:
             for a in cur:
                 opens[i, ai[a]] = True
         self.opens = opens
-        # the world's parameters, fact by fact (MODEL.md sections 2 and 4)
-        self.appear = np.array([model.appear(f) for f in facts])
-        self.disappear = np.array([model.disappear(f) for f in facts])
+        # the world's parameters, fact by fact, from the compiled floor (MODEL.md sections 2 and 4)
+        cm = compile_model(problem, model)
+        self.appear = np.array(cm.appear)
+        self.disappear = np.array(cm.disappear)
         self.goal_pos = np.array([fi[g.fact] for g in problem.goal if g.positive], dtype=np.intp)
         self.goal_neg = np.array([fi[g.fact] for g in problem.goal if not g.positive], dtype=np.intp)
         inv_pos = np.zeros((m, n), dtype=np.int32)
         inv_neg = np.zeros((m, n), dtype=np.int32)
         for a, k in ai.items():
-            for lit in problem.invariants(a):
-                (inv_pos if lit.positive else inv_neg)[k, fi[lit.fact]] = 1
+            for f, v in cm.invariants(a):
+                (inv_pos if v else inv_neg)[k, f] = 1
         self.inv_pos, self.inv_neg = inv_pos, inv_neg
         self.steps = []
         for h in self.order:
-            conds = problem.conditions(h)
-            effs = problem.effects(h)
-            p_true = np.array([model.effect(h.action, lit.fact) if lit.positive
-                               else 1.0 - model.effect(h.action, lit.fact) for lit in effs])
+            c = cm.happening(h)
             self.steps.append((
-                h.kind,
-                ai.get(h.action, -1),
-                np.array([fi[lit.fact] for lit in conds if lit.positive], dtype=np.intp),
-                np.array([fi[lit.fact] for lit in conds if not lit.positive], dtype=np.intp),
-                np.array([fi[lit.fact] for lit in effs], dtype=np.intp),
-                p_true,
-                1.0 if h.kind is HappeningKind.END else model.success(h.action),
+                c.kind,
+                ai.get(c.action, -1),
+                np.array([f for f, v in c.conditions if v], dtype=np.intp),
+                np.array([f for f, v in c.conditions if not v], dtype=np.intp),
+                np.array([f for f, _ in c.effects], dtype=np.intp),
+                np.array([p for _, p in c.effects]),
+                c.success,
             ))
 
     def state_array(self, state: Iterable[str]) -> np.ndarray:

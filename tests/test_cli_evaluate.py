@@ -74,3 +74,27 @@ def test_bad_order_file_names_the_line(tmp_path, capsys):
     f.write_text(M1[0] + "\nstart (nothing)\n")
     assert main(["evaluate", "sf3/p1", "--order-file", str(f)]) == 2
     assert f"{f}:2:1:" in capsys.readouterr().err
+
+
+def test_search_and_evaluate_agree_with_an_initial_belief(tmp_path, capsys):
+    # Issue: `olisipo search` without --state dropped the probability file's layer-0 belief, so
+    # its p_success for Γ differed from `olisipo evaluate`'s for the same order.
+    import json as _json
+
+    from olisipo_pgm.cli import main as _main
+
+    model = tmp_path / "m.yaml"
+    model.write_text("actions:\n  go_maintain_machine: {success: 0.75, effects: {machine_is_maintained: 0.85}}\n"
+                     "facts:\n  machine_is_working: {disappear: 0.02}\n"
+                     "initial:\n  (machine_is_working m1): 0.9\n")
+    assert _main(["search", "sf3", "--model", str(model), "--json"]) == 0
+    found = _json.loads(capsys.readouterr().out)
+    assert _main(["evaluate", "sf3", "--model", str(model), "--json", "--order", *found["order"]]) == 0
+    ev = _json.loads(capsys.readouterr().out)
+    assert found["p_success"] == ev["fast"]["p_success"]
+    assert abs(found["p_success"] - ev["exact"]["p_success"]) < 1e-12
+    # without the belief (every fact of :init certain) the value is another one
+    plain = tmp_path / "plain.yaml"
+    plain.write_text(model.read_text().split("initial:")[0])
+    assert _main(["evaluate", "sf3", "--model", str(plain), "--json", "--order", *found["order"]]) == 0
+    assert _json.loads(capsys.readouterr().out)["fast"]["p_success"] != found["p_success"]
