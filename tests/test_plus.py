@@ -112,3 +112,21 @@ def test_same_seed_same_outcomes_for_any_worker_count(tmp_path):
     two = run_experiment(configs, ["olisipo-plus"], trials=40, seed=5, workers=2, out=tmp_path / "b",
                          dispatcher_options=opts)
     assert one.outcomes == two.outcomes
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("name", ["sf3/p1", "sf3/p7", "sf3/p9"])
+def test_the_ceiling_bounds_every_dispatcher(name, tmp_path):
+    # docs/MODEL.md section 7: no dispatcher beats the optimal give-up policy of the same world.
+    # Each dispatcher's successes must not lie above the Wilson interval (z = 3.29, so that a
+    # false alarm is rare) around the ceiling.
+    from olisipo_pgm.experiment import wilson_interval
+
+    r = run_experiment([bundled_config(name)], ["olisipo", "olisipo-plus", "esterel"], trials=300, seed=11,
+                       out=tmp_path, ceiling=True, dispatcher_options={"rollouts": 128, "leave_states": 8})
+    (s,) = r.summaries
+    assert s.ceiling is not None and 0.3 < s.ceiling.p_optimal_give_up < 0.6
+    for d, x in s.dispatchers.items():
+        lo, _ = wilson_interval(x.successes, x.trials, z=3.29)
+        assert lo <= s.ceiling.p_optimal_give_up, (d, x.successes, x.trials, s.ceiling)
+        assert s.ratio(d) == x.rate / s.ceiling.p_optimal_give_up
