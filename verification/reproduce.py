@@ -127,6 +127,20 @@ def analyse(names: list[str], trials: int, seed: int) -> None:
                   f" actions abandoned at replans {dict(abandoned)}")
 
 
+def _seed_ceilings(path: Path, configs, out: Path, horizon: int) -> None:
+    """Write OUT/ceiling.json from benchmark_optimum.py's JSON rows, in run_experiment's cache format."""
+    rows = {r["config"]: r for r in json.loads(path.read_text())}
+    known = {}
+    for c in configs:
+        r = rows.get(c.name)
+        if r is None or int(r["horizon"]) != horizon:
+            continue
+        key = json.dumps([c.name, c.domain, c.problem, c.model, horizon])
+        known[key] = {"p_optimal_give_up": r["p_optimal_give_up"], "horizon": horizon, "states": r["states"],
+                      "seconds": r["seconds"], "error": None}
+    (out / "ceiling.json").write_text(json.dumps(known, indent=1, sort_keys=True) + "\n")
+
+
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--trials", type=int, default=2000)
@@ -138,6 +152,9 @@ def main(argv: list[str] | None = None) -> int:
                     help="comma-separated dispatchers (default olisipo,esterel: the paper's experiment)")
     ap.add_argument("--ceiling", action="store_true",
                     help="also compute every configuration's ceiling (olisipo_pgm.optimal) and the ratios to it")
+    ap.add_argument("--ceiling-from", metavar="FILE",
+                    help="with --ceiling: take the ceilings already computed by verification/benchmark_optimum.py"
+                         " --json FILE (same horizon) instead of solving them again")
     ap.add_argument("--benchmark-only", action="store_true")
     ap.add_argument("--no-benchmark", action="store_true")
     ap.add_argument("--analyse", nargs="+", metavar="NAME",
@@ -181,6 +198,8 @@ def main(argv: list[str] | None = None) -> int:
     wall = time.perf_counter() - t0
     ceiling_seconds = None
     if args.ceiling:   # after the trials, so that the trials' wall time is theirs alone
+        if args.ceiling_from:
+            _seed_ceilings(Path(args.ceiling_from), configs, out, 200)
         t1 = time.perf_counter()
         r = run_experiment(configs, ds, trials=args.trials, seed=args.seed, workers=args.workers, out=out,
                            resume=True, ceiling=True)
