@@ -204,6 +204,15 @@ class PlanDBN:
             out.append(f"evidence differs: {sorted(set(ev_a.items()) ^ set(ev_b.items()))}")
         return out
 
+    def write(self, path: str | Path, **kwargs):
+        """Write the network as BIF, XMLBIF, UAI or NET (by extension) with its evidence beside it.
+
+        See :func:`olisipo_pgm.export.write_dbn`, which this calls.
+        """
+        from .export import write_dbn
+
+        return write_dbn(self, path, **kwargs)
+
 
 @dataclass(frozen=True, slots=True)
 class Pruning:

@@ -38,6 +38,10 @@ def register(sub: argparse._SubParsersAction) -> None:
                         " (default)")
     p.add_argument("--draw", metavar="FILE",
                    help="draw the pruned DBN: FILE.dot (DOT text) or an image such as FILE.png")
+    p.add_argument("--export", metavar="FILE",
+                   help="write the pruned DBN as FILE.bif, FILE.xmlbif (or .xml), FILE.uai or FILE.net, with"
+                        " FILE.evidence.json (the evidence of A and of A ∩ G, the expected values, the node"
+                        " names) beside it, and FILE.evid for UAI")
     add_json_arg(p)
     p.set_defaults(func=run)
 
@@ -121,7 +125,11 @@ def run(args: argparse.Namespace) -> int:
     if args.method in ("fast", "both"):
         out["fast"] = {"p_actions": ev.p_actions, "p_success": ev.p_success()}
     pruned = None
-    if args.method in ("exact", "both") or args.draw:
+    if args.export:
+        from ..export import export_format
+
+        export_format(args.export)   # a bad extension is refused before any work
+    if args.method in ("exact", "both") or args.draw or args.export:
         from ..dbn import build_pruned_dbn
 
         pruned = build_pruned_dbn(problem, model, order_m, belief, executing)
@@ -138,6 +146,12 @@ def run(args: argparse.Namespace) -> int:
         from ..dbn import draw_dbn
 
         out["draw"] = {"path": args.draw, "method": draw_dbn(pruned, args.draw)}
+    if args.export:
+        from ..export import write_dbn
+
+        values = out.get("fast") or out.get("exact") or {}
+        written = write_dbn(pruned, args.export, values.get("p_actions"), values.get("p_success"))
+        out["export"] = {"format": written.format, "paths": [str(p) for p in written.paths]}
     if args.json:
         emit_json(out)
         return 0
@@ -151,4 +165,6 @@ def run(args: argparse.Namespace) -> int:
             print(f"{key:<5}  P(A) = {r['p_actions']:.6f}   P(A ∩ G) = {r['p_success']:.6f}{extra}")
     if "draw" in out:
         print(f"pruned DBN drawn to {args.draw} ({out['draw']['method']})")
+    if "export" in out:
+        print(f"pruned DBN exported as {out['export']['format'].upper()}: {', '.join(out['export']['paths'])}")
     return 0

@@ -1,0 +1,369 @@
+"""Write a plan DBN in the formats pgmpy writes (BIF, XMLBIF, UAI, NET), with its evidence beside it.
+
+Another tool reproduces ``P(A)`` and ``P(A ∩ G)`` from the files alone:
+
+``FILE`` (``.bif``, ``.xml`` / ``.xmlbif``, ``.uai`` or ``.net``)
+    The network, written by :mod:`pgmpy.readwrite`.  Every node is binary
+    with the states ``F`` (index 0) and ``T`` (index 1); UAI has no names or
+    states, only indices.  Node names are sanitised to identifiers
+    (``(machine_is_working m1)@1`` becomes ``machine_is_working_m1_at1``),
+    because BIF and NET do not accept parentheses, spaces or ``@``.
+``FILE.evidence.json``
+    ``names``: our node name → the name in the file; ``evidence``:
+    ``{"A": {name: "T", ...}, "A_and_G": {...}}`` (states by label, in the
+    file's names); ``expected``: ``P(A)`` and ``P(A ∩ G)`` as computed here;
+    for UAI also ``uai_index`` (file name → variable index) and ``evid``.
+``FILE.evid`` (UAI only)
+    The UAI evidence format with two samples: the first is ``A``, the second
+    ``A ∩ G`` (``2`` then, per sample, ``n  i1 v1  i2 v2 …``).
+
+Readers differ in what they keep: pgmpy's readers give back every digit in
+every format.  pyAgrum's BIF, NET and UAI parsers read numbers as single
+precision floats (about 1e-8 off); its XMLBIF reader keeps doubles.  pgmpy's
+UAI writer lays each table out child first (the child varies slowest), while
+the UAI standard, and pyAgrum, vary the child fastest: read UAI exports with
+pgmpy, and give other tools BIF, XMLBIF or NET.
+
+``P(A)`` is the joint probability of the ``A`` evidence (not a conditional):
+in pyAgrum ``LazyPropagation`` with the evidence set, ``evidenceProbability()``;
+in pgmpy, the sum of the unnormalised variable elimination of the network's
+Markov form (:func:`evaluate_files` does both).
+
+Examples
+--------
+>>> import tempfile, pathlib
+>>> from olisipo_pgm.data import bundled
+>>> from olisipo_pgm.pddl import load_problem, Happening
+>>> from olisipo_pgm.model import load_model
+>>> from olisipo_pgm.dbn import build_pruned_dbn
+>>> b = bundled("sf3/p1")
+>>> problem = load_problem(*b.pddl_paths())
+>>> model = load_model(b.model, problem)
+>>> order = [Happening.parse(t) for t in ("start (go_maintain_machine m1)", "end (go_maintain_machine m1)")]
+>>> dbn = build_pruned_dbn(problem, model, order)
+>>> path = pathlib.Path(tempfile.mkdtemp()) / "sf3p1.bif"
+>>> written = write_dbn(dbn, path)
+>>> sorted(p.name for p in written.paths)
+['sf3p1.bif', 'sf3p1.bif.evidence.json']
+>>> got = evaluate_files(path, engine="pgmpy")
+>>> round(got[0], 12), round(got[1], 12)
+(0.735, 0.00142532964)
+"""
+
+from __future__ import annotations
+
+import json
+import re
+from collections.abc import Mapping
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from .errors import InputError
+
+__all__ = ["FORMATS", "STATES", "ExportedDBN", "export_format", "sanitise_names", "write_dbn",
+           "read_evidence", "read_network", "evaluate_files", "import_pyagrum"]
+
+#: File extension → format name.
+FORMATS = {".bif": "bif", ".xml": "xmlbif", ".xmlbif": "xmlbif", ".bifxml": "xmlbif", ".uai": "uai",
+           ".net": "net"}
+#: State labels of every node, index 0 and 1.
+STATES = ("F", "T")
+
+
+@dataclass(frozen=True, slots=True)
+class ExportedDBN:
+    """What :func:`write_dbn` wrote."""
+
+    path: Path
+    format: str
+    paths: tuple[Path, ...]
+    names: Mapping[str, str]
+    p_actions: float
+    p_success: float
+
+
+def export_format(path: str | Path) -> str:
+    """Return the format of ``path`` from its extension.
+
+    >>> export_format("plan.xmlbif"), export_format("PLAN.NET")
+    ('xmlbif', 'net')
+
+    Raises
+    ------
+    InputError
+        If the extension is not one of :data:`FORMATS`.
+    """
+    suffix = Path(path).suffix.lower()
+    if suffix not in FORMATS:
+        raise InputError(f"cannot export to {suffix or 'a file without extension'!r}: expected one of"
+                         f" {', '.join(sorted(FORMATS))}", str(path))
+    return FORMATS[suffix]
+
+
+def sanitise_names(nodes) -> dict[str, str]:
+    """Map each node name to a distinct identifier (letters, digits, ``_``; a letter first).
+
+    >>> sanitise_names(["(at r1 w-2)@3", "start (go r1)@1", "goal@4", "overall (go r1)@2"])
+    {'(at r1 w-2)@3': 'at_r1_w_2_at3', 'start (go r1)@1': 'start_go_r1_at1', 'goal@4': 'goal_at4', \
+'overall (go r1)@2': 'overall_go_r1_at2'}
+    """
+    out: dict[str, str] = {}
+    used: set[str] = set()
+    for n in nodes:
+        s = n.replace("@", " at")
+        s = re.sub(r"[^A-Za-z0-9_]+", "_", s).strip("_") or "node"
+        if not s[0].isalpha():
+            s = "n_" + s
+        base, k = s, 2
+        while s in used:
+            s = f"{base}_{k}"
+            k += 1
+        used.add(s)
+        out[n] = s
+    return out
+
+
+def _named_network(dbn, names: Mapping[str, str]):
+    """A pgmpy network of ``dbn`` under ``names``, states ``F``/``T``."""
+    from .dbn import import_pgmpy
+
+    import_pgmpy()
+    from pgmpy.factors.discrete import TabularCPD
+    from pgmpy.models import DiscreteBayesianNetwork
+
+    net = DiscreteBayesianNetwork()
+    net.add_nodes_from(names[n] for n in dbn.nodes)
+    net.add_edges_from((names[p], names[c]) for p, c in dbn.edges)
+    cpds = []
+    for n in dbn.nodes:
+        ps = [names[p] for p in dbn.parents[n]]
+        states = {v: list(STATES) for v in (names[n], *ps)}
+        cpds.append(TabularCPD(names[n], 2, np.asarray(dbn.tables[n], dtype=float).reshape(2, -1),
+                               evidence=ps or None, evidence_card=[2] * len(ps) or None,
+                               state_names=states))
+    net.add_cpds(*cpds)
+    return net
+
+
+def _write_network(net, path: Path, fmt: str) -> None:
+    from pgmpy.readwrite import BIFWriter, NETWriter, UAIWriter, XMLBIFWriter
+
+    if fmt == "bif":
+        # round_values=None: values are written with repr(), every digit of the double.
+        BIFWriter(net).write(str(path))
+    elif fmt == "xmlbif":
+        XMLBIFWriter(net).write(str(path))
+    elif fmt == "uai":
+        UAIWriter(net).write(str(path))
+    else:
+        NETWriter(net).write(str(path))
+
+
+def _uai_index(names: Mapping[str, str]) -> dict[str, int]:
+    # pgmpy's UAIWriter numbers the variables sorted by (cardinality, name); all are binary here.
+    return {s: i for i, s in enumerate(sorted(names.values()))}
+
+
+def write_dbn(dbn, path: str | Path, p_actions: float | None = None,
+              p_success: float | None = None) -> ExportedDBN:
+    """Write ``dbn`` to ``path`` in the format its extension names, and its evidence beside it.
+
+    Parameters
+    ----------
+    dbn : PlanDBN
+    path : str or Path
+        ``.bif``, ``.xml``/``.xmlbif``/``.bifxml``, ``.uai`` or ``.net``.
+    p_actions, p_success : float, optional
+        The expected ``P(A)``, ``P(A ∩ G)`` written to the JSON; by default
+        computed here by an einsum contraction of ``dbn``
+        (:func:`olisipo_pgm.exact.evaluate_dbn`).
+
+    Returns
+    -------
+    ExportedDBN
+
+    Raises
+    ------
+    InputError
+        On an unknown extension or a file that cannot be written.
+    """
+    path = Path(path)
+    fmt = export_format(path)
+    if p_actions is None or p_success is None:
+        from .exact import evaluate_dbn
+
+        r = evaluate_dbn(dbn, "einsum")
+        p_actions, p_success = r.p_actions, r.p_success
+    names = sanitise_names(dbn.nodes)
+    ev_a = {names[n]: STATES[v] for n, v in dbn.evidence.items()}
+    ev_g = {names[n]: STATES[v] for n, v in dbn.evidence_success().items()}
+    meta: dict = {
+        "format": fmt, "network": path.name, "states": list(STATES),
+        "order": [str(h) for h in dbn.order], "goal": names[dbn.goal],
+        "evidence": {"A": ev_a, "A_and_G": ev_g},
+        "expected": {"p_actions": p_actions, "p_success": p_success},
+        "names": names,
+        "note": "P(A) and P(A and G) are joint probabilities of the evidence, not conditionals",
+    }
+    paths = [path, path.with_name(path.name + ".evidence.json")]
+    evid_text = None
+    if fmt == "uai":
+        index = _uai_index(names)
+        meta["uai_index"] = index
+        meta["evid"] = path.name + ".evid"
+        rows = []
+        for ev in (ev_a, ev_g):
+            pairs = sorted((index[s], STATES.index(v)) for s, v in ev.items())
+            rows.append(" ".join([str(len(pairs))] + [f"{i} {v}" for i, v in pairs]))
+        evid_text = "2\n" + "\n".join(rows) + "\n"
+        paths.append(path.with_name(path.name + ".evid"))
+    net = _named_network(dbn, names)
+    try:
+        _write_network(net, path, fmt)
+        paths[1].write_text(json.dumps(meta, indent=1) + "\n")
+        if evid_text is not None:
+            paths[2].write_text(evid_text)
+    except OSError as exc:
+        raise InputError(f"cannot write the exported network: {exc.strerror}", str(exc.filename or path)) from None
+    return ExportedDBN(path, fmt, tuple(paths), names, p_actions, p_success)
+
+
+# ------------------------------------------------------------------------------------------------
+# Reading back: what another tool does with the files alone
+# ------------------------------------------------------------------------------------------------
+
+
+def read_evidence(path: str | Path) -> tuple[dict[str, str], dict[str, str]]:
+    """Return the evidence of ``A`` and of ``A ∩ G`` written beside ``path`` (names as in the file).
+
+    For UAI the evidence is read from ``FILE.evid`` and named ``var_<index>``
+    as pgmpy's and pyAgrum's UAI readers name the variables; for the other
+    formats from ``FILE.evidence.json``.
+    """
+    path = Path(path)
+    if export_format(path) == "uai":
+        evid = path.with_name(path.name + ".evid")
+        try:
+            tokens = evid.read_text().split()
+        except OSError as exc:
+            raise InputError(f"cannot read the UAI evidence: {exc.strerror}", str(evid)) from None
+        n, pos, out = int(tokens[0]), 1, []
+        for _ in range(n):
+            k = int(tokens[pos])
+            pairs = tokens[pos + 1: pos + 1 + 2 * k]
+            pos += 1 + 2 * k
+            out.append({f"var_{pairs[2 * j]}": STATES[int(pairs[2 * j + 1])] for j in range(k)})
+        if n != 2:
+            raise InputError(f"expected 2 evidence samples (A, then A ∩ G), found {n}", str(evid), 1)
+        return out[0], out[1]
+    meta_path = path.with_name(path.name + ".evidence.json")
+    try:
+        meta = json.loads(meta_path.read_text())
+    except OSError as exc:
+        raise InputError(f"cannot read the evidence: {exc.strerror}", str(meta_path)) from None
+    return dict(meta["evidence"]["A"]), dict(meta["evidence"]["A_and_G"])
+
+
+def read_network(path: str | Path, engine: str = "pgmpy"):
+    """Read an exported network with pgmpy's reader (``engine="pgmpy"``) or ``pyagrum.loadBN``."""
+    path = Path(path)
+    fmt = export_format(path)
+    if not path.is_file():
+        raise InputError("no such file: expected an exported network", str(path))
+    if engine == "agrum":
+        pyagrum = import_pyagrum()
+        if fmt == "xmlbif":   # loadBN knows only the .bifxml extension for this format
+            bn = pyagrum.BayesNet()
+            bn.loadBIFXML(str(path))
+            return bn
+        return pyagrum.loadBN(str(path))
+    from .dbn import import_pgmpy
+
+    import_pgmpy()
+    from pgmpy.readwrite import BIFReader, NETReader, UAIReader, XMLBIFReader
+
+    reader = {"bif": BIFReader, "xmlbif": XMLBIFReader, "uai": UAIReader, "net": NETReader}[fmt]
+    return reader(str(path)).get_model()
+
+
+def _p_evidence_pgmpy(model, evidence: Mapping[str, object]) -> float:
+    """``P(evidence)`` with pgmpy's factors: reduce every CPD at the evidence, then sum-product.
+
+    pgmpy's ``VariableElimination.query`` normalises its answer (a conditional),
+    so the elimination is done here with pgmpy's own factor operations, in a
+    min-fill order.
+    """
+    from pgmpy.factors import factor_product
+
+    from .exact import _min_fill_order
+
+    factors = []
+    scalar = 1.0
+    for cpd in model.get_cpds():
+        phi = cpd.to_factor()
+        on = [(v, evidence[v]) for v in phi.variables if v in evidence]
+        if on:
+            phi = phi.reduce(on, inplace=False, show_warnings=False) if len(on) < len(phi.variables) else None
+            if phi is None:
+                scalar *= float(cpd.to_factor().get_value(**{v: s for v, s in on}))
+                continue
+        factors.append(phi)
+    if scalar == 0.0:
+        return 0.0
+    for var in _min_fill_order([f.variables for f in factors], ()):
+        touching = [f for f in factors if var in f.variables]
+        factors = [f for f in factors if var not in f.variables]
+        if not touching:
+            continue
+        phi = factor_product(*touching) if len(touching) > 1 else touching[0]
+        if len(phi.variables) == 1:   # pgmpy does not marginalise a factor down to no variable
+            scalar *= float(np.sum(phi.values))
+        else:
+            factors.append(phi.marginalize([var], inplace=False))
+    for f in factors:
+        scalar *= float(np.sum(f.values))
+    return scalar
+
+
+def import_pyagrum():
+    """Import pyAgrum, or raise a one-line :class:`InputError` saying how to install it."""
+    try:
+        import pyagrum
+    except ImportError:
+        raise InputError('pyAgrum is not installed: pip install "olisipo_pgm[agrum]" (or pyagrum>=1.15)') from None
+    return pyagrum
+
+
+def _p_evidence_agrum(bn, evidence: Mapping[str, str]) -> float:
+    pyagrum = import_pyagrum()
+    ie = pyagrum.LazyPropagation(bn)
+    ie.setEvidence(dict(evidence))
+    ie.makeInference()
+    return float(ie.evidenceProbability())
+
+
+def evaluate_files(path: str | Path, engine: str = "pgmpy") -> tuple[float, float]:
+    """Return ``P(A)`` and ``P(A ∩ G)`` computed from the exported files alone.
+
+    Parameters
+    ----------
+    path : str or Path
+        The network file; the evidence is read from beside it (:func:`read_evidence`).
+    engine : {"pgmpy", "agrum"}
+        pgmpy's reader and variable elimination, or ``pyagrum.loadBN`` and
+        pyAgrum's LazyPropagation.
+    """
+    if engine not in ("pgmpy", "agrum"):
+        raise InputError(f"unknown engine {engine!r}; expected pgmpy or agrum")
+    path = Path(path)
+    fmt = export_format(path)
+    model = read_network(path, engine)
+    out = []
+    for ev in read_evidence(path):
+        if fmt == "uai":   # pgmpy names UAI variables var_<i> with states 0, 1; pyAgrum "<i>" and "0", "1"
+            ev = ({v: STATES.index(s) for v, s in ev.items()} if engine == "pgmpy"
+                  else {v.removeprefix("var_"): str(STATES.index(s)) for v, s in ev.items()})
+        out.append(_p_evidence_agrum(model, ev) if engine == "agrum" else _p_evidence_pgmpy(model, ev))
+    return out[0], out[1]
