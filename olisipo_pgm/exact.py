@@ -13,6 +13,14 @@ elimination order is a greedy min-fill order of the moral graph, computed here.
 The second method contracts every CPD table, sliced at the evidence, with
 ``opt_einsum`` into one number (no pgmpy inference at all).
 
+The third, ``agrum``, is an independent engine: the same network is built as a
+pyAgrum ``BayesNet`` and evaluated by its junction-tree ``LazyPropagation``
+(``evidenceProbability()`` is ``P(A)``; ``P(A ∩ G)`` is ``P(A)`` times the
+posterior of the goal node).  It needs the optional extra ``agrum``
+(``pip install "olisipo_pgm[agrum]"``).  :data:`METHODS` is the one table of
+exact methods; the library, ``olisipo evaluate --method`` and
+``verification/cross_check.py`` all read it.
+
 Examples
 --------
 >>> from olisipo_pgm.data import bundled
@@ -29,8 +37,9 @@ Examples
 
 from __future__ import annotations
 
-from collections.abc import Iterable, Mapping, Sequence
+from collections.abc import Callable, Iterable, Mapping, Sequence
 from dataclasses import dataclass
+from types import MappingProxyType
 
 import numpy as np
 
@@ -39,9 +48,8 @@ from .errors import InputError
 from .model import ProbabilityModel
 from .pddl import GroundProblem, Happening
 
-__all__ = ["ExactEvaluation", "evaluate_dbn", "evaluate_exact", "joint_probability", "METHODS"]
-
-METHODS = ("ve", "einsum")
+__all__ = ["ExactEvaluation", "ExactMethod", "evaluate_dbn", "evaluate_exact", "joint_probability", "METHODS",
+           "exact_method", "available_methods"]
 
 
 @dataclass(frozen=True, slots=True)
@@ -182,6 +190,133 @@ def _joint_einsum(dbn: PlanDBN, evidence: Mapping[str, int]) -> float:
     return scalar * float(opt_einsum.contract(*operands, [], optimize="greedy"))
 
 
+def _to_agrum(dbn: PlanDBN):
+    """The pyAgrum ``BayesNet`` of ``dbn`` (same node names, states 0 and 1)."""
+    import pyagrum
+
+    bn = pyagrum.BayesNet()
+    for n in dbn.nodes:
+        bn.add(pyagrum.RangeVariable(n, n, 0, 1))
+    for p, c in dbn.edges:
+        bn.addArc(p, c)
+    for n in dbn.nodes:
+        pot = bn.cpt(n)
+        axes = [n, *dbn.parents[n]]
+        # fillWith reads the values with the last of pot.names varying slowest.
+        t = np.transpose(np.asarray(dbn.tables[n], dtype=float), [axes.index(v) for v in reversed(pot.names)])
+        pot.fillWith(t.ravel().tolist())
+    return bn
+
+
+def _agrum_inference(dbn: PlanDBN, evidence: Mapping[str, int], goal: str | None) -> tuple[float, float | None]:
+    """``P(evidence)`` and, with ``goal``, ``P(evidence, goal = 1)``, by pyAgrum's LazyPropagation."""
+    pyagrum = _import_agrum()
+    bn = _to_agrum(dbn)
+    ie = pyagrum.LazyPropagation(bn)
+    try:
+        ie.setEvidence({x: int(v) for x, v in evidence.items()})
+        if goal is not None:
+            ie.addTarget(goal)
+        ie.makeInference()
+        p_a = float(ie.evidenceProbability())
+    except pyagrum.IncompatibleEvidence:   # pyAgrum refuses evidence of probability zero
+        return 0.0, (None if goal is None else 0.0)
+    if goal is None:
+        return p_a, None
+    if p_a == 0.0:
+        return 0.0, 0.0
+    return p_a, p_a * float(ie.posterior(goal)[1])
+
+
+def _import_agrum():
+    try:
+        import pyagrum
+    except ImportError:
+        raise InputError('exact method \'agrum\' needs pyAgrum, which is not installed:'
+                         ' pip install "olisipo_pgm[agrum]"') from None
+    return pyagrum
+
+
+def _evaluate_ve(dbn: PlanDBN) -> tuple[float, float]:
+    return _joint_ve(dbn, dbn.evidence, dbn.goal)
+
+
+def _evaluate_einsum(dbn: PlanDBN) -> tuple[float, float]:
+    return _joint_einsum(dbn, dbn.evidence), _joint_einsum(dbn, dbn.evidence_success())
+
+
+def _evaluate_agrum(dbn: PlanDBN) -> tuple[float, float]:
+    return _agrum_inference(dbn, dbn.evidence, dbn.goal)
+
+
+@dataclass(frozen=True, slots=True)
+class ExactMethod:
+    """One exact inference method: its name, what it is, what it needs, and its two functions.
+
+    Attributes
+    ----------
+    name : str
+    description : str
+        One line, for ``--help`` and the cross-check's table.
+    needs : str or None
+        The module it imports (an optional extra), or None for the core dependencies.
+    extra : str or None
+        The pip extra that installs ``needs``.
+    joint : callable
+        ``joint(dbn, evidence) -> P(evidence)``.
+    evaluate : callable
+        ``evaluate(dbn) -> (P(A), P(A ∩ G))``.
+    """
+
+    name: str
+    description: str
+    needs: str | None
+    extra: str | None
+    joint: Callable[[PlanDBN, Mapping[str, int]], float]
+    evaluate: Callable[[PlanDBN], tuple[float, float]]
+
+    def available(self) -> bool:
+        """Return whether what the method needs can be imported."""
+        if self.needs is None:
+            return True
+        import importlib.util
+
+        return importlib.util.find_spec(self.needs) is not None
+
+
+#: The exact methods, by name: the one table the library, the CLI and the cross-check read.
+METHODS: Mapping[str, ExactMethod] = MappingProxyType({m.name: m for m in (
+    ExactMethod("ve", "pgmpy variable elimination (indicator chain, min-fill order)", None, None,
+                lambda dbn, ev: _joint_ve(dbn, ev, None)[0], _evaluate_ve),
+    ExactMethod("einsum", "opt_einsum contraction of the CPD tables sliced at the evidence", "opt_einsum", "test",
+                _joint_einsum, _evaluate_einsum),
+    ExactMethod("agrum", "pyAgrum LazyPropagation (junction tree, C++)", "pyagrum", "agrum",
+                lambda dbn, ev: _agrum_inference(dbn, ev, None)[0], _evaluate_agrum),
+)})
+
+
+def exact_method(name: str) -> ExactMethod:
+    """Return the exact method called ``name``.
+
+    Raises
+    ------
+    InputError
+        On an unknown name, or a method whose optional dependency is not installed.
+    """
+    if name not in METHODS:
+        raise InputError(f"unknown exact method {name!r}; expected one of {', '.join(METHODS)}")
+    m = METHODS[name]
+    if not m.available():
+        raise InputError(f"exact method {name!r} needs {m.needs}, which is not installed:"
+                         f' pip install "olisipo_pgm[{m.extra}]"')
+    return m
+
+
+def available_methods() -> list[str]:
+    """Return the names of the exact methods whose dependencies are installed."""
+    return [n for n, m in METHODS.items() if m.available()]
+
+
 def joint_probability(dbn: PlanDBN, evidence: Mapping[str, int], method: str = "ve") -> float:
     """Return the joint probability of ``evidence`` (``{node: 0 or 1}``) in the network.
 
@@ -193,22 +328,12 @@ def joint_probability(dbn: PlanDBN, evidence: Mapping[str, int], method: str = "
     for x in evidence:
         if x not in dbn.parents:
             raise InputError(f"evidence names node {x!r}, which is not in the network")
-    if method == "ve":
-        return _joint_ve(dbn, evidence, None)[0]
-    if method == "einsum":
-        return _joint_einsum(dbn, evidence)
-    raise InputError(f"unknown exact method {method!r}; expected one of {', '.join(METHODS)}")
+    return exact_method(method).joint(dbn, evidence)
 
 
 def evaluate_dbn(dbn: PlanDBN, method: str = "ve", pruned: bool | None = None) -> ExactEvaluation:
     """Return ``P(A)`` and ``P(A ∩ G)`` of a plan DBN (pruned or not)."""
-    if method == "ve":
-        p_a, p_g = _joint_ve(dbn, dbn.evidence, dbn.goal)
-    elif method == "einsum":
-        p_a = _joint_einsum(dbn, dbn.evidence)
-        p_g = _joint_einsum(dbn, dbn.evidence_success())
-    else:
-        raise InputError(f"unknown exact method {method!r}; expected one of {', '.join(METHODS)}")
+    p_a, p_g = exact_method(method).evaluate(dbn)
     return ExactEvaluation(p_a, p_g, len(dbn.nodes), sum(len(p) for p in dbn.parents.values()),
                            method, bool(pruned) if pruned is not None else _looks_pruned(dbn))
 
@@ -234,8 +359,9 @@ def evaluate_exact(problem: GroundProblem, model: ProbabilityModel, order: Seque
     pruned : bool
         Evaluate the pruned network (built directly when ``direct``, else by
         :func:`olisipo_pgm.dbn.prune`) or the unpruned one.
-    method : {"ve", "einsum"}
-        pgmpy variable elimination, or an opt_einsum contraction.
+    method : {"ve", "einsum", "agrum"}
+        pgmpy variable elimination, an opt_einsum contraction, or pyAgrum's
+        LazyPropagation (:data:`METHODS`).
     overall : {"chain", "direct"}
         See :mod:`olisipo_pgm.dbn`.
     """

@@ -74,3 +74,13 @@ def test_bad_order_file_names_the_line(tmp_path, capsys):
     f.write_text(M1[0] + "\nstart (nothing)\n")
     assert main(["evaluate", "sf3/p1", "--order-file", str(f)]) == 2
     assert f"{f}:2:1:" in capsys.readouterr().err
+
+
+@pytest.mark.parametrize("method", ["einsum", "agrum"])
+def test_method_by_exact_name(method, capsys):
+    pytest.importorskip("pyagrum" if method == "agrum" else "opt_einsum")
+    order = ["start (go_maintain_machine m1)", "end (go_maintain_machine m1)"]
+    assert main(["evaluate", "sf3/p1", "--order", *order, "--method", method, "--json"]) == 0
+    out = _json(capsys)
+    assert out["exact"]["method"] == method
+    assert out["exact"]["p_success"] == pytest.approx(out["fast"]["p_success"], abs=1e-12)

@@ -188,3 +188,59 @@ def test_prune_records_and_result_evaluate_like_the_direct_build(sf3p1):
     pruned, records = prune(dbn)
     assert [r.rule for r in records][:3] == [2, 3, 1]
     _close(evaluate_dbn(pruned), evaluate_dbn(build_pruned_dbn(problem, model, _sequential())))
+
+
+# ------------------------------------------------------------------------------------------------
+# pyAgrum, the second exact engine (the optional extra "agrum")
+# ------------------------------------------------------------------------------------------------
+
+
+@settings(max_examples=40)
+@given(cases(max_length=5))
+def test_agrum_equals_fast_on_random_cases(case):
+    pytest.importorskip("pyagrum")
+    from olisipo_pgm.dbn import release_open_actions
+
+    fast = evaluate_order(case.problem, case.model, case.order, case.belief, case.executing)
+    problem, model, order, executing = release_open_actions(case.problem, case.model, case.order,
+                                                            case.executing)
+    for dbn in (build_dbn(problem, model, order, case.belief, executing),
+                build_pruned_dbn(problem, model, order, case.belief, executing)):
+        _close(evaluate_dbn(dbn, "agrum"), fast)
+        assert joint_probability(dbn, dict(dbn.evidence), "agrum") == pytest.approx(fast.p_actions, abs=TOL)
+
+
+def test_agrum_known_answer_and_impossible_evidence(sf3p1):
+    pytest.importorskip("pyagrum")
+    problem, model = sf3p1
+    order = [H("start (go_maintain_machine m1)"), H("end (go_maintain_machine m1)")]
+    got = evaluate_exact(problem, model, order, pruned=False, method="agrum")
+    assert (round(got.p_actions, 12), round(got.p_success, 12)) == (0.735, 0.00142532964)
+    impossible = evaluate_exact(problem, model, order[:1], {"(machine_is_working m1)": 0.0}, method="agrum")
+    assert impossible.p_actions == 0.0 and impossible.p_success == 0.0
+
+
+def test_method_table_serves_every_name(sf3p1):
+    from olisipo_pgm.exact import METHODS, available_methods, exact_method
+
+    assert list(METHODS) == ["ve", "einsum", "agrum"]
+    assert all(METHODS[n].description and METHODS[n].name == n for n in METHODS)
+    assert set(available_methods()) <= set(METHODS)
+    with pytest.raises(InputError, match="unknown exact method 'guess'; expected one of ve, einsum, agrum"):
+        exact_method("guess")
+
+
+def test_agrum_missing_says_so_in_one_line(monkeypatch, sf3p1, capsys):
+    import importlib.util
+
+    from olisipo_pgm.cli import main
+
+    real = importlib.util.find_spec
+    monkeypatch.setattr(importlib.util, "find_spec", lambda n, *a: None if n == "pyagrum" else real(n, *a))
+    problem, model = sf3p1
+    with pytest.raises(InputError, match=r'needs pyagrum, which is not installed: pip install "olisipo_pgm\[agrum\]"'):
+        evaluate_dbn(build_dbn(problem, model, []), "agrum")
+    order = ["start (go_maintain_machine m1)", "end (go_maintain_machine m1)"]
+    assert main(["evaluate", "sf3/p1", "--order", *order, "--method", "agrum"]) == 2
+    err = capsys.readouterr().err.strip()
+    assert err.count("\n") == 0 and "not installed" in err

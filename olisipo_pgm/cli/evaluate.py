@@ -33,9 +33,14 @@ def register(sub: argparse._SubParsersAction) -> None:
     add_state_arg(p, "the observed state at layer 0, its true facts", "the model's belief over :init")
     p.add_argument("--executing", metavar="ACTION", nargs="+", action="extend", default=[],
                    help="actions executing at layer 0")
-    p.add_argument("--method", choices=("fast", "exact", "both"), default="both",
-                   help="the incremental evaluator, exact variable elimination on the pruned DBN, or both"
-                        " (default)")
+    from ..exact import METHODS
+
+    exact = "; ".join(f"{m.name}: {m.description}" + (f" (needs {m.needs})" if m.needs else "")
+                      for m in METHODS.values())
+    p.add_argument("--method", choices=("fast", "exact", "both", *METHODS), default="both",
+                   help="the incremental evaluator (fast), exact variable elimination on the pruned DBN"
+                        " (exact), both (default), or the fast evaluator beside one exact method by name: "
+                        + exact)
     p.add_argument("--draw", metavar="FILE",
                    help="draw the pruned DBN: FILE.dot (DOT text) or an image such as FILE.png")
     p.add_argument("--export", metavar="FILE",
@@ -122,26 +127,32 @@ def run(args: argparse.Namespace) -> int:
     except ValueError as exc:
         raise InputError(f"invalid order: {exc}") from None
     out: dict = {"order": [str(h) for h in order]}
-    if args.method in ("fast", "both"):
+    if args.method not in ("exact",):
         out["fast"] = {"p_actions": ev.p_actions, "p_success": ev.p_success()}
     pruned = None
     if args.export:
         from ..export import export_format
 
         export_format(args.export)   # a bad extension is refused before any work
-    if args.method in ("exact", "both") or args.draw or args.export:
+    from ..exact import METHODS, exact_method
+
+    exact_name = "ve" if args.method in ("exact", "both") else args.method if args.method in METHODS else None
+    if exact_name is not None:
+        exact_method(exact_name)   # a method whose extra is missing is refused in one line, before any work
+    if exact_name is not None or args.draw or args.export:
         from ..dbn import build_pruned_dbn
 
         pruned = build_pruned_dbn(problem, model, order_m, belief, executing)
-    if args.method in ("exact", "both"):
+    if exact_name is not None:
         from ..dbn import import_pgmpy
         from ..exact import evaluate_dbn
 
-        import_pgmpy()   # not part of the time reported
+        if exact_name == "ve":
+            import_pgmpy()   # not part of the time reported
         t0 = time.perf_counter()
-        r = evaluate_dbn(pruned, "ve", pruned=True)
+        r = evaluate_dbn(pruned, exact_name, pruned=True)
         out["exact"] = {"p_actions": r.p_actions, "p_success": r.p_success, "nodes": r.nodes,
-                        "edges": r.edges, "seconds": round(time.perf_counter() - t0, 6)}
+                        "edges": r.edges, "method": exact_name, "seconds": round(time.perf_counter() - t0, 6)}
     if args.draw:
         from ..dbn import draw_dbn
 
@@ -161,7 +172,8 @@ def run(args: argparse.Namespace) -> int:
     for key in ("fast", "exact"):
         if key in out:
             r = out[key]
-            extra = f"   (pruned DBN: {r['nodes']} nodes, {r['edges']} edges)" if key == "exact" else ""
+            extra = (f"   ({r['method']}, pruned DBN: {r['nodes']} nodes, {r['edges']} edges)"
+                     if key == "exact" else "")
             print(f"{key:<5}  P(A) = {r['p_actions']:.6f}   P(A ∩ G) = {r['p_success']:.6f}{extra}")
     if "draw" in out:
         print(f"pruned DBN drawn to {args.draw} ({out['draw']['method']})")
