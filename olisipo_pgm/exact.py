@@ -229,8 +229,12 @@ def _agrum_inference(dbn: PlanDBN, evidence: Mapping[str, int], goal: str | None
 
 
 def _import_agrum():
+    import warnings
+
     try:
-        import pyagrum
+        with warnings.catch_warnings():   # SWIG's "builtin type ... has no __module__" on first import
+            warnings.simplefilter("ignore", DeprecationWarning)
+            import pyagrum
     except ImportError:
         raise InputError('exact method \'agrum\' needs pyAgrum, which is not installed:'
                          ' pip install "olisipo_pgm[agrum]"') from None

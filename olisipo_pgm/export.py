@@ -329,8 +329,12 @@ def _p_evidence_pgmpy(model, evidence: Mapping[str, object]) -> float:
 
 def import_pyagrum():
     """Import pyAgrum, or raise a one-line :class:`InputError` saying how to install it."""
+    import warnings
+
     try:
-        import pyagrum
+        with warnings.catch_warnings():   # SWIG's "builtin type ... has no __module__" on first import
+            warnings.simplefilter("ignore", DeprecationWarning)
+            import pyagrum
     except ImportError:
         raise InputError('pyAgrum is not installed: pip install "olisipo_pgm[agrum]" (or pyagrum>=1.15)') from None
     return pyagrum
