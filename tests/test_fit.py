@@ -1,0 +1,137 @@
+"""Fitting the model from traces: the round trip from a known model, the trace format, the CLI."""
+
+from __future__ import annotations
+
+import json
+
+import pytest
+from scipy.stats import binom
+
+from olisipo_pgm.data import bundled
+from olisipo_pgm.errors import InputError
+from olisipo_pgm.fit import fit_model, read_traces, simulate_traces, write_traces
+from olisipo_pgm.model import load_model
+from olisipo_pgm.planning import parse_plan_text
+
+PLANS = {
+    "sf3": "0.0: (go_maintain_machine m1) [1.0]\n0.0: (go_maintain_machine m2) [1.0]\n"
+           "0.0: (go_maintain_machine m3) [1.0]\n",
+    "af3": "0.0: (maintain_machine m1) [1.0]\n1.01: (go_to_machine m1 m2) [1.0]\n"
+           "2.02: (maintain_machine m2) [1.0]\n3.03: (go_to_machine m2 m3) [1.0]\n"
+           "4.04: (maintain_machine m3) [1.0]\n",
+}
+
+
+def _setup(name, load_bundled):
+    problem = load_bundled(name)
+    truth = load_model(bundled(name).model, problem)
+    return problem, truth, parse_plan_text(PLANS[name.split("/")[0]], problem).order(problem)
+
+
+def _truth(truth, p):
+    if p.kind == "success":
+        return truth.success(p.key)
+    if p.kind == "effect":
+        i = p.key.index(") ") + 1
+        return truth.effect(p.key[:i], p.key[i + 1:])
+    return {"appear": truth.appear, "disappear": truth.disappear, "initial": truth.belief}[p.kind](p.key)
+
+
+def _coverage(name, load_bundled, seeds, trials=2000):
+    """(misses, intervals) over the informed parameters whose true value is strictly between 0 and 1."""
+    problem, truth, order = _setup(name, load_bundled)
+    misses = total = 0
+    for seed in seeds:
+        fit = fit_model(problem, simulate_traces(problem, truth, order, trials, seed))
+        for p in fit.parameters:
+            if not p.informed:
+                continue
+            t = _truth(truth, p)
+            if t in (0.0, 1.0):   # a degenerate truth is always observed exactly: k = 0 or k = n
+                assert p.estimate == t, (p, t)
+                continue
+            total += 1
+            misses += not (p.low <= t <= p.high)
+    return misses, total
+
+
+def _consistent_with_95(misses, total):
+    lo, hi = binom.ppf(0.0005, total, 0.05), binom.ppf(0.9995, total, 0.05)
+    return lo <= misses <= hi
+
+
+@pytest.mark.parametrize("name", ["sf3/p1", "af3/p1"])
+def test_round_trip_one_fit_of_2000_trials(name, load_bundled):
+    misses, total = _coverage(name, load_bundled, [2021])
+    print(f"{name}: {total - misses}/{total} intervals cover the truth")
+    assert total >= 10 and misses <= binom.ppf(0.9995, total, 0.05)
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("name", ["sf3/p1", "af3/p1"])
+def test_round_trip_coverage_rate_is_95_percent(name, load_bundled):
+    misses, total = _coverage(name, load_bundled, range(10))
+    print(f"{name}: coverage {(total - misses) / total:.3f} over {total} intervals")
+    assert _consistent_with_95(misses, total), (misses, total)
+
+
+def test_uninformed_parameters_are_reported_and_left_out(load_bundled):
+    problem, truth, order = _setup("af3/p1", load_bundled)
+    fit = fit_model(problem, simulate_traces(problem, truth, order, 50, 3))
+    names = {(p.kind, p.key) for p in fit.uninformed}
+    assert ("success", "(go_to_machine m3 m1)") in names     # never tried by the plan
+    assert "(go_to_machine m3 m1)" not in fit.model.successes
+    assert "(maintain_machine m1)" in fit.model.successes
+
+
+def test_yaml_is_a_probability_file_and_prior_shrinks(load_bundled, tmp_path):
+    problem, truth, order = _setup("sf3/p1", load_bundled)
+    recs = simulate_traces(problem, truth, order, 100, 5)
+    fit = fit_model(problem, recs)
+    path = tmp_path / "m.yaml"
+    path.write_text(fit.to_yaml())
+    back = load_model(path, problem)
+    for p in fit.parameters:
+        if p.kind == "success" and p.informed:
+            assert back.success(p.key) == pytest.approx(p.estimate)
+    bayes = fit_model(problem, recs, prior=(1.0, 1.0))
+    p, q = fit.parameter("success", "(go_maintain_machine m1)"), bayes.parameter("success", "(go_maintain_machine m1)")
+    assert q.estimate == pytest.approx((p.k + 1) / (p.n + 2)) and q.low < q.estimate < q.high
+
+
+def test_trace_files_round_trip_and_bad_lines(load_bundled, tmp_path):
+    problem, truth, order = _setup("sf3/p1", load_bundled)
+    recs = simulate_traces(problem, truth, order, 30, 1)
+    d = tmp_path / "traces"
+    d.mkdir()
+    write_traces(d / "a.jsonl", recs[:40])
+    write_traces(d / "b.jsonl", recs[40:])
+    back = read_traces(d, problem)
+    assert fit_model(problem, back).to_json() == fit_model(problem, recs).to_json()
+    bad = tmp_path / "bad.jsonl"
+    bad.write_text(json.dumps(recs[0]) + "\n" + '{"trial": 1, "happening": "start (nothing)", "succeeded": true,'
+                   ' "before": [], "after": []}\n')
+    with pytest.raises(InputError, match=r"bad\.jsonl:2: 'happening': expected a happening"):
+        read_traces(bad, problem)
+    bad.write_text("{not json\n")
+    with pytest.raises(InputError, match=r"bad\.jsonl:1:2: expected one JSON object per line"):
+        read_traces(bad, problem)
+    with pytest.raises(InputError, match="no such file or directory"):
+        read_traces(tmp_path / "absent.jsonl", problem)
+
+
+def test_cli_fit(load_bundled, tmp_path, capsys):
+    from olisipo_pgm.cli import main
+
+    problem, truth, order = _setup("sf3/p1", load_bundled)
+    traces = write_traces(tmp_path / "t.jsonl", simulate_traces(problem, truth, order, 200, 9))
+    out = tmp_path / "fitted.yaml"
+    assert main(["fit", str(traces), "--domain", "sf3", "--out", str(out), "--json"]) == 0
+    got = json.loads(capsys.readouterr().out)
+    assert got["trials"] == 200 and out.is_file()
+    assert load_model(out, problem).success("(go_maintain_machine m1)") == pytest.approx(
+        next(p["estimate"] for p in got["parameters"] if p["key"] == "(go_maintain_machine m1)"))
+    assert main(["fit", str(traces), "--domain", "sf3", "--out", str(out), "--prior", "1,1"]) == 0
+    assert "Beta" in capsys.readouterr().out
+    assert main(["fit", str(traces), "--domain", "sf3", "--out", str(out), "--prior", "0,1"]) == 2
+    assert "--prior" in capsys.readouterr().err
