@@ -92,7 +92,8 @@ class Parameter:
     kind : str
         One of :data:`KINDS`.
     key : str
-        The ground action (``success``), ``"action fact"`` (``effect``), or the fact.
+        The ground action (``success``), ``"action fact"`` (``effect``), or the fact;
+        with shared parameters the schema, ``"schema predicate"`` or the predicate.
     k, n : int
         Successes and trials observed.
     estimate : float or None
@@ -127,6 +128,7 @@ class FittedModel:
     trials: int
     lines: int
     prior: tuple[float, float] | None
+    share: str = "ground"
 
     def parameter(self, kind: str, key: str, fact: str | None = None) -> Parameter:
         """Return one parameter (``fact`` for an effect: ``parameter("effect", action, fact)``)."""
@@ -144,14 +146,15 @@ class FittedModel:
         """The fitted model in the probability YAML format, with a header saying how it was fitted."""
         how = (f"Beta({self.prior[0]:g}, {self.prior[1]:g}) posterior means" if self.prior
                else "maximum likelihood")
-        head = [f"# fitted by olisipo fit from {self.trials} trials ({self.lines} happenings): {how}",
+        head = [f"# fitted by olisipo fit from {self.trials} trials ({self.lines} happenings): {how},"
+                f" one parameter per {'action schema and predicate' if self.share == 'schema' else 'ground action and fact'}",
                 f"# {sum(p.informed for p in self.parameters)} parameters informed; not informed (MODEL.md"
                 " defaults):"]
         head += [f"#   {p.kind} {p.key}" for p in self.uninformed]
         return "\n".join(head) + "\n" + dump_model_yaml(self.model)
 
     def to_json(self) -> dict:
-        return {"trials": self.trials, "lines": self.lines,
+        return {"trials": self.trials, "lines": self.lines, "share": self.share,
                 "prior": list(self.prior) if self.prior else None,
                 "parameters": [p.to_json() for p in self.parameters]}
 
@@ -324,8 +327,12 @@ def write_traces(path: str | Path, records: Iterable[Mapping]) -> Path:
 # ------------------------------------------------------------------------------------------------
 
 
-def fit_model(problem: GroundProblem, records: Iterable[Mapping], prior: tuple[float, float] | None = None
-              ) -> FittedModel:
+def _predicate(fact: str) -> str:
+    return fact[1:-1].split()[0]
+
+
+def fit_model(problem: GroundProblem, records: Iterable[Mapping], prior: tuple[float, float] | None = None,
+              share: str = "ground") -> FittedModel:
     """Estimate success, effect, appear, disappear and the layer-0 belief from trace lines.
 
     Parameters
@@ -336,6 +343,12 @@ def fit_model(problem: GroundProblem, records: Iterable[Mapping], prior: tuple[f
     prior : (a, b), optional
         A Beta(a, b) prior on every parameter: posterior means and 95 %
         credible intervals instead of maximum likelihood and Wilson intervals.
+    share : {"ground", "schema"}
+        One parameter per ground action and fact, or one per action schema
+        (``success``), per schema and predicate (``effect``) and per predicate
+        (``appear``, ``disappear``; the layer-0 belief stays per fact), as the
+        probability files allow; the fitted model gives every ground action or
+        fact its shared estimate.
 
     Returns
     -------
@@ -345,14 +358,29 @@ def fit_model(problem: GroundProblem, records: Iterable[Mapping], prior: tuple[f
     """
     if prior is not None and (len(prior) != 2 or not all(x > 0 for x in prior)):
         raise InputError(f"--prior: expected two positive numbers a,b, found {prior!r}")
+    if share not in ("ground", "schema"):
+        raise InputError(f"--share: expected ground or schema, found {share!r}")
     lines = _parse_lines(list(records), problem)
+    schema = share == "schema"
+
+    def key_of(kind: str, key: str) -> str:
+        """The parameter a ground (kind, key) belongs to."""
+        if not schema or kind == "initial":
+            return key
+        if kind == "success":
+            return problem.actions[key].schema
+        if kind == "effect":
+            action, fact = _split_effect_key(key, problem)
+            return f"{problem.actions[action].schema} {_predicate(fact)}"
+        return _predicate(key)
+
     by_trial: dict[str, list[_Line]] = {}
     for ln in lines:
         by_trial.setdefault(ln.trial, []).append(ln)
     counts: dict[tuple[str, str], list[int]] = {}
 
     def count(kind, key, hit):
-        c = counts.setdefault((kind, key), [0, 0])
+        c = counts.setdefault((kind, key_of(kind, key)), [0, 0])
         c[0] += bool(hit)
         c[1] += 1
 
@@ -379,13 +407,13 @@ def fit_model(problem: GroundProblem, records: Iterable[Mapping], prior: tuple[f
                 else:
                     count("appear", f, f in ln.after)
 
-    keys: list[tuple[str, str]] = [("success", a) for a in problem.actions]
+    ground: list[tuple[str, str]] = [("success", a) for a in problem.actions]
     for a in problem.actions.values():
         for lit in dict.fromkeys((*a.start_effects, *a.end_effects)):
-            k = ("effect", f"{a.name} {lit.fact}")
-            if k not in keys:
-                keys.append(k)
-    keys += [("appear", f) for f in facts] + [("disappear", f) for f in facts] + [("initial", f) for f in facts]
+            ground.append(("effect", f"{a.name} {lit.fact}"))
+    ground += [("appear", f) for f in facts] + [("disappear", f) for f in facts] + [("initial", f) for f in facts]
+    ground = list(dict.fromkeys(ground))
+    keys = list(dict.fromkeys((kind, key_of(kind, key)) for kind, key in ground))
     params = []
     for kind, key in keys:
         k, n = counts.get((kind, key), (0, 0))
@@ -398,7 +426,9 @@ def fit_model(problem: GroundProblem, records: Iterable[Mapping], prior: tuple[f
             a, b = prior
             lo, hi = _beta_interval(k, n, a, b)
             params.append(Parameter(kind, key, k, n, (k + a) / (n + a + b), lo, hi))
-    est = {(p.kind, p.key): p.estimate for p in params if p.informed}
+    shared = {(p.kind, p.key): p.estimate for p in params if p.informed}
+    est = {(kind, key): shared[(kind, key_of(kind, key))] for kind, key in ground
+           if (kind, key_of(kind, key)) in shared}
     effects = {}
     for (kind, key), v in est.items():
         if kind == "effect":
@@ -411,7 +441,7 @@ def fit_model(problem: GroundProblem, records: Iterable[Mapping], prior: tuple[f
         disappears={k: v for (kind, k), v in est.items() if kind == "disappear"},
         initial={k: v for (kind, k), v in est.items() if kind == "initial"},
         init=problem.init, source="<fitted>")
-    return FittedModel(tuple(params), model, len(by_trial), len(lines), tuple(prior) if prior else None)
+    return FittedModel(tuple(params), model, len(by_trial), len(lines), tuple(prior) if prior else None, share)
 
 
 def _split_effect_key(key: str, problem: GroundProblem) -> tuple[str, str]:

@@ -135,3 +135,18 @@ def test_cli_fit(load_bundled, tmp_path, capsys):
     assert "Beta" in capsys.readouterr().out
     assert main(["fit", str(traces), "--domain", "sf3", "--out", str(out), "--prior", "0,1"]) == 2
     assert "--prior" in capsys.readouterr().err
+
+
+def test_shared_parameters_pool_the_ground_counts(load_bundled):
+    problem, truth, order = _setup("sf3/p1", load_bundled)
+    recs = simulate_traces(problem, truth, order, 300, 4)
+    ground = fit_model(problem, recs)
+    shared = fit_model(problem, recs, share="schema")
+    p = shared.parameter("success", "go_maintain_machine")
+    parts = [ground.parameter("success", f"(go_maintain_machine m{i})") for i in (1, 2, 3)]
+    assert (p.k, p.n) == (sum(q.k for q in parts), sum(q.n for q in parts))
+    assert all(shared.model.success(f"(go_maintain_machine m{i})") == p.estimate for i in (1, 2, 3))
+    d = shared.parameter("disappear", "machine_is_working")
+    assert d.n == sum(ground.parameter("disappear", f"(machine_is_working m{i})").n for i in (1, 2, 3))
+    with pytest.raises(InputError, match="--share"):
+        fit_model(problem, recs, share="predicate")

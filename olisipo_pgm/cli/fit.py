@@ -26,6 +26,9 @@ def register(sub: argparse._SubParsersAction) -> None:
                    help="the domain file, or a bundled name such as sf3")
     p.add_argument("--problem", metavar="PROBLEM", help="the problem file (with a domain file)")
     p.add_argument("--prior", metavar="A,B", help="a Beta(A, B) prior on every parameter, e.g. 1,1")
+    p.add_argument("--share", choices=("ground", "schema"), default="ground",
+                   help="one parameter per ground action and fact (default), or one per action schema,"
+                        " schema and predicate, and predicate (the layer-0 belief stays per fact)")
     p.add_argument("--out", metavar="FILE", required=True, help="the probability YAML file to write")
     p.add_argument("--json", action="store_true", help="print every parameter as JSON")
     p.set_defaults(func=run)
@@ -49,7 +52,7 @@ def run(args: argparse.Namespace) -> int:
     prior = parse_prior(args.prior)
     args.pddl, args.pddl_problem = args.domain, args.problem
     spec, problem = load_problem_from_args(args)
-    fit = fit_model(problem, read_traces(args.traces, problem), prior)
+    fit = fit_model(problem, read_traces(args.traces, problem), prior, args.share)
     out = Path(args.out)
     try:
         out.write_text(fit.to_yaml())
