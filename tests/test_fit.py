@@ -150,3 +150,20 @@ def test_shared_parameters_pool_the_ground_counts(load_bundled):
     assert d.n == sum(ground.parameter("disappear", f"(machine_is_working m{i})").n for i in (1, 2, 3))
     with pytest.raises(InputError, match="--share"):
         fit_model(problem, recs, share="predicate")
+
+
+@pytest.mark.parametrize("name", ["sf3/p1", "af3/p1"])
+def test_fitted_model_predicts_the_true_worlds_success_rate(name, load_bundled):
+    """P(A ∩ G) of the plan under the fitted model lies in the 99.9 % interval of the true world's rate."""
+    from olisipo_pgm.evaluator import evaluate_order
+    from olisipo_pgm.fit import wilson_interval
+    from olisipo_pgm.world import simulate_open_loop
+
+    problem, truth, order = _setup(name, load_bundled)
+    fitted = fit_model(problem, simulate_traces(problem, truth, order, 2000, 77)).model
+    runs = simulate_open_loop(problem, truth, order, 4000, seed=78)
+    lo, hi = wilson_interval(runs.successes, runs.trials, z=3.2905)
+    predicted = evaluate_order(problem, fitted, order).p_success
+    assert lo <= predicted <= hi, (predicted, lo, hi)
+    lo, hi = wilson_interval(runs.all_succeeded, runs.trials, z=3.2905)
+    assert lo <= evaluate_order(problem, fitted, order).p_actions <= hi
