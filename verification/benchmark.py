@@ -9,7 +9,15 @@ For prefixes of 10, 20 and 40 layers of long plans, this measures
   pruned DBN directly and running pgmpy variable elimination on it (P(A) and
   P(A ∩ G) together), and the same on the unpruned DBN;
 
-checks that the three agree within 1e-9, prints a table and ends with the line
+- the median time of one evaluation of the whole prefix by the fast
+  evaluator (a new ``IncrementalEvaluator`` and one push per happening);
+- the median time of one exact evaluation of the same pruned DBN (built
+  once beforehand, its build timed apart) by pyAgrum's LazyPropagation
+  (``olisipo_pgm.exact`` method ``agrum``; skipped when pyAgrum is not
+  installed) and by pgmpy variable elimination;
+
+checks that they all agree within 1e-9, prints a table, then fast / pyAgrum /
+pgmpy VE side by side for the whole prefix, and ends with the line
 ``speedup fast/exact: <x>`` (exact pruned over one push, 20 layers, robot
 delivery).
 
@@ -37,7 +45,7 @@ from pathlib import Path
 from olisipo_pgm.data import bundled
 from olisipo_pgm.dbn import build_dbn, build_pruned_dbn, import_pgmpy
 from olisipo_pgm.evaluator import IncrementalEvaluator
-from olisipo_pgm.exact import evaluate_dbn
+from olisipo_pgm.exact import METHODS, evaluate_dbn
 from olisipo_pgm.generator import factory_domain, factory_problem, random_model
 from olisipo_pgm.pddl import Happening, load_problem
 
@@ -88,12 +96,34 @@ def time_push(problem, model, prefix, repeats: int) -> float:
     return statistics.median(times) * 1e-9
 
 
-def time_exact(build, problem, model, prefix, repeats: int):
+def time_order(problem, model, prefix, repeats: int) -> float:
+    """Median time of evaluating the whole prefix with a fresh fast evaluator."""
+    times = []
+    for _ in range(repeats):
+        t0 = time.perf_counter()
+        ev = IncrementalEvaluator(problem, model)
+        for h in prefix:
+            ev.push(h)
+        ev.p_success()
+        times.append(time.perf_counter() - t0)
+    return statistics.median(times)
+
+
+def median_time(f, repeats: int) -> float:
+    times = []
+    for _ in range(repeats):
+        t0 = time.perf_counter()
+        f()
+        times.append(time.perf_counter() - t0)
+    return statistics.median(times)
+
+
+def time_exact(build, problem, model, prefix, repeats: int, method: str = "ve"):
     times = []
     result = None
     for _ in range(repeats):
         t0 = time.perf_counter()
-        result = evaluate_dbn(build(problem, model, prefix), "ve")
+        result = evaluate_dbn(build(problem, model, prefix), method)
         times.append(time.perf_counter() - t0)
     return statistics.median(times), result
 
@@ -120,15 +150,28 @@ def main(argv=None) -> int:
     print("-" * len(header))
     speedup_20 = None
     bad = False
+    agrum = METHODS["agrum"].available()
+    side_by_side = []
     for layers, (name, problem, model, order) in cases:
         prefix = order[:layers]
         push = time_push(problem, model, prefix, pushes)
+        t_order = time_order(problem, model, prefix, max(20, pushes // 20))
         t_pruned, r_pruned = time_exact(build_pruned_dbn, problem, model, prefix, exact_runs)
         t_full, r_full = time_exact(build_dbn, problem, model, prefix, max(1, exact_runs // 2))
+        checked = [r_pruned, r_full]
+        t_agrum = None
+        dbn = build_pruned_dbn(problem, model, prefix)
+        t_build = median_time(lambda: build_pruned_dbn(problem, model, prefix), exact_runs)
+        t_ve = median_time(lambda: evaluate_dbn(dbn, "ve"), exact_runs)
+        if agrum:
+            evaluate_dbn(dbn, "agrum")   # warm pyAgrum up
+            t_agrum = median_time(lambda: evaluate_dbn(dbn, "agrum"), exact_runs)
+            checked.append(evaluate_dbn(dbn, "agrum"))
+        side_by_side.append((name, layers, t_order, t_build, t_agrum, t_ve))
         ev = IncrementalEvaluator(problem, model)
         for h in prefix:
             ev.push(h)
-        for r in (r_pruned, r_full):
+        for r in checked:
             if abs(r.p_actions - ev.p_actions) > 1e-9 or abs(r.p_success - ev.p_success()) > 1e-9:
                 print(f"DISAGREEMENT on {name} / {layers}: fast {ev.p_actions}, {ev.p_success()};"
                       f" exact {r.p_actions}, {r.p_success}", file=sys.stderr)
@@ -138,6 +181,19 @@ def main(argv=None) -> int:
         if layers == 20:
             speedup_20 = t_pruned / push
     print("-" * len(header))
+    print()
+    header = (f"{'whole prefix':<20} {'layers':>6} {'fast (ms)':>10} {'pyAgrum (ms)':>13} {'pgmpy VE (ms)':>14}"
+              f" {'build DBN (ms)':>15} {'pyAgrum/fast':>13} {'VE/pyAgrum':>11}")
+    print(header)
+    print("-" * len(header))
+    for name, layers, t_order, t_build, t_agrum, t_ve in side_by_side:
+        agrum_cols = ((f"{'(no pyAgrum)':>13}", "", "") if t_agrum is None else
+                      (f"{t_agrum * 1e3:>13.2f}", f" {t_agrum / t_order:>13.0f}", f" {t_ve / t_agrum:>11.1f}"))
+        print(f"{name:<20} {layers:>6} {t_order * 1e3:>10.3f} {agrum_cols[0]} {t_ve * 1e3:>14.1f}"
+              f" {t_build * 1e3:>15.1f}{agrum_cols[1]}{agrum_cols[2]}")
+    print("-" * len(header))
+    print("(fast: a new evaluator and one push per happening; pyAgrum and pgmpy VE: P(A) and P(A ∩ G) on the"
+          " pruned DBN, built once beforehand in 'build DBN')")
     print(f"speedup fast/exact: {speedup_20:.0f}")
     return 1 if bad else 0
 
