@@ -213,6 +213,11 @@ def write_dbn(dbn, path: str | Path, p_actions: float | None = None,
         index = _uai_index(names)
         meta["uai_index"] = index
         meta["evid"] = path.name + ".evid"
+        # pgmpy 1.1's UAIWriter lists each table child-slowest (for the scope "x y" of P(y | x) it writes
+        # P(y=0|x=0) P(y=0|x=1) P(y=1|x=0) P(y=1|x=1)); the UAI format varies the last variable fastest.
+        meta["uai_layout"] = ("pgmpy's: in each table the child (the last variable of its scope) varies"
+                              " slowest, not fastest as the UAI format says; pgmpy's UAIReader reads it back,"
+                              " standard UAI readers (pyAgrum) read a different network")
         rows = []
         for ev in (ev_a, ev_g):
             pairs = sorted((index[s], STATES.index(v)) for s, v in ev.items())

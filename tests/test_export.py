@@ -124,3 +124,21 @@ def test_cli_export_bad_extension_is_one_line(tmp_path, capsys):
     assert main(["evaluate", "sf3/p1", "--order", *order, "--export", str(tmp_path / "x.txt")]) == 2
     err = capsys.readouterr().err.strip()
     assert err.count("\n") == 0 and "cannot export to '.txt'" in err
+
+
+def test_uai_layout_is_pgmpys_and_says_so(load_bundled, tmp_path):
+    """pgmpy's UAI tables vary the child slowest; the sidecar says so (and pyAgrum, standard, disagrees)."""
+    dbn, fast = _case("sf3/p1", load_bundled)
+    dbn.write(tmp_path / "n.uai")
+    meta = json.loads((tmp_path / "n.uai.evidence.json").read_text())
+    assert "slowest" in meta["uai_layout"]
+    lines = (tmp_path / "n.uai").read_text().split("\n")
+    # a one-parent fact node of the file's tables, read in pgmpy's layout, is the DBN's table
+    index = meta["uai_index"]
+    n = next(n for n in dbn.nodes if len(dbn.parents[n]) == 1 and dbn.tables[n][1, 0] != dbn.tables[n][0, 1])
+    i = index[meta["names"][n]]
+    n_vars = int(lines[1])
+    tables = [ln for ln in lines[4 + n_vars:] if ln.strip()]
+    cpds = sorted(meta["names"].values())    # pgmpy writes the tables sorted by variable name, as the index
+    values = [float(x) for x in tables[2 * cpds.index(meta["names"][n]) + 1].split()]
+    assert values == dbn.tables[n].ravel().tolist() and i == cpds.index(meta["names"][n])
