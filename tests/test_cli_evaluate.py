@@ -98,3 +98,13 @@ def test_search_and_evaluate_agree_with_an_initial_belief(tmp_path, capsys):
     plain.write_text(model.read_text().split("initial:")[0])
     assert _main(["evaluate", "sf3", "--model", str(plain), "--json", "--order", *found["order"]]) == 0
     assert _json.loads(capsys.readouterr().out)["fast"]["p_success"] != found["p_success"]
+
+
+@pytest.mark.parametrize("method", ["einsum", "agrum"])
+def test_method_by_exact_name(method, capsys):
+    pytest.importorskip("pyagrum" if method == "agrum" else "opt_einsum")
+    order = ["start (go_maintain_machine m1)", "end (go_maintain_machine m1)"]
+    assert main(["evaluate", "sf3/p1", "--order", *order, "--method", method, "--json"]) == 0
+    out = _json(capsys)
+    assert out["exact"]["method"] == method
+    assert out["exact"]["p_success"] == pytest.approx(out["fast"]["p_success"], abs=1e-12)
