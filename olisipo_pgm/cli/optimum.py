@@ -44,7 +44,7 @@ def run(args: argparse.Namespace) -> int:
     out = {"problem": spec.name, **{k: v for k, v in r.to_json().items() if k != "problem"},
            "first_decisions": [{"happening": str(s.happening), "steps_left": s.steps_left,
                                 "succeeded": s.succeeded} for s in steps],
-           "first_decisions_end": end}
+           "first_decisions_end": end, "policy_bytes": r.policy.nbytes}
     if args.json:
         emit_json(out)
         return 0
