@@ -62,8 +62,8 @@ How it is computed (the hot loop: :class:`_Tables`, :func:`_backup`, :func:`_ite
   whose value ``F W`` of the configuration itself is entered once for all.
 * A variant whose values repeat bit for bit from one step to the next has
   reached the fixpoint of the (deterministic) backup: later steps would
-  repeat it exactly, so it stops being iterated (the give-up variant usually
-  does well before 200 steps).
+  repeat it exactly, so it stops being iterated (an exact shortcut, taken
+  only when the repetition is bit for bit).
 * ``tests/test_optimal.py`` checks both paths for ``S_h W``, and the whole
   recursion, the policy and the dead ends, against a slow reference that
   enumerates successor states one by one, on five problems.
@@ -103,8 +103,9 @@ Decisions where MODEL.md section 7 is silent
 * Size limit: the value arrays have ``configurations × 2**n`` entries per
   variant; above :data:`MAX_STATES` (``2**23`` = 8,388,608, 64 MiB of float64
   per variant) the problem is refused with :class:`OptimumTooLargeError`.
-  The work arrays take about 16 copies of that at the largest (AF3: about
-  0.9 GB with both variants, half with one).
+  Measured on AF3 (7,077,888 dense states): about 720 MB resident with both
+  variants, about 535 MB with the give-up variant alone (the dispatcher's),
+  of which 45 MB are the policy at horizon 200.
 * The initial value is the expectation of ``V_H(x, ∅)`` under the layer-0
   belief (independent facts, ``model.belief``).
 
