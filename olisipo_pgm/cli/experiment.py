@@ -107,11 +107,11 @@ def configs_from_args(args: argparse.Namespace) -> list:
             raise InputError("no such file: expected a probability file", model)
         out.append(file_config(args.domain, args.problem, model, planner=planner, plan_file=args.plan,
                                planner_cmd=args.planner_cmd))
+    elif args.model:
+        raise InputError("--model goes with --domain and --problem; a bundled name such as sf3/p1 has its own")
     timeout = getattr(args, "planner_timeout", None)
     if timeout is not None:
         out = [dataclasses.replace(c, planner_timeout=timeout) for c in out]
-    elif args.model:
-        raise InputError("--model goes with --domain and --problem; a bundled name such as sf3/p1 has its own")
     if not out:
         raise InputError("expected bundled names (sf3/p1, 'af3/*') or --domain FILE --problem FILE --model FILE")
     return out
