@@ -27,16 +27,24 @@ small) and run through joblib (``loky`` processes by default, or a Dask cluster
 with ``backend="dask"``).  Each worker process loads a problem once and keeps a
 :class:`~olisipo_pgm.planning.CachedPlanner`: the planners are deterministic, so
 a plan depends only on the observed state and is computed once per state and
-worker.  Every finished chunk is appended to a JSON-lines file and flushed, so
+worker.  Every finished chunk is appended to a JSON-lines file and fsynced, so
 an interrupt or a failing trial loses nothing already written, and
 :func:`run_experiment` with ``resume=True`` runs only the trials missing from it.
+
+A results folder is locked for a run (:func:`results_lock`: a second run on it
+refuses, naming the holder's pid), its outcomes are keyed by (problem,
+dispatcher, trial) and read back without duplicates (:func:`read_outcomes`),
+and every rewrite in it is atomic (:func:`write_atomic`).
 """
 
 from __future__ import annotations
 
+import contextlib
+import fcntl
 import json
 import math
 import os
+import tempfile
 import threading
 import time
 import zlib
@@ -59,6 +67,7 @@ __all__ = [
     "ExperimentResult", "Timing", "wilson_interval", "improvement_interval", "trial_seed", "run_trial",
     "make_dispatcher", "summarise", "summarise_outcomes", "run_experiment", "read_outcomes",
     "bundled_config", "file_config", "chunked", "Ceiling", "compute_ceiling", "check_config",
+    "results_lock", "write_atomic", "LOCK_NAME",
 ]
 
 #: z of the paper's Wilson intervals (Eq. 4).
@@ -592,25 +601,262 @@ def summarise(outcomes: Iterable[TrialOutcome], problems: Sequence[str] | None =
 # Results files
 # ------------------------------------------------------------------------------------------------
 
+#: The lock file of a results folder (held with ``fcntl.flock`` for a whole run; holds the pid).
+LOCK_NAME = ".olisipo-lock"
+
+#: Prefix of the temporary files an atomic rewrite makes in the results folder.
+_TMP_PREFIX = ".olisipo-tmp-"
+
+# Results folders this process holds the lock of: resolved path -> [fd, depth].
+_HELD: dict[str, list[int]] = {}
+_HELD_LOCK = threading.Lock()
+
+
+def _outcome_key(o: TrialOutcome) -> tuple[str, str, int]:
+    return (o.problem, o.dispatcher, o.trial)
+
 
 def read_outcomes(path: str | Path) -> list[TrialOutcome]:
-    """Read a JSON-lines results file; a truncated last line (an interrupted write) is ignored."""
+    """Read a JSON-lines results file, one outcome per (problem, dispatcher, trial).
+
+    A truncated last line (an interrupted write) is ignored.  A line that
+    repeats an earlier outcome exactly is dropped; two lines that give the
+    same trial different outcomes are an error.
+
+    Parameters
+    ----------
+    path : str or Path
+        The ``trials.jsonl`` file; a missing file holds no outcomes.
+
+    Returns
+    -------
+    list of TrialOutcome
+        In the order of their first line.
+
+    Raises
+    ------
+    InputError
+        On a malformed line other than the last, on conflicting duplicates
+        (naming both line numbers), or when the path cannot be read (a folder).
+    """
     path = Path(path)
-    out = []
+    out: list[TrialOutcome] = []
     if not path.exists():
         return out
-    lines = path.read_text().splitlines()
+    if path.is_dir():
+        raise InputError("is a folder: expected the results file (JSON lines) there", str(path))
+    try:
+        text = path.read_text()
+    except (OSError, UnicodeDecodeError) as exc:
+        raise InputError(f"cannot read the results file: {getattr(exc, 'strerror', None) or exc}",
+                         str(path)) from None
+    lines = text.splitlines()
+    seen: dict[tuple[str, str, int], tuple[int, TrialOutcome]] = {}
     for n, line in enumerate(lines, 1):
         if not line.strip():
             continue
         try:
-            out.append(TrialOutcome.from_json(json.loads(line)))
-        except (json.JSONDecodeError, KeyError, TypeError, ValueError) as exc:
+            o = TrialOutcome.from_json(json.loads(line))
+        except (json.JSONDecodeError, KeyError, TypeError, ValueError, AttributeError) as exc:
             if n == len(lines):
                 break  # the last line of an interrupted run
             raise InputError(f"expected one trial outcome (JSON) per line, found {line[:60]!r}: {exc}",
                              str(path), n) from None
+        key = _outcome_key(o)
+        first = seen.get(key)
+        if first is None:
+            seen[key] = (n, o)
+            out.append(o)
+        elif first[1] != o:
+            raise InputError(f"trial {key[2]} of {key[1]} on {key[0]} has two different outcomes, on lines"
+                             f" {first[0]} and {n}: expected one outcome per (problem, dispatcher, trial)",
+                             str(path), n)
     return out
+
+
+def _fsync_dir(folder: Path) -> None:
+    """Make a rename in ``folder`` durable (where the platform allows opening a folder)."""
+    try:
+        fd = os.open(folder, os.O_RDONLY)
+    except OSError:
+        return
+    try:
+        os.fsync(fd)
+    except OSError:
+        pass
+    finally:
+        os.close(fd)
+
+
+def write_atomic(path: str | Path, text: str) -> None:
+    """Replace ``path`` by ``text`` atomically: a temporary file in the same folder, fsynced, renamed.
+
+    A crash at any point leaves either the old file or the new one, never a
+    mix or an empty file (the temporary file is removed by the next run in
+    that folder, see :func:`results_lock`).
+
+    Raises
+    ------
+    InputError
+        If the folder cannot be written.
+    """
+    path = Path(path)
+    try:
+        fd, tmp = tempfile.mkstemp(prefix=_TMP_PREFIX + path.name + ".", dir=path.parent)
+    except OSError as exc:
+        raise InputError(f"cannot write in the folder: {exc.strerror}", str(path.parent)) from None
+    try:
+        with os.fdopen(fd, "w") as fh:
+            fh.write(text)
+            fh.flush()
+            os.fsync(fh.fileno())
+        os.replace(tmp, path)
+    except BaseException:
+        with contextlib.suppress(OSError):
+            os.unlink(tmp)
+        raise
+    _fsync_dir(path.parent)
+
+
+def _prepare_folder(outdir: Path) -> None:
+    if outdir.exists() and not outdir.is_dir():
+        raise InputError("is a file: expected a results folder (--out DIR)", str(outdir))
+    try:
+        outdir.mkdir(parents=True, exist_ok=True)
+    except OSError as exc:
+        raise InputError(f"cannot create the results folder: {exc.strerror}", str(outdir)) from None
+
+
+@contextlib.contextmanager
+def results_lock(out: str | Path) -> Iterator[Path]:
+    """Hold the exclusive lock of a results folder (created if missing) for the ``with`` block.
+
+    The lock is ``fcntl.flock`` on ``OUT/.olisipo-lock``, which records the
+    holder's pid.  The kernel releases it when its process ends, however it
+    ends, so a lock file left by a dead process is simply taken over.  The
+    same process may nest the lock (the command line holds it around the
+    run and the report).  Temporary files an interrupted rewrite left are
+    removed once the lock is held.
+
+    Yields
+    ------
+    Path
+        The folder.
+
+    Raises
+    ------
+    InputError
+        If ``out`` is a file, cannot be created or written, or another process
+        holds the lock (its pid named).
+    """
+    outdir = Path(out)
+    _prepare_folder(outdir)
+    key = os.path.realpath(outdir)
+    with _HELD_LOCK:
+        held = _HELD.get(key)
+        if held is not None:
+            held[1] += 1
+    if held is not None:
+        try:
+            yield outdir
+        finally:
+            with _HELD_LOCK:
+                held[1] -= 1
+        return
+    lock_path = outdir / LOCK_NAME
+    try:
+        fd = os.open(lock_path, os.O_RDWR | os.O_CREAT, 0o644)
+    except IsADirectoryError:
+        raise InputError("is a folder: expected the results folder's lock file there", str(lock_path)) from None
+    except OSError as exc:
+        raise InputError(f"cannot write in the results folder: {exc.strerror}", str(outdir)) from None
+    try:
+        fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+    except BlockingIOError:
+        try:
+            pid = os.pread(fd, 64, 0).decode(errors="replace").strip() or "unknown"
+        finally:
+            os.close(fd)
+        raise InputError(f"another run (pid {pid}) is using this results folder: wait for it to end or"
+                         " choose another --out", str(outdir)) from None
+    except OSError as exc:
+        os.close(fd)
+        raise InputError(f"cannot lock the results folder: {exc.strerror}", str(outdir)) from None
+    try:
+        os.ftruncate(fd, 0)
+        os.pwrite(fd, f"{os.getpid()}\n".encode(), 0)
+        with _HELD_LOCK:
+            _HELD[key] = [fd, 1]
+        for stale in outdir.glob(_TMP_PREFIX + "*"):
+            with contextlib.suppress(OSError):
+                stale.unlink()
+        yield outdir
+    finally:
+        with _HELD_LOCK:
+            _HELD.pop(key, None)
+        os.close(fd)   # releases the flock
+
+
+def _read_settings(meta_path: Path) -> dict[str, Any] | None:
+    """The settings a results folder was made with (None without ``settings.json``)."""
+    if not meta_path.exists():
+        return None
+    try:
+        text = meta_path.read_text()
+    except (OSError, UnicodeDecodeError) as exc:
+        raise InputError(f"cannot read the results' settings: {getattr(exc, 'strerror', None) or exc}",
+                         str(meta_path)) from None
+    try:
+        prev = json.loads(text)
+    except json.JSONDecodeError as exc:
+        raise InputError(f"expected the settings of the results as a JSON object, found {exc.msg.lower()}"
+                         " (a damaged file: restore it, or pass --overwrite to start afresh)",
+                         str(meta_path), exc.lineno, exc.colno) from None
+    if not isinstance(prev, dict):
+        raise InputError(f"expected the settings of the results as a JSON object, found"
+                         f" {type(prev).__name__}", str(meta_path))
+    return prev
+
+
+class _ResultsWriter:
+    """Append outcomes to ``trials.jsonl``, one line per key, each batch fsynced."""
+
+    def __init__(self, path: Path, kept: Iterable[TrialOutcome], resume: bool):
+        self.path = path
+        self.written: dict[tuple[str, str, int], TrialOutcome] = {}
+        if resume:
+            kept = list(kept)
+            # Keep the valid outcomes, drop anything else (a truncated last line, duplicates):
+            # a new file, renamed over the old one, so a crash here loses nothing.
+            write_atomic(path, "".join(json.dumps(o.to_json()) + "\n" for o in kept))
+            self.written.update((_outcome_key(o), o) for o in kept)
+        else:
+            write_atomic(path, "")
+        self.fh = open(path, "a")
+
+    def append(self, rows: Iterable[Mapping[str, Any]]) -> list[TrialOutcome]:
+        """Append the rows not written yet; return them as outcomes."""
+        new = []
+        lines = []
+        for r in rows:
+            o = TrialOutcome.from_json(r)
+            old = self.written.get(_outcome_key(o))
+            if old is not None:
+                if old != o:   # the same seed gives the same trial: a difference is a bug
+                    raise RuntimeError(f"trial {_outcome_key(o)} ran twice with different outcomes:"
+                                       f" {old} and {o}")
+                continue
+            self.written[_outcome_key(o)] = o
+            new.append(o)
+            lines.append(json.dumps(o.to_json()) + "\n")
+        if lines:
+            self.fh.write("".join(lines))
+            self.fh.flush()
+            os.fsync(self.fh.fileno())
+        return new
+
+    def close(self) -> None:
+        self.fh.close()
 
 
 @dataclass(frozen=True, slots=True)
@@ -681,7 +927,19 @@ def run_experiment(configs: Sequence[ProblemConfig], dispatchers: Sequence[str] 
     ------
     InputError
         On an unknown dispatcher, a results file holding outcomes while neither
-        ``resume`` nor ``overwrite`` is given, or one made with other settings.
+        ``resume`` nor ``overwrite`` is given, or one made with other settings;
+        on a results folder another run holds (see :func:`results_lock`), that
+        cannot be written, or whose files are damaged (:func:`read_outcomes`).
+
+    Notes
+    -----
+    The results folder is locked for the whole run.  Every rewrite of a file
+    in it (the one ``resume`` does first to drop a torn last line, an
+    ``overwrite``, ``settings.json``) goes to a temporary file renamed over
+    the old one (:func:`write_atomic`); outcomes are appended and fsynced per
+    chunk.  A run killed at any point therefore leaves every outcome written
+    before it, at most one torn last line, and a folder that ``resume``
+    completes to exactly the outcomes of an uninterrupted run.
     """
     for d in dispatchers:
         if d not in DISPATCHERS:
@@ -698,71 +956,71 @@ def run_experiment(configs: Sequence[ProblemConfig], dispatchers: Sequence[str] 
     # the trials a failing planner is "no plan" for that call.
     for c in configs:
         check_config(c)
-    outdir = Path(out)
-    outdir.mkdir(parents=True, exist_ok=True)
-    path = outdir / "trials.jsonl"
-    settings = {"seed": int(seed), "max_replans": max_replans, "max_happenings": max_happenings}
-    options = tuple(sorted((dispatcher_options or {}).items()))
-    if options:   # recorded only when given, so that earlier results folders still resume
-        settings["dispatcher_options"] = dict(options)
-    meta_path = outdir / "settings.json"
-    old = read_outcomes(path) if path.exists() else []
-    if old and not (resume or overwrite):
-        raise InputError(f"{len(old)} trial outcomes already there: pass --resume to continue them or"
-                         " --overwrite to start afresh (or choose another --out)", str(path))
-    if old and resume and meta_path.exists():
-        prev = json.loads(meta_path.read_text())
-        if {k: prev.get(k) for k in settings} != settings:
-            raise InputError(f"cannot resume: the results were made with {prev}, this run asks for {settings}",
-                             str(meta_path))
-    if resume:
-        old = [o for o in old if o.seed == seed]
-    else:
-        old = []
-    meta_path.write_text(json.dumps(settings) + "\n")
-    done = {(o.problem, o.dispatcher, o.trial) for o in old}
-    workers = max(1, int(workers))
-    if chunk_size is None:
-        chunk_size = max(1, min(25, math.ceil(trials / (4 * workers))))
-    tasks = []
-    by_config = {c.name: c for c in configs}
-    # Interleave problems and dispatchers so that progress and partial results are even.
-    per = []
-    for c in configs:
-        for d in dispatchers:
-            todo = [k for k in range(trials) if (c.name, d, k) not in done]
-            per.append([(c, d, ch) for ch in chunked(todo, chunk_size)])
-    while any(per):
-        for lst in per:
-            if lst:
-                tasks.append(lst.pop(0))
-    timing = Timing()
-    t0 = time.perf_counter()
-    ran = 0
-    new: list[TrialOutcome] = []
-    # Keep the valid outcomes, drop anything else (e.g. a truncated last line), then append.
-    mode = "a" if resume else "w"
-    if resume:
-        path.write_text("".join(json.dumps(o.to_json()) + "\n" for o in read_outcomes(path)))
-    with open(path, mode) as fh:
-        for rows, tj in _execute(tasks, seed, max_replans, max_happenings, workers, backend, scheduler,
-                                 options):
-            for r in rows:
-                fh.write(json.dumps(r) + "\n")
-            fh.flush()
-            os.fsync(fh.fileno())
-            new.extend(TrialOutcome.from_json(r) for r in rows)
-            timing.add(Timing(**{k: tj[k] for k in tj}))
-            ran += len(rows)
-            if progress is not None:
-                progress(len(rows))
-    seconds = time.perf_counter() - t0
-    allout = old + new
-    allout.sort(key=lambda o: (names.index(o.problem) if o.problem in by_config else len(names),
-                               list(dispatchers).index(o.dispatcher) if o.dispatcher in dispatchers else 99,
-                               o.trial))
-    wanted = [o for o in allout if o.problem in by_config and o.dispatcher in dispatchers and o.trial < trials]
-    ceilings = _ceilings(configs, outdir, max_happenings) if ceiling else None
+    with results_lock(out) as outdir:
+        path = outdir / "trials.jsonl"
+        settings = {"seed": int(seed), "max_replans": max_replans, "max_happenings": max_happenings}
+        options = tuple(sorted((dispatcher_options or {}).items()))
+        if options:   # recorded only when given, so that earlier results folders still resume
+            settings["dispatcher_options"] = dict(options)
+        meta_path = outdir / "settings.json"
+        old = read_outcomes(path)
+        if old and not (resume or overwrite):
+            raise InputError(f"{len(old)} trial outcomes already there: pass --resume to continue them or"
+                             " --overwrite to start afresh (or choose another --out)", str(path))
+        if old and resume:
+            prev = _read_settings(meta_path)
+            if prev is not None and {k: prev.get(k) for k in settings} != settings:
+                raise InputError(f"cannot resume: the results were made with {prev}, this run asks for"
+                                 f" {settings}", str(meta_path))
+        kept = old if resume else []
+        other = sorted({o.seed for o in kept} - {int(seed)})
+        if other:   # a folder without settings.json, from before they were recorded
+            raise InputError(f"cannot resume: the results hold trials of seed {other[0]}, this run asks for"
+                             f" seed {seed}", str(path))
+        old = kept
+        done = {_outcome_key(o) for o in old}
+        workers = max(1, int(workers))
+        if chunk_size is None:
+            chunk_size = max(1, min(25, math.ceil(trials / (4 * workers))))
+        tasks = []
+        by_config = {c.name: c for c in configs}
+        # Interleave problems and dispatchers so that progress and partial results are even.
+        per = []
+        for c in configs:
+            for d in dispatchers:
+                todo = [k for k in range(trials) if (c.name, d, k) not in done]
+                per.append([(c, d, ch) for ch in chunked(todo, chunk_size)])
+        while any(per):
+            for lst in per:
+                if lst:
+                    tasks.append(lst.pop(0))
+        timing = Timing()
+        t0 = time.perf_counter()
+        ran = 0
+        new: list[TrialOutcome] = []
+        # The outcomes first (a fresh run empties the file before the settings change, so a crash in
+        # between never pairs old outcomes with new settings), then the settings; both atomically.
+        writer = _ResultsWriter(path, kept, resume)
+        try:
+            write_atomic(meta_path, json.dumps(settings) + "\n")
+            for rows, tj in _execute(tasks, seed, max_replans, max_happenings, workers, backend, scheduler,
+                                     options):
+                added = writer.append(rows)
+                new.extend(added)
+                timing.add(Timing(**{k: tj[k] for k in tj}))
+                ran += len(added)
+                if progress is not None:
+                    progress(len(rows))
+        finally:
+            writer.close()
+        seconds = time.perf_counter() - t0
+        allout = old + new
+        allout.sort(key=lambda o: (names.index(o.problem) if o.problem in by_config else len(names),
+                                   list(dispatchers).index(o.dispatcher) if o.dispatcher in dispatchers else 99,
+                                   o.trial))
+        wanted = [o for o in allout
+                  if o.problem in by_config and o.dispatcher in dispatchers and o.trial < trials]
+        ceilings = _ceilings(configs, outdir, max_happenings) if ceiling else None
     summaries = tuple(summarise(wanted, names, dispatchers, ceilings))
     return ExperimentResult(summaries, tuple(wanted), path, ran, seconds, timing)
 

@@ -107,11 +107,11 @@ def configs_from_args(args: argparse.Namespace) -> list:
             raise InputError("no such file: expected a probability file", model)
         out.append(file_config(args.domain, args.problem, model, planner=planner, plan_file=args.plan,
                                planner_cmd=args.planner_cmd))
+    if args.model and not (args.domain or args.problem):
+        raise InputError("--model goes with --domain and --problem; a bundled name such as sf3/p1 has its own")
     timeout = getattr(args, "planner_timeout", None)
     if timeout is not None:
         out = [dataclasses.replace(c, planner_timeout=timeout) for c in out]
-    elif args.model:
-        raise InputError("--model goes with --domain and --problem; a bundled name such as sf3/p1 has its own")
     if not out:
         raise InputError("expected bundled names (sf3/p1, 'af3/*') or --domain FILE --problem FILE --model FILE")
     return out
@@ -129,8 +129,7 @@ def parse_dispatchers(text: str) -> list[str]:
 def execute(args: argparse.Namespace, configs, resume: bool, overwrite: bool, backend: str = "loky",
             scheduler: str | None = None, title: str = "experiment") -> int:
     """Run, report and print; shared by ``experiment`` and ``demo``."""
-    from ..experiment import run_experiment
-    from ..report import write_report
+    from ..experiment import results_lock
 
     if args.trials < 1:
         raise InputError(f"--trials: expected a positive number, found {args.trials}")
@@ -141,16 +140,27 @@ def execute(args: argparse.Namespace, configs, resume: bool, overwrite: bool, ba
     if workers < 1:
         raise InputError(f"--workers: expected a positive number, found {workers}")
     out = Path(args.out)
-    bar = None
-    progress = None
-    try:
-        from tqdm import tqdm
+    with results_lock(out):   # the run and its report, so that no other run mixes into the folder
+        bar = None
+        progress = None
+        try:
+            from tqdm import tqdm
 
-        total = len(configs) * len(dispatchers) * args.trials
-        bar = tqdm(total=total, desc=title, unit="trial", file=sys.stderr, disable=None, leave=False)
-        progress = bar.update
-    except ImportError:  # tqdm is a dependency, but a progress bar is not worth failing for
-        pass
+            total = len(configs) * len(dispatchers) * args.trials
+            bar = tqdm(total=total, desc=title, unit="trial", file=sys.stderr, disable=None, leave=False)
+            progress = bar.update
+        except ImportError:  # tqdm is a dependency, but a progress bar is not worth failing for
+            pass
+        return _run_and_report(args, configs, dispatchers, budget, options, workers, out, bar, progress,
+                               resume, overwrite, backend, scheduler)
+
+
+def _run_and_report(args, configs, dispatchers, budget, options, workers, out, bar, progress, resume,
+                    overwrite, backend, scheduler) -> int:
+    """Run the experiment and write its report (the results folder locked by the caller)."""
+    from ..experiment import run_experiment
+    from ..report import write_report
+
     try:
         result = run_experiment(configs, dispatchers, trials=args.trials, seed=args.seed, workers=workers,
                                 backend=backend, scheduler=scheduler, out=out, resume=resume,
