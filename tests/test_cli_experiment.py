@@ -54,7 +54,6 @@ def test_experiment_refuses_to_overwrite_then_resumes(tmp_path, capsys):
     (["experiment"], "expected bundled names"),
     (["experiment", "nosuch/*"], "no bundled problem"),
     (["experiment", "sf3/p1", "--dispatchers", "rosplan"], "--dispatchers"),
-    (["experiment", "sf3/p1", "--trials", "0"], "--trials"),
     (["experiment", "sf3/p1", "--resume", "--overwrite"], "exclude"),
     (["experiment", "sf3/p1", "--scheduler", "tcp://x:1"], "--backend dask"),
     (["experiment", "--domain", "nosuch.pddl", "--problem", "p.pddl"], "no such file"),
@@ -64,6 +63,13 @@ def test_experiment_bad_input_exits_2(argv, msg, tmp_path, capsys):
     assert main(argv + ["--out", str(tmp_path)]) == 2
     err = capsys.readouterr().err
     assert msg in err and len(err.strip().splitlines()) == 1
+
+
+def test_experiment_flag_out_of_range_is_one_argparse_line(tmp_path, capsys):
+    with pytest.raises(SystemExit) as e:
+        main(["experiment", "sf3/p1", "--trials", "0", "--out", str(tmp_path)])
+    err = capsys.readouterr().err
+    assert e.value.code == 2 and "--trials" in err and len(err.strip().splitlines()) == 1
 
 
 def test_demo_runs_and_says_where_the_figures_are(tmp_path, capsys):

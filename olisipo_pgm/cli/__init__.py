@@ -17,12 +17,24 @@ import sys
 from .. import __version__
 from ..errors import OlisipoError
 
-__all__ = ["main", "build_parser"]
+__all__ = ["main", "build_parser", "OlisipoArgumentParser"]
+
+
+class OlisipoArgumentParser(argparse.ArgumentParser):
+    """An argument parser whose errors are one line with a hint, not argparse's usage block.
+
+    Subcommand parsers inherit the class (``add_subparsers`` uses the parent's type).
+    """
+
+    def error(self, message: str):
+        """Print ``olisipo: error: MESSAGE (see PROG --help)`` to stderr and exit with status 2."""
+        message = " ".join(message.split())
+        self.exit(2, f"olisipo: error: {message} (see {self.prog} --help)\n")
 
 
 def build_parser() -> argparse.ArgumentParser:
     """Return the argument parser with every subcommand module registered."""
-    parser = argparse.ArgumentParser(
+    parser = OlisipoArgumentParser(
         prog="olisipo",
         description="Execute PDDL 2.1 temporal plans robustly under uncertainty (OLISIPO, TIME 2021).")
     parser.add_argument("--version", action="version", version=f"olisipo_pgm {__version__}")

@@ -23,6 +23,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import math
 import re
 import sys
 from dataclasses import dataclass
@@ -36,7 +37,7 @@ __all__ = ["ProblemSpec", "add_problem_args", "add_plan_args", "add_model_arg", 
            "add_state_arg", "problem_spec", "load_problem_from_args", "load_model_from_args",
            "planner_from_args", "plan_from_args", "emit_json", "resolve_path", "read_state",
            "parse_state_text", "no_plan_message", "plain_text", "DETERMINISTIC", "MODEL_REQUIRED_HELP",
-           "domain_names"]
+           "domain_names", "number", "check_draw_path", "check_scheduler"]
 
 #: The ``--model`` value that asks for the deterministic model.
 DETERMINISTIC = "deterministic"
@@ -59,6 +60,130 @@ class ProblemSpec:
     model: str | None
     planner: str | None
     name: str
+
+
+def number(kind: type = int, minimum: float | None = None, maximum: float | None = None,
+           exclusive: bool = False, what: str = "a value"):
+    """Return an argparse ``type=`` that reads a finite number within bounds.
+
+    Parameters
+    ----------
+    kind : {int, float}
+        ``int`` reads whole numbers (``3``, not ``3.5``); ``float`` any finite number.
+    minimum, maximum : float, optional
+        The bounds, inclusive unless ``exclusive`` (which applies to ``minimum``).
+    exclusive : bool
+        ``minimum`` itself is refused (a positive number of seconds).
+    what : str
+        What the flag gives, for the message (``"seconds"``, ``"the number of trials"``).
+
+    Returns
+    -------
+    callable
+        ``text -> int | float``, raising :class:`argparse.ArgumentTypeError`
+        (argparse prints ``argument --flag: ...``) on ``nan``, ``inf``, a
+        value out of range or text that is not a number.
+
+    Examples
+    --------
+    >>> number(int, 1)("3")
+    3
+    >>> number(float, 0, exclusive=True, what="seconds")("nan")
+    Traceback (most recent call last):
+    ...
+    argparse.ArgumentTypeError: expected seconds: a finite number > 0, found 'nan'
+    """
+    cond = []
+    if minimum is not None:
+        cond.append(f"{'>' if exclusive else '>='} {minimum:g}")
+    if maximum is not None:
+        cond.append(f"<= {maximum:g}")
+    want = f"expected {what}: " + ("a whole number" if kind is int else "a finite number") + (
+        " " + " and ".join(cond) if cond else "")
+
+    def parse(text: str):
+        try:
+            x = int(text) if kind is int else float(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"{want}, found {text!r}") from None
+        if kind is float and not math.isfinite(x):
+            raise argparse.ArgumentTypeError(f"{want}, found {text!r}")
+        if minimum is not None and (x < minimum or (exclusive and x == minimum)):
+            raise argparse.ArgumentTypeError(f"{want}, found {text!r}")
+        if maximum is not None and x > maximum:
+            raise argparse.ArgumentTypeError(f"{want}, found {text!r}")
+        return x
+
+    parse.__name__ = f"{kind.__name__}_in_range"   # argparse names the type in some messages
+    return parse
+
+
+#: ``--seed``: numpy's seed sequences take non-negative integers.
+SEED = number(int, 0, what="a seed")
+#: ``--trials``: at least one.
+TRIALS = number(int, 1, what="the number of trials")
+#: ``--workers``: at least one.
+WORKERS = number(int, 1, what="the number of worker processes")
+#: ``--max-replans``: zero or more.
+REPLANS = number(int, 0, what="the replan budget")
+#: ``--max-happenings``: at least one.
+HAPPENINGS = number(int, 1, what="the happening budget")
+#: Seconds (``--planner-timeout``, ``--pgen-budget``): positive and finite.
+SECONDS = number(float, 0, exclusive=True, what="seconds")
+
+
+def check_draw_path(value: str, option: str = "--draw") -> None:
+    """Refuse, before any work, a drawing into a missing folder or in a format nothing here writes.
+
+    Raises
+    ------
+    InputError
+        If the folder of ``value`` does not exist (or is not a folder), or its suffix is
+        neither ``.dot``/``.gv`` nor an image format matplotlib writes.
+    """
+    path = Path(value)
+    folder = path.parent
+    if not folder.is_dir():
+        raise InputError(f"{option}: no such folder {str(folder)!r}: expected a file in an existing folder",
+                         value)
+    if path.is_dir():
+        raise InputError(f"{option}: is a folder: expected a file such as dbn.png or dbn.dot", value)
+    suffix = path.suffix.lower().lstrip(".")
+    if suffix in ("dot", "gv"):
+        return
+    from matplotlib.backend_bases import FigureCanvasBase
+
+    formats = FigureCanvasBase.get_supported_filetypes()
+    if suffix not in formats:
+        raise InputError(f"{option}: expected a .dot, .gv or image file ({', '.join('.' + f for f in sorted(formats))}),"
+                         f" found {'no suffix' if not suffix else '.' + suffix}", value)
+
+
+def check_scheduler(address: str, timeout: float = 5.0) -> None:
+    """Refuse a Dask scheduler address that cannot be reached within ``timeout`` seconds.
+
+    Only ``tcp://HOST:PORT`` (or ``HOST:PORT``) addresses are probed, with a
+    plain TCP connection; other schemes are left to Dask.
+
+    Raises
+    ------
+    InputError
+        If the address is malformed or nothing answers there.
+    """
+    import socket
+
+    m = re.fullmatch(r"(?:tcp://)?\[?([^\]\s/]+?)\]?:(\d+)/?", address.strip())
+    if m is None:
+        if "://" in address and not address.startswith("tcp://"):
+            return
+        raise InputError(f"--scheduler: expected an address such as tcp://host:8786, found {address!r}")
+    host, port = m.group(1), int(m.group(2))
+    try:
+        socket.create_connection((host, port), timeout=timeout).close()
+    except OSError as exc:
+        why = "timed out" if isinstance(exc, TimeoutError) else (exc.strerror or str(exc))
+        raise InputError(f"--scheduler: cannot reach a Dask scheduler at {address} within {timeout:g} s:"
+                         f" {why}") from None
 
 
 def add_problem_args(p: argparse.ArgumentParser) -> None:
@@ -84,7 +209,7 @@ def add_plan_args(p: argparse.ArgumentParser, timeout: bool = True) -> None:
                         " paths; with {plan} it writes its plan there, else its output is read)")
     if not timeout:
         return
-    p.add_argument("--planner-timeout", metavar="SECONDS", type=float, default=DEFAULT_PLANNER_TIMEOUT,
+    p.add_argument("--planner-timeout", metavar="SECONDS", type=SECONDS, default=DEFAULT_PLANNER_TIMEOUT,
                    help=f"wall-clock limit of each planner call, replans included; a planner out of time"
                         f" found no plan (default {DEFAULT_PLANNER_TIMEOUT:g}; tamer ignores it)")
 

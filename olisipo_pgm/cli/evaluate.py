@@ -7,7 +7,7 @@ import time
 from pathlib import Path
 
 from ..errors import InputError
-from .common import (add_json_arg, add_model_arg, add_plan_args, add_problem_args, add_state_arg, emit_json,
+from .common import (add_json_arg, check_draw_path, add_model_arg, add_plan_args, add_problem_args, add_state_arg, emit_json,
                      load_model_from_args, load_problem_from_args, no_plan_message, plan_from_args,
                      read_state)
 
@@ -75,6 +75,8 @@ def parse_order(texts: list[str], problem) -> list:
 
 
 def run(args: argparse.Namespace) -> int:
+    if args.draw:
+        check_draw_path(args.draw)   # before the work, not after it
     spec, problem = load_problem_from_args(args)
     model = load_model_from_args(args, spec, problem)
     if args.order:

@@ -22,7 +22,8 @@ from pathlib import Path
 
 from ..dispatch import DISPATCHERS
 from ..errors import InputError
-from .common import DETERMINISTIC, add_json_arg, add_plan_args, domain_names, emit_json, plain_text, resolve_path
+from .common import (DETERMINISTIC, HAPPENINGS, REPLANS, SECONDS, SEED, TRIALS, WORKERS, add_json_arg, add_plan_args,
+                     check_scheduler, domain_names, emit_json, plain_text, resolve_path)
 
 ORDER = 60
 
@@ -31,14 +32,14 @@ def add_run_args(p: argparse.ArgumentParser, trials: int, out: str, workers_help
     """Arguments shared by ``experiment`` and ``demo``."""
     p.add_argument("--dispatchers", default="olisipo,esterel", metavar="D1,D2",
                    help="comma-separated dispatchers among " + ", ".join(DISPATCHERS) + " (default olisipo,esterel)")
-    p.add_argument("--trials", type=int, default=trials, metavar="N",
+    p.add_argument("--trials", type=TRIALS, default=trials, metavar="N",
                    help=f"trials per dispatcher per problem (default {trials})")
-    p.add_argument("--seed", type=int, default=0, metavar="S", help="master seed (default 0)")
-    p.add_argument("--workers", type=int, default=None, metavar="W", help=workers_help)
+    p.add_argument("--seed", type=SEED, default=0, metavar="S", help="master seed (default 0)")
+    p.add_argument("--workers", type=WORKERS, default=None, metavar="W", help=workers_help)
     p.add_argument("--out", default=out, metavar="DIR", help=f"results directory (default {out})")
-    p.add_argument("--max-replans", type=int, default=10, metavar="N", help="replan budget per trial (default 10)")
-    p.add_argument("--max-happenings", type=int, default=200, metavar="N", help="happening budget per trial (default 200)")
-    p.add_argument("--pgen-budget", type=_seconds, default=None, metavar="SECONDS",
+    p.add_argument("--max-replans", type=REPLANS, default=10, metavar="N", help="replan budget per trial (default 10)")
+    p.add_argument("--max-happenings", type=HAPPENINGS, default=200, metavar="N", help="happening budget per trial (default 200)")
+    p.add_argument("--pgen-budget", type=SECONDS, default=None, metavar="SECONDS",
                    help="seconds per PGen call for the dispatchers that search (olisipo, olisipo-plus);"
                         " default none (each search is proven optimal; with a budget the results depend"
                         " on the machine's speed)")
@@ -48,16 +49,6 @@ def add_run_args(p: argparse.ArgumentParser, trials: int, out: str, workers_help
                         " every dispatcher's ratio to it")
     p.add_argument("--no-plots", action="store_true", help="do not draw Figures 4-6")
     add_json_arg(p)
-
-
-def _seconds(text: str) -> float:
-    try:
-        x = float(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"expected a number of seconds, found {text!r}") from None
-    if not (x > 0 and x < float("inf")):
-        raise argparse.ArgumentTypeError(f"expected a positive, finite number of seconds, found {text!r}")
-    return x
 
 
 def register(sub) -> None:
@@ -215,5 +206,7 @@ def run(args: argparse.Namespace) -> int:
         raise InputError("--resume and --overwrite exclude each other")
     if args.scheduler and args.backend != "dask":
         raise InputError("--scheduler goes with --backend dask")
+    if args.scheduler:
+        check_scheduler(args.scheduler)
     configs = configs_from_args(args)
     return execute(args, configs, args.resume, args.overwrite, args.backend, args.scheduler)

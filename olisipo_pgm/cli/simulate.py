@@ -13,7 +13,7 @@ import argparse
 
 from ..dispatch import DISPATCHERS, make_dispatcher
 from ..errors import InputError
-from .common import (add_json_arg, add_model_arg, add_plan_args, add_problem_args, emit_json,
+from .common import (HAPPENINGS, REPLANS, SEED, TRIALS, add_json_arg, add_model_arg, add_plan_args, add_problem_args, emit_json,
                      load_model_from_args, load_problem_from_args, plain_text, plan_from_args,
                      planner_from_args)
 
@@ -34,10 +34,10 @@ def register(sub) -> None:
     p.add_argument("--order", nargs="+", metavar="H",
                    help="the happenings of the open-loop order, e.g. 'start (a x)' 'end (a x)'"
                         " (default: the plan's time order)")
-    p.add_argument("--trials", type=int, default=1000, metavar="N", help="number of trials (default 1000)")
-    p.add_argument("--seed", type=int, default=0, metavar="S", help="master seed (default 0)")
-    p.add_argument("--max-replans", type=int, default=10, metavar="N", help="closed loop: replan budget (default 10)")
-    p.add_argument("--max-happenings", type=int, default=200, metavar="N",
+    p.add_argument("--trials", type=TRIALS, default=1000, metavar="N", help="number of trials (default 1000)")
+    p.add_argument("--seed", type=SEED, default=0, metavar="S", help="master seed (default 0)")
+    p.add_argument("--max-replans", type=REPLANS, default=10, metavar="N", help="closed loop: replan budget (default 10)")
+    p.add_argument("--max-happenings", type=HAPPENINGS, default=200, metavar="N",
                    help="closed loop: happening budget (default 200)")
     add_json_arg(p)
     p.set_defaults(func=run)
@@ -76,7 +76,10 @@ def _open_loop(args, spec, problem, model) -> int:
     from ..world import simulate_open_loop
 
     order = _order(args, spec, problem)
-    ev = evaluate_order(problem, model, order)
+    try:   # an order the evaluator refuses (an end before its start) is the user's, as in evaluate
+        ev = evaluate_order(problem, model, order)
+    except ValueError as exc:
+        raise InputError(f"invalid order: {exc}") from None
     r = simulate_open_loop(problem, model, order, args.trials, seed=args.seed)
     out = {"order": [str(h) for h in order], "trials": r.trials, "successes": r.successes,
            "p_success": r.p_success, "p_model": ev.p_success,
