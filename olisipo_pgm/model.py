@@ -33,9 +33,10 @@ from typing import Any
 import yaml
 
 from .errors import ModelError
-from .pddl import GroundProblem, parse_fact
+from .pddl import GroundProblem, parse_fact, read_text_file
 
-__all__ = ["ProbabilityModel", "load_model", "parse_model_text", "parse_model_yaml", "dump_model_yaml"]
+__all__ = ["ProbabilityModel", "load_model", "parse_model_text", "parse_model_yaml", "dump_model_yaml",
+           "UniqueKeyLoader", "DuplicateKeyError"]
 
 
 @dataclass(frozen=True, slots=True)
@@ -243,6 +244,47 @@ def _mark(node) -> tuple[int, int]:
     return node.start_mark.line + 1, node.start_mark.column + 1
 
 
+class DuplicateKeyError(yaml.YAMLError):
+    """A YAML mapping gives one key twice (PyYAML would keep the last value silently)."""
+
+    def __init__(self, key: str, first, second):
+        super().__init__(f"duplicate key {key!r}")
+        self.key = key
+        self.first = first      # the yaml Mark of the first occurrence
+        self.second = second
+
+
+class UniqueKeyLoader(yaml.SafeLoader):
+    r"""A safe YAML loader that refuses a mapping with a key given twice, naming both lines.
+
+    >>> yaml.load("a: 1\nb: 2\na: 3\n", Loader=UniqueKeyLoader)
+    Traceback (most recent call last):
+    ...
+    olisipo_pgm.model.DuplicateKeyError: duplicate key 'a'
+    """
+
+    def compose_mapping_node(self, anchor):
+        node = super().compose_mapping_node(anchor)
+        seen: dict[Any, Any] = {}
+        for knode, _ in node.value:
+            if not isinstance(knode, yaml.ScalarNode):
+                continue
+            key = knode.value
+            if key in seen:
+                raise DuplicateKeyError(key, seen[key].start_mark, knode.start_mark)
+            seen[key] = knode
+        return node
+
+
+def _once(b: _Builder, seen: dict, key: Any, what: str, line: int | None, col: int | None) -> None:
+    """Refuse a key already given in the same section (after canonicalisation), naming both places."""
+    if key in seen:
+        first = seen[key]
+        raise b.error(f"{what}: {key if isinstance(key, str) else key[0]!r} given twice, first on line {first[0]}"
+                      f" column {first[1]}: expected each key once", line, col)
+    seen[key] = (line, col)
+
+
 def _mapping(b: _Builder, node, what: str) -> list[tuple[Any, Any]]:
     if isinstance(node, yaml.ScalarNode) and node.value in ("", "~", "null"):
         return []
@@ -257,22 +299,46 @@ def _scalar(b: _Builder, node, what: str) -> Any:
     return yaml.safe_load(node.value) if node.value else None
 
 
+def _yaml_problem(exc: yaml.YAMLError) -> str:
+    """PyYAML's complaint in one line (a ReaderError spreads its own over two)."""
+    if isinstance(exc, yaml.reader.ReaderError):
+        return f"unacceptable character #x{exc.character:04x}: expected printable text"
+    return " ".join(str(getattr(exc, "problem", None) or exc).split())
+
+
+def _yaml_position(exc: yaml.YAMLError, text: str) -> tuple[int | None, int | None]:
+    """1-based line and column of a YAML error (a ReaderError has only a character position)."""
+    mark = getattr(exc, "problem_mark", None)
+    if mark is not None:
+        return mark.line + 1, mark.column + 1
+    pos = getattr(exc, "position", None)
+    if pos is None:
+        return None, None
+    head = text[:pos]
+    return head.count("\n") + 1, pos - (head.rfind("\n") + 1) + 1
+
+
 def parse_model_yaml(text: str, problem: GroundProblem, path: str = "<yaml>") -> ProbabilityModel:
     """Read a probability model in the YAML format of MODEL.md section 6."""
     b = _Builder(problem, path)
     try:
-        root = yaml.compose(text)
+        root = yaml.compose(text, Loader=UniqueKeyLoader)
+    except DuplicateKeyError as exc:
+        raise ModelError(f"duplicate key {exc.key!r}, first on line {exc.first.line + 1} column"
+                         f" {exc.first.column + 1}: expected each key once in a mapping", path,
+                         exc.second.line + 1, exc.second.column + 1) from None
     except yaml.YAMLError as exc:
-        mark = getattr(exc, "problem_mark", None)
-        raise ModelError(f"YAML syntax error: {getattr(exc, 'problem', exc)}", path,
-                         mark.line + 1 if mark else None, mark.column + 1 if mark else None) from None
+        line, col = _yaml_position(exc, text)
+        raise ModelError(f"YAML syntax error: {_yaml_problem(exc)}", path, line, col) from None
     if root is None:
         return b.build()
     for knode, vnode in _mapping(b, root, "the file"):
         section = knode.value
+        seen: dict = {}    # canonical keys of this section: (robot_at m1) and robot_at#m1 are one key
         if section == "facts":
             for fk, fv in _mapping(b, vnode, "facts"):
                 key, ground = b.fact_key(fk.value, *_mark(fk))
+                _once(b, seen, (key, ground), "facts", *_mark(fk))
                 entry: dict[str, float] = {}
                 for ek, ev in _mapping(b, fv, f"facts.{fk.value}"):
                     if ek.value not in ("appear", "disappear"):
@@ -285,6 +351,7 @@ def parse_model_yaml(text: str, problem: GroundProblem, path: str = "<yaml>") ->
         elif section == "actions":
             for ak, av in _mapping(b, vnode, "actions"):
                 key, ground = b.action_key(ak.value, *_mark(ak))
+                _once(b, seen, (key, ground), "actions", *_mark(ak))
                 entry = {}
                 for ek, ev in _mapping(b, av, f"actions.{ak.value}"):
                     if ek.value == "success":
@@ -292,8 +359,10 @@ def parse_model_yaml(text: str, problem: GroundProblem, path: str = "<yaml>") ->
                                                   f"actions.{ak.value}.success", *_mark(ev))
                     elif ek.value == "effects":
                         effs = {}
+                        seen_e: dict = {}
                         for xk, xv in _mapping(b, ev, f"actions.{ak.value}.effects"):
                             fkey = b.effect_key(key, ground, xk.value, *_mark(xk))
+                            _once(b, seen_e, fkey, f"actions.{ak.value}.effects", *_mark(xk))
                             effs[fkey] = b.prob(_scalar(b, xv, "effect"),
                                                 f"actions.{ak.value}.effects.{xk.value}", *_mark(xv))
                         entry["effects"] = effs
@@ -310,6 +379,7 @@ def parse_model_yaml(text: str, problem: GroundProblem, path: str = "<yaml>") ->
                 if not ground:
                     raise b.error(f"initial: expected a fact such as (pred a1), found {fk.value!r}",
                                   *_mark(fk))
+                _once(b, seen, key, "initial", *_mark(fk))
                 b.initial[key] = b.prob(_scalar(b, fv, "belief"), f"initial.{fk.value}", *_mark(fv))
         else:
             raise b.error(f"unknown section {section!r}, expected facts, actions or initial", *_mark(knode))
@@ -328,6 +398,8 @@ def parse_model_text(text: str, problem: GroundProblem, path: str = "<text>") ->
     """
     b = _Builder(problem, path)
     in_actions = False
+    seen_facts: dict = {}
+    seen_actions: dict = {}
     for n, raw in enumerate(text.splitlines(), 1):
         line = raw.split(";", 1)[0].strip()
         if not line:
@@ -342,6 +414,7 @@ def parse_model_text(text: str, problem: GroundProblem, path: str = "<text>") ->
             if len(toks) != 3:
                 raise b.error(f"expected 'pred#arg1#arg2 P(F->T) P(T->F)', found {line!r}", n, 1)
             key, ground = b.fact_key(toks[0], n, 1)
+            _once(b, seen_facts, (key, ground), "fact line", n, 1)
             entry = {"appear": b.prob(toks[1], f"{toks[0]} P(F->T)", n, raw.find(toks[1]) + 1),
                      "disappear": b.prob(toks[2], f"{toks[0]} P(T->F)", n, raw.rfind(toks[2]) + 1)}
             (b.fact_ground if ground else b.fact_general).setdefault(key, {}).update(entry)
@@ -349,14 +422,17 @@ def parse_model_text(text: str, problem: GroundProblem, path: str = "<text>") ->
             if len(toks) < 2:
                 raise b.error(f"expected 'action#arg1 P(success) pred%P(effect) ...', found {line!r}", n, 1)
             key, ground = b.action_key(toks[0], n, 1)
+            _once(b, seen_actions, (key, ground), "action line", n, 1)
             entry = {"success": b.prob(toks[1], f"{toks[0]} P(success)", n, raw.find(toks[1]) + 1),
                      "effects": {}}
+            seen_e: dict = {}
             for tok in toks[2:]:
                 col = raw.find(tok) + 1
                 if tok.count("%") != 1:
                     raise b.error(f"expected 'pred%P(effect)', found {tok!r}", n, col)
                 pred, val = tok.split("%")
                 fkey = b.effect_key(key, ground, pred, n, col)
+                _once(b, seen_e, fkey, f"{toks[0]} effect", n, col)
                 entry["effects"][fkey] = b.prob(val, f"{toks[0]} {pred}", n, col)
             target = b.act_ground if ground else b.act_general
             old = target.setdefault(key, {})
@@ -381,13 +457,8 @@ def load_model(path: str | Path, problem: GroundProblem) -> ProbabilityModel:
         With the file, line and key of the first problem found.
     """
     path = str(path)
-    try:
-        text = Path(path).read_text()
-    except FileNotFoundError:
-        raise ModelError("no such file: expected a probability file (YAML or the original text format)",
-                         path) from None
-    except (IsADirectoryError, UnicodeDecodeError) as exc:
-        raise ModelError(f"cannot read the probability file: {exc}", path) from None
+    text = read_text_file(path, "the probability file", "a probability file (YAML or the original text format)",
+                          ModelError)
     if _looks_like_text_format(path, text):
         return parse_model_text(text, problem, path)
     return parse_model_yaml(text, problem, path)

@@ -446,11 +446,15 @@ def _read_up(domain: str, problem: str):
     for p in (domain, problem):
         if not Path(p).is_file():
             raise PDDLError("no such file: expected a PDDL file", p)
+    for p in (domain, problem):
+        read_text_file(p, "the PDDL file", "a PDDL file", PDDLError)   # a non-UTF-8 byte, in its own file
     reader = PDDLReader()
     import pyparsing
 
     try:
         return reader.parse_problem(domain, problem)
+    except RecursionError:
+        raise _too_deep(domain, problem) from None
     except pyparsing.ParseBaseException as exc:
         # Parse the files one by one (only on failure: parsing is most of the loading time)
         # so that the syntax error names the right file.
@@ -458,6 +462,9 @@ def _read_up(domain: str, problem: str):
         raise PDDLError(f"PDDL syntax error: {exc.msg}", domain, exc.lineno, exc.col) from None
     except SyntaxError as exc:
         path, line, col = _locate_up_syntax_error(str(exc.msg), domain, problem)
+        if line is None and exc.lineno is None:
+            # A semantic error (an undefined type, a wrong arity) that names no file: find it.
+            raise _semantic_error(str(exc.msg), domain, problem) from None
         msg = re.split(r"[,.]? (?:found at|from) line:", str(exc.msg), maxsplit=1, flags=re.IGNORECASE)[0]
         for lead in ("Not able to handle: ", "Found invalid expression: "):
             if msg.startswith(lead):
@@ -472,8 +479,137 @@ def _read_up(domain: str, problem: str):
             raise PDDLError(f"the problem uses {exc}, which its domain does not declare"
                             " (is it a problem of this domain?)", problem) from None
         if isinstance(exc, (UPException, ValueError, NotImplementedError)):
-            raise PDDLError(f"cannot read the PDDL: {exc}", problem) from None
+            raise _semantic_error(str(exc), domain, problem) from None
         raise
+
+
+_MESSAGE_AT = re.compile(r"(?:found at|from) line: (\d+), col:? (\d+)", re.IGNORECASE)
+
+
+def read_text_file(path: str, what: str, expected: str, error: type[InputError] = InputError) -> str:
+    r"""Read a UTF-8 text file; a missing file, a folder or a non-UTF-8 byte is ``error`` with its place.
+
+    Parameters
+    ----------
+    path : str
+    what : str
+        The file in the message ("the probability file").
+    expected : str
+        What the file should be ("a probability file").
+    error : type
+        The :class:`~olisipo_pgm.errors.InputError` subclass to raise.
+
+    Examples
+    --------
+    >>> import tempfile, os
+    >>> with tempfile.NamedTemporaryFile("wb", suffix=".pddl", delete=False) as fh:
+    ...     _ = fh.write(b"ok\n; caf\xe9")
+    >>> read_text_file(fh.name, "the domain", "a PDDL file")
+    Traceback (most recent call last):
+    ...
+    olisipo_pgm.errors.InputError: ...:2:6: cannot read the domain: expected UTF-8 text, found byte 0xe9 (a binary file, or another encoding such as latin-1?)
+    >>> os.unlink(fh.name)
+    """
+    try:
+        data = Path(path).read_bytes()
+    except FileNotFoundError:
+        raise error(f"no such file: expected {expected}", path) from None
+    except IsADirectoryError:
+        raise error(f"cannot read {what}: is a folder, expected {expected}", path) from None
+    except OSError as exc:
+        raise error(f"cannot read {what}: {exc.strerror}", path) from None
+    try:
+        return data.decode("utf-8")
+    except UnicodeDecodeError as exc:
+        head = data[:exc.start]
+        line = head.count(b"\n") + 1
+        col = len(head[head.rfind(b"\n") + 1:].decode("utf-8", errors="replace")) + 1
+        raise error(f"cannot read {what}: expected UTF-8 text, found byte 0x{data[exc.start]:02x} (a binary"
+                    " file, or another encoding such as latin-1?)", path, line, col) from None
+
+
+def _deepest(text: str) -> tuple[int, int, int]:
+    """``(depth, line, col)`` of the most deeply nested parenthesis of a PDDL text (comments skipped)."""
+    depth = best = 0
+    where = (1, 1)
+    line, col = 1, 0
+    comment = False
+    for ch in text:
+        col += 1
+        if ch == "\n":
+            line, col, comment = line + 1, 0, False
+        elif comment:
+            continue
+        elif ch == ";":
+            comment = True
+        elif ch == "(":
+            depth += 1
+            if depth > best:
+                best, where = depth, (line, col)
+        elif ch == ")":
+            depth -= 1
+    return best, *where
+
+
+def _too_deep(domain: str, problem: str) -> PDDLError:
+    """The error of a file nested deeper than the reader's recursion allows: the deeper file, where."""
+    found = [(_deepest(Path(p).read_text(errors="replace")), p) for p in (domain, problem)]
+    (depth, line, col), path = max(found, key=lambda x: x[0][0])
+    return PDDLError(f"expressions nested {depth} deep: expected at most a few hundred levels (the PDDL"
+                     " reader recurses once per level)", path, line, col)
+
+
+def _semantic_error(msg: str, domain: str, problem: str) -> PDDLError:
+    """Unified-planning's semantic error in one line, blamed on the file that has it, with a line:col where a name tells.
+
+    The domain is read alone to tell a domain's error (an undefined type, a
+    wrong arity in an action) from the problem's.
+    """
+    from unified_planning.io import PDDLReader
+
+    at = _MESSAGE_AT.search(msg)
+    text = _clean_up_message(msg[:at.start()] if at else msg)
+    try:
+        PDDLReader().parse_problem(domain)
+    except Exception:   # the same error without the problem: it is the domain's
+        path = domain
+    else:
+        path = problem
+    line, col = (int(at.group(1)), int(at.group(2))) if at else _locate_name(text, path)
+    return PDDLError(f"PDDL error: {text}", path, line, col)
+
+
+def _clean_up_message(msg: str) -> str:
+    """``UPExpressionDefinitionError('X')\nError`` -> ``X``: one line, no wrapper, no bare ``Error``."""
+    lines = [ln.strip() for ln in msg.splitlines() if ln.strip() and ln.strip() not in ("Error", "Error.")]
+    text = " ".join(lines)
+    m = re.fullmatch(r"\w*(?:Error|Exception)\((['\"])(.*)\1\)", text)
+    if m:
+        text = m.group(2)
+    return text.rstrip(".") or "unified-planning refused the files"
+
+
+def _locate_name(text: str, path: str) -> tuple[int | None, int | None]:
+    """Line and column in ``path`` of what an error message names (a type, a fluent of the wrong arity)."""
+    src = Path(path).read_text(errors="replace")
+    lines = src.splitlines()
+    m = re.search(r"fluent: (\S+) has arity (\d+) but (\d+) parameters", text)
+    if m:
+        name, got = m.group(1), int(m.group(3))
+        for n, ln in enumerate(lines, 1):
+            code = ln.split(";", 1)[0]
+            for x in re.finditer(rf"\(\s*{re.escape(name)}\b([^()]*)\)", code, re.IGNORECASE):
+                if len(x.group(1).split()) == got:
+                    return n, x.start() + 1
+        return None, None
+    m = re.search(r"type: ([\w-]+)$", text) or re.search(r"['\"]([\w-]+)['\"]", text)
+    if m:
+        for n, ln in enumerate(lines, 1):
+            code = ln.split(";", 1)[0]
+            x = re.search(rf"(?<![\w-]){re.escape(m.group(1))}(?![\w-])", code, re.IGNORECASE)
+            if x:
+                return n, x.start() + 1
+    return None, None
 
 
 _UP_REQUIREMENTS = frozenset(
