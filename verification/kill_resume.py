@@ -93,8 +93,13 @@ def run_to_end(out: Path, seed: int, resume: bool = False) -> subprocess.Complet
 
 
 def run_and_kill(argv: list[str], delay: float | None, env: dict[str, str],
-                 marker: Path | None = None, limit: float = 120.0) -> str:
+                 marker: Path | None = None, limit: float = 120.0,
+                 watch: Path | None = None, lines: int = 0) -> str:
     """Start ``argv``, SIGKILL it after ``delay`` seconds or once ``marker`` exists; say what happened.
+
+    With ``watch``, the ``delay`` counts from the moment ``watch`` holds at least
+    ``lines`` complete lines (so that kill points spread over a run whatever the
+    machine's speed).
 
     Returns
     -------
@@ -105,7 +110,11 @@ def run_and_kill(argv: list[str], delay: float | None, env: dict[str, str],
     proc = subprocess.Popen(argv, env=env, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
     t0 = time.monotonic()
     what = "killed"
+    armed = watch is None or lines <= 0
     while proc.poll() is None:
+        if not armed:
+            armed = len(file_lines(watch)) >= lines
+            t0 = time.monotonic()
         now = time.monotonic() - t0
         if marker is not None and marker.exists():
             what = "killed in rewrite"
@@ -175,7 +184,9 @@ def kill_point(folder: Path, seed: int, rng: random.Random, clean: list[dict], c
     """Run one kill point (see the module) in ``folder``; return the comparison, the outcomes a kill lost, and what happened."""
     out = folder / "out"
     env = _env()
-    what = [run_and_kill(experiment_argv(out, seed), rng.uniform(0.3, clean_seconds * 1.05), env)]
+    # Kill after a random number of outcomes is written, plus a random part of a chunk's time.
+    what = [run_and_kill(experiment_argv(out, seed), rng.uniform(0, 0.6), env,
+                         watch=out / "trials.jsonl", lines=rng.randrange(len(clean)))]
     before = {_key(r) for r in file_lines(out / "trials.jsonl")}
     if what[0] == "killed":
         what[0] += (" before any outcome" if not before else " with every outcome written"
@@ -185,8 +196,9 @@ def kill_point(folder: Path, seed: int, rng: random.Random, clean: list[dict], c
     if in_rewrite:
         slow_env["OLISIPO_KILL_MARKER"] = str(marker)
     what.append(run_and_kill(experiment_argv(out, seed, resume=True, driver=True),
-                             None if in_rewrite else rng.uniform(0.3, clean_seconds * 1.5), slow_env,
-                             marker if in_rewrite else None))
+                             None if in_rewrite else rng.uniform(0, 0.6), slow_env,
+                             marker if in_rewrite else None, watch=out / "trials.jsonl",
+                             lines=0 if in_rewrite else rng.randrange(len(clean))))
     after = {_key(r) for r in file_lines(out / "trials.jsonl")}
     lost_by_kill = len(before - after)
     run_to_end(out, seed, resume=True)
