@@ -1,0 +1,192 @@
+"""Plant known bugs in a copy of the package, run the relevant tests on each, and report which survive.
+
+Each *mutant* is one textual substitution in one module of a temporary copy
+of the repository (``olisipo_pgm/``, ``tests/``, ``verification/`` and
+``pyproject.toml``).  The tests named for it run against the copy
+(``PYTHONPATH`` pointing there, the slow tests left out); the mutant is
+*killed* when they fail and *survives* when they pass.  A substitution whose
+text is no longer in the code (a refactor moved it) is reported as
+``not applicable`` rather than silently skipped; the unmutated copy is run
+first and must pass, or no table is printed.
+
+Usage::
+
+    python verification/mutation_check.py              # every mutant
+    python verification/mutation_check.py --only pbound,dedup
+
+The exit status is 1 if a mutant survives or the unmutated copy fails.
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import shutil
+import subprocess
+import sys
+import tempfile
+import time
+from dataclasses import dataclass
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+@dataclass(frozen=True)
+class Mutant:
+    """One planted bug: replace the first ``old`` in ``module`` by ``new``; ``tests`` should catch it."""
+
+    name: str
+    what: str
+    module: str
+    old: str
+    new: str
+    tests: tuple[str, ...]
+
+
+MUTANTS = (
+    Mutant("delete-effect", "a delete effect takes place with probability e instead of 1 - e (world)",
+           "olisipo_pgm/world.py",
+           "if lit.positive else 1.0 - self.model.effect(a, lit.fact)",
+           "if lit.positive else self.model.effect(a, lit.fact)",
+           ("tests/test_world.py",)),
+    Mutant("end-success", "the success check of an end is skipped: ends always succeed (world)",
+           "olisipo_pgm/world.py",
+           "            ok = ok and a not in self._violated",
+           "            ok = True",
+           ("tests/test_world.py",)),
+    Mutant("wilson-z2", "Wilson interval with z where z² belongs",
+           "olisipo_pgm/experiment.py", "    z2 = z * z\n", "    z2 = z\n",
+           ("tests/test_experiment.py",)),
+    Mutant("wilson-z", "Wilson z = 1.96 instead of the paper's 1.9599",
+           "olisipo_pgm/experiment.py", "Z_PAPER = 1.9599", "Z_PAPER = 1.96",
+           ("tests/test_experiment.py", "tests/test_report.py")),
+    Mutant("improvement", "Table 1's improvement interval with its bounds swapped",
+           "olisipo_pgm/experiment.py",
+           "return (olisipo[0] - baseline[1], olisipo[1] - baseline[0])",
+           "return (olisipo[0] - baseline[0], olisipo[1] - baseline[1])",
+           ("tests/test_experiment.py",)),
+    Mutant("pexec-first", "PExec takes the first compatible layer instead of the lattermost",
+           "olisipo_pgm/executor.py",
+           "for i in range(len(self._gamma), -1, -1):",
+           "for i in range(0, len(self._gamma) + 1):",
+           ("tests/test_executor.py",)),
+    Mutant("pbound", "a budgeted search reports its best value so far as p_bound",
+           "olisipo_pgm/search.py",
+           "p_bound = best_p if optimal else max([best_p, *frontier])",
+           "p_bound = best_p",
+           ("tests/test_search_bounds.py",)),
+    Mutant("drift", "an off-by-one in the evaluator's drift exponent (conditions of a happening)",
+           "olisipo_pgm/evaluator.py",
+           "            k = n - lf\n            if k > 0:   # advance to layer n",
+           "            k = n - lf + 1\n            if k > 0:   # advance to layer n",
+           ("tests/test_evaluator.py",)),
+    Mutant("interference", "interference edges for a broken condition are dropped (plan graph)",
+           "olisipo_pgm/partial_order.py",
+           '                    _add(g, p, n, "interference", 0.0, INF, True, str(lit))',
+           "                    pass",
+           ("tests/test_partial_order.py",)),
+    Mutant("dedup", "outcomes are not deduplicated on read",
+           "olisipo_pgm/experiment.py",
+           "        if first is None:\n            seen[key] = (n, o)",
+           "        if True:\n            seen[key] = (n, o)",
+           ("tests/test_results_folder.py",)),
+    Mutant("shared-lock", "the results folder's lock is shared, not exclusive",
+           "olisipo_pgm/experiment.py",
+           "fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)",
+           "fcntl.flock(fd, fcntl.LOCK_SH | fcntl.LOCK_NB)",
+           ("tests/test_results_folder.py",)),
+    Mutant("rewrite-in-place", "the rewrite --resume does first writes trials.jsonl in place",
+           "olisipo_pgm/experiment.py",
+           '            write_atomic(path, "".join(json.dumps(o.to_json()) + "\\n" for o in kept))',
+           '            path.write_text("".join(json.dumps(o.to_json()) + "\\n" for o in kept))',
+           ("tests/test_results_folder.py",)),
+    Mutant("yaml-duplicates", "duplicate YAML keys are accepted (the last value wins)",
+           "olisipo_pgm/model.py",
+           "            if key in seen:\n                raise DuplicateKeyError",
+           "            if False:\n                raise DuplicateKeyError",
+           ("tests/test_cli_bad_input.py", "tests/test_model.py")),
+    Mutant("nan-flags", "numeric flags accept nan and inf",
+           "olisipo_pgm/cli/common.py",
+           "        if kind is float and not math.isfinite(x):",
+           "        if False:",
+           ("tests/test_cli_bad_input.py",)),
+)
+
+
+def copy_tree(dest: Path) -> None:
+    """Copy what the tests need into ``dest`` (no caches, no results)."""
+    ignore = shutil.ignore_patterns("__pycache__", "*.pyc", ".pytest_cache", ".hypothesis", "*.png")
+    for name in ("olisipo_pgm", "tests", "verification"):
+        shutil.copytree(ROOT / name, dest / name, ignore=ignore)
+    for name in ("pyproject.toml", "README.md"):
+        if (ROOT / name).exists():
+            shutil.copy2(ROOT / name, dest / name)
+
+
+def run_tests(copy: Path, tests: tuple[str, ...], timeout: float) -> tuple[str, float, str]:
+    """Run ``tests`` in ``copy``; return ``("pass" | "fail" | "timeout", seconds, last line)``."""
+    env = {**os.environ, "PYTHONPATH": str(copy), "PYTHONDONTWRITEBYTECODE": "1"}
+    env.pop("CI", None)
+    argv = [sys.executable, "-m", "pytest", "-q", "-x", "-m", "not slow", "-p", "no:cacheprovider", *tests]
+    t0 = time.monotonic()
+    try:
+        r = subprocess.run(argv, cwd=copy, env=env, capture_output=True, text=True, timeout=timeout)
+    except subprocess.TimeoutExpired:
+        return "timeout", time.monotonic() - t0, ""
+    lines = [ln for ln in r.stdout.strip().splitlines() if ln.strip()]
+    return ("pass" if r.returncode == 0 else "fail"), time.monotonic() - t0, (lines[-1] if lines else "")
+
+
+def apply(copy: Path, m: Mutant) -> bool:
+    """Plant ``m`` in ``copy``; False when its text is not in the module."""
+    path = copy / m.module
+    text = path.read_text()
+    if m.old not in text:
+        return False
+    path.write_text(text.replace(m.old, m.new, 1))
+    return True
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--only", help="comma-separated mutant names")
+    ap.add_argument("--timeout", type=float, default=900.0, help="seconds per test run (default 900)")
+    args = ap.parse_args(argv)
+    chosen = [m for m in MUTANTS if not args.only or m.name in args.only.split(",")]
+    rows = []
+    with tempfile.TemporaryDirectory(prefix="olisipo-mutants-") as tmp:
+        base = Path(tmp) / "base"
+        copy_tree(base)
+        files = tuple(sorted({t for m in chosen for t in m.tests}))
+        status, secs, last = run_tests(base, files, args.timeout)
+        print(f"unmutated copy, {len(files)} test files: {status} in {secs:.0f} s ({last})", flush=True)
+        if status != "pass":
+            print("the unmutated copy must pass: no table")
+            return 1
+        for m in chosen:
+            copy = Path(tmp) / m.name
+            copy_tree(copy)
+            if not apply(copy, m):
+                rows.append((m, "not applicable", 0.0, "substitution text not found"))
+            else:
+                status, secs, last = run_tests(copy, m.tests, args.timeout)
+                rows.append((m, {"fail": "killed", "pass": "SURVIVED", "timeout": "killed (timeout)"}[status],
+                             secs, last))
+            shutil.rmtree(copy, ignore_errors=True)
+            r = rows[-1]
+            print(f"{m.name}: {r[1]} in {r[2]:.0f} s ({r[3]})", flush=True)
+    print()
+    print("| mutant | planted bug | module | tests | result |")
+    print("|---|---|---|---|---|")
+    for m, result, _, _ in rows:
+        print(f"| {m.name} | {m.what} | {m.module} | {', '.join(Path(t).name for t in m.tests)} | {result} |")
+    survived = [m.name for m, result, _, _ in rows if result in ("SURVIVED", "not applicable")]
+    killed = sum(1 for _, result, _, _ in rows if result.startswith("killed"))
+    print(f"\n{killed} of {len(rows)} killed" + (f"; survived or not applicable: {', '.join(survived)}"
+                                                 if survived else ""))
+    return 1 if survived else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
