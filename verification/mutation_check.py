@@ -60,7 +60,7 @@ MUTANTS = (
            ("tests/test_experiment.py",)),
     Mutant("wilson-z", "Wilson z = 1.96 instead of the paper's 1.9599",
            "olisipo_pgm/experiment.py", "Z_PAPER = 1.9599", "Z_PAPER = 1.96",
-           ("tests/test_experiment.py", "tests/test_report.py")),
+           ("tests/test_experiment.py", "tests/test_report.py", "tests/test_wilson_paper.py")),
     Mutant("improvement", "Table 1's improvement interval with its bounds swapped",
            "olisipo_pgm/experiment.py",
            "return (olisipo[0] - baseline[1], olisipo[1] - baseline[0])",
