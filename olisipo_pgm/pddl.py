@@ -560,7 +560,7 @@ def _too_deep(domain: str, problem: str) -> PDDLError:
 
 
 def _semantic_error(msg: str, domain: str, problem: str) -> PDDLError:
-    """Unified-planning's semantic error in one line, blamed on the file that has it, with a line:col where a name tells.
+    """Unified-planning's semantic error in one line, blamed on its file, with a line:col where a name tells.
 
     The domain is read alone to tell a domain's error (an undefined type, a
     wrong arity in an action) from the problem's.

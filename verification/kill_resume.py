@@ -181,7 +181,13 @@ def compare(final: list[dict], clean: list[dict]) -> tuple[int, int, int]:
 
 def kill_point(folder: Path, seed: int, rng: random.Random, clean: list[dict], clean_seconds: float,
                in_rewrite: bool, slow: float = 0.25) -> tuple[tuple[int, int, int], int, list[str]]:
-    """Run one kill point (see the module) in ``folder``; return the comparison, the outcomes a kill lost, and what happened."""
+    """Run one kill point (see the module) in ``folder``.
+
+    Returns
+    -------
+    ((int, int, int), int, list of str)
+        :func:`compare`'s counts, the outcomes a kill lost, and where each kill landed.
+    """
     out = folder / "out"
     env = _env()
     # Kill after a random number of outcomes is written, plus a random part of a chunk's time.

@@ -155,7 +155,8 @@ def check_draw_path(value: str, option: str = "--draw") -> None:
 
     formats = FigureCanvasBase.get_supported_filetypes()
     if suffix not in formats:
-        raise InputError(f"{option}: expected a .dot, .gv or image file ({', '.join('.' + f for f in sorted(formats))}),"
+        known = ", ".join("." + f for f in sorted(formats))
+        raise InputError(f"{option}: expected a .dot, .gv or image file ({known}),"
                          f" found {'no suffix' if not suffix else '.' + suffix}", value)
 
 

@@ -7,9 +7,9 @@ import time
 from pathlib import Path
 
 from ..errors import InputError
-from .common import (add_json_arg, check_draw_path, add_model_arg, add_plan_args, add_problem_args, add_state_arg, emit_json,
-                     load_model_from_args, load_problem_from_args, no_plan_message, plan_from_args,
-                     read_state)
+from .common import (add_json_arg, add_model_arg, add_plan_args, add_problem_args, add_state_arg,
+                     check_draw_path, emit_json, load_model_from_args, load_problem_from_args, no_plan_message,
+                     plan_from_args, read_state)
 
 ORDER = 30
 

@@ -38,7 +38,8 @@ def add_run_args(p: argparse.ArgumentParser, trials: int, out: str, workers_help
     p.add_argument("--workers", type=WORKERS, default=None, metavar="W", help=workers_help)
     p.add_argument("--out", default=out, metavar="DIR", help=f"results directory (default {out})")
     p.add_argument("--max-replans", type=REPLANS, default=10, metavar="N", help="replan budget per trial (default 10)")
-    p.add_argument("--max-happenings", type=HAPPENINGS, default=200, metavar="N", help="happening budget per trial (default 200)")
+    p.add_argument("--max-happenings", type=HAPPENINGS, default=200, metavar="N",
+                   help="happening budget per trial (default 200)")
     p.add_argument("--pgen-budget", type=SECONDS, default=None, metavar="SECONDS",
                    help="seconds per PGen call for the dispatchers that search (olisipo, olisipo-plus);"
                         " default none (each search is proven optimal; with a budget the results depend"

@@ -15,8 +15,8 @@ import argparse
 
 from ..dispatch import DEFAULT_MAX_HAPPENINGS
 from ..errors import InputError
-from .common import add_json_arg, number, add_model_arg, add_problem_args, emit_json, load_model_from_args, \
-    load_problem_from_args
+from .common import (add_json_arg, add_model_arg, add_problem_args, emit_json, load_model_from_args,
+                     load_problem_from_args, number)
 
 ORDER = 45
 
@@ -26,7 +26,8 @@ def register(sub) -> None:
                        description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     add_problem_args(p)
     add_model_arg(p)
-    p.add_argument("--horizon", type=number(int, 0, what="the number of happenings"), default=DEFAULT_MAX_HAPPENINGS, metavar="H",
+    p.add_argument("--horizon", type=number(int, 0, what="the number of happenings"),
+                   default=DEFAULT_MAX_HAPPENINGS, metavar="H",
                    help=f"happenings that may be dispatched, failed ones included (default {DEFAULT_MAX_HAPPENINGS})")
     add_json_arg(p)
     p.set_defaults(func=run)

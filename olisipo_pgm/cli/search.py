@@ -5,8 +5,8 @@ from __future__ import annotations
 import argparse
 
 from ..errors import InputError
-from .common import (add_json_arg, number, add_model_arg, add_plan_args, add_problem_args, add_state_arg, emit_json,
-                     load_model_from_args, load_problem_from_args, no_plan_message, plan_from_args,
+from .common import (add_json_arg, add_model_arg, add_plan_args, add_problem_args, add_state_arg, emit_json,
+                     load_model_from_args, load_problem_from_args, no_plan_message, number, plan_from_args,
                      read_state)
 
 ORDER = 40
@@ -27,7 +27,8 @@ def register(sub: argparse._SubParsersAction) -> None:
                    help='actions executing at the observation, e.g. "(go_maintain_machine m1)"')
     p.add_argument("--budget", metavar="SECONDS", type=number(float, 0, what="seconds"),
                    help="time budget: return the best order found so far (then not proven optimal)")
-    p.add_argument("--max-nodes", metavar="N", type=number(int, 1, what="the number of nodes"), help="budget in expanded search nodes")
+    p.add_argument("--max-nodes", metavar="N", type=number(int, 1, what="the number of nodes"),
+                   help="budget in expanded search nodes")
     p.add_argument("--exhaustive", action="store_true",
                    help="enumerate every valid order instead (for checking; grows factorially)")
     add_json_arg(p)

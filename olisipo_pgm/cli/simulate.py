@@ -13,9 +13,9 @@ import argparse
 
 from ..dispatch import DISPATCHERS, make_dispatcher
 from ..errors import InputError
-from .common import (HAPPENINGS, REPLANS, SEED, TRIALS, add_json_arg, add_model_arg, add_plan_args, add_problem_args, emit_json,
-                     load_model_from_args, load_problem_from_args, plain_text, plan_from_args,
-                     planner_from_args)
+from .common import (HAPPENINGS, REPLANS, SEED, TRIALS, add_json_arg, add_model_arg, add_plan_args,
+                     add_problem_args, emit_json, load_model_from_args, load_problem_from_args, plain_text,
+                     plan_from_args, planner_from_args)
 
 ORDER = 50
 
@@ -36,7 +36,8 @@ def register(sub) -> None:
                         " (default: the plan's time order)")
     p.add_argument("--trials", type=TRIALS, default=1000, metavar="N", help="number of trials (default 1000)")
     p.add_argument("--seed", type=SEED, default=0, metavar="S", help="master seed (default 0)")
-    p.add_argument("--max-replans", type=REPLANS, default=10, metavar="N", help="closed loop: replan budget (default 10)")
+    p.add_argument("--max-replans", type=REPLANS, default=10, metavar="N",
+                   help="closed loop: replan budget (default 10)")
     p.add_argument("--max-happenings", type=HAPPENINGS, default=200, metavar="N",
                    help="closed loop: happening budget (default 200)")
     add_json_arg(p)
