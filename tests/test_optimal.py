@@ -397,7 +397,9 @@ def test_cli_text_and_paths(capsys):
 
 
 def test_cli_bad_input(capsys):
-    assert main(["optimum", "sf3/p1", "--horizon", "-2"]) == 2
+    with pytest.raises(SystemExit) as e:            # argparse refuses the flag, in one line
+        main(["optimum", "sf3/p1", "--horizon", "-2"])
+    assert e.value.code == 2
     assert main(["optimum", "sf3"]) == 2           # no probability file
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 2
