@@ -64,6 +64,7 @@ import abc
 import contextlib
 import importlib
 import importlib.util
+import math
 import os
 import re
 import shlex
@@ -337,6 +338,9 @@ def _step(m: re.Match, lineno: int, problem: GroundProblem, source: str,
                 f"expected one of the domain's actions ({', '.join(sorted(problem.schemas))})")
         raise PlanError(f"unknown action {name}: {hint}", source, lineno, col)
     time = float(m.group("time"))
+    if not math.isfinite(time):
+        raise PlanError(f"start time {m.group('time')} of {name}: expected a finite number", source, lineno,
+                        m.start("time") + 1)
     if time < 0:
         raise PlanError(f"negative start time {m.group('time')} for {name}", source, lineno, 1)
     dur_text = m.group("dur")
@@ -349,6 +353,9 @@ def _step(m: re.Match, lineno: int, problem: GroundProblem, source: str,
                             source, lineno, m.end("body") + 2)
         return PlanStep(time, name, lo, lineno)
     dur = float(dur_text)
+    if not math.isfinite(dur):
+        raise PlanError(f"duration {dur_text} of {name}: expected a finite number", source, lineno,
+                        m.start("dur") + 1)
     if not (lo - DURATION_TOLERANCE <= dur <= hi + DURATION_TOLERANCE):
         want = f"{lo:g}" if lo == hi else f"in [{lo:g}, {hi:g}]"
         raise PlanError(f"duration {dur_text} of {name}: expected {want}", source, lineno,

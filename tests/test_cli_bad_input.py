@@ -189,8 +189,6 @@ def test_the_bundled_models_have_no_duplicates(sf3, af3):
         load_model(bundled(name).model, problem)
 
 
-@pytest.mark.xfail(strict=True, reason="planning.py's plan parser reads float('1e400') = inf and Fraction('inf')"
-                                       " raises later; the fix belongs in planning._step (refuse a time that is not finite)")
 def test_a_plan_time_of_1e400_is_one_line(tmp_path):
     plan = tmp_path / "p.plan"
     plan.write_text("1e400: (go_maintain_machine m1) [1.0]\n")
