@@ -22,6 +22,7 @@ Timings are printed, never asserted.  The machine's other load is reported
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import gzip
 import json
 import os
@@ -201,9 +202,11 @@ def main(argv: list[str] | None = None) -> int:
         if args.ceiling_from:
             _seed_ceilings(Path(args.ceiling_from), configs, out, 200)
         t1 = time.perf_counter()
-        r = run_experiment(configs, ds, trials=args.trials, seed=args.seed, workers=args.workers, out=out,
-                           resume=True, ceiling=True)
+        with_ceiling = run_experiment(configs, ds, trials=args.trials, seed=args.seed, workers=args.workers,
+                                      out=out, resume=True, ceiling=True)
         ceiling_seconds = time.perf_counter() - t1
+        # the same outcomes with the ceilings attached; the timing is the trials' run's
+        r = dataclasses.replace(with_ceiling, ran=r.ran, seconds=r.seconds, timing=r.timing)
     reasons: dict = {}
     for o in r.outcomes:
         if not o.success:
