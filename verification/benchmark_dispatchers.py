@@ -109,6 +109,7 @@ def main(argv=None) -> int:
     ap.add_argument("--quick", action="store_true")
     ap.add_argument("--trials", type=int, default=None)
     ap.add_argument("--seed", type=int, default=0)
+    ap.add_argument("--decisions-only", action="store_true", help="only the decision times on SF3/AF3")
     ap.add_argument("--pgen-budget", type=float, default=0.5,
                     help="seconds per PGen call on the delivery and factory problems (default 0.5; PGen is"
                          " not proven optimal there within seconds, see benchmark_search.py)")
@@ -119,6 +120,8 @@ def main(argv=None) -> int:
     delivery = sorted(n for n in bundled_names() if n.startswith("delivery/"))
     if args.quick:
         delivery = ["delivery/w4_m3_g2"]
+    if args.decisions_only:
+        delivery = []
     lpg = _Tolerant(CachedPlanner(make_planner("lpg")))
     for name in delivery:
         b = bundled(name)
@@ -129,6 +132,8 @@ def main(argv=None) -> int:
         print(rows[-1], flush=True)
     tamer = CachedPlanner(make_planner("tamer"))
     factories = [("sf", 4), ("af", 4)] if args.quick else [("sf", 4), ("sf", 5), ("sf", 6), ("af", 4), ("af", 5)]
+    if args.decisions_only:
+        factories = []
     for kind, m in factories:
         g = write_factory(work / f"{kind}{m}", kind, m, configs=1, seed=args.seed)
         problem = load_problem(g.domain, g.problem)
@@ -136,13 +141,14 @@ def main(argv=None) -> int:
                             args.pgen_budget))
         print(rows[-1], flush=True)
 
-    print(f"\n## Successes (seed {args.seed}, {trials} trials per problem and dispatcher)\n")
-    print("| problem | " + " | ".join(DISPATCHERS) + " | plus - olisipo |")
-    print("|---|" + "---|" * (len(DISPATCHERS) + 1))
-    for r in rows:
-        n = r["trials"]
-        cells = [fmt(r[d], n) for d in DISPATCHERS]
-        print(f"| {r['problem']} | " + " | ".join(cells) + f" | {(r['olisipo-plus'] - r['olisipo']) / n:+.3f} |")
+    if rows:
+        print(f"\n## Successes (seed {args.seed}, {trials} trials per problem and dispatcher)\n")
+        print("| problem | " + " | ".join(DISPATCHERS) + " | plus - olisipo |")
+        print("|---|" + "---|" * (len(DISPATCHERS) + 1))
+        for r in rows:
+            n = r["trials"]
+            cells = [fmt(r[d], n) for d in DISPATCHERS]
+            print(f"| {r['problem']} | " + " | ".join(cells) + f" | {(r['olisipo-plus'] - r['olisipo']) / n:+.3f} |")
 
     print("\n## Decision time (every call of Dispatcher.next, planner included, cached per state)\n")
     names = ["sf3/p1", "sf3/p6", "af3/p1", "af3/p4", "af3/p8"]
