@@ -247,7 +247,11 @@ def main(argv: list[str] | None = None) -> int:
         b = timings["benchmark_sf3_p1"]
         lines.insert(0, f"benchmark: sf3/p1, {b['trials_per_dispatcher']} olisipo + {b['trials_per_dispatcher']}"
                         f" esterel trials in {b['wall_seconds']} s wall ({b['workers']} workers)")
-    if ceiling_seconds is not None:
+    if ceiling_seconds is not None and args.ceiling_from:
+        lines.append(f"ceiling (exact value iteration, give-up variant): read from {args.ceiling_from}, as"
+                     " verification/benchmark_optimum.py computed it (its seconds per configuration are in"
+                     " timings.json)")
+    elif ceiling_seconds is not None:
         lines.append(f"ceiling (exact value iteration, give-up variant): {ceiling_seconds:.1f} s wall for"
                      f" {len(configs)} configurations")
     for ours in [d for d in ("olisipo", "olisipo-plus") if d in ds]:
