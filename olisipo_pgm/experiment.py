@@ -109,7 +109,11 @@ def wilson_interval(successes: int, trials: int, z: float = Z_PAPER) -> tuple[fl
     denom = 1.0 + z2 / n
     center = (p + z2 / (2 * n)) / denom
     half = z / denom * math.sqrt(p * (1 - p) / n + z2 / (4 * n * n))
-    return (max(0.0, center - half), min(1.0, center + half))
+    # At k = 0 and k = n the bounds are exactly 0 and 1 (centre and half-width cancel); say so
+    # rather than leave the round-off (1e-19, 0.9999999999999998), which a coverage check would miss.
+    lo = 0.0 if successes == 0 else max(0.0, center - half)
+    hi = 1.0 if successes == trials else min(1.0, center + half)
+    return (lo, hi)
 
 
 def improvement_interval(olisipo: tuple[float, float], baseline: tuple[float, float]) -> tuple[float, float]:

@@ -64,7 +64,6 @@ Examples
 from __future__ import annotations
 
 import json
-import math
 from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
@@ -160,18 +159,20 @@ class FittedModel:
 
 
 def wilson_interval(k: int, n: int, z: float = Z95) -> tuple[float, float]:
-    """Return the Wilson score interval of ``k`` successes in ``n`` trials.
+    """Return the Wilson score interval of ``k`` successes in ``n`` trials (``(0, 1)`` for none).
+
+    :func:`olisipo_pgm.experiment.wilson_interval` at the 95 % quantile.
 
     >>> [round(x, 4) for x in wilson_interval(8, 10)]
     [0.4902, 0.9433]
+    >>> wilson_interval(0, 50)[0], wilson_interval(50, 50)[1]
+    (0.0, 1.0)
     """
     if n == 0:
         return 0.0, 1.0
-    p = k / n
-    d = 1 + z * z / n
-    c = (p + z * z / (2 * n)) / d
-    h = z * math.sqrt(p * (1 - p) / n + z * z / (4 * n * n)) / d
-    return max(0.0, c - h), min(1.0, c + h)
+    from .experiment import wilson_interval as _wilson
+
+    return _wilson(k, n, z)
 
 
 def _beta_interval(k: int, n: int, a: float, b: float) -> tuple[float, float]:
