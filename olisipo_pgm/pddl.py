@@ -238,6 +238,12 @@ class GroundProblem:
         Where the problem was read from.
     up_problem : unified_planning.model.Problem
         The parsed problem, kept for planners and validators.
+    up_names : Mapping[str, str]
+        The internal (unified-planning) name of each predicate, function or
+        type the reader renamed (a name an action or object also has, an
+        ``either`` type), by the user's name; empty when nothing was renamed.
+        Every output uses the user's names; only code that builds
+        unified-planning expressions needs this.
     """
 
     name: str
@@ -252,6 +258,7 @@ class GroundProblem:
     domain_path: str
     problem_path: str
     up_problem: Any = field(compare=False, repr=False)
+    up_names: Mapping[str, str] = field(default_factory=lambda: MappingProxyType({}), compare=False, repr=False)
     fact_index: Mapping[str, int] = field(init=False, compare=False, repr=False)
 
     def __post_init__(self) -> None:
@@ -291,6 +298,10 @@ class GroundProblem:
         if f not in self.fact_index:
             raise InputError(f"unknown fact {f}")
         return f
+
+    def up_fluent_name(self, predicate: str) -> str:
+        """The unified-planning name of ``predicate`` (the user's name unless the reader renamed it)."""
+        return self.up_names.get(predicate.lower(), predicate.lower())
 
     def facts_of(self, predicate: str) -> tuple[str, ...]:
         """Return every fact of ``predicate``."""
@@ -432,25 +443,77 @@ def _find_line(paths: Iterable[str], pattern: str | None) -> tuple[str, int | No
     return paths[0], None, None
 
 
-def _unsupported(feature: str, paths: Iterable[str]) -> UnsupportedFeatureError:
-    path, line, col = _find_line(paths, _FEATURE_TOKENS.get(feature))
-    return UnsupportedFeatureError(
-        f"unsupported PDDL feature: {feature} (olisipo_pgm supports PDDL 2.1 level 3 without numeric"
-        " change: typing, negative conditions, conjunctions of literals, durative and instantaneous"
-        " actions, constant or static durations)", path, line, col)
+def _unsupported(feature: str, paths: Iterable[str], within: str | None = None,
+                 heads: tuple[str, ...] | None = None, predicate=None) -> UnsupportedFeatureError:
+    """The error for a feature outside MODEL.md section 1, with the place of its first use.
+
+    The place is the first list with one of ``heads`` (or accepted by
+    ``predicate``), inside the action ``within`` when given, else the first
+    match of the feature's token; failing both, the action's definition.
+    """
+    from .pddl_text import _feature, find_construct
+
+    paths = list(paths)
+    place = None
+    if heads is not None or predicate is not None:
+        for p in paths:
+            try:
+                text = Path(p).read_text(errors="replace")
+            except OSError:
+                continue
+            at = find_construct(text, p, heads, within=within, predicate=predicate)
+            if at is not None:
+                place = (p, *at)
+                break
+    if place is None:
+        place = _find_line(paths, _FEATURE_TOKENS.get(feature))
+    if place[1] is None and within is not None:
+        place = _find_line(paths, rf"\(\s*:(?:durative-)?action\s+{re.escape(within)}(?![\w-])")
+    return UnsupportedFeatureError(_feature(feature), *place)
+
+
+_COMPARISONS = ("<", "<=", ">", ">=", "=")
+
+
+def _numeric_comparison(node) -> bool:
+    """A comparison with a function term or a number: ``(<= (f ?x) 3)``, ``(= (g) 0)``."""
+    from .pddl_text import Atom, SList
+
+    if node.head not in _COMPARISONS:
+        return False
+    args = node.items[1:]
+    if any(isinstance(a, Atom) and a.low == "?duration" for a in args):
+        return False  # a duration constraint, not a condition
+    return any(isinstance(a, SList) or (isinstance(a, Atom) and re.match(r"^[-+]?[0-9.]", a.text))
+               for a in args)
 
 
 def _read_up(domain: str, problem: str):
+    """Parse the files with unified-planning; return ``(problem, rewrite)``.
+
+    The texts first go through :mod:`olisipo_pgm.pddl_text`: constructs that
+    unified-planning would misreport are refused with their place, and
+    ``either`` types, name clashes and re-declared constants are rewritten
+    (files that need none are parsed as they are).
+    """
     from unified_planning.io import PDDLReader
+
+    from .pddl_text import check_text_features, rewrite
 
     for p in (domain, problem):
         if not Path(p).is_file():
             raise PDDLError("no such file: expected a PDDL file", p)
+    dtext = Path(domain).read_text(errors="replace")
+    ptext = Path(problem).read_text(errors="replace")
+    check_text_features(dtext, domain, ptext, problem)
+    rw = rewrite(dtext, domain, ptext, problem)
     reader = PDDLReader()
     import pyparsing
 
     try:
-        return reader.parse_problem(domain, problem)
+        if rw.changed:
+            return reader.parse_problem_string(rw.domain_text, rw.problem_text), rw
+        return reader.parse_problem(domain, problem), rw
     except pyparsing.ParseBaseException as exc:
         # Parse the files one by one (only on failure: parsing is most of the loading time)
         # so that the syntax error names the right file.
@@ -471,9 +534,26 @@ def _read_up(domain: str, problem: str):
         if isinstance(exc, KeyError):
             raise PDDLError(f"the problem uses {exc}, which its domain does not declare"
                             " (is it a problem of this domain?)", problem) from None
+        m = re.match(r"Name (\S+) already defined", str(exc))
+        if m:
+            name = m.group(1)
+            path, line, col = _find_line((domain, problem), rf"(?<![\w?-]){re.escape(name)}(?![\w-])")
+            raise PDDLError(f"the name {name} is declared twice (two of: a type, a predicate, a function,"
+                            " an action, an object or constant)", path, line, col) from None
+        m = re.match(r"Undefined name found: (\S+?)\.?\s", str(exc) + " ")
+        if m:
+            name = m.group(1)
+            path, line, col = _find_line((domain, problem), rf"(?<![\w-]){re.escape(name)}(?![\w-])")
+            raise PDDLError(f"undeclared name {name}: expected a declared predicate, function, object,"
+                            " constant or parameter", path, line, col) from None
         if isinstance(exc, (UPException, ValueError, NotImplementedError)):
-            raise PDDLError(f"cannot read the PDDL: {exc}", problem) from None
+            raise PDDLError(f"cannot read the PDDL: {_first_line(str(exc))}", problem) from None
         raise
+
+
+def _first_line(text: str) -> str:
+    text = text.strip()
+    return text.splitlines()[0] if text else "no reason given"
 
 
 _UP_REQUIREMENTS = frozenset(
@@ -545,22 +625,37 @@ def _snippet(line: str, col: int) -> str:
 class _Grounder:
     """Turn a unified-planning problem into templates, then into ground actions."""
 
-    def __init__(self, up_problem, paths: tuple[str, str]):
+    def __init__(self, up_problem, paths: tuple[str, str], names: Mapping[str, str] | None = None):
         self.p = up_problem
         self.paths = paths
+        self.names = dict(names or {})
         env = up_problem.environment
         self.env = env
+        self.within: str | None = None   # the action being read, for the places of errors
         self.static_values: dict[tuple[str, tuple[str, ...]], float] = {}
         self._literal_cache: dict[tuple, Literal] = {}
         for fl, val in up_problem.initial_values.items():
             if not fl.fluent().type.is_bool_type() and (val.is_int_constant() or val.is_real_constant()):
-                key = (fl.fluent().name.lower(), tuple(str(a).lower() for a in fl.args))
+                key = (self.user(fl.fluent().name), tuple(str(a).lower() for a in fl.args))
                 self.static_values[key] = float(val.constant_value())
+
+    def user(self, name: str) -> str:
+        """The user's name of a predicate or function (the reader may have renamed it)."""
+        low = name.lower()
+        return self.names.get(low, low)
+
+    def refuse(self, feature: str, heads: tuple[str, ...] | None = None, predicate=None):
+        return _unsupported(feature, self.paths if self.within is not None else self.paths[::-1],
+                            within=self.within, heads=heads, predicate=predicate)
 
     # expressions ---------------------------------------------------------------------------
 
     def literals(self, expr, out: list) -> None:
-        """Flatten a condition into literal templates ``(pred, args, positive)``."""
+        """Flatten a condition into literal templates ``(pred, args, positive)``.
+
+        Equality between objects or parameters becomes a template ``("=", (a, b),
+        positive)``, decided when grounding (no fact).
+        """
         if expr.is_and():
             for arg in expr.args:
                 self.literals(arg, out)
@@ -570,57 +665,80 @@ class _Grounder:
             out.append(self.atom(expr.arg(0)) + (False,))
         elif expr.is_fluent_exp() and expr.fluent().type.is_bool_type():
             out.append(self.atom(expr) + (True,))
+        elif expr.is_not() and expr.arg(0).is_equals() and self._object_equality(expr.arg(0)):
+            out.append(("=", self.terms(expr.arg(0).args), False))
+        elif expr.is_equals() and self._object_equality(expr):
+            out.append(("=", self.terms(expr.args), True))
+        elif expr.is_not() and expr.arg(0).is_not():
+            self.literals(expr.arg(0).arg(0), out)
         elif expr.is_or():
-            raise _unsupported("disjunctive conditions (or)", self.paths)
+            raise self.refuse("disjunctive conditions (or)", heads=("or",))
         elif expr.is_implies():
-            raise _unsupported("implications (imply)", self.paths)
+            raise self.refuse("implications (imply)", heads=("imply",))
         elif expr.is_exists():
-            raise _unsupported("quantified conditions (exists)", self.paths)
+            raise self.refuse("quantified conditions (exists)", heads=("exists",))
         elif expr.is_forall():
-            raise _unsupported("quantified formulas (forall)", self.paths)
-        elif expr.is_equals():
-            raise _unsupported("equality", self.paths)
+            raise self.refuse("quantified formulas (forall)", heads=("forall",))
         elif expr.is_false():
             out.append(("<false>", (), True))
+        elif expr.is_not():
+            raise self.refuse("negation of a compound condition", heads=("not",),
+                              predicate=lambda n: n.head == "not" and n.items[1:2]
+                              and getattr(n.items[1], "head", "") in ("and", "or", "imply", "exists",
+                                                                        "forall"))
         else:
-            raise _unsupported(f"numeric or complex condition {expr}", self.paths)
+            raise self.refuse("numeric conditions (comparisons of functions)", predicate=_numeric_comparison)
+
+    @staticmethod
+    def _object_equality(expr) -> bool:
+        return all((a.is_parameter_exp() or a.is_object_exp()) and a.type.is_user_type() for a in expr.args)
+
+    def terms(self, args) -> tuple:
+        out = []
+        for a in args:
+            if a.is_parameter_exp():
+                out.append(("p", a.parameter().name))
+            elif a.is_object_exp():
+                out.append(("o", a.object().name.lower()))
+            else:
+                raise self.refuse("nested terms (object-valued functions)")
+        return tuple(out)
 
     def atom(self, expr) -> tuple[str, tuple]:
-        args = []
-        for a in expr.args:
-            if a.is_parameter_exp():
-                args.append(("p", a.parameter().name))
-            elif a.is_object_exp():
-                args.append(("o", a.object().name.lower()))
-            else:
-                raise _unsupported(f"nested term {a}", self.paths)
-        return (expr.fluent().name.lower(), tuple(args))
+        return (self.user(expr.fluent().name), self.terms(expr.args))
 
     def effects(self, effs) -> list:
         out = []
         for e in effs:
             if e.is_conditional():
-                raise _unsupported("conditional effects (when)", self.paths)
+                raise self.refuse("conditional effects (when)", heads=("when",))
             if getattr(e, "is_forall", lambda: False)():
-                raise _unsupported("quantified formulas (forall)", self.paths)
+                raise self.refuse("quantified formulas (forall)", heads=("forall",))
             if e.is_increase():
-                raise _unsupported("numeric change (increase)", self.paths)
+                raise self.refuse("numeric change (increase)", heads=("increase",))
             if e.is_decrease():
-                raise _unsupported("numeric change (decrease)", self.paths)
+                raise self.refuse("numeric change (decrease)", heads=("decrease",))
             if not e.fluent.fluent().type.is_bool_type():
-                raise _unsupported("numeric change (assign)", self.paths)
+                raise self.refuse("numeric change (assign)", heads=("assign",))
             if not e.value.is_bool_constant():
-                raise _unsupported(f"non-constant effect {e}", self.paths)
+                raise self.refuse("effects whose value is not true or false")
             out.append(self.atom(e.fluent) + (e.value.bool_constant_value(),))
         return out
 
+    _ARITHMETIC = {"is_plus": "+", "is_minus": "-", "is_times": "*", "is_div": "/"}
+
     def duration_template(self, expr):
+        """A duration bound as a template: a constant, a static fluent, or arithmetic over them."""
         if expr.is_int_constant() or expr.is_real_constant():
             return ("c", float(expr.constant_value()))
         if expr.is_fluent_exp() and not expr.fluent().type.is_bool_type():
             return ("f",) + self.atom(expr)
-        raise _unsupported(f"duration expression {expr} (expected a constant or a static fluent)",
-                           self.paths)
+        for test, op in self._ARITHMETIC.items():
+            if getattr(expr, test)():
+                return ("op", op, tuple(self.duration_template(a) for a in expr.args))
+        raise self.refuse("duration expression (expected constants and static functions combined with"
+                          " + - * /)", predicate=lambda n: n.head == "=" and any(
+                              getattr(a, "low", "") == "?duration" for a in n.items[1:]))
 
     # grounding -----------------------------------------------------------------------------
 
@@ -637,6 +755,12 @@ class _Grounder:
         for t in tpls:
             if t[0] == "<false>":
                 return None
+            if t[0] == "=":
+                (k1, v1), (k2, v2) = t[1]
+                same = (binding[v1] if k1 == "p" else v1) == (binding[v2] if k2 == "p" else v2)
+                if same != t[2]:
+                    return None  # statically false: (= ?a ?b) on different objects, or its negation
+                continue
             # ground literals are shared between actions: build each one once (large groundings)
             key = (t[0], tuple(binding[v] if k == "p" else v for k, v in t[1]), t[2])
             lit = cache.get(key)
@@ -654,7 +778,26 @@ class _Grounder:
         """Return the ground duration bound, or None where a static fluent is undefined."""
         if tpl[0] == "c":
             return tpl[1]
-        return self.static_values.get(self._inst(tpl[1:], binding))
+        if tpl[0] == "f":
+            return self.static_values.get(self._inst(tpl[1:], binding))
+        vals = [self._duration(t, binding) for t in tpl[2]]
+        if any(v is None for v in vals):
+            return None
+        op, acc = tpl[1], vals[0]
+        if len(vals) == 1:
+            return -acc if op == "-" else acc
+        for v in vals[1:]:
+            if op == "+":
+                acc += v
+            elif op == "-":
+                acc -= v
+            elif op == "*":
+                acc *= v
+            elif v == 0:
+                return None  # a division by zero leaves the duration undefined: the instance is inapplicable
+            else:
+                acc /= v
+        return acc
 
     def ground(self) -> dict[str, Action]:
         from unified_planning.model import DurativeAction, InstantaneousAction
@@ -663,6 +806,7 @@ class _Grounder:
         numeric_changed = set()
         actions: dict[str, Action] = {}
         for act in p.actions:
+            self.within = act.name
             params = [prm.name for prm in act.parameters]
             domains = [[o.name.lower() for o in p.objects(prm.type)] for prm in act.parameters]
             if isinstance(act, DurativeAction):
@@ -725,6 +869,7 @@ class _Grounder:
                     start_effects=self._normalise_effects(self._lits(effs["start"], binding)),
                     end_effects=self._normalise_effects(self._lits(effs["end"], binding)),
                 )
+        self.within = None
         return actions
 
 
@@ -749,7 +894,8 @@ def load_problem(domain: str | Path, problem: str | Path) -> GroundProblem:
     """
     domain, problem = str(domain), str(problem)
     paths = (domain, problem)
-    upp = _read_up(domain, problem)
+    upp, rw = _read_up(domain, problem)
+    names = rw.names
     _check_domain_name(domain, problem)
     if upp.timed_effects:
         raise _unsupported("timed initial literals", (problem, domain))
@@ -758,8 +904,9 @@ def load_problem(domain: str | Path, problem: str | Path) -> GroundProblem:
     if getattr(upp, "trajectory_constraints", None):
         raise _unsupported("trajectory constraints (preferences / constraints)", paths)
 
-    grounder = _Grounder(upp, paths)
+    grounder = _Grounder(upp, paths, names)
     actions = grounder.ground()
+    user = grounder.user
 
     predicates: dict[str, tuple[str, ...]] = {}
     facts: list[str] = []
@@ -767,26 +914,29 @@ def load_problem(domain: str | Path, problem: str | Path) -> GroundProblem:
         if not fl.type.is_bool_type():
             continue
         types = [prm.type for prm in fl.signature]
-        predicates[fl.name.lower()] = tuple(_type_name(t) for t in types)
+        predicates[user(fl.name)] = tuple(_type_name(t, names) for t in types)
         doms = [[o.name.lower() for o in upp.objects(t)] for t in types]
         for combo in itertools.product(*doms):
-            facts.append(canonical_fact(fl.name, combo))
+            facts.append(canonical_fact(user(fl.name), combo))
 
     init = set()
     for fl, val in upp.initial_values.items():
         if fl.fluent().type.is_bool_type() and val.is_true():
-            init.add(canonical_fact(fl.fluent().name, (str(a) for a in fl.args)))
+            init.add(canonical_fact(user(fl.fluent().name), (str(a) for a in fl.args)))
 
     goal_t: list = []
     for g in upp.goals:
         grounder.literals(g, goal_t)
+    # equality between objects in the goal is decided now: (= a a) holds, (= a b) is false
+    false_goal = any(t[0] == "<false>" or (t[0] == "=" and (t[1][0] == t[1][1]) != t[2]) for t in goal_t)
     goal = tuple(dict.fromkeys(Literal(canonical_fact(pred, (v for _, v in args)), pos)
-                               for pred, args, pos in goal_t if pred != "<false>"))
-    if any(t[0] == "<false>" for t in goal_t):
+                               for pred, args, pos in goal_t if pred not in ("<false>", "=")))
+    if false_goal:
         raise PDDLError("the goal is statically false", problem)
 
-    schemas = {a.name.lower(): tuple(_type_name(prm.type) for prm in a.parameters) for a in upp.actions}
-    objects = {o.name.lower(): _type_name(o.type) for o in upp.all_objects}
+    schemas = {a.name.lower(): tuple(_type_name(prm.type, names) for prm in a.parameters)
+               for a in upp.actions}
+    objects = {o.name.lower(): _type_name(o.type, names) for o in upp.all_objects}
     return GroundProblem(
         name=upp.name,
         domain_name=domain_name(domain),
@@ -800,12 +950,14 @@ def load_problem(domain: str | Path, problem: str | Path) -> GroundProblem:
         domain_path=domain,
         problem_path=problem,
         up_problem=upp,
+        up_names=MappingProxyType({u: i for i, u in names.items()}),
     )
 
 
-def _type_name(t) -> str:
-    """The name of a type (``str`` of a unified-planning user type also prints its father)."""
-    return t.name.lower() if t.is_user_type() else str(t).lower()
+def _type_name(t, names: Mapping[str, str] | None = None) -> str:
+    """The user's name of a type (``str`` of a unified-planning user type also prints its father)."""
+    low = t.name.lower() if t.is_user_type() else str(t).lower()
+    return (names or {}).get(low, low)
 
 
 def _check_domain_name(domain: str, problem: str) -> None:

@@ -254,7 +254,8 @@ FEAT = """(define (domain feat)
     ("(exists (?z - obj) (p ?z))", "(q)", "quantified conditions (exists)"),
     ("(imply (r) (p ?x))", "(q)", "implications (imply)"),
     ("(or (p ?x) (r))", "(q)", "disjunctive conditions (or)"),
-    ("(= ?x ?y)", "(q)", "equality"),
+    ("(> (fuel) 1)", "(q)", "numeric conditions"),
+    ("(not (and (p ?x) (r)))", "(q)", "negation of a compound condition"),
     ("(p ?x)", "(when (r) (q))", "conditional effects (when)"),
     ("(p ?x)", "(and (q) (increase (fuel) 1))", "numeric change (increase)"),
     ("(p ?x)", "(and (q) (decrease (fuel) 1))", "numeric change (decrease)"),
@@ -267,6 +268,11 @@ def test_unsupported_features_are_named(tmp_path, pre, eff, feature):
         load_problem(d, p)
     assert f"unsupported PDDL feature: {feature}" in str(e.value)
     assert e.value.path == str(d) and e.value.line in (9, 10)
+    # the place is the construct itself: its line and column
+    text = d.read_text().splitlines()[e.value.line - 1]
+    head = feature.split(" (")[0].split()[-1].strip("()")
+    assert e.value.col is not None and text[e.value.col - 1] == "(", (text, e.value.col)
+    assert "\n" not in str(e.value)
 
 
 def test_derived_predicates_and_requirements(tmp_path):
@@ -334,3 +340,142 @@ def test_bad_values_are_input_errors_and_value_errors(sf3):
         with pytest.raises(InputError) as e:
             bad()
         assert isinstance(e.value, OlisipoError) and isinstance(e.value, ValueError)
+
+
+# -- standard PDDL of the IPC temporal domains (issue 8) ---------------------------------------------
+
+DUR = """(define (domain dur)
+(:requirements :typing :durative-actions :fluents :equality)
+(:types place vehicle - object truck - vehicle)
+(:predicates (at ?v - vehicle ?p - place) (pointing ?v - vehicle ?p - place))
+(:functions (distance ?a ?b - place) (speed ?v - vehicle))
+(:durative-action drive
+ :parameters (?v - truck ?a ?b - place)
+ :duration (= ?duration (/ (distance ?a ?b) (speed ?v)))
+ :condition (and (at start (at ?v ?a)) (over all (not (= ?a ?b))))
+ :effect (and (at start (not (at ?v ?a))) (at end (at ?v ?b))))
+(:durative-action turn
+ :parameters (?v - truck ?a - place)
+ :duration (= ?duration (+ 1 (* 2 (speed ?v))))
+ :condition (at start (= ?a ?a))
+ :effect (at end (pointing ?v ?a)))
+)"""
+
+DUR_PROBLEM = """(define (problem d1) (:domain dur)
+(:objects p1 p2 p3 - place t1 - truck)
+(:init (at t1 p1) (= (distance p1 p2) 10) (= (distance p2 p1) 10) (= (distance p1 p1) 0)
+       (= (speed t1) 4))
+(:goal (and (at t1 p2) (not (= p1 p2)))))"""
+
+
+def test_equality_and_arithmetic_durations_are_ground(tmp_path):
+    # Satellite: (not (= ?d_new ?d_prev)); Depots Time: (/ (distance ?y ?z) (speed ?x))
+    d, p = _write(tmp_path, DUR, DUR_PROBLEM)
+    prob = load_problem(d, p)
+    drives = sorted(n for n in prob.actions if n.startswith("(drive"))
+    # (distance p1 p1) is defined but (= ?a ?b) rules drive t1 p1 p1 out; undefined distances leave
+    # their instances out
+    assert drives == ["(drive t1 p1 p2)", "(drive t1 p2 p1)"]
+    assert prob.actions["(drive t1 p1 p2)"].duration == (2.5, 2.5)
+    assert prob.actions["(turn t1 p3)"].duration == (9.0, 9.0)
+    assert prob.actions["(turn t1 p3)"].start_conditions == ()
+    assert [str(g) for g in prob.goal] == ["(at t1 p2)"]
+    # no fact of equality
+    assert not any(f.startswith("(=") for f in prob.facts)
+
+
+def test_equality_in_the_goal_decides_the_goal(tmp_path):
+    d, p = _write(tmp_path, DUR, DUR_PROBLEM.replace("(not (= p1 p2))", "(= p1 p2)"))
+    with pytest.raises(PDDLError, match="the goal is statically false"):
+        load_problem(d, p)
+
+
+EITHER = """(define (domain zeno)
+(:requirements :durative-actions :typing)
+(:types aircraft person city - object)
+(:predicates (at ?x - (either person aircraft) ?c - city)
+             (in ?p - person ?a - aircraft))
+(:durative-action board
+ :parameters (?p - person ?a - aircraft ?c - city)
+ :duration (= ?duration 20)
+ :condition (and (at start (at ?p ?c)) (over all (at ?a ?c)))
+ :effect (and (at start (not (at ?p ?c))) (at end (in ?p ?a))))
+)"""
+
+EITHER_PROBLEM = """(define (problem z1) (:domain zeno)
+(:objects plane1 - aircraft person1 - person city0 city1 - city)
+(:init (at plane1 city0) (at person1 city0))
+(:goal (in person1 plane1)))"""
+
+
+def test_either_types_are_read(tmp_path):
+    # ZenoTravel: (either person aircraft) was reported as a syntax error
+    d, p = _write(tmp_path, EITHER, EITHER_PROBLEM)
+    prob = load_problem(d, p)
+    assert prob.predicates["at"] == ("(either aircraft person)", "city")
+    assert "(at plane1 city1)" in prob.facts and "(at person1 city1)" in prob.facts
+    assert not any(f.startswith("(at city") for f in prob.facts)
+    assert prob.objects["plane1"] == "aircraft"
+    assert sorted(prob.actions) == [f"(board person1 plane1 {c})" for c in ("city0", "city1")]
+
+
+def test_overlapping_either_types_are_refused_with_their_place(tmp_path):
+    dom = EITHER.replace("(in ?p - person ?a - aircraft)", "(in ?p - (either person city) ?a - aircraft)")
+    d, p = _write(tmp_path, dom, EITHER_PROBLEM)
+    with pytest.raises(UnsupportedFeatureError, match="either types that overlap") as e:
+        load_problem(d, p)
+    assert (e.value.path, e.value.line, e.value.col) == (str(d), 5, 23)
+
+
+CLASH = """(define (domain tiles)
+(:requirements :typing :durative-actions)
+(:types robot tile - object)
+(:predicates (robot-at ?r - robot ?x - tile) (up ?x - tile ?y - tile) (clear ?x - tile))
+(:durative-action up
+ :parameters (?r - robot ?x - tile ?y - tile)
+ :duration (= ?duration 3)
+ :condition (and (at start (robot-at ?r ?x)) (at start (clear ?y)) (over all (up ?y ?x)))
+ :effect (and (at start (not (robot-at ?r ?x))) (at end (robot-at ?r ?y))
+              (at start (not (clear ?y))) (at end (clear ?x))))
+)"""
+
+CLASH_PROBLEM = """(define (problem t1) (:domain tiles)
+(:objects r1 - robot a b - tile)
+(:init (robot-at r1 a) (clear b) (up b a))
+(:goal (robot-at r1 b)))"""
+
+
+def test_a_name_shared_by_an_action_and_a_predicate(tmp_path):
+    # Floortile: predicate (up ?x ?y) and action up; unified-planning keeps one namespace
+    d, p = _write(tmp_path, CLASH, CLASH_PROBLEM)
+    prob = load_problem(d, p)
+    assert "(up b a)" in prob.init and "(up b a)" in prob.facts
+    act = prob.actions["(up r1 a b)"]
+    assert [str(c) for c in act.overall_conditions] == ["(up b a)"]
+    assert prob.predicates["up"] == ("tile", "tile")
+    assert prob.up_fluent_name("up") != "up"      # renamed inside, for unified-planning only
+    assert prob.up_problem.has_action("up")
+    from olisipo_pgm.planning import problem_from_state
+    upp = problem_from_state(prob, frozenset({"(robot-at r1 a)", "(clear b)", "(up b a)"}))
+    em = upp.environment.expression_manager
+    fl = upp.fluent(prob.up_fluent_name("up"))
+    assert upp.initial_value(em.FluentExp(fl, [upp.object("b"), upp.object("a")])).is_true()
+
+
+def test_an_object_declared_with_two_types_is_refused_with_its_place(tmp_path):
+    # Temporal Machine Shop: kiln0 - kiln8 and kiln0 - kiln20 in the same :objects
+    d, p = _write(tmp_path, CLASH, CLASH_PROBLEM.replace("(:objects r1 - robot a b - tile)",
+                                                         "(:objects r1 - robot a b - tile\n r1 - tile)"))
+    with pytest.raises(UnsupportedFeatureError, match="object r1 declared with two types") as e:
+        load_problem(d, p)
+    assert (e.value.path, e.value.line, e.value.col) == (str(p), 3, 2)
+
+
+def test_duration_in_an_effect_is_numeric_change_with_its_place(tmp_path):
+    # Rovers Time: (increase (energy ?x) (* ?duration (recharge-rate ?x))) gave "Undefined name found:
+    # duration" against the problem file
+    dom = DUR.replace("(at end (at ?v ?b))))", "(at end (at ?v ?b))\n   (at end (increase (speed ?v) (* ?duration 2)))))")
+    d, p = _write(tmp_path, dom, DUR_PROBLEM)
+    with pytest.raises(UnsupportedFeatureError, match=r"numeric change \(increase\) with \?duration") as e:
+        load_problem(d, p)
+    assert (e.value.path, e.value.line, e.value.col) == (str(d), 11, 12)
