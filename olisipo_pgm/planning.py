@@ -104,6 +104,8 @@ __all__ = [
     "parse_plan_text",
     "read_plan_file",
     "validate_plan",
+    "check_timed_happenings",
+    "up_verdict",
     "sort_simultaneous_steps",
     "problem_from_state",
     "available_engines",
@@ -182,6 +184,12 @@ class TimedPlan:
         The order is the one every stage reads (validation, the plan graph,
         the executors): by time, ties broken with ends before starts and
         instantaneous actions, then by plan order (the index in :attr:`steps`).
+        Happenings at one time point are then moved only where that order would
+        break an over-all condition that PDDL 2.1 does not require at that
+        point (:func:`_order_simultaneous`): the end of an action comes before
+        a simultaneous happening that deletes its invariant (an over-all
+        condition holds on the open interval), and a start comes after a
+        simultaneous happening that adds its invariant.
 
         Raises
         ------
@@ -209,7 +217,7 @@ class TimedPlan:
                 d = _exact(step.duration if step.duration is not None else act.duration[0])
                 keyed.append(((t + d, 0, i), PlannedHappening(t + d, act.end, i)))
         keyed.sort(key=lambda r: r[0])
-        return tuple(x for _, x in keyed)
+        return _order_simultaneous(tuple(x for _, x in keyed), problem)
 
     def timed_happenings(self, problem: GroundProblem) -> tuple[tuple[float, Happening], ...]:
         """Return the plan's happenings with their times, sorted by time.
@@ -377,11 +385,11 @@ def validate_plan(plan: TimedPlan, problem: GroundProblem, state: frozenset[str]
                   up_problem=None) -> TimedPlan:
     """Check that ``plan`` solves ``problem`` from ``state`` (``:init`` if None); return it.
 
-    The happening order of :meth:`TimedPlan.order` is run under the
-    deterministic semantics; durations are checked against the actions'
-    bounds; then unified-planning's time-triggered validator checks the PDDL
-    2.1 timing (mutex happenings at the same time, and the like) on
-    ``up_problem`` (by default the problem, re-initialised to ``state``).
+    Durations are checked against the actions' bounds, then the happenings
+    are run time point by time point with PDDL 2.1's semantics
+    (:func:`check_timed_happenings`), then unified-planning's time-triggered
+    validator gives its opinion on ``up_problem`` (by default the problem,
+    re-initialised to ``state``).
 
     Raises
     ------
@@ -398,31 +406,187 @@ def validate_plan(plan: TimedPlan, problem: GroundProblem, state: frozenset[str]
                                              <= hi + DURATION_TOLERANCE):
                 raise PlanError(f"invalid plan: duration {step.duration} of {step.action} is outside"
                                 f" [{lo:g}, {hi:g}]", plan.source, step.line)
-    order = [x.happening for x in planned]
-    check = problem.run(order, state=state)
-    if not check.valid:
-        if check.failed_at is None:
-            raise PlanError(f"invalid plan: {check.reason}", plan.source)
-        bad = planned[check.failed_at]
-        raise PlanError(f"invalid plan: happening {check.failed_at + 1} at time {float(bad.time):g} fails:"
-                        f" {check.reason}", plan.source, plan.steps[bad.step].line)
+    failure = check_timed_happenings(planned, problem, state)
+    if failure is not None:
+        index, reason = failure
+        if index is None:
+            raise PlanError(f"invalid plan: {reason}", plan.source)
+        bad = planned[index]
+        raise PlanError(f"invalid plan: happening {index + 1} at time {float(bad.time):g} fails:"
+                        f" {reason}", plan.source, plan.steps[bad.step].line)
     _validate_with_up(plan, problem, state, up_problem)
     return plan
 
 
+def check_timed_happenings(planned, problem: GroundProblem,
+                           state: frozenset[str] | None = None) -> tuple[int | None, str] | None:
+    """Run time-stamped happenings with PDDL 2.1's semantics; return None or ``(index, reason)``.
+
+    Happenings at one time point form one step, as in unified-planning's
+    time-triggered validator: each one's conditions are checked in the state
+    before the point; their effects apply together, and two of them may not
+    have conflicting effects (one adds a fact the other deletes: they need to
+    be ε apart).  An over-all condition holds on the open
+    interval between its action's start and end: it is checked after every
+    point strictly inside it, after the point of the start, and not after the
+    point of the end.  At the end the goal must hold and nothing may be
+    executing.
+
+    ``index`` is the position in ``planned`` of the first failing happening
+    (None for an unmet goal).
+
+    Parameters
+    ----------
+    planned : sequence of PlannedHappening
+        As :meth:`TimedPlan.happenings` returns them (sorted by time).
+    problem : GroundProblem
+    state : frozenset of str, optional
+        Where the plan starts; ``:init`` by default.
+    """
+    s = problem.init if state is None else frozenset(state)
+    executing: set[str] = set()
+    i, n = 0, len(planned)
+    while i < n:
+        j = i
+        while j < n and planned[j].time == planned[i].time:
+            j += 1
+        group = planned[i:j]
+        ending = {x.happening.action for x in group if x.happening.is_end}
+        for k, x in enumerate(group, i):
+            h = x.happening
+            if h.is_start and h.action in executing and h.action not in ending:
+                return k, f"{h}: {h.action} is already executing"
+            if h.is_end and h.action not in executing:
+                return k, f"{h}: {h.action} is not executing"
+            for lit in problem.conditions(h):
+                if not lit.holds(s):
+                    return k, f"{h}: condition {lit} does not hold"
+        clash = _interference(group, problem)
+        if clash is not None:
+            a, b, why = clash
+            return i + b, (f"{group[a].happening} and {group[b].happening} at the same time have"
+                           f" conflicting effects ({why}): they need to be apart by some epsilon > 0")
+        adds: set[str] = set()
+        dels: set[str] = set()
+        for x in group:
+            for lit in problem.effects(x.happening):
+                (adds if lit.positive else dels).add(lit.fact)
+        # the add wins (MODEL.md section 3), as in a sequential run of non-interfering happenings
+        s = frozenset((s - (dels - adds)) | adds)
+        executing -= ending
+        executing |= {x.happening.action for x in group if x.happening.is_start}
+        for other in sorted(executing):
+            for lit in problem.invariants(other):
+                if not lit.holds(s):
+                    k = next((k for k, x in enumerate(group, i)
+                              if any(e.fact == lit.fact for e in problem.effects(x.happening))), i)
+                    return k, f"{planned[k].happening}: breaks over-all condition {lit} of {other}"
+        i = j
+    unmet = [str(lit) for lit in problem.goal if not lit.holds(s)]
+    if unmet:
+        return None, "goal not reached: " + " ".join(unmet)
+    if executing:
+        return None, "actions still executing at the end: " + " ".join(sorted(executing))
+    return None
+
+
+def _interference(group, problem: GroundProblem) -> tuple[int, int, str] | None:
+    """The first pair of happenings at one time point whose effects conflict (one adds, one deletes)."""
+    if len(group) < 2:
+        return None
+    effs = [problem.effects(x.happening) for x in group]
+    for a in range(len(group)):
+        adds_a = {lit.fact for lit in effs[a] if lit.positive}
+        dels_a = {lit.fact for lit in effs[a] if not lit.positive}
+        for b in range(a + 1, len(group)):
+            if group[a].step == group[b].step:
+                continue
+            both = (adds_a & {lit.fact for lit in effs[b] if not lit.positive}) | (
+                dels_a & {lit.fact for lit in effs[b] if lit.positive})
+            if both:
+                return a, b, f"one adds and the other deletes {min(both)}"
+    return None
+
+
+def _order_simultaneous(planned: tuple[PlannedHappening, ...],
+                        problem: GroundProblem) -> tuple[PlannedHappening, ...]:
+    """Order happenings at one time point so that a sequential run keeps PDDL 2.1's over-all semantics.
+
+    Within a time point the default order (ends first, then plan order) is
+    kept, except that a happening that changes a condition of another one goes
+    after it (conditions hold before the point), a happening deleting an
+    over-all condition of an action that ends at the same point goes after
+    that end, and a start goes after a simultaneous happening that adds its
+    over-all condition.  Plans whose
+    default order already respects this keep it unchanged.
+    """
+    out: list[PlannedHappening] = []
+    i, n = 0, len(planned)
+    while i < n:
+        j = i
+        while j < n and planned[j].time == planned[i].time:
+            j += 1
+        group = list(planned[i:j])
+        out.extend(_order_group(group, problem) if len(group) > 1 else group)
+        i = j
+    return tuple(out)
+
+
+def _order_group(group: list[PlannedHappening], problem: GroundProblem) -> list[PlannedHappening]:
+    m = len(group)
+    after: list[set[int]] = [set() for _ in range(m)]   # after[b] = happenings that must precede b
+    for a, x in enumerate(group):
+        inv = {lit.fact for lit in problem.invariants(x.happening.action)}
+        needs = {lit.fact for lit in problem.conditions(x.happening)}
+        for b, y in enumerate(group):
+            if a == b or x.step == y.step:
+                continue
+            effs = problem.effects(y.happening)
+            if any(e.fact in needs for e in effs):
+                after[b].add(a)      # x's conditions hold before the point: x before y changes them
+            if x.happening.is_end and any(not e.positive and e.fact in inv for e in effs):
+                after[b].add(a)      # the end of x before y deletes x's invariant
+            if x.happening.is_start and any(e.positive and e.fact in inv for e in effs):
+                after[a].add(b)      # y adds x's invariant before x starts
+    if not any(after):
+        return group
+    placed: list[int] = []
+    done: set[int] = set()
+    while len(placed) < m:
+        nxt = next((k for k in range(m) if k not in done and after[k] <= done), None)
+        if nxt is None:  # a cycle: no sequential order keeps every invariant; keep the default one
+            return group
+        placed.append(nxt)
+        done.add(nxt)
+    return [group[k] for k in placed]
+
+
 def _validate_with_up(plan: TimedPlan, problem: GroundProblem, state, up_problem) -> None:
     """Unified-planning's time-triggered validator (PDDL 2.1 timing); skipped if it cannot run."""
+    verdict = up_verdict(plan, problem, state, up_problem)
+    if verdict is not None:
+        why, line = verdict
+        raise PlanError(f"invalid plan: {why}", plan.source, line)
+
+
+def up_verdict(plan: TimedPlan, problem: GroundProblem, state: frozenset[str] | None = None,
+               up_problem=None) -> tuple[str, int | None] | None:
+    """Return unified-planning's verdict on ``plan``: None if valid (or it cannot run), else ``(why, line)``.
+
+    The second opinion :func:`validate_plan` asks for, also used to cross-check
+    our validator (:func:`check_timed_happenings`) in the tests.
+    """
     try:
         from unified_planning.engines import ValidationResultStatus
         from unified_planning.plans import ActionInstance, TimeTriggeredPlan
         from unified_planning.shortcuts import PlanValidator
     except ImportError:  # pragma: no cover - unified-planning is a dependency
-        return
+        return None
     _quiet_up()
+    if not plan.steps:
+        return None
     upp = up_problem if up_problem is not None else (
         problem.up_problem if state is None else problem_from_state(problem, state))
-    if not plan.steps:
-        return
     try:
         items = []
         for step in plan.steps:
@@ -436,24 +600,23 @@ def _validate_with_up(plan: TimedPlan, problem: GroundProblem, state, up_problem
             warnings.simplefilter("ignore")
             with PlanValidator(name="up_time_triggered_validator") as v:
                 res = v.validate(upp, ttp)
-    except PlanError:
-        raise
     except Exception:  # noqa: BLE001 - the validator is a second opinion; ours has already run
-        return
-    if res.status is not ValidationResultStatus.VALID:
-        why = getattr(res, "reason", None)
-        why = why.name.lower().replace("_", " ") if why is not None else "invalid"
-        bad = getattr(res, "inapplicable_action", None)
-        line = None
-        if bad is not None:
-            name = canonical_fact(bad.action.name, (str(p) for p in bad.actual_parameters))
-            line = next((s.line for s in plan.steps if s.action == name), None)
-            why = (f"{name} is not applicable where it is scheduled (PDDL 2.1 timing, checked by"
-                   " unified-planning's validator: happenings that interfere need a separation"
-                   " epsilon > 0 and may not be simultaneous)")
-        else:
-            why = f"{why} (PDDL 2.1 timing, checked by unified-planning's validator)"
-        raise PlanError(f"invalid plan: {why}", plan.source, line)
+        return None
+    if res.status is ValidationResultStatus.VALID:
+        return None
+    why = getattr(res, "reason", None)
+    why = why.name.lower().replace("_", " ") if why is not None else "invalid"
+    bad = getattr(res, "inapplicable_action", None)
+    line = None
+    if bad is not None:
+        name = canonical_fact(bad.action.name, (str(p) for p in bad.actual_parameters))
+        line = next((s.line for s in plan.steps if s.action == name), None)
+        why = (f"{name} is not applicable where it is scheduled (PDDL 2.1 timing, checked by"
+               " unified-planning's validator: happenings that interfere need a separation"
+               " epsilon > 0 and may not be simultaneous)")
+    else:
+        why = f"{why} (PDDL 2.1 timing, checked by unified-planning's validator)"
+    return why, line
 
 
 def _up_name(upp, lowered: str, kind: str) -> str:
@@ -480,12 +643,14 @@ def problem_from_state(problem: GroundProblem, state: frozenset[str]):
     state = problem.check_state(state)
     upp = problem.up_problem.clone()
     em = upp.environment.expression_manager
+    user = {v: k for k, v in problem.up_names.items()}   # renamed predicates: internal -> user's name
     for fl in upp.fluents:
         if not fl.type.is_bool_type():
             continue
         domains = [list(upp.objects(prm.type)) for prm in fl.signature]
+        pred = user.get(fl.name.lower(), fl.name)
         for combo in _product(domains):
-            fact = canonical_fact(fl.name, (o.name for o in combo))
+            fact = canonical_fact(pred, (o.name for o in combo))
             upp.set_initial_value(em.FluentExp(fl, combo), em.TRUE() if fact in state else em.FALSE())
     return upp
 

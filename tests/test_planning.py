@@ -15,7 +15,8 @@ from olisipo_pgm.planning import (PLANNERS, CachedPlanner, CommandPlanner, LPGPl
                                   Planner, PlannerSpec, PlanStep, SupportsPlan, TimedPlan, UPPlanner,
                                   available_engines, describe_planners, installed_planners, lpg_binary,
                                   make_planner, parse_plan_text, problem_from_state, read_plan_file,
-                                  register_planner, sort_simultaneous_steps, validate_plan)
+                                  register_planner, sort_simultaneous_steps, up_verdict, validate_plan)
+from olisipo_pgm.planning import check_timed_happenings
 
 DATA = Path(__file__).parent / "data"
 needs_lpg = pytest.mark.skipif(lpg_binary() is None, reason="up-lpg (the lpg extra) is not installed")
@@ -283,9 +284,13 @@ def test_simultaneous_dependent_happenings_refused_by_pddl21_timing(af3):
     text = AF3_PLAN.replace("1.010", "1.000").replace("2.020", "2.000")
     plan = parse_plan_text(text, af3, "tie.plan")
     assert af3.run(plan.order(af3)).valid
-    with pytest.raises(PlanError, match="PDDL 2.1 timing") as e:
+    # conditions at a time point hold before it: (robot_at m2), added by the end of go_to_machine at 2,
+    # is not there for the start of maintain_machine at 2; unified-planning agrees
+    with pytest.raises(PlanError, match=r"at time 2 fails: start \(maintain_machine m2\): condition"
+                       r" \(robot_at m2\) does not hold") as e:
         validate_plan(plan, af3)
     assert e.value.line == 4
+    assert up_verdict(plan, af3) is not None
 
 
 def test_validate_from_a_state(af3):
@@ -585,3 +590,80 @@ def test_command_planner_killed_by_a_signal_is_no_plan_with_its_reason(af3, tmp_
     planner = make_planner(command="exec " + _fake_planner(tmp_path, body) + " {domain} {problem}")
     assert planner.plan(af3) is None
     assert "died on SIGSEGV" in planner.last_failure
+
+
+# -- simultaneous happenings (issue 8: Match Cellar) -----------------------------------------------
+
+MATCH_DOMAIN = """(define (domain matchcellar)
+(:requirements :typing :durative-actions)
+(:types match fuse)
+(:predicates (handfree) (unused ?m - match) (light ?m - match) (mended ?f - fuse))
+(:durative-action light_match
+ :parameters (?m - match)
+ :duration (= ?duration 8)
+ :condition (and (at start (unused ?m)))
+ :effect (and (at start (not (unused ?m))) (at start (light ?m)) (at end (not (light ?m)))))
+(:durative-action mend_fuse
+ :parameters (?f - fuse ?m - match)
+ :duration (= ?duration 5)
+ :condition (and (at start (handfree)) (over all (light ?m)))
+ :effect (and (at start (not (handfree))) (at end (mended ?f)) (at end (handfree))))
+)"""
+
+MATCH_PROBLEM = """(define (problem mc1) (:domain matchcellar)
+(:objects match0 - match fuse0 - fuse)
+(:init (handfree) (unused match0))
+(:goal (mended fuse0)))"""
+
+
+@pytest.fixture(scope="module")
+def match_cellar(tmp_path_factory):
+    d = tmp_path_factory.mktemp("mc")
+    (d / "domain.pddl").write_text(MATCH_DOMAIN)
+    (d / "p.pddl").write_text(MATCH_PROBLEM)
+    return load_problem(d / "domain.pddl", d / "p.pddl")
+
+
+def test_an_end_does_not_break_the_invariant_of_an_action_ending_with_it(match_cellar):
+    # tamer's plan: the match burns out exactly when the fuse is mended; unified-planning's validator
+    # accepts it, ours rejected it (ends at one time were run in name order)
+    plan = parse_plan_text("0.000: (light_match match0) [8.000]\n3.000: (mend_fuse fuse0 match0) [5.000]",
+                           match_cellar, "mc.plan")
+    assert validate_plan(plan, match_cellar) is plan
+    order = [str(h) for h in plan.order(match_cellar)]
+    assert order.index("end (mend_fuse fuse0 match0)") < order.index("end (light_match match0)")
+    # the order every stage reads is valid under the sequential semantics too
+    assert match_cellar.run(plan.order(match_cellar)).valid
+    assert up_verdict(plan, match_cellar) is None
+
+
+def test_a_start_needs_its_invariant_after_its_point(match_cellar):
+    # mend_fuse starting when the match burns out: its over-all (light match0) fails on (8, 13)
+    plan = parse_plan_text("0: (light_match match0) [8]\n8: (mend_fuse fuse0 match0) [5]", match_cellar, "x")
+    with pytest.raises(PlanError, match=r"breaks over-all condition \(light match0\)"):
+        validate_plan(plan, match_cellar)
+    assert up_verdict(plan, match_cellar) is not None
+
+
+@pytest.mark.parametrize("text", [
+    "0: (light_match match0) [8]\n3: (mend_fuse fuse0 match0) [5]",
+    "0: (light_match match0) [8]\n2: (mend_fuse fuse0 match0) [5]",
+    "0: (light_match match0) [8]\n0: (mend_fuse fuse0 match0) [5]",
+    "0: (light_match match0) [8]\n8: (mend_fuse fuse0 match0) [5]",
+    "0: (light_match match0) [8]\n4: (mend_fuse fuse0 match0) [5]",
+    "0: (mend_fuse fuse0 match0) [5]",
+    "0: (light_match match0) [8]\n0.5: (mend_fuse fuse0 match0) [5]\n1: (mend_fuse fuse0 match0) [5]",
+])
+def test_our_validator_agrees_with_unified_planning(match_cellar, text):
+    plan = parse_plan_text(text, match_cellar, "x")
+    ours = check_timed_happenings(plan.happenings(match_cellar), match_cellar)
+    assert (ours is None) == (up_verdict(plan, match_cellar) is None), ours
+
+
+def test_our_validator_agrees_with_unified_planning_on_af3(af3):
+    base = AF3_PLAN
+    for text in (base, base.replace("1.010", "1.000"), base.replace("1.010", "1.000").replace("2.020", "2.000"),
+                 base.replace("1.010", "0.500")):
+        plan = parse_plan_text(text, af3, "x")
+        ours = check_timed_happenings(plan.happenings(af3), af3)
+        assert (ours is None) == (up_verdict(plan, af3) is None), (text, ours)
