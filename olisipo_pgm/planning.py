@@ -357,11 +357,21 @@ def _step(m: re.Match, lineno: int, problem: GroundProblem, source: str,
                             source, lineno, m.end("body") + 2)
         return PlanStep(time, name, lo, lineno)
     dur = float(dur_text)
-    if not (lo - DURATION_TOLERANCE <= dur <= hi + DURATION_TOLERANCE):
+    # planners print durations rounded (LPG: 4 decimals, 1.2222 for 11/9): accept half a unit of the
+    # last printed digit, and keep the domain's value (the bound) for what rounding put outside it
+    tol = max(DURATION_TOLERANCE, _print_precision(dur_text))
+    if not (lo - tol <= dur <= hi + tol):
         want = f"{lo:g}" if lo == hi else f"in [{lo:g}, {hi:g}]"
         raise PlanError(f"duration {dur_text} of {name}: expected {want}", source, lineno,
                         m.start("dur") + 1)
-    return PlanStep(time, name, dur, lineno)
+    return PlanStep(time, name, min(max(dur, lo), hi), lineno)
+
+
+def _print_precision(text: str) -> float:
+    """Half a unit of the last digit of a printed decimal number: ``"1.2222"`` -> 5e-05."""
+    mantissa, _, exp = text.lower().partition("e")
+    decimals = len(mantissa.partition(".")[2])
+    return 0.5 * 10.0 ** (-decimals + (int(exp) if exp else 0)) + 1e-12
 
 
 def read_plan_file(path: str | Path, problem: GroundProblem) -> TimedPlan:
@@ -594,6 +604,10 @@ def up_verdict(plan: TimedPlan, problem: GroundProblem, state: frozenset[str] | 
             ua = upp.action(_up_name(upp, act.schema, "action"))
             objs = tuple(upp.object(_up_name(upp, a, "object")) for a in act.arguments)
             dur = None if step.duration is None else _exact(step.duration)
+            if dur is not None and act.duration[0] == act.duration[1]:
+                # a duration computed at grounding ((/ (distance a b) (speed t)) = 11/9) is a float here;
+                # unified-planning compares it with its exact value
+                dur = Fraction(act.duration[0]).limit_denominator(10 ** 6)
             items.append((_exact(step.time), ActionInstance(ua, objs), dur))
         ttp = TimeTriggeredPlan(items)
         with warnings.catch_warnings():
@@ -998,6 +1012,10 @@ class UPPlanner(Planner):
                     result = engine.solve(upp, **kwargs)
         except Exception as exc:  # noqa: BLE001 - engines raise many kinds; all mean "cannot run"
             msg = _first_line(str(exc), type(exc).__name__)
+            limit = _engine_limit(self.name, upp)
+            if limit is not None:
+                raise PlannerError(f"planner {self.name} cannot solve {problem.problem_path}: {limit};"
+                                   f" use another planner, e.g. --planner lpg ({msg})") from None
             raise PlannerError(f"planner {self.name} cannot solve {problem.problem_path}: {msg}") from None
         if result.status in (S.SOLVED_SATISFICING, S.SOLVED_OPTIMALLY) and result.plan is not None:
             if result.plan.kind is not PlanKind.TIME_TRIGGERED_PLAN:
@@ -1021,6 +1039,34 @@ class UPPlanner(Planner):
         logs = [_first_line(m.message, "") for m in (result.log_messages or []) if m.message.strip()]
         why = f" ({logs[-1]})" if logs else ""
         raise PlannerError(f"planner {self.name} failed on {problem.problem_path}: {result.status.name}{why}")
+
+
+def _engine_limit(engine: str, upp) -> str | None:
+    """Say which feature of the problem the engine declares it does not support, if one does.
+
+    up-tamer declares flat typing only (its ``supported_kind``); the
+    unified-planning factory only warns when a named engine is given a problem
+    beyond it, and tamer then fails with ``TypeCheckingError: Found a fluent
+    reference having non-compatible children`` or ``RedefinitionError``
+    (it declares each object once per type and supertype).  That is the
+    engine's limit, not the domain's nor our translation's.
+    """
+    try:
+        from unified_planning.shortcuts import get_environment
+
+        cls = get_environment().factory.engine(engine)
+        kind = upp.kind
+        if cls.supports(kind):
+            return None
+        supported = cls.supported_kind()
+    except Exception:  # noqa: BLE001 - only a better message is at stake
+        return None
+    if kind.has_hierarchical_typing() and not supported.has_hierarchical_typing():
+        sub = next((t for t in upp.user_types if t.father is not None), None)
+        where = f" ({sub.name} - {sub.father.name})" if sub is not None else ""
+        return (f"the engine does not support type hierarchies{where}, a limit of {engine}, not of the"
+                " domain")
+    return "the engine does not support every feature of this problem (unified-planning's check)"
 
 
 @contextlib.contextmanager

@@ -667,3 +667,13 @@ def test_our_validator_agrees_with_unified_planning_on_af3(af3):
         plan = parse_plan_text(text, af3, "x")
         ours = check_timed_happenings(plan.happenings(af3), af3)
         assert (ours is None) == (up_verdict(plan, af3) is None), (text, ours)
+
+
+def test_tamer_on_a_type_hierarchy_says_it_is_the_engine_and_points_to_lpg():
+    # issue 8: TypeCheckingError / RedefinitionError on DriverLog, Depots, Elevators: up-tamer declares flat
+    # types only (its supported kind); the domain and our translation are fine (LPG plans them)
+    from olisipo_pgm.data import bundled
+    problem = load_problem(*bundled("delivery/w4_m3_g2").pddl_paths())
+    with pytest.raises(PlannerError, match=r"does not support type hierarchies \(machine - waypoint\), a limit"
+                       r" of tamer, not of the domain; use another planner, e\.g\. --planner lpg"):
+        make_planner("tamer").plan(problem)
