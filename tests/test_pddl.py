@@ -46,7 +46,7 @@ def test_every_bundled_problem_parses(pair):
 
 
 def test_bundled_counts():
-    assert len(PAIRS) == 2 + 30 + 15  # sf3, af3, delivery, skip_door
+    assert len(PAIRS) == 2 + 30 + 15 + 2 * 7  # sf3, af3, delivery, skip_door, 7 IPC domains × p01, p02
 
 
 def test_sf3(sf3):

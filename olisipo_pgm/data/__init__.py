@@ -9,6 +9,9 @@ Names (usable wherever a command takes a path):
 ``af3/p1`` … ``af3/p8``    the same problem with configuration K
 ``delivery/wW_mM_gG``      robot delivery (Lima et al. 2020), W waypoints, M machines, G goals
 ``skip_door/rR_wW``        the door example: R robots, W waypoints
+``ipc/DOMAIN/p01``, ``p02`` IPC temporal benchmarks (p01, p02), each with a probability file:
+                           depots, driverlog, floortile, matchcellar, rovers, satellite,
+                           zenotravel (:data:`IPC_DOMAINS`)
 ========================  ================================================================
 
 See ``PROVENANCE.md`` in this folder for where each file comes from.
@@ -18,6 +21,9 @@ See ``PROVENANCE.md`` in this folder for where each file comes from.
 ('domain.pddl', 'problem.pddl', 'p5.txt', 'tamer')
 >>> bundled("delivery/w4_m3_g2").planner
 'lpg'
+>>> b = bundled("ipc/matchcellar/p01")
+>>> b.problem.name, b.model.name, b.planner
+('p01.pddl', 'p01.yaml', 'tamer')
 """
 
 from __future__ import annotations
@@ -29,7 +35,7 @@ from pathlib import Path
 
 from ..errors import UnknownNameError
 
-__all__ = ["DATA_DIR", "Bundled", "bundled", "bundled_names", "is_bundled", "expand_names"]
+__all__ = ["DATA_DIR", "IPC_DOMAINS", "Bundled", "bundled", "bundled_names", "is_bundled", "expand_names"]
 
 DATA_DIR = Path(__file__).resolve().parent
 
@@ -55,6 +61,31 @@ def _factory(dom: str) -> list[Bundled]:
     return [base] + [Bundled(f"{dom}/{p.stem}", base.domain, base.problem, p, "tamer") for p in configs]
 
 
+#: The bundled IPC temporal domains (``data/ipc/<domain>/``) and the planner each defaults to: LPG
+#: where the domain has a type hierarchy, which tamer (up-tamer) does not support, or where tamer
+#: takes minutes; tamer where LPG finds no plan (Match Cellar).  See PROVENANCE.md.
+IPC_DOMAINS: dict[str, str] = {
+    "depots": "lpg",
+    "driverlog": "lpg",
+    "floortile": "lpg",
+    "matchcellar": "tamer",
+    "rovers": "lpg",
+    "satellite": "tamer",
+    "zenotravel": "lpg",
+}
+
+
+def _ipc() -> list[Bundled]:
+    out = []
+    for dom, planner in IPC_DOMAINS.items():
+        d = DATA_DIR / "ipc" / dom
+        for p in sorted(d.glob("p[0-9]*.pddl")):
+            model = p.with_suffix(".yaml")
+            out.append(Bundled(f"ipc/{dom}/{p.stem}", d / "domain.pddl", p,
+                               model if model.is_file() else None, planner))
+    return out
+
+
 def _table() -> dict[str, Bundled]:
     out: list[Bundled] = _factory("sf3") + _factory("af3")
     # Tamer refuses the delivery domain's type hierarchy (machine - waypoint); LPG plans it.
@@ -64,6 +95,7 @@ def _table() -> dict[str, Bundled]:
     sd = DATA_DIR / "skip_door"
     for p in sorted(sd.glob("r*.pddl"), key=lambda p: [int(x) for x in re.findall(r"\d+", p.stem)]):
         out.append(Bundled(f"skip_door/{p.stem}", sd / "domain.pddl", p, None, "tamer"))
+    out.extend(_ipc())
     return {b.name: b for b in out}
 
 
