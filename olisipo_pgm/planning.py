@@ -484,7 +484,9 @@ def check_timed_happenings(planned, problem: GroundProblem,
         # the add wins (MODEL.md section 3), as in a sequential run of non-interfering happenings
         s = frozenset((s - (dels - adds)) | adds)
         executing -= ending
-        executing |= {x.happening.action for x in group if x.happening.is_start}
+        # a start whose own end is at the same point (a zero duration) leaves nothing executing
+        ended_steps = {x.step for x in group if x.happening.is_end}
+        executing |= {x.happening.action for x in group if x.happening.is_start and x.step not in ended_steps}
         for other in sorted(executing):
             for lit in problem.invariants(other):
                 if not lit.holds(s):
@@ -547,13 +549,13 @@ def _order_group(group: list[PlannedHappening], problem: GroundProblem) -> list[
     after: list[set[int]] = [set() for _ in range(m)]   # after[b] = happenings that must precede b
     for a, x in enumerate(group):
         inv = {lit.fact for lit in problem.invariants(x.happening.action)}
-        needs = {lit.fact for lit in problem.conditions(x.happening)}
+        needs = {lit.fact: lit.positive for lit in problem.conditions(x.happening)}
         for b, y in enumerate(group):
             if a == b or x.step == y.step:
                 continue
             effs = problem.effects(y.happening)
-            if any(e.fact in needs for e in effs):
-                after[b].add(a)      # x's conditions hold before the point: x before y changes them
+            if any(needs.get(e.fact, e.positive) != e.positive for e in effs):
+                after[b].add(a)      # x's conditions hold before the point: x before y falsifies one
             if x.happening.is_end and any(not e.positive and e.fact in inv for e in effs):
                 after[b].add(a)      # the end of x before y deletes x's invariant
             if x.happening.is_start and any(e.positive and e.fact in inv for e in effs):

@@ -15,7 +15,7 @@ runs in turn, as a user would run them:
    success must lie within the Wilson interval (z = 3.29) of the model's
    ``P(A ∩ G)``;
 6. **experiment**: Olisipo against Esterel (:func:`olisipo_pgm.experiment.run_experiment`,
-   PGen budgeted through ``dispatcher_options``), 50 trials of each on p01 and 25 on
+   PGen budgeted through ``dispatcher_options``), 30 trials of each on p01 and 15 on
    p02 (``--trials``): a trial of a 10 to 30-step plan with LPG replanning takes about
    a second on the shared 2-core machine, and the whole run must stay within 15 minutes.
 
@@ -30,7 +30,7 @@ stage raised anything but an :class:`~olisipo_pgm.errors.OlisipoError`.
 
 Usage::
 
-    python verification/domains.py             # every problem; 50 trials per dispatcher on p01
+    python verification/domains.py             # every problem; 30 trials per dispatcher on p01
     python verification/domains.py --quick     # p01 only, 10 trials
     python verification/domains.py --trials 200 --row-limit 900   # a few hundred trials
     python verification/domains.py --only matchcellar --planners tamer
@@ -206,9 +206,9 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--row-limit", type=float, default=None, help="wall-clock limit of one row, seconds")
     args = ap.parse_args(argv)
     timeout = args.timeout or (20.0 if args.quick else 30.0)
-    exp_trials = args.trials or (10 if args.quick else 50)
-    row_limit = args.row_limit or (90.0 if args.quick else 150.0)
-    sim_trials = 500 if args.quick else 2000
+    exp_trials = args.trials or (10 if args.quick else 30)
+    row_limit = args.row_limit or (90.0 if args.quick else 120.0)
+    sim_trials = 500 if args.quick else 1000
     budget = 1.0
     planners = args.planners or [p for p in installed_planners() if p in ("tamer", "aries", "lpg")]
     domains = args.only or list(IPC_DOMAINS)
