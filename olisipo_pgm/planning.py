@@ -1014,8 +1014,10 @@ class UPPlanner(Planner):
                     result = engine.solve(upp, **kwargs)
         except Exception as exc:  # noqa: BLE001 - engines raise many kinds; all mean "cannot run"
             msg = _first_line(str(exc), type(exc).__name__)
-            limit = _engine_limit(self.name, upp)
+            limit = _engine_limit(self.name, upp, problem)
             if limit is not None:
+                for user_name, internal in problem.up_names.items():   # the user's names, not ours
+                    msg = re.sub(rf"(?<![\w-]){re.escape(internal)}(?![\w-])", user_name, msg)
                 raise PlannerError(f"planner {self.name} cannot solve {problem.problem_path}: {limit};"
                                    f" use another planner, e.g. --planner lpg ({msg})") from None
             raise PlannerError(f"planner {self.name} cannot solve {problem.problem_path}: {msg}") from None
@@ -1043,7 +1045,7 @@ class UPPlanner(Planner):
         raise PlannerError(f"planner {self.name} failed on {problem.problem_path}: {result.status.name}{why}")
 
 
-def _engine_limit(engine: str, upp) -> str | None:
+def _engine_limit(engine: str, upp, problem: GroundProblem | None = None) -> str | None:
     """Say which feature of the problem the engine declares it does not support, if one does.
 
     up-tamer declares flat typing only (its ``supported_kind``); the
@@ -1064,8 +1066,16 @@ def _engine_limit(engine: str, upp) -> str | None:
     except Exception:  # noqa: BLE001 - only a better message is at stake
         return None
     if kind.has_hierarchical_typing() and not supported.has_hierarchical_typing():
+        user = {} if problem is None else {v: k for k, v in problem.up_names.items()}
         sub = next((t for t in upp.user_types if t.father is not None), None)
-        where = f" ({sub.name} - {sub.father.name})" if sub is not None else ""
+        where = ""
+        if sub is not None:
+            dad = sub.father.name.lower()
+            if dad in user and user[dad].startswith("(either"):
+                # the reader put (either a b) above a and b: a hierarchy tamer cannot read either
+                where = f" ({sub.name} in {user[dad]})"
+            else:
+                where = f" ({user.get(sub.name.lower(), sub.name)} - {user.get(dad, sub.father.name)})"
         return (f"the engine does not support type hierarchies{where}, a limit of {engine}, not of the"
                 " domain")
     return "the engine does not support every feature of this problem (unified-planning's check)"
