@@ -137,7 +137,9 @@ def goal_problem(problem: GroundProblem, goal: Sequence[Literal]) -> GroundProbl
     upp.clear_goals()
     for lit in goal:
         tokens = lit.fact.strip("()").split()
-        exp = em.FluentExp(fluents[tokens[0]], [em.ObjectExp(objects[t]) for t in tokens[1:]])
+        # the reader may have renamed a predicate that shares its name with an action or object
+        fluent = fluents[problem.up_fluent_name(tokens[0]).lower()]
+        exp = em.FluentExp(fluent, [em.ObjectExp(objects[t]) for t in tokens[1:]])
         upp.add_goal(exp if lit.positive else em.Not(exp))
     sub = dataclasses.replace(problem, goal=goal, up_problem=upp)
     _GOAL_PROBLEMS[key] = (problem, sub)
