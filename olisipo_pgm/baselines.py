@@ -6,7 +6,7 @@ counters ``happenings`` and ``replans``, the budgets ``max_replans`` and
 ``max_happenings``), so the experiment runs every dispatcher through the same
 loop, with the same planner and the same world.
 
-* :class:`EsterelDispatcher` (MODEL.md §5, as the paper ran it): dispatches the
+* :class:`EsterelDispatcher` (docs/MODEL.md §5, as the paper ran it): dispatches the
   plan graph Π, causal edges included, in time order as its edges allow; before
   each happening checks its conditions in the observed state and replans if one
   is false; retries a failed start at once; replans after a failed end; replans
@@ -110,7 +110,7 @@ class _PlanningDispatcher:
 
 
 class EsterelDispatcher(_PlanningDispatcher):
-    """ROSPlan's Esterel plan dispatcher, as the paper ran it (MODEL.md §5).
+    """ROSPlan's Esterel plan dispatcher, as the paper ran it (docs/MODEL.md §5).
 
     Parameters
     ----------
@@ -118,7 +118,7 @@ class EsterelDispatcher(_PlanningDispatcher):
     planner : Planner
         Called from the observed state for the first plan and every replan.
     max_replans, max_happenings : int
-        Budgets (MODEL.md §5): the trial fails when one would be exceeded.
+        Budgets (docs/MODEL.md §5): the trial fails when one would be exceeded.
     """
 
     name = "esterel"

@@ -2,7 +2,7 @@
 
 PGen (:mod:`olisipo_pgm.search`) prunes a prefix when ``P(A) · bound`` is at
 most the best solution found so far.  ``P(A ∩ G)`` of a completed order is a
-product of start successes and per-fact chain factors (MODEL.md section 3,
+product of start successes and per-fact chain factors (docs/MODEL.md section 3,
 after the pruning rules), so what the rest of an order can contribute is
 bounded fact by fact:
 

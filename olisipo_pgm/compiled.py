@@ -1,10 +1,10 @@
-"""The compiled model: MODEL.md's arithmetic in fact indices, once per (problem, model).
+"""The compiled model: docs/MODEL.md's arithmetic in fact indices, once per (problem, model).
 
 This module is the floor below :mod:`olisipo_pgm.dbn`, :mod:`olisipo_pgm.evaluator`,
 :mod:`olisipo_pgm.search` and :mod:`olisipo_pgm.world`.  Everything those four
 compute from the model's numbers comes from here:
 
-- the per-fact two-state chain of spontaneous change (MODEL.md section 3):
+- the per-fact two-state chain of spontaneous change (docs/MODEL.md section 3):
   ``appear`` ``a``, ``disappear`` ``d``, its fixed point ``π = a / (a + d)``
   and its eigenvalue ``λ = 1 - a - d``, and one closed form for ``k`` layers
   of drift, :func:`drift`: ``π + λ^k (q - π)``;
@@ -124,7 +124,7 @@ def drift(q: float, k: int, pi: float, lam: float) -> float:
 
 
 def p_true_after(positive: bool, effect: float) -> float:
-    """Return ``P(f = T)`` after an effect on ``f`` of probability ``effect`` (MODEL.md section 3).
+    """Return ``P(f = T)`` after an effect on ``f`` of probability ``effect`` (docs/MODEL.md section 3).
 
     An add effect makes ``f`` true with probability ``effect``; a delete effect
     makes it false with that probability, so ``P(f = T) = 1 - effect`` (the fix
@@ -209,13 +209,13 @@ def release_open_actions(problem: GroundProblem, model: ProbabilityModel, order:
                          executing: Iterable[str] = ()):
     """Restate an order so that actions it leaves open carry no over-all requirement.
 
-    In MODEL.md section 3 an over-all literal constrains ``P(A)`` only through
+    In docs/MODEL.md section 3 an over-all literal constrains ``P(A)`` only through
     the end of its action.  An order that leaves an action open (started and
     never ended, or executing at layer 0 and never ended) therefore puts no
     requirement on that action's over-all literals.  The incremental evaluator
     and the network built for a prefix require them all the same (the tighter
     value the search prunes with, see :mod:`olisipo_pgm.evaluator`); evaluating
-    the restated order gives MODEL.md's ``P(H1 = … = HN = T)`` exactly.
+    the restated order gives docs/MODEL.md's ``P(H1 = … = HN = T)`` exactly.
 
     Returns ``(problem, model, order, executing)``: actions executing at layer 0
     that the order never touches are dropped, and each start left open is
@@ -278,7 +278,7 @@ def release_open_actions(problem: GroundProblem, model: ProbabilityModel, order:
 
 @dataclass(frozen=True, slots=True)
 class CompiledHappening:
-    """One happening in fact indices (MODEL.md section 3), computed once per (problem, model).
+    """One happening in fact indices (docs/MODEL.md section 3), computed once per (problem, model).
 
     Attributes
     ----------
@@ -287,7 +287,7 @@ class CompiledHappening:
     happening : Happening
     success : float
         The factor the happening adds to ``P(A)``: ``success(a)`` for a start or
-        an instantaneous action, 1 for an end (MODEL.md section 2).
+        an instantaneous action, 1 for an end (docs/MODEL.md section 2).
     conditions : tuple of (int, bool)
         Its condition literals as ``(fact index, value)``.
     effects : tuple of (int, float)
@@ -463,7 +463,7 @@ def compile_model(problem: GroundProblem, model: ProbabilityModel) -> CompiledMo
 class ReferenceEvaluator:
     """The per-fact chain operations of the fast evaluator, one readable helper each.
 
-    The state of MODEL.md section 3's pruned DBN for a prefix, fact by fact:
+    The state of docs/MODEL.md section 3's pruned DBN for a prefix, fact by fact:
     ``q[f] = P(f = T | requirements so far)`` at the fact's last touched layer
     ``last[f]``, and the over-all literals held on it by open actions
     (``hold_t[f]``, ``hold_f[f]`` counts).  A held fact keeps its value and

@@ -1,4 +1,4 @@
-"""The explicit plan DBN of one total order (MODEL.md section 3) and the paper's three pruning rules.
+"""The explicit plan DBN of one total order (docs/MODEL.md section 3) and the paper's three pruning rules.
 
 A plan DBN is unrolled: every layer has its own happening, so it is a
 :class:`pgmpy.models.DiscreteBayesianNetwork` over nodes named
@@ -10,7 +10,7 @@ A plan DBN is unrolled: every layer has its own happening, so it is a
   an auxiliary deterministic chain, ``O_j = O_(j-1) AND literals in S_j``.  The
   end of the action depends on ``O_(i-1)`` instead of on every over-all fact of
   every layer, which keeps its CPD small; marginalising the chain out gives
-  MODEL.md's CPD exactly.  ``overall="direct"`` builds MODEL.md's parent sets
+  docs/MODEL.md's CPD exactly.  ``overall="direct"`` builds docs/MODEL.md's parent sets
   literally instead (exponential CPDs: for small networks and for tests);
 - ``goal@N``: every goal literal holds in ``S_N`` (deterministic).
 
@@ -341,7 +341,7 @@ def _literal_test(parents: Sequence[str], required: Mapping[str, list[bool]]):
 def build_dbn(problem: GroundProblem, model: ProbabilityModel, order: Sequence[Happening],
               belief: Mapping[str, float] | None = None, executing: Iterable[str] = (),
               overall: str = "chain") -> PlanDBN:
-    """Compile a total order into its unpruned plan DBN (MODEL.md section 3).
+    """Compile a total order into its unpruned plan DBN (docs/MODEL.md section 3).
 
     Parameters
     ----------

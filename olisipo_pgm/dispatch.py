@@ -6,7 +6,7 @@ sequential one, and anything added later) is a step-wise object: a runtime
 :class:`Observation` after each happening and gets back a :class:`Decision`.
 It holds no world.  The experiment, the CLI and the documentation find
 dispatchers by name in one registry, :data:`DISPATCHERS`; adding one is a
-call to :func:`register_dispatcher` in the module that defines it (MODEL.md
+call to :func:`register_dispatcher` in the module that defines it (docs/MODEL.md
 section 8 says what a new dispatcher may choose and what it may not change).
 
 This module sits below every policy: :mod:`olisipo_pgm.executor`,
@@ -18,7 +18,7 @@ Examples
 >>> list(DISPATCHERS)[:3]
 ['olisipo', 'esterel', 'sequential']
 >>> describe_dispatcher("esterel")
-"ROSPlan's Esterel dispatcher as the paper ran it (MODEL.md section 5)"
+"ROSPlan's Esterel dispatcher as the paper ran it (docs/MODEL.md section 5)"
 """
 
 from __future__ import annotations
@@ -34,9 +34,9 @@ __all__ = ["Observation", "Decision", "Dispatcher", "DispatcherSpec", "DISPATCHE
            "DEFAULT_MAX_HAPPENINGS", "register_dispatcher", "make_dispatcher", "describe_dispatcher",
            "dispatcher_names", "no_plan_reason"]
 
-#: Replans a trial may make (MODEL.md section 5); needing one more is a failure.
+#: Replans a trial may make (docs/MODEL.md section 5); needing one more is a failure.
 DEFAULT_MAX_REPLANS = 10
-#: Happenings a trial may dispatch, failed attempts included (MODEL.md section 5).
+#: Happenings a trial may dispatch, failed attempts included (docs/MODEL.md section 5).
 DEFAULT_MAX_HAPPENINGS = 200
 
 
@@ -170,7 +170,7 @@ DISPATCHERS: Mapping[str, DispatcherSpec] = _Names()
 
 
 def no_plan_reason(planner, reason: str) -> str:
-    """The reason of a failed trial whose planner gave no plan (MODEL.md section 8).
+    """The reason of a failed trial whose planner gave no plan (docs/MODEL.md section 8).
 
     A planner that simply found no plan leaves ``reason`` as it is; one whose
     "no plan" stands for an error inside the trial (an invalid plan, a crash, a
@@ -208,7 +208,7 @@ def make_dispatcher(name: str, problem, model, planner, max_replans: int = DEFAU
     """Return a fresh dispatcher ``name`` with the given planner and budgets.
 
     Every dispatcher of an experiment gets the same problem, model, planner and
-    budgets (MODEL.md section 8); ``options`` are passed to factories that take
+    budgets (docs/MODEL.md section 8); ``options`` are passed to factories that take
     them (e.g. ``pgen_budget``) and dropped for the others.
 
     Raises
@@ -224,13 +224,13 @@ def make_dispatcher(name: str, problem, model, planner, max_replans: int = DEFAU
 
 # The project's own dispatchers, peers in one table.
 register_dispatcher("olisipo", "olisipo_pgm.executor:OlisipoExecutor",
-                    "the paper's Olisipo: PExec over PGen's best order, replanning last (MODEL.md section 5)")
+                    "the paper's Olisipo: PExec over PGen's best order, replanning last (docs/MODEL.md section 5)")
 register_dispatcher("esterel", "olisipo_pgm.baselines:EsterelDispatcher",
-                    "ROSPlan's Esterel dispatcher as the paper ran it (MODEL.md section 5)")
+                    "ROSPlan's Esterel dispatcher as the paper ran it (docs/MODEL.md section 5)")
 register_dispatcher("sequential", "olisipo_pgm.baselines:SequentialDispatcher",
                     "the plan's happenings in time order, no checks, a replan on any failure")
 register_dispatcher("olisipo-plus", "olisipo_pgm.plus:OlisipoPlusExecutor",
                     "Olisipo choosing its plan among goal orders and finishing executing actions before a"
                     " replan (olisipo_pgm.plus)")
 register_dispatcher("optimal", "olisipo_pgm.optimal:OptimalDispatcher",
-                    "the ceiling: the optimal closed-loop give-up policy of the world (MODEL.md section 7)")
+                    "the ceiling: the optimal closed-loop give-up policy of the world (docs/MODEL.md section 7)")

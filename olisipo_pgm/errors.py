@@ -72,7 +72,7 @@ class PDDLError(InputError):
 
 
 class UnsupportedFeatureError(PDDLError):
-    """A PDDL file uses a feature outside MODEL.md section 1."""
+    """A PDDL file uses a feature outside docs/MODEL.md section 1."""
 
 
 class PlanError(InputError):

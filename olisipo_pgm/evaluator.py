@@ -1,4 +1,4 @@
-"""The fast incremental evaluator of a total order of happenings (MODEL.md section 3).
+"""The fast incremental evaluator of a total order of happenings (docs/MODEL.md section 3).
 
 After the three pruning rules, the probability of a total order is the product
 of the ``success`` factors of its starts and instantaneous actions and, for
@@ -16,12 +16,12 @@ evolve independently, so each fact is tracked on its own:
   ``a + d = 0``; the formula is exact for ``a + d = 2`` as well);
 - a requirement ``f = v`` multiplies ``P(A)`` by ``q_v`` and sets ``q`` to ``v``;
 - an effect under ``H = T`` replaces ``q`` by ``effect(a, f)`` for an add and
-  by ``1 - effect(a, f)`` for a delete (MODEL.md's fix of the original);
+  by ``1 - effect(a, f)`` for a delete (docs/MODEL.md's fix of the original);
 - an over-all literal ``f = v`` of an open action is a *hold*: while it lasts
   the fact keeps ``v`` and loses ``stay_v = P(v -> v)`` per layer.  The product
   of ``stay_v`` over held facts is kept as one number, so a layer costs one
   multiplication whatever the number of invariants (an action executing at
-  layer 0 holds from layer 0, MODEL.md section 3).
+  layer 0 holds from layer 0, docs/MODEL.md section 3).
 
 Every push is O(conditions + effects + invariants of the happening) and is
 undone by :meth:`IncrementalEvaluator.pop` from a log.  The chain parameters,
@@ -33,7 +33,7 @@ writes them out for speed and is tested against it bit for bit.
 For a prefix that leaves actions open, ``P(A)`` also requires the over-all
 literals of the open actions to have held at every layer so far (the end of an
 open action will require it anyway).  On a complete order it is exactly
-``P(H1 = ... = HN = T)`` of MODEL.md; on a prefix it is the tighter bound the
+``P(H1 = ... = HN = T)`` of docs/MODEL.md; on a prefix it is the tighter bound the
 search prunes with, and still never increases as happenings are appended
 (Proposition 2).  :mod:`olisipo_pgm.dbn` builds the same quantity explicitly
 through its over-all chain nodes.
@@ -479,7 +479,7 @@ class IncrementalEvaluator:
 def evaluate_order(problem: GroundProblem, model: ProbabilityModel, order: Iterable[Happening],
                    belief: Mapping[str, float] | None = None,
                    executing: Iterable[str] = ()) -> Evaluation:
-    """Return ``P(A)`` and ``P(A ∩ G)`` of a total order of happenings, exactly as MODEL.md section 3.
+    """Return ``P(A)`` and ``P(A ∩ G)`` of a total order of happenings, exactly as docs/MODEL.md section 3.
 
     An action the order leaves open puts no requirement on its over-all literals
     (:func:`olisipo_pgm.compiled.release_open_actions`); the incremental evaluator's
@@ -492,7 +492,7 @@ def evaluate_order(problem: GroundProblem, model: ProbabilityModel, order: Itera
     >>> evaluate_order(p, ProbabilityModel.default(p), order)
     Evaluation(p_actions=1.0, p_success=0.0)
     """
-    # MODEL.md section 3: an action the order leaves open puts no requirement on its over-all
+    # docs/MODEL.md section 3: an action the order leaves open puts no requirement on its over-all
     # literals (the incremental evaluator, for the search's bound, requires them all the same).
     problem, model, order, executing = release_open_actions(problem, model, list(order), executing)
     ev = IncrementalEvaluator(problem, model, belief, executing)
@@ -503,7 +503,7 @@ def evaluate_order(problem: GroundProblem, model: ProbabilityModel, order: Itera
 
 def required_literals(problem: GroundProblem, order: Sequence[Happening],
                       executing: Iterable[str] = ()) -> tuple[frozenset[Literal], ...]:
-    """Return ``R_0 .. R_N``: the literals the pruned DBN requires from layer ``i`` on (MODEL.md §5).
+    """Return ``R_0 .. R_N``: the literals the pruned DBN requires from layer ``i`` on (docs/MODEL.md §5).
 
     ``R_i`` holds every literal required at a layer ``j >= i`` (a condition of
     ``h(j+1)``, an over-all literal of an action open at layer ``j``, the goal

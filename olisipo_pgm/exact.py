@@ -355,7 +355,7 @@ def evaluate_exact(problem: GroundProblem, model: ProbabilityModel, order: Seque
     Parameters
     ----------
     release_open : bool
-        Evaluate MODEL.md's ``P(A)`` (actions left open carry no over-all
+        Evaluate docs/MODEL.md's ``P(A)`` (actions left open carry no over-all
         requirement, :func:`olisipo_pgm.dbn.release_open_actions`), as
         :func:`olisipo_pgm.evaluator.evaluate_order` does; ``False`` keeps the
         prefix value of the network as built, which the incremental evaluator's

@@ -7,7 +7,7 @@ dispatch one happening, success, or failure with a reason (the
 :class:`~olisipo_pgm.dispatch.Dispatcher` protocol of :mod:`olisipo_pgm.dispatch`,
 which every dispatcher of the project implements).
 
-Inside, as MODEL.md section 5 (paper section 2.2, Algorithm 1):
+Inside, as docs/MODEL.md section 5 (paper section 2.2, Algorithm 1):
 
 1. The first call plans from ``:init`` (``planner.plan(problem)``); the plan
    becomes Π and its relaxation Π^f (:mod:`olisipo_pgm.partial_order`).
@@ -22,7 +22,7 @@ Inside, as MODEL.md section 5 (paper section 2.2, Algorithm 1):
 4. No compatible layer (or no Γ yet): PGen (:mod:`olisipo_pgm.search`) from
    the observed state and executing actions.
 5. PGen finds nothing: replan with ``planner.plan(problem, state)`` from the
-   observed state, abandoning the executing actions (MODEL.md section 4: the
+   observed state, abandoning the executing actions (docs/MODEL.md section 4: the
    next decision carries ``abandon=True`` and the runtime must abandon them
    before dispatching), rebuild Π and Π^f, and run PGen with nothing
    executing.  The planner finding no plan, more than ``max_replans`` replans,
@@ -189,7 +189,7 @@ class OlisipoExecutor:
     ----------
     problem : GroundProblem
     model : ProbabilityModel
-        What the executor believes (MODEL.md sections 2 and 3).
+        What the executor believes (docs/MODEL.md sections 2 and 3).
     planner : Planner
         ``plan(problem)`` makes the first plan, ``plan(problem, state)`` each replan.
     max_replans : int

@@ -2,7 +2,7 @@
 
 A *trial* runs one dispatcher (``olisipo``, ``esterel`` or ``sequential``) in a
 fresh :class:`~olisipo_pgm.world.World` until the dispatcher declares success
-or failure (MODEL.md §5).  An *experiment* runs ``N`` trials of every
+or failure (docs/MODEL.md §5).  An *experiment* runs ``N`` trials of every
 dispatcher on every problem configuration and summarises them:
 
 * M1, the success rate with its Wilson score interval (paper Eq. 4, z = 1.9599);
@@ -196,7 +196,7 @@ class TrialOutcome:
     trial : int
         Index of the trial within its problem.
     success : bool
-        The goal holds and nothing executes when the dispatcher stops (MODEL.md §5).
+        The goal holds and nothing executes when the dispatcher stops (docs/MODEL.md §5).
     replans : int
         Planner calls after the first plan (M2).
     happenings : int
@@ -372,7 +372,7 @@ _WORKER_LOCK = threading.Lock()
 def _load(config: ProblemConfig):
     """Load a problem, its model and a cached planner once per worker process.
 
-    Inside trials the planner is tolerant (MODEL.md section 8): an invalid plan,
+    Inside trials the planner is tolerant (docs/MODEL.md section 8): an invalid plan,
     a crash or a timeout is "no plan" for that call, its reason recorded in the
     trial's outcome, and the run goes on.
     """
@@ -499,7 +499,7 @@ class ProblemSummary:
     name : str
     dispatchers : Mapping[str, DispatcherSummary]
     ceiling : Ceiling or None
-        The optimal policy's success probability on this problem (MODEL.md section 7).
+        The optimal policy's success probability on this problem (docs/MODEL.md section 7).
     """
 
     name: str
@@ -910,7 +910,7 @@ def run_experiment(configs: Sequence[ProblemConfig], dispatchers: Sequence[str] 
     overwrite : bool
         Start afresh even if the file holds outcomes.
     max_replans, max_happenings : int
-        The dispatchers' budgets (MODEL.md §5).
+        The dispatchers' budgets (docs/MODEL.md §5).
     chunk_size : int, optional
         Trials per task (default: a quarter of a worker's share, at most 25, so an interrupt
         loses little and tasks stay large enough for process overhead not to matter).
@@ -918,7 +918,7 @@ def run_experiment(configs: Sequence[ProblemConfig], dispatchers: Sequence[str] 
         Called with the number of trials each time a chunk finishes.
     ceiling : bool
         Also compute each configuration's ceiling (the optimal policy's
-        ``p_optimal_give_up``, MODEL.md section 7) and attach it to the
+        ``p_optimal_give_up``, docs/MODEL.md section 7) and attach it to the
         summaries; kept in ``out/ceiling.json``.  Exact value iteration: about a
         second for SF3, minutes for AF3; a problem above the size limit gets
         no ceiling, with the reason.
@@ -955,7 +955,7 @@ def run_experiment(configs: Sequence[ProblemConfig], dispatchers: Sequence[str] 
     names = [c.name for c in configs]
     if len(set(names)) != len(names):
         raise InputError("two problem configurations have the same name: " + ", ".join(names))
-    # MODEL.md section 8: an error in the user's input (a file, a model that does not fit, a
+    # docs/MODEL.md section 8: an error in the user's input (a file, a model that does not fit, a
     # planner that cannot plan the problem at all) stops the run before its first trial; inside
     # the trials a failing planner is "no plan" for that call.
     for c in configs:

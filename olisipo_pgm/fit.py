@@ -12,7 +12,7 @@ A trace is a JSON Lines file (``.jsonl``), one object per happening a robot
     Any string or number naming one run; the lines of a trial are read in
     ``step`` order (file order without ``step``).
 ``happening``
-    The happening in the canonical form of MODEL.md (``start (a x)``,
+    The happening in the canonical form of docs/MODEL.md (``start (a x)``,
     ``end (a x)``, or ``(a x)`` for an instantaneous action).
 ``succeeded``
     Its outcome.
@@ -27,7 +27,7 @@ A trace is a JSON Lines file (``.jsonl``), one object per happening a robot
 A directory is read as every ``*.jsonl`` file in it.  The first line of each
 trial gives its initial state (its ``before``).
 
-What each line tells (MODEL.md section 4: how the world draws)
+What each line tells (docs/MODEL.md section 4: how the world draws)
 ----------------------------------------------------------------
 - ``success(a)``: a start of ``a`` (or the instantaneous ``a``) whose
   conditions held in ``before``; it succeeded or not.  Ends have no success
@@ -43,7 +43,7 @@ Estimates are maximum likelihood (``k / n``) with a Wilson score 95 %
 interval, or, with a Beta(a, b) prior, the posterior mean ``(k + a) / (n + a
 + b)`` with the equal-tailed 95 % credible interval (scipy).  A parameter
 with ``n = 0`` is not informed by the traces: it is reported and left out of
-the fitted model (which then keeps MODEL.md's default for it).
+the fitted model (which then keeps docs/MODEL.md's default for it).
 
 Examples
 --------
@@ -147,7 +147,7 @@ class FittedModel:
                else "maximum likelihood")
         head = [f"# fitted by olisipo fit from {self.trials} trials ({self.lines} happenings): {how},"
                 f" one parameter per {'action schema and predicate' if self.share == 'schema' else 'ground action and fact'}",
-                f"# {sum(p.informed for p in self.parameters)} parameters informed; not informed (MODEL.md"
+                f"# {sum(p.informed for p in self.parameters)} parameters informed; not informed (docs/MODEL.md"
                 " defaults):"]
         head += [f"#   {p.kind} {p.key}" for p in self.uninformed]
         return "\n".join(head) + "\n" + dump_model_yaml(self.model)

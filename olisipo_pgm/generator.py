@@ -2,8 +2,8 @@
 
 The paper's factory domains (Simple Factory Robot, SF, and Advanced Factory
 Robot, AF) come with three machines; this module writes the same domains for
-any number of machines, and draws random probability models (MODEL.md
-section 2) for any ground problem, in both file formats of MODEL.md section 6.
+any number of machines, and draws random probability models (docs/MODEL.md
+section 2) for any ground problem, in both file formats of docs/MODEL.md section 6.
 The benchmark of the search and the experiments use it to see how the cost of
 PGen and the success rates grow with the plan.
 
@@ -284,7 +284,7 @@ def _hash_name(text: str) -> str:
 
 
 def dump_model_text(model: ProbabilityModel, problem: GroundProblem) -> str:
-    """Write a model in the original experiments' text format (MODEL.md section 6).
+    """Write a model in the original experiments' text format (docs/MODEL.md section 6).
 
     The format keys effects by predicate, so every effect of one action on one
     predicate must share its probability (as :func:`random_model` draws them);

@@ -1,4 +1,4 @@
-"""The probability model of MODEL.md sections 2 and 6, and its two file formats.
+"""The probability model of docs/MODEL.md sections 2 and 6, and its two file formats.
 
 A :class:`ProbabilityModel` answers ``success(a)``, ``effect(a, f)``,
 ``appear(f)``, ``disappear(f)`` and ``belief(f)`` for one ground problem.  It is
@@ -41,7 +41,7 @@ __all__ = ["ProbabilityModel", "load_model", "parse_model_text", "parse_model_ya
 
 @dataclass(frozen=True, slots=True)
 class ProbabilityModel:
-    """Ground probabilities for one problem; anything not given takes MODEL.md's default.
+    """Ground probabilities for one problem; anything not given takes docs/MODEL.md's default.
 
     Attributes
     ----------
@@ -319,7 +319,7 @@ def _yaml_position(exc: yaml.YAMLError, text: str) -> tuple[int | None, int | No
 
 
 def parse_model_yaml(text: str, problem: GroundProblem, path: str = "<yaml>") -> ProbabilityModel:
-    """Read a probability model in the YAML format of MODEL.md section 6."""
+    """Read a probability model in the YAML format of docs/MODEL.md section 6."""
     b = _Builder(problem, path)
     try:
         root = yaml.compose(text, Loader=UniqueKeyLoader)

@@ -1,10 +1,10 @@
-"""The ceiling: exact finite-horizon value iteration of the world of MODEL.md section 4 (section 7).
+"""The ceiling: exact finite-horizon value iteration of the world of docs/MODEL.md section 4 (section 7).
 
 The optimal closed-loop policy observes, after every happening, the true
 facts, the executing actions and which of them carry a recorded over-all
 violation, and may dispatch any happening the world allows, whether or not
 its conditions hold.  Its success probability within ``max_happenings``
-happenings bounds every executor of the project (MODEL.md section 7).  This
+happenings bounds every executor of the project (docs/MODEL.md section 7).  This
 module computes it exactly for problems small enough to enumerate, keeps the
 policy, and offers it as the ``optimal`` dispatcher.
 
@@ -20,7 +20,7 @@ recorded over-all violation.  ``V_k(x, c)`` is the best success probability
 with ``k`` happenings left:
 
 * ``V_k = 1`` when every goal literal holds in ``x`` and ``E`` is empty
-  (success is absorbing: the run stops, MODEL.md section 5);
+  (success is absorbing: the run stops, docs/MODEL.md section 5);
 * in the give-up variant ``V_k = 0`` in a dead end (below);
 * ``V_0 = 0`` otherwise, and ``V_k = max_h Q_k(h, x, c)`` over the
   happenings available in ``c``: the start of every durative action not in
@@ -68,10 +68,10 @@ How it is computed (the hot loop: :class:`_Tables`, :func:`_backup`, :func:`_ite
   recursion, the policy and the dead ends, against a slow reference that
   enumerates successor states one by one, on five problems.
 
-Decisions where MODEL.md section 7 is silent
+Decisions where docs/MODEL.md section 7 is silent
 --------------------------------------------
 * The horizon counts every happening dispatched, failed ones included
-  (MODEL.md section 5); success is checked before each decision and after
+  (docs/MODEL.md section 5); success is checked before each decision and after
   the last happening.
 * Every ground action is available, the moves of AF3 from a machine to
   itself included (``(go_to_machine m1 m1)``: success and effect 1, as the
@@ -271,7 +271,7 @@ class _Tables:
             add = dele = 0
             for lit in lits:
                 if not lit.positive and lit.fact in adds:
-                    continue                      # the add wins (MODEL.md section 3)
+                    continue                      # the add wins (docs/MODEL.md section 3)
                 j = fi[lit.fact]
                 e = model.effect(a.name, lit.fact)
                 effs[j] = e if lit.positive else 1.0 - e
@@ -995,7 +995,7 @@ class OptimumResult:
 def solve_optimum(problem: GroundProblem, model: ProbabilityModel, horizon: int = DEFAULT_MAX_HAPPENINGS,
                   give_up: bool | str = "both", keep_policy: bool = True,
                   limit: int = MAX_STATES) -> OptimumResult:
-    """Compute the ceiling of MODEL.md section 7 by exact value iteration.
+    """Compute the ceiling of docs/MODEL.md section 7 by exact value iteration.
 
     Parameters
     ----------
@@ -1104,7 +1104,7 @@ def cached_optimum(problem: GroundProblem, model: ProbabilityModel, horizon: int
 
 
 class OptimalDispatcher:
-    """Follow the optimal give-up policy of MODEL.md section 7 (the ceiling as a dispatcher).
+    """Follow the optimal give-up policy of docs/MODEL.md section 7 (the ceiling as a dispatcher).
 
     It observes the state and the executing actions and keeps the violated set
     itself: after every observation, an executing action whose over-all literals

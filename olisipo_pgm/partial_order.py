@@ -1,6 +1,6 @@
 """The offline phase: the partially-ordered plan Π and its relaxation Π^f.
 
-A time-triggered plan becomes a graph over its happenings (MODEL.md section
+A time-triggered plan becomes a graph over its happenings (docs/MODEL.md section
 5; Lima et al. 2020): node 0 is the plan start, nodes ``1..N`` the plan's
 happenings in time order.  Edges carry STN bounds ``lower <= t(target) -
 t(source) <= upper``; a *strict* lower bound means ``lower < Δ`` (the

@@ -1,7 +1,7 @@
 """Ground, immutable PDDL 2.1 problems read with unified-planning.
 
 unified-planning's PDDL reader parses the files; this module grounds the
-result into the project's own representation (MODEL.md section 1): facts,
+result into the project's own representation (docs/MODEL.md section 1): facts,
 ground actions with at-start / over-all / at-end conditions and at-start /
 at-end effects, happenings, the initial state and the goal, all printed in the
 canonical strings ``(pred a1 a2)``, ``start (name a1 a2)``, ``end (name a1
@@ -121,7 +121,7 @@ def parse_literal(text: str) -> Literal:
 
 
 class HappeningKind(str, enum.Enum):
-    """The three kinds of happening of MODEL.md section 1."""
+    """The three kinds of happening of docs/MODEL.md section 1."""
 
     START = "start"
     END = "end"
@@ -174,7 +174,7 @@ class Action:
     For an instantaneous action the precondition is ``start_conditions`` and
     the effect ``start_effects``; its other fields are empty.  Effect tuples
     are normalised: when a happening both adds and deletes a fact, only the
-    add is kept (MODEL.md section 3, "the add wins").
+    add is kept (docs/MODEL.md section 3, "the add wins").
     """
 
     name: str
@@ -445,7 +445,7 @@ def _find_line(paths: Iterable[str], pattern: str | None) -> tuple[str, int | No
 
 def _unsupported(feature: str, paths: Iterable[str], within: str | None = None,
                  heads: tuple[str, ...] | None = None, predicate=None) -> UnsupportedFeatureError:
-    """The error for a feature outside MODEL.md section 1, with the place of its first use.
+    """The error for a feature outside docs/MODEL.md section 1, with the place of its first use.
 
     The place is the first list with one of ``heads`` (or accepted by
     ``predicate``), inside the action ``within`` when given, else the first
@@ -1023,7 +1023,7 @@ def load_problem(domain: str | Path, problem: str | Path) -> GroundProblem:
     PDDLError
         A missing file or a syntax error (with file, line and column).
     UnsupportedFeatureError
-        A feature outside MODEL.md section 1, naming the feature and the file.
+        A feature outside docs/MODEL.md section 1, naming the feature and the file.
     """
     domain, problem = str(domain), str(problem)
     paths = (domain, problem)

@@ -1,7 +1,7 @@
 """PDDL source text before unified-planning reads it: positions, features, and two rewrites.
 
 unified-planning's reader refuses some standard PDDL that the deterministic
-semantics of MODEL.md section 1 allows, and reports other constructs without a
+semantics of docs/MODEL.md section 1 allows, and reports other constructs without a
 place.  This module reads the text as s-expressions with their line and column
 and
 

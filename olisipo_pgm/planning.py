@@ -23,7 +23,7 @@ order of :meth:`TimedPlan.happenings`, are run under the deterministic semantics
 the action's bounds, and unified-planning's time-triggered validator checks the
 PDDL 2.1 timing.  An invalid plan is refused with a :class:`PlanError` that names
 the plan's source and the first failing happening or the unmet goal.  Inside a
-trial (MODEL.md section 8) ``plan(..., in_trial=True)`` or
+trial (docs/MODEL.md section 8) ``plan(..., in_trial=True)`` or
 :meth:`Planner.tolerant` turn that, a crash or a timeout into "no plan" with the
 reason in :attr:`Planner.last_failure`.
 
@@ -488,7 +488,7 @@ def check_timed_happenings(planned, problem: GroundProblem,
         for x in group:
             for lit in problem.effects(x.happening):
                 (adds if lit.positive else dels).add(lit.fact)
-        # the add wins (MODEL.md section 3), as in a sequential run of non-interfering happenings
+        # the add wins (docs/MODEL.md section 3), as in a sequential run of non-interfering happenings
         s = frozenset((s - (dels - adds)) | adds)
         executing -= ending
         # a start whose own end is at the same point (a zero duration) leaves nothing executing
@@ -661,7 +661,7 @@ def problem_from_state(problem: GroundProblem, state: frozenset[str]):
 
     Numeric initial values (static durations) are kept; every boolean fluent
     not in ``state`` is false.  Executing actions are abandoned on a replan
-    (MODEL.md section 4), so the state is facts only.
+    (docs/MODEL.md section 4), so the state is facts only.
     """
     state = problem.check_state(state)
     upp = problem.up_problem.clone()
@@ -780,7 +780,7 @@ class Planner(abc.ABC):
     With ``in_trial=True`` (or through :meth:`tolerant`) a planner that
     returns an invalid plan, fails or crashes gives no plan (None) for that
     call, with the reason in :attr:`last_failure`, instead of an exception
-    (MODEL.md section 8).
+    (docs/MODEL.md section 8).
 
     Parameters
     ----------
@@ -828,7 +828,7 @@ class Planner(abc.ABC):
         state : iterable of str, optional
             The true facts of the observed state; None plans from ``:init``.
         in_trial : bool
-            Inside a trial (MODEL.md section 8): turn an invalid plan
+            Inside a trial (docs/MODEL.md section 8): turn an invalid plan
             (:class:`PlanError`) and a failing planner (:class:`PlannerError`)
             into None, with the reason in :attr:`last_failure`.
 
@@ -879,7 +879,7 @@ class Planner(abc.ABC):
 
 
 class TolerantPlanner:
-    """A planner whose :meth:`plan` runs with ``in_trial=True`` (MODEL.md section 8).
+    """A planner whose :meth:`plan` runs with ``in_trial=True`` (docs/MODEL.md section 8).
 
     Dispatchers call ``planner.plan(problem, state)``; wrapping the planner of a
     trial in this class makes an invalid plan, a crash or a timeout "no plan"

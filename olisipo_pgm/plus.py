@@ -33,7 +33,7 @@ executing.  Measured against the optimal policy of the same world
    counts a decayed early maintenance as lost) and the one-level value
    of the places left ranks right (0.341 against 0.330).
 2. **Finish before replanning.**  A replan abandons the executing actions
-   (MODEL.md section 4): an abandoned move has already deleted the robot's
+   (docs/MODEL.md section 4): an abandoned move has already deleted the robot's
    position, which no later plan can restore.  When PGen finds no order,
    olisipo-plus first dispatches the end of an executing action whose end can
    still succeed (no over-all violation observed since it started, at-end
@@ -43,7 +43,7 @@ executing.  Measured against the optimal policy of the same world
 Everything else -- PExec's lattermost compatible layer, PGen and its bounds,
 the budgets, the world -- is the paper's Olisipo (:class:`OlisipoExecutor`).
 
-Counting (a decision where MODEL.md section 5 is silent about planners that
+Counting (a decision where docs/MODEL.md section 5 is silent about planners that
 are asked several questions at once): a *replan* (M2) is a planning episode
 after the first, whatever number of planner queries it makes; the budget
 ``max_replans`` bounds episodes, and :attr:`OlisipoPlusExecutor.planner_queries`
@@ -333,7 +333,7 @@ class OlisipoPlusExecutor(OlisipoExecutor):
     def next(self, observation: Observation):
         executing = frozenset(observation.executing)
         # An action's end fails once one of its over-all literals failed in an observed state since
-        # it started (MODEL.md section 4, step 4); keep track, so as not to end it in vain.
+        # it started (docs/MODEL.md section 4, step 4); keep track, so as not to end it in vain.
         self._violated &= executing
         state = frozenset(observation.state)
         for a in executing:
@@ -515,7 +515,7 @@ def _finish_outcomes(problem: GroundProblem, model: ProbabilityModel, state: fro
     """The states after ending every executing action (sorted by name), with their probabilities.
 
     An end succeeds when its at-end conditions hold and its over-all literals
-    hold now; then each effect fact is drawn as MODEL.md section 3 says (add →
+    hold now; then each effect fact is drawn as docs/MODEL.md section 3 says (add →
     effect(a, f), delete → 1 − effect(a, f), from :mod:`olisipo_pgm.compiled`).  Spontaneous change
     is neglected.
     """

@@ -45,12 +45,12 @@ effect outcomes called rand() without ever seeding it and every trial was a fres
 so every trial saw the same sequence of draws (with P(success) = 0.75 the first start attempt
 always failed: all 202 zero-replan Esterel successes of SF3 p1 use exactly 10 actions); the
 perturbation script applied at most one spontaneous change per step and left some facts
-unperturbed. Our world (MODEL.md section 4) draws every outcome and every fact's spontaneous
+unperturbed. Our world (docs/MODEL.md section 4) draws every outcome and every fact's spontaneous
 change independently at every happening, from one seeded stream per trial, exactly as the
 plan DBN assumes. Success rates, replans and action counts therefore differ in level; what
 carries over is the comparison between dispatchers under the same world. Also: the paper
 counted ROSPlan "actions"; we count happenings dispatched (starts and ends, failed attempts
-included, MODEL.md section 5); and our planner (Tamer through unified-planning, plans cached per
+included, docs/MODEL.md section 5); and our planner (Tamer through unified-planning, plans cached per
 observed state since it is deterministic) is not POPF."""
 
 
@@ -365,7 +365,7 @@ def plot_distributions(summaries: Sequence[ProblemSummary], outdir: str | Path, 
     title : str, optional
         Put before every figure's title (``"this run"``, ``"paper"``).
     counted : str
-        What Figures 5 and 6 count: ``"happenings"`` (ours, MODEL.md section 5)
+        What Figures 5 and 6 count: ``"happenings"`` (ours, docs/MODEL.md section 5)
         or ``"actions"`` (what the paper counted, ROSPlan actions).
     domains : mapping, optional
         ``{problem name: domain name}``: groups those problems by their domain

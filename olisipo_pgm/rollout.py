@@ -7,7 +7,7 @@ undone effect and skips work found done -- so two orders can rank
 differently open-loop and closed-loop.  :func:`pexec_value` estimates the
 closed-loop quantity directly: the probability that PExec, following Γ alone
 (no new order, no replan), reaches the goal with nothing executing within a
-number of happenings, when the world behaves as the model says (MODEL.md
+number of happenings, when the world behaves as the model says (docs/MODEL.md
 section 4).  It is a lower bound on what the executor achieves with Γ, since
 leaving Γ counts as a failure here while the executor would search again.
 
@@ -117,7 +117,7 @@ class CompiledOrder:
             for a in cur:
                 opens[i, ai[a]] = True
         self.opens = opens
-        # the world's parameters, fact by fact, from the compiled floor (MODEL.md sections 2 and 4)
+        # the world's parameters, fact by fact, from the compiled floor (docs/MODEL.md sections 2 and 4)
         cm = compile_model(problem, model)
         self.appear = np.array(cm.appear)
         self.disappear = np.array(cm.disappear)
@@ -155,7 +155,7 @@ class CompiledOrder:
         return e
 
     def layers(self, s: np.ndarray, ex: np.ndarray) -> np.ndarray:
-        """The lattermost compatible layer of every run (-1: none), PExec's rule (MODEL.md section 5)."""
+        """The lattermost compatible layer of every run (-1: none), PExec's rule (docs/MODEL.md section 5)."""
         si = s.astype(np.int32)
         ok = ((1 - si) @ self.req_pos.T == 0) & (si @ self.req_neg.T == 0)
         ok &= (ex[:, None, :] == self.opens[None, :, :]).all(axis=2)

@@ -1,11 +1,11 @@
-"""PGen: branch and bound over the happenings of Π^f (paper section 2.2, MODEL.md section 5).
+"""PGen: branch and bound over the happenings of Π^f (paper section 2.2, docs/MODEL.md section 5).
 
 From an observed state and the set of executing actions, PGen looks for the
 total order Γ of happenings of the relaxed plan graph Π^f that maximises
 ``P(A ∩ G)`` (every happening succeeds and the goal holds at the end) in the
 plan DBN whose layer-0 belief is the observed state (0/1).
 
-The candidates, exactly as MODEL.md section 5 (with its fixes to the original):
+The candidates, exactly as docs/MODEL.md section 5 (with its fixes to the original):
 
 * each node of Π^f at most once per candidate; nodes dispatched earlier in the
   run may be chosen again (they are nodes like any other);
@@ -746,7 +746,7 @@ def enumerate_orders(problem: GroundProblem, graph: PlanGraph, state: Iterable[s
                      executing: Iterable[str] = ()) -> Iterator[tuple[int, ...]]:
     """Yield every valid candidate of PGen that is a solution, as a tuple of nodes of ``graph``.
 
-    Valid means: each node at most once, the rules of MODEL.md section 5 on
+    Valid means: each node at most once, the rules of docs/MODEL.md section 5 on
     starts and ends, conditions and over-all conditions under the
     deterministic semantics (checked with plain sets, not PGen's bit masks),
     and temporal consistency (:func:`olisipo_pgm.partial_order.is_consistent`).

@@ -304,7 +304,7 @@ def check_proposition_3(problem: GroundProblem, model: ProbabilityModel, order: 
                         tol: float = 1e-12) -> None:
     """Check the paper's proposition 3: ``P(A) ≥ P(A ∩ G)``, for every prefix and for the whole order.
 
-    The whole order is also evaluated as MODEL.md defines it
+    The whole order is also evaluated as docs/MODEL.md defines it
     (:func:`olisipo_pgm.evaluator.evaluate_order`: actions left open carry no
     over-all requirement).
 

@@ -1,4 +1,4 @@
-"""The perturbed world: the simulator of MODEL.md section 4.
+"""The perturbed world: the simulator of docs/MODEL.md section 4.
 
 The world holds a true state and the set of executing actions.  Dispatching a
 happening decides its success, draws every fact of the next state (an effect
@@ -171,7 +171,7 @@ def world_tables(problem: GroundProblem, model: ProbabilityModel) -> WorldTables
 
 
 class World:
-    """The simulated, perturbed world of MODEL.md section 4.
+    """The simulated, perturbed world of docs/MODEL.md section 4.
 
     Parameters
     ----------
@@ -266,7 +266,7 @@ class World:
                 self._violated.add(a)
 
     def dispatch(self, h: Happening) -> Observation:
-        """Dispatch ``h`` and return the observation of the new state (MODEL.md §4 steps 1-5).
+        """Dispatch ``h`` and return the observation of the new state (docs/MODEL.md §4 steps 1-5).
 
         Raises
         ------

@@ -1,4 +1,4 @@
-"""Esterel and sequential dispatchers (MODEL.md §5), driven by hand and in the world."""
+"""Esterel and sequential dispatchers (docs/MODEL.md §5), driven by hand and in the world."""
 
 from __future__ import annotations
 

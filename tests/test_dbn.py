@@ -1,4 +1,4 @@
-"""The explicit plan DBN: structure, CPDs (MODEL.md §3), the pruning rules and the direct pruned build."""
+"""The explicit plan DBN: structure, CPDs (docs/MODEL.md §3), the pruning rules and the direct pruned build."""
 
 from __future__ import annotations
 

@@ -1,6 +1,6 @@
 """The fast incremental evaluator against an independent joint-state forward computation.
 
-``joint_reference`` below implements MODEL.md section 3 directly over the
+``joint_reference`` below implements docs/MODEL.md section 3 directly over the
 2^F joint states of the facts (no per-fact factorisation, no lazy powers, no
 holds): it is the check that the evaluator's factorisation is right.
 """
@@ -130,8 +130,8 @@ def test_evaluate_order_matches_pushes(case):
     from olisipo_pgm.dbn import release_open_actions
 
     got = evaluate_order(case.problem, case.model, case.order, case.belief, case.executing)
-    # MODEL.md's value: actions left open carry no over-all requirement (the reference,
-    # like the pushes, requires them; on the restated order it computes MODEL.md's value).
+    # docs/MODEL.md's value: actions left open carry no over-all requirement (the reference,
+    # like the pushes, requires them; on the restated order it computes docs/MODEL.md's value).
     problem, model, order, executing = release_open_actions(case.problem, case.model, case.order,
                                                             case.executing)
     ref = joint_reference(problem, model, case.belief, executing, order)
@@ -205,7 +205,7 @@ def test_empty_prefix(sf3p1):
 
 
 def test_executing_action_holds_from_layer_zero(sf3p1):
-    """An action executing at layer 0 needs its over-all literal from S0 (MODEL.md §3)."""
+    """An action executing at layer 0 needs its over-all literal from S0 (docs/MODEL.md §3)."""
     problem, model = sf3p1
     belief = {"(machine_is_working m1)": 0.5}
     ev = IncrementalEvaluator(problem, model, belief, executing=["(go_maintain_machine m1)"])
@@ -240,7 +240,7 @@ def test_key_identifies_transpositions(sf3p1):
 
 
 def test_delete_effect_uses_one_minus_effect():
-    """MODEL.md's fix: a delete effect leaves f true with probability 1 - effect(a, f)."""
+    """docs/MODEL.md's fix: a delete effect leaves f true with probability 1 - effect(a, f)."""
     from types import MappingProxyType
 
     from olisipo_pgm.pddl import Action, GroundProblem
@@ -273,7 +273,7 @@ def test_required_literals_sf3(sf3):
 @settings(max_examples=60)
 @given(cases(), st.data())
 def test_required_literals_are_all_the_suffix_depends_on(case, data):
-    """From layer i, the rest of the order depends on the state only through R_i (MODEL.md §5).
+    """From layer i, the rest of the order depends on the state only through R_i (docs/MODEL.md §5).
 
     Two certain states that agree on R_i give the suffix the same P(A) and P(A ∩ G), whatever
     the facts outside R_i are.
@@ -313,7 +313,7 @@ def test_required_literals_are_all_the_suffix_depends_on(case, data):
 
 
 def test_an_action_left_open_puts_no_requirement_on_its_over_all_literals():
-    """MODEL.md section 3: over-all literals act only through the end of their action.
+    """docs/MODEL.md section 3: over-all literals act only through the end of their action.
 
     One action ``(a)`` with over-all ``(f)``, at-start effect ``(g)``; ``(f)`` vanishes with
     probability 0.5 per layer.  The order ``start (a)`` leaves ``(a)`` open, so

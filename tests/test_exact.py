@@ -35,7 +35,7 @@ def test_fast_equals_exact_pruned_equals_exact_unpruned(case):
     from olisipo_pgm.dbn import release_open_actions
     from olisipo_pgm.evaluator import IncrementalEvaluator
 
-    # MODEL.md's value (actions left open carry no over-all requirement) ...
+    # docs/MODEL.md's value (actions left open carry no over-all requirement) ...
     fast = evaluate_order(case.problem, case.model, case.order, case.belief, case.executing)
     problem, model, order, executing = release_open_actions(case.problem, case.model, case.order,
                                                             case.executing)

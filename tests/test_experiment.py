@@ -203,7 +203,7 @@ def _sf3_plan_text(sf3) -> str:
 
 
 def test_a_planner_that_fails_inside_trials_is_no_plan_and_the_run_goes_on(tmp_path, sf3):
-    # MODEL.md section 8: the first plan (from the original files) is fine; every replan (from a
+    # docs/MODEL.md section 8: the first plan (from the original files) is fine; every replan (from a
     # problem file written for the observed state) crashes.  Each trial that needs a replan fails
     # with the planner's error as its reason; the run completes every trial.
     import sys

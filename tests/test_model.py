@@ -1,4 +1,4 @@
-"""Probability models (MODEL.md sections 2 and 6): YAML, the original text format, overrides, errors."""
+"""Probability models (docs/MODEL.md sections 2 and 6): YAML, the original text format, overrides, errors."""
 
 from __future__ import annotations
 

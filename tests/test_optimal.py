@@ -1,4 +1,4 @@
-"""The ceiling (MODEL.md section 7): hand-solved values, a slow reference, the dispatcher in the world."""
+"""The ceiling (docs/MODEL.md section 7): hand-solved values, a slow reference, the dispatcher in the world."""
 
 from __future__ import annotations
 
@@ -43,7 +43,7 @@ def load(name):
 
 
 # ------------------------------------------------------------------------------------------------
-# A slow, readable reference: the world of MODEL.md section 4 enumerated successor by successor
+# A slow, readable reference: the world of docs/MODEL.md section 4 enumerated successor by successor
 # ------------------------------------------------------------------------------------------------
 
 

@@ -1,4 +1,4 @@
-"""PGen: branch and bound against exhaustive enumeration, budgets, and the rules of MODEL.md section 5."""
+"""PGen: branch and bound against exhaustive enumeration, budgets, and the rules of docs/MODEL.md section 5."""
 
 from __future__ import annotations
 

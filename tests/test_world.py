@@ -1,4 +1,4 @@
-"""The perturbed world (MODEL.md §4): its rules, and its frequencies against the DBN's P(A ∩ G)."""
+"""The perturbed world (docs/MODEL.md §4): its rules, and its frequencies against the DBN's P(A ∩ G)."""
 
 from __future__ import annotations
 
@@ -174,7 +174,7 @@ def test_spontaneous_change_of_other_facts(sf3):
 def exact_p_success(problem: GroundProblem, model: ProbabilityModel, order, executing=()) -> float:
     """P(every happening succeeds and the goal holds) by exact forward propagation of the
     joint distribution of (state, over-all violations) restricted to the event 'all succeeded so far'.
-    Independent of the world's and the evaluator's code: a third reading of MODEL.md §3."""
+    Independent of the world's and the evaluator's code: a third reading of docs/MODEL.md §3."""
     facts = problem.facts
     dist: dict[tuple[frozenset, frozenset], float] = {}
     for bits in itertools.product((False, True), repeat=len(facts)):

@@ -1,7 +1,7 @@
 """Dispatchers side by side beyond the paper's problems, and the time each decision takes.
 
 Runs olisipo, olisipo-plus and esterel (the same world, seeds and budgets,
-MODEL.md section 8) on
+docs/MODEL.md section 8) on
 
 1. the robot-delivery problems (plans by LPG) with seeded random probability
    files (``benchmark_search.DELIVERY_RANGES``), and
@@ -52,7 +52,7 @@ DISPATCHERS = ("olisipo", "olisipo-plus", "esterel")
 
 
 class _Tolerant:
-    """MODEL.md section 8 inside a trial: a planner error is "no plan" for that call."""
+    """docs/MODEL.md section 8 inside a trial: a planner error is "no plan" for that call."""
 
     def __init__(self, inner):
         self.inner = inner

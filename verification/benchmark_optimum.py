@@ -1,4 +1,4 @@
-"""Benchmark the exact ceiling (MODEL.md section 7) on every bundled SF3 and AF3 configuration.
+"""Benchmark the exact ceiling (docs/MODEL.md section 7) on every bundled SF3 and AF3 configuration.
 
 For each configuration: states, configurations, seconds, ``p_optimal`` and
 ``p_optimal_give_up`` at horizon 200 and at the shorter reported horizons;

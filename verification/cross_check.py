@@ -87,7 +87,7 @@ def random_valid_orders(problem, happenings, k, rng, attempts=400):
 def check_order(problem, model, order, methods):
     """Evaluate ``order`` every way; return the values, the largest disagreement per method, and
     whether the two pruned networks are the same."""
-    # MODEL.md's value (actions left open carry no over-all requirement) ...
+    # docs/MODEL.md's value (actions left open carry no over-all requirement) ...
     fast = evaluate_order(problem, model, order)
     rp, rm, ro, rx = release_open_actions(problem, model, order)
     direct = build_pruned_dbn(rp, rm, ro, executing=rx)

@@ -117,7 +117,7 @@ def run(args: argparse.Namespace) -> int:
         ev = IncrementalEvaluator(problem, model, belief, executing)
         for h in order:
             ev.push(h)
-        # MODEL.md section 3: actions the order leaves open carry no over-all requirement.
+        # docs/MODEL.md section 3: actions the order leaves open carry no over-all requirement.
         released = release_open_actions(problem, model, order, executing)
         if released[0] is not problem:   # the order leaves an action open: evaluate it restated
             problem, model, order_m, executing = released

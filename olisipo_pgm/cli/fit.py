@@ -69,7 +69,7 @@ def run(args: argparse.Namespace) -> int:
             print(f"{p.kind:<10} {p.key:<52} {f'{p.k}/{p.n}':>11} {p.estimate:>9.4f}"
                   f"   [{p.low:.4f}, {p.high:.4f}]")
     if fit.uninformed:
-        print(f"not informed by the traces ({len(fit.uninformed)}, left at MODEL.md's defaults):")
+        print(f"not informed by the traces ({len(fit.uninformed)}, left at docs/MODEL.md's defaults):")
         for p in fit.uninformed:
             print(f"  {p.kind} {p.key}")
     print(f"fitted model written to {out}")

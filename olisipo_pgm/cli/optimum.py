@@ -1,4 +1,4 @@
-"""``olisipo optimum``: the ceiling of MODEL.md section 7, the best success probability of any executor.
+"""``olisipo optimum``: the ceiling of docs/MODEL.md section 7, the best success probability of any executor.
 
 Exact value iteration of the world (:mod:`olisipo_pgm.optimal`) from the
 layer-0 belief: ``p_optimal`` (never giving up) and ``p_optimal_give_up``

@@ -106,7 +106,7 @@ def _closed_loop(args, spec, problem, model) -> int:
     inner = planner_from_args(args, spec)
     # A planner that cannot run on the problem at all is the user's input: it raises here, before
     # the first trial.  Inside the trials a failing planner gives no plan for that call, with its
-    # reason in the outcome (MODEL.md section 8).
+    # reason in the outcome (docs/MODEL.md section 8).
     inner.plan(problem)
     planner = CachedPlanner(inner.tolerant())
     outcomes = []
