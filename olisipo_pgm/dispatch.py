@@ -208,8 +208,9 @@ def make_dispatcher(name: str, problem, model, planner, max_replans: int = DEFAU
     """Return a fresh dispatcher ``name`` with the given planner and budgets.
 
     Every dispatcher of an experiment gets the same problem, model, planner and
-    budgets (docs/MODEL.md section 8); ``options`` are passed to factories that take
-    them (e.g. ``pgen_budget``) and dropped for the others.
+    budgets (docs/MODEL.md section 8); ``options`` are passed to the factories
+    that name them in their ``OPTIONS`` (e.g. ``budget``, seconds per PGen call)
+    and dropped for the others.
 
     Raises
     ------
@@ -218,6 +219,10 @@ def make_dispatcher(name: str, problem, model, planner, max_replans: int = DEFAU
     """
     spec = _spec(name)
     accepted = spec.options()
+    known = {o for n in _REGISTRY for o in _REGISTRY[n].options()}
+    unknown = sorted(set(options) - known)
+    if unknown:
+        raise InputError(f"unknown dispatcher option {', '.join(unknown)}: expected one of {', '.join(sorted(known))}")
     kept = {k: v for k, v in options.items() if k in accepted}
     return spec.factory()(problem, model, planner, max_replans=max_replans, max_happenings=max_happenings, **kept)
 

@@ -355,7 +355,7 @@ class OlisipoExecutor:
             plan = self._obtain_plan(state, executing, first=True)
             if plan is None:
                 return self._end(step, obs, Decision(
-                    "failure", reason=no_plan_reason(self.planner, "the planner found no plan")))
+                    "failure", reason=self._no_plan_reason("the planner found no plan")))
             self._use_plan(plan)
 
         if self.problem.goal_holds(state) and not executing:
@@ -382,8 +382,8 @@ class OlisipoExecutor:
                 plan = self._obtain_plan(state, frozenset(), first=False)
                 if plan is None:
                     return self._end(step, obs, Decision(
-                        "failure", reason=no_plan_reason(self.planner, "the planner found no plan from the"
-                                                         " observed state")), replanned=True)
+                        "failure", reason=self._no_plan_reason(
+                            "the planner found no plan from the observed state")), replanned=True)
                 if plan == last_plan:
                     # The planner gave this plan from this very state already and PGen found no
                     # order of it with P(A ∩ G) > 0: asking again would only spend the budget.
@@ -459,6 +459,10 @@ class OlisipoExecutor:
         if first and state == self.problem.init:
             return self.planner.plan(self.problem, None)
         return self.planner.plan(self.problem, state)
+
+    def _no_plan_reason(self, text: str) -> str:
+        """The reason of a failure for want of a plan (docs/MODEL.md section 8: the planner's error, if any)."""
+        return no_plan_reason(self.planner, text)
 
     def _instead_of_replanning(self, state: frozenset[str], executing: frozenset[str]) -> Happening | None:
         """A happening to dispatch instead of replanning when PGen finds no order (None: replan).

@@ -973,7 +973,9 @@ def run_experiment(configs: Sequence[ProblemConfig], dispatchers: Sequence[str] 
                              " --overwrite to start afresh (or choose another --out)", str(path))
         if old and resume:
             prev = _read_settings(meta_path)
-            if prev is not None and {k: prev.get(k) for k in settings} != settings:
+            if prev is not None and ({k: prev.get(k) for k in settings} != settings
+                                     or (prev.get("dispatcher_options") or {})
+                                     != (settings.get("dispatcher_options") or {})):
                 raise InputError(f"cannot resume: the results were made with {prev}, this run asks for"
                                  f" {settings}", str(meta_path))
         kept = old if resume else []

@@ -68,6 +68,7 @@ from __future__ import annotations
 import dataclasses
 import itertools
 import math
+import threading
 import time
 from collections import OrderedDict
 from collections.abc import Sequence
@@ -80,7 +81,7 @@ from .evaluator import evaluate_order
 from .executor import OlisipoExecutor
 from .model import ProbabilityModel, belief_from_state
 from .partial_order import build_plan_graph, relax
-from .pddl import GroundProblem, Happening, Literal
+from .pddl import GroundProblem, Happening, HappeningKind, Literal
 from .planning import PlanStep, TimedPlan, validate_plan
 from .rollout import pexec_value
 from .search import PGen, SearchResult
@@ -246,6 +247,9 @@ class _Prepared:
 
 
 _PREPARED: OrderedDict[tuple, tuple[GroundProblem, ProbabilityModel, _Prepared]] = OrderedDict()
+#: Held around every use of the shared PGens (an STN and caches of their own) and every change of
+#: the caches below: trials of one process may run in threads (the dask backend does).
+_LOCK = threading.RLock()
 _CHOICES: OrderedDict[tuple, tuple[tuple, tuple]] = OrderedDict()
 _CACHE_SIZE = 512
 
@@ -327,6 +331,7 @@ class OlisipoPlusExecutor(OlisipoExecutor):
         self.finished = 0
         self._violated: set[str] = set()
         self._pending: tuple | None = None
+        self._no_plan_error: str | None = None
 
     # -- the observation: over-all violations the world has recorded --------------------------------
 
@@ -334,12 +339,21 @@ class OlisipoPlusExecutor(OlisipoExecutor):
         executing = frozenset(observation.executing)
         # An action's end fails once one of its over-all literals failed in an observed state since
         # it started (docs/MODEL.md section 4, step 4); keep track, so as not to end it in vain.
+        # A violation belongs to one execution: it goes when the action leaves the executing set
+        # (an end, an abandonment) and a successful start begins afresh.
         self._violated &= executing
+        last = observation.last
+        if last is not None and observation.succeeded and last.kind is HappeningKind.START:
+            self._violated.discard(last.action)
         state = frozenset(observation.state)
         for a in executing:
             if a not in self._violated and not all(lit.holds(state) for lit in self.problem.invariants(a)):
                 self._violated.add(a)
-        return super().next(observation)
+        with _LOCK:
+            decision = super().next(observation)
+        if decision.abandon:
+            self._violated.clear()   # the runtime abandons every executing action before dispatching
+        return decision
 
     # -- hooks ----------------------------------------------------------------------------------------
 
@@ -356,9 +370,14 @@ class OlisipoPlusExecutor(OlisipoExecutor):
                 continue
             end = self.problem.actions[a].end
             if all(lit.holds(state) for lit in self.problem.conditions(end)):
-                self.finished += 1
                 return end
         return None
+
+    def _dispatch_aside(self, step, obs, h):
+        decision = super()._dispatch_aside(step, obs, h)
+        if decision.kind == "dispatch":
+            self.finished += 1
+        return decision
 
     def _obtain_plan(self, state: frozenset[str], executing: frozenset[str], first: bool):
         # The choice is a function of the problem, model, planner and observation (the planners are
@@ -369,13 +388,16 @@ class OlisipoPlusExecutor(OlisipoExecutor):
                horizon, self.max_orders, self.rollouts, self.budget, self.episode_budget, self.leave_states)
         hit = _CHOICES.get(key)
         if hit is not None and all(x is y for x, y in zip(hit[0], (self.problem, self.model, self.planner))):
-            candidates, chosen, queries = hit[1]
+            candidates, chosen, queries, error = hit[1]
         else:
             candidates, chosen, queries = self._choose(state, executing, violated, first, horizon)
-            _CHOICES[key] = ((self.problem, self.model, self.planner), (candidates, chosen, queries))
+            error = getattr(self.planner, "last_error", None) if chosen is None else None
+            _CHOICES[key] = ((self.problem, self.model, self.planner), (candidates, chosen, queries, error))
             while len(_CHOICES) > 4 * _CACHE_SIZE:
                 _CHOICES.popitem(last=False)
+        # the questions this episode needs (the same whether or not a cache answered them)
         self.planner_queries += queries
+        self._no_plan_error = error
         if chosen is None:
             return None
         self.choices.append(PlanChoice(len(self.trace),
@@ -383,6 +405,10 @@ class OlisipoPlusExecutor(OlisipoExecutor):
         # the order chosen with the plan is Γ: the executor's next search from this observation returns it
         self._pending = (state, executing, candidates[chosen][3])
         return candidates[chosen][0]
+
+    def _no_plan_reason(self, text: str) -> str:
+        # the planner's error as of the episode's own question, not of the process's last one
+        return text if not self._no_plan_error else f"{text}: {self._no_plan_error}"
 
     def _search(self, state: frozenset[str], executing: frozenset[str], hints) -> SearchResult:
         pending, self._pending = self._pending, None
@@ -456,21 +482,26 @@ class OlisipoPlusExecutor(OlisipoExecutor):
 
     def _leave_value(self, state: frozenset[str], executing: frozenset[str], horizon: int,
                      counter: _CountingPlanner) -> float:
-        """What the executor can still expect where a run leaves Γ, one level deep.
+        """A heuristic estimate of what the executor can still expect where a run leaves Γ.
 
-        This executor ends what is executing and asks the planner again: the
-        ends' effect outcomes are enumerated with their probabilities (the
-        spontaneous change of that one layer is neglected), and from each the
-        planner's plan is valued by the PExec runs of its best order alone
-        (leaving again counts as failure).  A function of the observation
-        only, so it is computed once per process and observation.
+        It models a simplified recovery, one level deep: end every executing
+        action whose over-all literals hold now (the ends' effect outcomes
+        enumerated with their probabilities, the spontaneous change of that
+        layer neglected), ask the planner from each outcome, and follow its
+        best order by PExec alone (leaving again counts as failure).  The
+        executor itself first tries a new order of the same plan, ends only
+        actions with no recorded violation, one at a time, and is bounded by
+        the happenings and replans it has left: none of that is modelled.  A
+        function of the observation only, computed once per process.
         """
         key = (id(self.problem), id(self.model), id(self.planner), state, executing, horizon, self.budget)
         hit = _LEAVES.get(key)
         refs = (self.problem, self.model, self.planner)
         if hit is not None and all(x is y for x, y in zip(hit[0], refs)):
+            counter.calls += hit[2]   # the questions this value needed, asked or cached
             return hit[1]
         value = 0.0
+        calls0 = counter.calls
         for p_out, s_out in _finish_outcomes(self.problem, self.model, state, executing):
             plan = counter.plan(self.problem, s_out)
             if plan is None:
@@ -479,7 +510,7 @@ class OlisipoPlusExecutor(OlisipoExecutor):
             if r.found:
                 value += p_out * pexec_value(self.problem, self.model, r.order, s_out, (), (), horizon=horizon,
                                              runs=LEAVE_RUNS, seed=2).p_success
-        _LEAVES[key] = (refs, value)
+        _LEAVES[key] = (refs, value, counter.calls - calls0)
         while len(_LEAVES) > 64 * _CACHE_SIZE:
             _LEAVES.popitem(last=False)
         return value
@@ -524,6 +555,9 @@ def _finish_outcomes(problem: GroundProblem, model: ProbabilityModel, state: fro
     n_facts = 0
     for a in sorted(executing):
         end = problem.actions[a].end
+        effects = cm.effect_probabilities(end)
+        n_facts += len(effects)
+        enumerate_effects = n_facts <= FINISH_FACTS
         nxt = []
         for p, s in outs:
             ok = (all(lit.holds(s) for lit in problem.conditions(end))
@@ -531,13 +565,11 @@ def _finish_outcomes(problem: GroundProblem, model: ProbabilityModel, state: fro
             if not ok:
                 nxt.append((p, s))
                 continue
-            effs = problem.effects(end)
-            n_facts += len(effs)
-            if n_facts > FINISH_FACTS:
+            if not enumerate_effects:
                 nxt.append((p, problem.successor(s, end)))
                 continue
             combos = [(p, set(s))]
-            for f, p_true in cm.effect_probabilities(end):
+            for f, p_true in effects:
                 fact = problem.facts[f]
                 grown = []
                 for q, st in combos:
@@ -551,7 +583,7 @@ def _finish_outcomes(problem: GroundProblem, model: ProbabilityModel, state: fro
     return outs
 
 
-_LEAVES: OrderedDict[tuple, tuple[tuple, float]] = OrderedDict()
+_LEAVES: OrderedDict[tuple, tuple[tuple, float, int]] = OrderedDict()
 
 
 class _CountingPlanner:

@@ -21,9 +21,15 @@ def planner():
 def test_registered_and_made_through_the_registry(af3, planner):
     assert "olisipo-plus" in DISPATCHERS
     d = make_dispatcher("olisipo-plus", af3, ProbabilityModel.default(af3), planner, max_replans=3,
-                        max_happenings=50, rollouts=64, budget=1.0, unknown_option=1)
+                        max_happenings=50, rollouts=64, budget=1.0)
     assert isinstance(d, OlisipoPlusExecutor)
     assert (d.max_replans, d.max_happenings, d.rollouts, d.budget) == (3, 50, 64, 1.0)
+    # an option another dispatcher takes is dropped; a name no dispatcher takes is a typo
+    e = make_dispatcher("esterel", af3, ProbabilityModel.default(af3), planner, rollouts=64)
+    assert e.name == "esterel"
+    from olisipo_pgm.errors import InputError
+    with pytest.raises(InputError, match="unknown dispatcher option pgen_budget"):
+        make_dispatcher("olisipo", af3, ProbabilityModel.default(af3), planner, pgen_budget=1.0)
 
 
 def test_goal_orders():
@@ -78,6 +84,40 @@ def test_finishes_a_move_instead_of_abandoning_it(af3, planner):
     d = ex.next(Observation(state, frozenset({move}), af3.actions[move].start, True))
     assert d.kind == "dispatch" and str(d.happening) == f"end {move}" and not d.abandon
     assert ex.finished == 1 and ex.replans == 0
+
+
+def test_a_violation_ends_with_its_execution(af3, planner):
+    # A violated action abandoned at a replan and started again is not violated any more.
+    model = load_model(bundled("af3/p1").model, af3)
+    ex = OlisipoPlusExecutor(af3, model, planner, rollouts=0)
+    ex.next(Observation(af3.init, frozenset()))
+    act = "(maintain_machine m1)"
+    ex._violated.add(act)
+    ex.next(Observation(af3.init, frozenset({act}), af3.actions[act].start, True))
+    assert act not in ex._violated
+
+
+def test_shared_searches_are_safe_in_threads(af3, planner):
+    # Trials of one process may run in threads (dask): the PGens olisipo-plus shares must not be
+    # entered twice at once.
+    import threading
+
+    model = load_model(bundled("af3/p4").model, af3)
+    errors = []
+
+    def run(k):
+        try:
+            run_trial(af3, model, lambda: OlisipoPlusExecutor(af3, model, planner, rollouts=32, leave_states=2),
+                      trial_seed(9, "threads", k))
+        except Exception as exc:   # noqa: BLE001 - any exception is the failure under test
+            errors.append(repr(exc))
+
+    threads = [threading.Thread(target=run, args=(k,)) for k in range(4)]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    assert errors == []
 
 
 def test_does_not_end_an_action_whose_over_all_condition_failed(af3, planner):
