@@ -89,7 +89,8 @@ from .search import PGen, SearchResult
 __all__ = ["OlisipoPlusExecutor", "PlanChoice", "goal_problem", "goal_orders", "staged_plan",
            "DEFAULT_MAX_ORDERS", "DEFAULT_ROLLOUTS", "ROLLOUT_HORIZON"]
 
-#: Goal orders tried per planning episode (all orders of up to three unmet goals).
+#: Every order of the unmet goals is tried when there are at most this many orders (3! = 6: three
+#: goals); with more goals, each goal first (one order per goal: not a cap), see :func:`goal_orders`.
 DEFAULT_MAX_ORDERS = 6
 #: Time between two stages of a staged plan (the separation tamer itself uses).
 STAGE_SEPARATION = 0.01
@@ -278,7 +279,9 @@ class OlisipoPlusExecutor(OlisipoExecutor):
         As :class:`~olisipo_pgm.executor.OlisipoExecutor` (``budget``: seconds
         per PGen call, also for each candidate plan of an episode).
     max_orders : int
-        Goal orders tried per planning episode (:func:`goal_orders`).
+        Every order of the unmet goals is tried when their number's factorial is at most this;
+        otherwise one order per goal, that goal first (:func:`goal_orders`; 0 or 1 with at least
+        two goals still gives one order per goal).
     rollouts : int
         Monte Carlo runs per candidate plan (0: rank candidates by ``P(A ∩ G)`` alone).
     leave_states : int

@@ -201,7 +201,7 @@ def table_markdown(summaries: Sequence[ProblemSummary], title: str | None = None
         if ceiling:
             c = getattr(s, "ceiling", None)
             if c is None or c.p_optimal_give_up is None:
-                cells.append("-" if c is None else f"- ({c.error})")
+                cells.append("-" if c is None else "- ({})".format(str(c.error).replace("|", "\\|")))
                 cells += ["-"] * len(ds)
             else:
                 cells.append(f"{c.p_optimal_give_up:.4f}")
