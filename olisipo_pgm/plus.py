@@ -115,7 +115,34 @@ RACE_FACTOR = 8
 # Goal orders and staged plans
 # ------------------------------------------------------------------------------------------------
 
-_GOAL_PROBLEMS: OrderedDict[tuple[int, tuple[Literal, ...]], tuple[GroundProblem, GroundProblem]] = OrderedDict()
+class _IdentityCache:
+    """An LRU cache of values computed from immutable objects (problems, models, planners).
+
+    The key holds the objects' ids; each entry keeps the objects themselves,
+    so that an id is never reused while its entry exists, and a hit is checked
+    to be the very same objects.
+    """
+
+    def __init__(self, size: int):
+        self.size = size
+        self._d: OrderedDict[tuple, tuple[tuple, object]] = OrderedDict()
+
+    def get(self, refs: tuple, key: tuple):
+        """The value stored for ``(refs, key)``, or None."""
+        k = (tuple(map(id, refs)), key)
+        hit = self._d.get(k)
+        if hit is None or not all(x is y for x, y in zip(hit[0], refs)):
+            return None
+        self._d.move_to_end(k)
+        return hit[1]
+
+    def put(self, refs: tuple, key: tuple, value) -> None:
+        self._d[(tuple(map(id, refs)), key)] = (refs, value)
+        while len(self._d) > self.size:
+            self._d.popitem(last=False)
+
+
+_GOAL_PROBLEMS = _IdentityCache(256)
 
 
 def goal_problem(problem: GroundProblem, goal: Sequence[Literal]) -> GroundProblem:
@@ -127,11 +154,9 @@ def goal_problem(problem: GroundProblem, goal: Sequence[Literal]) -> GroundProbl
     :class:`~olisipo_pgm.planning.CachedPlanner` recognises it across trials.
     """
     goal = tuple(sorted(set(goal), key=str))
-    key = (id(problem), goal)
-    hit = _GOAL_PROBLEMS.get(key)
-    if hit is not None and hit[0] is problem:
-        _GOAL_PROBLEMS.move_to_end(key)
-        return hit[1]
+    hit = _GOAL_PROBLEMS.get((problem,), goal)
+    if hit is not None:
+        return hit
     upp = problem.up_problem.clone()
     em = upp.environment.expression_manager
     fluents = {f.name.lower(): f for f in upp.fluents}
@@ -144,9 +169,7 @@ def goal_problem(problem: GroundProblem, goal: Sequence[Literal]) -> GroundProbl
         exp = em.FluentExp(fluent, [em.ObjectExp(objects[t]) for t in tokens[1:]])
         upp.add_goal(exp if lit.positive else em.Not(exp))
     sub = dataclasses.replace(problem, goal=goal, up_problem=upp)
-    _GOAL_PROBLEMS[key] = (problem, sub)
-    while len(_GOAL_PROBLEMS) > 256:
-        _GOAL_PROBLEMS.popitem(last=False)
+    _GOAL_PROBLEMS.put((problem,), goal, sub)
     return sub
 
 
@@ -247,26 +270,22 @@ class _Prepared:
         self.pgen = PGen(problem, model, self.relaxed)
 
 
-_PREPARED: OrderedDict[tuple, tuple[GroundProblem, ProbabilityModel, _Prepared]] = OrderedDict()
+_CACHE_SIZE = 512
+_PREPARED = _IdentityCache(_CACHE_SIZE)
 #: Held around every use of the shared PGens (an STN and caches of their own) and every change of
 #: the caches below: trials of one process may run in threads (the dask backend does).
 _LOCK = threading.RLock()
-_CHOICES: OrderedDict[tuple, tuple[tuple, tuple]] = OrderedDict()
-_CACHE_SIZE = 512
+_CHOICES = _IdentityCache(4 * _CACHE_SIZE)
+_LEAVES = _IdentityCache(64 * _CACHE_SIZE)
 
 
 def _prepared(problem: GroundProblem, model: ProbabilityModel, plan: TimedPlan) -> _Prepared:
     # PGen keeps only static data across searches (its results do not depend on what it searched
     # before), so one per plan serves every trial of a process.
-    key = (id(problem), id(model), plan.steps)
-    hit = _PREPARED.get(key)
-    if hit is not None and hit[0] is problem and hit[1] is model:
-        _PREPARED.move_to_end(key)
-        return hit[2]
-    prep = _Prepared(problem, model, plan)
-    _PREPARED[key] = (problem, model, prep)
-    while len(_PREPARED) > _CACHE_SIZE:
-        _PREPARED.popitem(last=False)
+    prep = _PREPARED.get((problem, model), plan.steps)
+    if prep is None:
+        prep = _Prepared(problem, model, plan)
+        _PREPARED.put((problem, model), plan.steps, prep)
     return prep
 
 
@@ -387,17 +406,16 @@ class OlisipoPlusExecutor(OlisipoExecutor):
         # deterministic), so it is made once per process and observation.
         horizon = min(self.max_happenings - self.happenings, ROLLOUT_HORIZON)
         violated = frozenset(self._violated & executing)
-        key = (id(self.problem), id(self.model), id(self.planner), state, executing, violated, first,
-               horizon, self.max_orders, self.rollouts, self.budget, self.episode_budget, self.leave_states)
-        hit = _CHOICES.get(key)
-        if hit is not None and all(x is y for x, y in zip(hit[0], (self.problem, self.model, self.planner))):
-            candidates, chosen, queries, error = hit[1]
+        refs = (self.problem, self.model, self.planner)
+        key = (state, executing, violated, first, horizon, self.max_orders, self.rollouts, self.budget,
+               self.episode_budget, self.leave_states)
+        hit = _CHOICES.get(refs, key)
+        if hit is not None:
+            candidates, chosen, queries, error = hit
         else:
             candidates, chosen, queries = self._choose(state, executing, violated, first, horizon)
             error = getattr(self.planner, "last_error", None) if chosen is None else None
-            _CHOICES[key] = ((self.problem, self.model, self.planner), (candidates, chosen, queries, error))
-            while len(_CHOICES) > 4 * _CACHE_SIZE:
-                _CHOICES.popitem(last=False)
+            _CHOICES.put(refs, key, (candidates, chosen, queries, error))
         # the questions this episode needs (the same whether or not a cache answered them)
         self.planner_queries += queries
         self._no_plan_error = error
@@ -497,12 +515,12 @@ class OlisipoPlusExecutor(OlisipoExecutor):
         the happenings and replans it has left: none of that is modelled.  A
         function of the observation only, computed once per process.
         """
-        key = (id(self.problem), id(self.model), id(self.planner), state, executing, horizon, self.budget)
-        hit = _LEAVES.get(key)
         refs = (self.problem, self.model, self.planner)
-        if hit is not None and all(x is y for x, y in zip(hit[0], refs)):
-            counter.calls += hit[2]   # the questions this value needed, asked or cached
-            return hit[1]
+        key = (state, executing, horizon, self.budget)
+        hit = _LEAVES.get(refs, key)
+        if hit is not None:
+            counter.calls += hit[1]   # the questions this value needed, asked or cached
+            return hit[0]
         value = 0.0
         calls0 = counter.calls
         for p_out, s_out in _finish_outcomes(self.problem, self.model, state, executing):
@@ -513,9 +531,7 @@ class OlisipoPlusExecutor(OlisipoExecutor):
             if r.found:
                 value += p_out * pexec_value(self.problem, self.model, r.order, s_out, (), (), horizon=horizon,
                                              runs=LEAVE_RUNS, seed=2).p_success
-        _LEAVES[key] = (refs, value, counter.calls - calls0)
-        while len(_LEAVES) > 64 * _CACHE_SIZE:
-            _LEAVES.popitem(last=False)
+        _LEAVES.put(refs, key, (value, counter.calls - calls0))
         return value
 
     def explain(self) -> str:
@@ -584,9 +600,6 @@ def _finish_outcomes(problem: GroundProblem, model: ProbabilityModel, state: fro
             nxt.extend((q, frozenset(st)) for q, st in combos)
         outs = nxt
     return outs
-
-
-_LEAVES: OrderedDict[tuple, tuple[tuple, float, int]] = OrderedDict()
 
 
 class _CountingPlanner:
