@@ -312,14 +312,15 @@ def simulate_traces(problem: GroundProblem, model: ProbabilityModel, order: Sequ
 
 
 def write_traces(path: str | Path, records: Iterable[Mapping]) -> Path:
-    """Write trace lines as JSON Lines."""
+    """Write trace lines as JSON Lines, atomically (a temporary file renamed over ``path``)."""
+    from .experiment import write_atomic
+
     path = Path(path)
+    text = "".join(json.dumps({k: v for k, v in rec.items() if k != "_where"}) + "\n" for rec in records)
     try:
-        with path.open("w") as fh:
-            for rec in records:
-                fh.write(json.dumps({k: v for k, v in rec.items() if k != "_where"}) + "\n")
+        write_atomic(path, text)
     except OSError as exc:
-        raise InputError(f"cannot write the traces: {exc.strerror}", str(path)) from None
+        raise InputError(f"cannot write the traces: {exc.strerror or exc}", str(path)) from None
     return path
 
 

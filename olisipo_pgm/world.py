@@ -359,7 +359,8 @@ class OpenLoopResult:
 
 def simulate_open_loop(problem: GroundProblem, model: ProbabilityModel, order: Sequence[Happening],
                        trials: int, seed: int | np.random.SeedSequence | None = None,
-                       state: frozenset[str] | None = None, executing: Iterable[str] = ()) -> OpenLoopResult:
+                       state: frozenset[str] | None = None, executing: Iterable[str] = (),
+                       world_out: list | None = None) -> OpenLoopResult:
     """Run ``order`` open-loop ``trials`` times, each in a fresh world.
 
     Parameters
@@ -373,6 +374,10 @@ def simulate_open_loop(problem: GroundProblem, model: ProbabilityModel, order: S
         A fixed initial state; None draws it from ``model.belief`` in every trial.
     executing : iterable of str
         Actions executing at the start.
+    world_out : list, optional
+        If given, every trial's world is appended to it with its trace kept
+        (:func:`olisipo_pgm.fit.trace_records` turns one into trace lines); the
+        draws, and so the results, are the same either way.
 
     Returns
     -------
@@ -396,7 +401,9 @@ def simulate_open_loop(problem: GroundProblem, model: ProbabilityModel, order: S
     succ = allok = 0
     for child in children:
         w = World(problem, model, np.random.Generator(np.random.PCG64(child)), state=state,
-                  executing=executing, keep_trace=False)
+                  executing=executing, keep_trace=world_out is not None)
+        if world_out is not None:
+            world_out.append(w)
         ok_all = True
         for h in order:
             if not w.dispatch(h).succeeded:

@@ -167,3 +167,63 @@ def test_fitted_model_predicts_the_true_worlds_success_rate(name, load_bundled):
     assert lo <= predicted <= hi, (predicted, lo, hi)
     lo, hi = wilson_interval(runs.all_succeeded, runs.trials, z=3.2905)
     assert lo <= evaluate_order(problem, fitted, order).p_actions <= hi
+
+
+@pytest.mark.slow
+def test_experiment_with_the_fitted_model_matches_the_true_models_rates():
+    """Fit from closed-loop traces; the experiment with the fitted model has the true one's success rates.
+
+    And the control: a fit dragged by a strong wrong prior is caught by the same comparison.
+    """
+    import importlib.util
+    import sys
+    from pathlib import Path
+
+    path = Path(__file__).resolve().parents[1] / "verification" / "fit_round_trip.py"
+    spec = importlib.util.spec_from_file_location("fit_round_trip", path)
+    rt = importlib.util.module_from_spec(spec)
+    sys.modules.setdefault("fit_round_trip", rt)   # its dataclasses look their module up there
+    spec.loader.exec_module(rt)
+
+    fitted, rows = rt.round_trip("sf3/p1", fit_trials=200, trials=200)
+    assert not fitted.uninformed
+    assert [r.dispatcher for r in rows] == ["olisipo", "esterel"]
+    for r in rows:
+        assert r.inside(rt.Z999), (r, r.true_interval)
+    _, bad = rt.round_trip("sf3/p1", fit_trials=200, trials=200, prior=(1.0, 2000.0))
+    assert not any(r.inside(rt.Z999) for r in bad), bad
+
+
+def test_simulate_writes_the_traces_fit_reads(load_bundled, tmp_path, capsys):
+    """``simulate --traces``: open-loop traces are the printed trials; closed-loop ones are fit's input."""
+    from olisipo_pgm.cli import main
+
+    problem, truth, order = _setup("sf3/p1", load_bundled)
+    path = tmp_path / "open.jsonl"
+    assert main(["simulate", "sf3/p1", "--trials", "60", "--seed", "4", "--traces", str(path), "--json"]) == 0
+    got = json.loads(capsys.readouterr().out)
+    recs = read_traces(path, problem)
+    assert len({r["trial"] for r in recs}) == 60
+    # a trial every one of whose happenings succeeded has a line per happening, all succeeded
+    full = [t for t in {r["trial"] for r in recs}
+            if sum(r["trial"] == t for r in recs) == len(got["order"])
+            and all(r["succeeded"] for r in recs if r["trial"] == t)]
+    assert len(full) == got["all_succeeded"]
+    # the same traces as the library's, and the same draws as without --traces
+    assert [{k: v for k, v in r.items() if k != "_where"} for r in recs] == simulate_traces(problem, truth, order, 60, 4)
+    assert main(["simulate", "sf3/p1", "--trials", "60", "--seed", "4", "--json"]) == 0
+    assert json.loads(capsys.readouterr().out)["successes"] == got["successes"]
+
+    closed = tmp_path / "closed.jsonl"
+    assert main(["simulate", "sf3/p1", "--dispatcher", "esterel", "--trials", "30", "--traces", str(closed),
+                 "--json"]) in (0, 1)
+    out = json.loads(capsys.readouterr().out)
+    recs = read_traces(closed, problem)
+    per_trial = {}
+    for r in recs:
+        per_trial.setdefault(int(r["trial"]), []).append(r)
+    assert sorted(per_trial) == list(range(30))
+    for o in out["outcomes"]:   # one line per happening the world ran (abandonments add their own)
+        assert sum("happening" in r for r in per_trial[o["trial"]]) == o["happenings"]
+    assert fit_model(problem, recs).trials == 30
+    assert main(["simulate", "sf3/p1", "--trials", "5", "--traces", str(tmp_path / "no" / "t.jsonl")]) == 2

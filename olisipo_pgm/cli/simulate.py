@@ -5,6 +5,9 @@ by default, or ``--order``) in ``--trials`` fresh worlds and prints how often
 every happening succeeded and the goal held, next to the DBN's ``P(A ∩ G)``
 for that order.  Closed-loop (``--dispatcher NAME``) runs trials of a
 dispatcher exactly as ``olisipo experiment`` does and prints their outcomes.
+``--traces FILE`` writes what the world did in every trial as JSON Lines
+(one line per happening: trial, step, happening, succeeded, state before and
+after), the trace format ``olisipo fit`` reads.
 """
 
 from __future__ import annotations
@@ -40,6 +43,8 @@ def register(sub) -> None:
                    help="closed loop: replan budget (default 10)")
     p.add_argument("--max-happenings", type=HAPPENINGS, default=200, metavar="N",
                    help="closed loop: happening budget (default 200)")
+    p.add_argument("--traces", metavar="FILE",
+                   help="write every trial's trace as JSON Lines (the format olisipo fit reads)")
     add_json_arg(p)
     p.set_defaults(func=run)
 
@@ -58,6 +63,19 @@ def _order(args, spec, problem):
         why = f" ({planner.last_failure})" if planner.last_failure else ""
         raise InputError(f"the planner found no plan{why}: give --order or --plan", spec.problem)
     return tuple(plan.order(problem))
+
+
+def _write_traces(args, worlds) -> None:
+    """Write the trials' traces to ``--traces`` (trial ``k`` is named ``k``); say so on stderr."""
+    if worlds is None:
+        return
+    import sys
+
+    from ..fit import trace_records, write_traces
+
+    records = [line for k, w in enumerate(worlds) for line in trace_records(w, k)]
+    write_traces(args.traces, records)
+    print(f"wrote {len(records)} trace lines of {len(worlds)} trials to {args.traces}", file=sys.stderr)
 
 
 def run(args: argparse.Namespace) -> int:
@@ -81,7 +99,9 @@ def _open_loop(args, spec, problem, model) -> int:
         ev = evaluate_order(problem, model, order)
     except ValueError as exc:
         raise InputError(f"invalid order: {exc}") from None
-    r = simulate_open_loop(problem, model, order, args.trials, seed=args.seed)
+    worlds = [] if args.traces else None
+    r = simulate_open_loop(problem, model, order, args.trials, seed=args.seed, world_out=worlds)
+    _write_traces(args, worlds)
     out = {"order": [str(h) for h in order], "trials": r.trials, "successes": r.successes,
            "p_success": r.p_success, "p_model": ev.p_success,
            "all_succeeded": r.all_succeeded, "p_actions": r.p_actions, "p_actions_model": ev.p_actions}
@@ -110,12 +130,15 @@ def _closed_loop(args, spec, problem, model) -> int:
     inner.plan(problem)
     planner = CachedPlanner(inner.tolerant())
     outcomes = []
+    worlds = [] if args.traces else None
     for k in range(args.trials):
         o = run_trial(problem, model,
                       lambda: make_dispatcher(args.dispatcher, problem, model, planner, args.max_replans,
                                               args.max_happenings),
-                      trial_seed(args.seed, spec.name, k), name=spec.name, trial=k, master_seed=args.seed)
+                      trial_seed(args.seed, spec.name, k), name=spec.name, trial=k, master_seed=args.seed,
+                      keep_trace=worlds is not None, world_out=worlds)
         outcomes.append(o)
+    _write_traces(args, worlds)
     s = summarise_outcomes((o.success, o.replans, o.happenings) for o in outcomes)
     out = {"problem": spec.name, "dispatcher": args.dispatcher, **s.to_json(),
            "outcomes": [{"trial": o.trial, "success": o.success, "replans": o.replans,
