@@ -19,10 +19,18 @@ Another tool reproduces ``P(A)`` and ``P(A ∩ G)`` from the files alone:
 
 Readers differ in what they keep: pgmpy's readers give back every digit in
 every format.  pyAgrum's BIF, NET and UAI parsers read numbers as single
-precision floats (about 1e-8 off); its XMLBIF reader keeps doubles.  pgmpy's
-UAI writer lays each table out child first (the child varies slowest), while
-the UAI standard, and pyAgrum, vary the child fastest: read UAI exports with
-pgmpy, and give other tools BIF, XMLBIF or NET.
+precision floats (about 1e-8 off); its XMLBIF reader keeps doubles.
+
+UAI tables: the UAI format lists each function's entries with the *last*
+variable of its scope (the child) varying fastest, as pyAgrum and the UAI
+solvers read them.  pgmpy 1.x's UAIWriter and UAIReader both use the
+transposed layout (the child varies slowest), so a file of either one is
+misread by the other side.  UAI files are written here in the standard
+layout, by this module (``uai_layout="standard"``, the default), so that any
+UAI tool reads the network we computed with; ``uai_layout="pgmpy"`` writes
+pgmpy's own file instead.  :func:`evaluate_files` reads a standard file with
+pgmpy's UAIReader and transposes its tables back, which the sidecar's
+``uai_layout`` tells it to do.
 
 ``P(A)`` is the joint probability of the ``A`` evidence (not a conditional):
 in pyAgrum ``LazyPropagation`` with the evidence set, ``evidenceProbability()``;
@@ -62,7 +70,7 @@ import numpy as np
 
 from .errors import InputError
 
-__all__ = ["FORMATS", "STATES", "ExportedDBN", "export_format", "sanitise_names", "write_dbn",
+__all__ = ["FORMATS", "STATES", "UAI_LAYOUTS", "ExportedDBN", "export_format", "sanitise_names", "write_dbn",
            "read_evidence", "read_network", "evaluate_files", "import_pyagrum"]
 
 #: File extension → format name.
@@ -162,12 +170,62 @@ def _write_network(net, path: Path, fmt: str) -> None:
 
 
 def _uai_index(names: Mapping[str, str]) -> dict[str, int]:
-    # pgmpy's UAIWriter numbers the variables sorted by (cardinality, name); all are binary here.
+    # pgmpy's UAIWriter numbers the variables sorted by (cardinality, name); all are binary here.  The
+    # standard writer below numbers them the same way, so the evidence file is the same for both.
     return {s: i for i, s in enumerate(sorted(names.values()))}
 
 
+#: The UAI table layouts :func:`write_dbn` can write.
+UAI_LAYOUTS = ("standard", "pgmpy")
+
+
+def _write_uai_standard(dbn, names: Mapping[str, str], index: Mapping[str, int], path: Path) -> None:
+    """Write ``dbn`` as a UAI ``BAYES`` file in the format's own layout.
+
+    Function ``i`` is the table of variable ``i``; its scope lists the parents
+    (in the DBN's order) then the child, and its entries run over the parents'
+    values, the first parent slowest, with the child fastest.  Values are
+    written with ``repr`` (every digit of the double).
+    """
+    by_index = sorted(dbn.nodes, key=lambda n: index[names[n]])
+    lines = ["BAYES", str(len(by_index)), " ".join("2" for _ in by_index), str(len(by_index))]
+    for n in by_index:
+        scope = [index[names[p]] for p in dbn.parents[n]] + [index[names[n]]]
+        lines.append(" ".join(map(str, [len(scope), *scope])))
+    lines.append("")
+    for n in by_index:
+        table = np.asarray(dbn.tables[n], dtype=float).reshape(2, -1)   # rows: the child; columns: parents
+        lines.append(str(table.size))
+        lines.extend(" " + " ".join(repr(float(v)) for v in row) for row in table.T)
+        lines.append("")
+    path.write_text("\n".join(lines))
+
+
+def _transposed_uai_tables(model):
+    """pgmpy's reading of a standard UAI file, with every table put back the standard way round.
+
+    pgmpy's UAIReader reshapes a function's entries to (child states, parent
+    combinations), as if the child varied slowest; in a standard file it varies
+    fastest, so the entries are reshaped (parent combinations, child states) and
+    transposed.
+    """
+    from pgmpy.factors.discrete import TabularCPD
+
+    cpds = []
+    for cpd in model.get_cpds():
+        flat = np.asarray(cpd.get_values(), dtype=float).ravel()
+        evidence = list(cpd.variables[1:])
+        cards = [int(c) for c in cpd.cardinality[1:]]
+        cpds.append(TabularCPD(cpd.variable, int(cpd.variable_card), flat.reshape(-1, cpd.variable_card).T,
+                               evidence=evidence or None, evidence_card=cards or None,
+                               state_names=cpd.state_names))
+    model.remove_cpds(*model.get_cpds())
+    model.add_cpds(*cpds)
+    return model
+
+
 def write_dbn(dbn, path: str | Path, p_actions: float | None = None,
-              p_success: float | None = None) -> ExportedDBN:
+              p_success: float | None = None, uai_layout: str = "standard") -> ExportedDBN:
     """Write ``dbn`` to ``path`` in the format its extension names, and its evidence beside it.
 
     Parameters
@@ -179,6 +237,10 @@ def write_dbn(dbn, path: str | Path, p_actions: float | None = None,
         The expected ``P(A)``, ``P(A ∩ G)`` written to the JSON; by default
         computed here by an einsum contraction of ``dbn``
         (:func:`olisipo_pgm.exact.evaluate_dbn`).
+    uai_layout : {"standard", "pgmpy"}
+        For UAI only: the format's own table layout (the child varies fastest;
+        what pyAgrum and UAI solvers read), or pgmpy's writer and its
+        transposed layout (see the module's docstring).
 
     Returns
     -------
@@ -191,6 +253,8 @@ def write_dbn(dbn, path: str | Path, p_actions: float | None = None,
     """
     path = Path(path)
     fmt = export_format(path)
+    if uai_layout not in UAI_LAYOUTS:
+        raise InputError(f"unknown UAI layout {uai_layout!r}: expected one of {', '.join(UAI_LAYOUTS)}")
     if p_actions is None or p_success is None:
         from .exact import evaluate_dbn
 
@@ -215,18 +279,24 @@ def write_dbn(dbn, path: str | Path, p_actions: float | None = None,
         meta["evid"] = path.name + ".evid"
         # pgmpy 1.1's UAIWriter lists each table child-slowest (for the scope "x y" of P(y | x) it writes
         # P(y=0|x=0) P(y=0|x=1) P(y=1|x=0) P(y=1|x=1)); the UAI format varies the last variable fastest.
-        meta["uai_layout"] = ("pgmpy's: in each table the child (the last variable of its scope) varies"
-                              " slowest, not fastest as the UAI format says; pgmpy's UAIReader reads it back,"
-                              " standard UAI readers (pyAgrum) read a different network")
+        meta["uai_layout"] = uai_layout
+        meta["uai_layout_note"] = (
+            "standard: in each table the child (the last variable of its scope) varies fastest, as the UAI"
+            " format says and pyAgrum and UAI solvers read it; pgmpy 1.x's UAIReader reads tables transposed"
+            " (olisipo_pgm.export.evaluate_files transposes them back)" if uai_layout == "standard" else
+            "pgmpy: in each table the child varies slowest, pgmpy 1.x's own layout; pgmpy's UAIReader reads it"
+            " back, standard UAI readers (pyAgrum) read a different network")
         rows = []
         for ev in (ev_a, ev_g):
             pairs = sorted((index[s], STATES.index(v)) for s, v in ev.items())
             rows.append(" ".join([str(len(pairs))] + [f"{i} {v}" for i, v in pairs]))
         evid_text = "2\n" + "\n".join(rows) + "\n"
         paths.append(path.with_name(path.name + ".evid"))
-    net = _named_network(dbn, names)
     try:
-        _write_network(net, path, fmt)
+        if fmt == "uai" and uai_layout == "standard":
+            _write_uai_standard(dbn, names, _uai_index(names), path)
+        else:
+            _write_network(_named_network(dbn, names), path, fmt)
         paths[1].write_text(json.dumps(meta, indent=1) + "\n")
         if evid_text is not None:
             paths[2].write_text(evid_text)
@@ -271,8 +341,22 @@ def read_evidence(path: str | Path) -> tuple[dict[str, str], dict[str, str]]:
     return dict(meta["evidence"]["A"]), dict(meta["evidence"]["A_and_G"])
 
 
+def _uai_layout(path: Path) -> str:
+    """The table layout the sidecar records for a UAI export (``standard`` when there is none)."""
+    meta_path = path.with_name(path.name + ".evidence.json")
+    try:
+        layout = json.loads(meta_path.read_text()).get("uai_layout", "standard")
+    except (OSError, ValueError):
+        return "standard"
+    return layout if layout in UAI_LAYOUTS else "pgmpy"   # the first exports said so in a sentence
+
+
 def read_network(path: str | Path, engine: str = "pgmpy"):
-    """Read an exported network with pgmpy's reader (``engine="pgmpy"``) or ``pyagrum.loadBN``."""
+    """Read an exported network with pgmpy's reader (``engine="pgmpy"``) or ``pyagrum.loadBN``.
+
+    A UAI file in the standard layout read by pgmpy has its tables transposed
+    back (see the module's docstring); pyAgrum reads the standard layout as it is.
+    """
     path = Path(path)
     fmt = export_format(path)
     if not path.is_file():
@@ -290,7 +374,10 @@ def read_network(path: str | Path, engine: str = "pgmpy"):
     from pgmpy.readwrite import BIFReader, NETReader, UAIReader, XMLBIFReader
 
     reader = {"bif": BIFReader, "xmlbif": XMLBIFReader, "uai": UAIReader, "net": NETReader}[fmt]
-    return reader(str(path)).get_model()
+    model = reader(str(path)).get_model()
+    if fmt == "uai" and _uai_layout(path) == "standard":
+        model = _transposed_uai_tables(model)
+    return model
 
 
 def _p_evidence_pgmpy(model, evidence: Mapping[str, object]) -> float:

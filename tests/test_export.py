@@ -50,8 +50,6 @@ def _round_trip(name, load_bundled, tmp_path, engines=("pgmpy", "agrum")):
         meta = json.loads(path.with_name(path.name + ".evidence.json").read_text())
         assert meta["expected"] == {"p_actions": fast.p_actions, "p_success": fast.p_success}
         for engine in engines:
-            if engine == "agrum" and ext == ".uai":
-                continue   # pgmpy's UAI tables are child-first; pyAgrum reads the standard layout
             p_a, p_g = evaluate_files(path, engine)
             err = max(abs(p_a - fast.p_actions), abs(p_g - fast.p_success))
             tol = AGRUM_FLOAT32_TOL if engine == "agrum" and ext != ".xmlbif" else TOL
@@ -126,19 +124,58 @@ def test_cli_export_bad_extension_is_one_line(tmp_path, capsys):
     assert err.count("\n") == 0 and "cannot export to '.txt'" in err
 
 
-def test_uai_layout_is_pgmpys_and_says_so(load_bundled, tmp_path):
-    """pgmpy's UAI tables vary the child slowest; the sidecar says so (and pyAgrum, standard, disagrees)."""
+def _uai_function_tables(path):
+    """The function tables of a UAI file, as lists of floats, in the file's order."""
+    tokens = path.read_text().split()
+    n = int(tokens[1])
+    pos = 2 + n
+    n_fun = int(tokens[pos])
+    pos += 1
+    for _ in range(n_fun):
+        pos += 1 + int(tokens[pos])
+    tables = []
+    for _ in range(n_fun):
+        k = int(tokens[pos])
+        tables.append([float(x) for x in tokens[pos + 1: pos + 1 + k]])
+        pos += 1 + k
+    return tables
+
+
+@pytest.mark.parametrize("layout", ["standard", "pgmpy"])
+def test_uai_layouts_write_the_tables_their_way_and_say_so(layout, load_bundled, tmp_path):
+    """Standard: the child varies fastest (the UAI format); pgmpy: slowest (pgmpy 1.x's writer)."""
     dbn, fast = _case("sf3/p1", load_bundled)
-    dbn.write(tmp_path / "n.uai")
+    path = tmp_path / "n.uai"
+    dbn.write(path, uai_layout=layout)
     meta = json.loads((tmp_path / "n.uai.evidence.json").read_text())
-    assert "slowest" in meta["uai_layout"]
-    lines = (tmp_path / "n.uai").read_text().split("\n")
-    # a one-parent fact node of the file's tables, read in pgmpy's layout, is the DBN's table
+    assert meta["uai_layout"] == layout
     index = meta["uai_index"]
+    tables = _uai_function_tables(path)
     n = next(n for n in dbn.nodes if len(dbn.parents[n]) == 1 and dbn.tables[n][1, 0] != dbn.tables[n][0, 1])
-    i = index[meta["names"][n]]
-    n_vars = int(lines[1])
-    tables = [ln for ln in lines[4 + n_vars:] if ln.strip()]
-    cpds = sorted(meta["names"].values())    # pgmpy writes the tables sorted by variable name, as the index
-    values = [float(x) for x in tables[2 * cpds.index(meta["names"][n]) + 1].split()]
-    assert values == dbn.tables[n].ravel().tolist() and i == cpds.index(meta["names"][n])
+    table = dbn.tables[n].reshape(2, -1)   # rows: the child's F, T; columns: the parent's F, T
+    written = tables[index[meta["names"][n]]]
+    # P(child | parent=F) first in the standard layout; P(child=F | parent) first in pgmpy's
+    assert written == (table.T.ravel().tolist() if layout == "standard" else table.ravel().tolist())
+    # pgmpy reads both back (the standard one transposed back from the sidecar's word)
+    p_a, p_g = evaluate_files(path, "pgmpy")
+    assert abs(p_a - fast.p_actions) <= TOL and abs(p_g - fast.p_success) <= TOL
+
+
+def test_uai_standard_layout_is_what_pyagrum_reads(load_bundled, tmp_path):
+    """pyAgrum's UAI reader follows the format: it gets the numbers from our file, not from pgmpy's."""
+    pytest.importorskip("pyagrum")
+    dbn, fast = _case("af3/p1", load_bundled)
+    errs = {}
+    for layout in ("standard", "pgmpy"):
+        path = tmp_path / f"{layout}.uai"
+        dbn.write(path, uai_layout=layout)
+        p_a, p_g = evaluate_files(path, "agrum")
+        errs[layout] = max(abs(p_a - fast.p_actions), abs(p_g - fast.p_success))
+    assert errs["standard"] <= AGRUM_FLOAT32_TOL
+    assert errs["pgmpy"] > 1e-3, errs   # pgmpy's own layout is a different network to a standard reader
+
+
+def test_unknown_uai_layout_is_refused(load_bundled, tmp_path):
+    dbn, _ = _case("sf3/p1", load_bundled)
+    with pytest.raises(InputError, match="unknown UAI layout"):
+        dbn.write(tmp_path / "n.uai", uai_layout="columns")
