@@ -30,6 +30,25 @@ the closed form and the happenings' index forms are those of
 states each per-fact operation once; :meth:`IncrementalEvaluator.push_compiled`
 writes them out for speed and is tested against it bit for bit.
 
+``P(A)`` is a product of one factor per requirement, so it falls below the
+smallest float on long or improbable plans while each fact's distribution does
+not.  It is kept as a mantissa ``p`` and an integer scale ``s``:
+``P(A) = p · 2^-s``.  ``s`` is 0 until ``p`` falls below ``2^-512``; then ``p``
+is multiplied by ``2^512`` (exactly: a power of two only moves the exponent) as
+often as needed.  Floating-point rounding does not depend on the exponent away
+from subnormals, so whenever the plain product is a normal float, ``p · 2^-s``
+is that product bit for bit; below, the plain product would be subnormal or 0
+while ``p`` keeps its 53 bits.  :attr:`IncrementalEvaluator.p_actions` and
+:meth:`~IncrementalEvaluator.p_success` return the plain float (``ldexp``);
+:attr:`~IncrementalEvaluator.scaled_p_actions`,
+:meth:`~IncrementalEvaluator.scaled_p_success` the pair and
+:meth:`~IncrementalEvaluator.log_p_actions`,
+:meth:`~IncrementalEvaluator.log_p_success` the natural log.  One happening's
+own factors must multiply to more than ``2^-510`` for the mantissa to stay
+normal within its push (150 conditions at 0.1 each would not).
+:class:`LogEvaluator` returns :class:`LogProb` values, for PGen's search in
+log space (docs/MODEL.md section 9).
+
 For a prefix that leaves actions open, ``P(A)`` also requires the over-all
 literals of the open actions to have held at every layer so far (the end of an
 open action will require it anyway).  On a complete order it is exactly
@@ -60,7 +79,8 @@ Examples
 from __future__ import annotations
 
 from collections.abc import Hashable, Iterable, Mapping, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field
+from math import inf, ldexp, log, log10
 from typing import NamedTuple
 
 from .compiled import (CompiledHappening, ReferenceEvaluator, check_executing, compile_model, drift,
@@ -69,14 +89,74 @@ from .errors import InputError
 from .model import ProbabilityModel
 from .pddl import GroundProblem, Happening, HappeningKind, Literal
 
-__all__ = ["IncrementalEvaluator", "Evaluation", "ChainState", "evaluate_order", "required_literals",
-           "resolve_belief"]
+__all__ = ["IncrementalEvaluator", "LogEvaluator", "LogProb", "LOG_ZERO", "Underflow", "MIN_NORMAL",
+           "Evaluation", "ChainState", "evaluate_order", "required_literals", "resolve_belief", "log10_of_scaled"]
 
 #: Digits kept of each fact's distribution in :meth:`IncrementalEvaluator.key`, so that two
 #: prefixes reaching the same distributions along different float paths share a key.
 KEY_DIGITS = 12
 
 _START, _END = HappeningKind.START, HappeningKind.END
+
+#: The smallest positive normal float (``sys.float_info.min``): below it a plain product loses bits.
+MIN_NORMAL = 2.0 ** -1022
+#: The mantissa of ``P(A)`` is rescaled when it falls below ``_TINY``, by ``2 ** SCALE_BITS``.
+SCALE_BITS = 512
+_TINY = 2.0 ** -SCALE_BITS
+_UP = 2.0 ** SCALE_BITS
+_LOG2 = log(2.0)
+_LOG10_2 = log10(2.0)
+
+
+class Underflow(ArithmeticError):
+    """Raised by a guarded evaluator when a plain value would fall below :data:`MIN_NORMAL`.
+
+    PGen's first pass runs guarded until it holds an incumbent of at least
+    :data:`MIN_NORMAL`; on this it starts again in log space (docs/MODEL.md section 9).
+    """
+
+
+class LogProb(float):
+    """A probability held as its natural log, for the search in log space.
+
+    ``x * q``, with ``q`` a plain probability (a float), is the :class:`LogProb`
+    of the product (``log q`` added; :data:`LOG_ZERO` for ``q = 0``), and two
+    :class:`LogProb` compare as the probabilities they hold (the log is
+    increasing).  These are the only operations PGen's branch and bound applies
+    to a value, so the same loop runs on plain floats and on :class:`LogProb`.
+    Anything else (``+``, ``-x``) is the float arithmetic of the logs.
+
+    >>> x = LogProb(log(0.5)) * 0.5
+    >>> type(x).__name__, round(float(x), 12) == round(log(0.25), 12), x > LogProb(log(0.2))
+    ('LogProb', True, True)
+    >>> LogProb(0.0) * 0.0 == LOG_ZERO
+    True
+    """
+
+    __slots__ = ()
+
+    def __mul__(self, q):
+        if type(q) is LogProb:
+            raise TypeError("a LogProb multiplies plain probabilities only")
+        return LogProb(float(self) + log(q)) if q > 0.0 else LOG_ZERO
+
+    __rmul__ = __mul__
+
+    def __repr__(self) -> str:
+        return f"LogProb({float(self)!r})"
+
+
+#: ``log 0``.
+LOG_ZERO = LogProb(-inf)
+
+
+def log10_of_scaled(p: float, s: int) -> float:
+    """Return ``log10(p · 2^-s)`` (``-inf`` for ``p = 0``) without forming the product.
+
+    >>> log10_of_scaled(0.5, 0) == log10(0.5), round(log10_of_scaled(0.5, 1100), 6)
+    (True, -331.434025)
+    """
+    return log10(p) - s * _LOG10_2 if p > 0.0 else -inf
 
 
 @dataclass(frozen=True, slots=True)
@@ -85,6 +165,9 @@ class Evaluation:
 
     p_actions: float
     p_success: float
+    #: ``log10`` of the two, kept beyond the smallest float (``-inf`` for 0; None when not computed)
+    log10_p_actions: float | None = field(default=None, repr=False, compare=False)
+    log10_p_success: float | None = field(default=None, repr=False, compare=False)
 
 
 class ChainState(NamedTuple):
@@ -116,6 +199,10 @@ class IncrementalEvaluator:
     executing : iterable of str
         The actions already executing at layer 0 (their over-all literals hold
         from layer 0 on, and their ends may be pushed without a start).
+    guard : bool
+        Raise :class:`Underflow` when ``P(A)`` or ``P(A ∩ G)`` would fall
+        below :data:`MIN_NORMAL` as a plain float (and is not 0); PGen's first
+        pass sets it, and clears :attr:`guard` once it holds such an incumbent.
 
     Raises
     ------
@@ -132,10 +219,11 @@ class IncrementalEvaluator:
     """
 
     __slots__ = ("problem", "model", "cm", "_known", "_q", "_last", "_hold_t", "_hold_f", "_a", "_d", "_pi",
-                 "_lam", "_p", "_r_prod", "_r_zero", "_open", "_order", "_log", "_goal")
+                 "_lam", "_p", "_s", "_r_prod", "_r_zero", "_open", "_order", "_log", "_goal", "guard")
 
     def __init__(self, problem: GroundProblem, model: ProbabilityModel,
-                 belief: Mapping[str, float] | None = None, executing: Iterable[str] = ()):
+                 belief: Mapping[str, float] | None = None, executing: Iterable[str] = (),
+                 guard: bool = False):
         self.problem = problem
         self.model = model
         self.cm = cm = compile_model(problem, model)
@@ -145,6 +233,11 @@ class IncrementalEvaluator:
         ref = ReferenceEvaluator(cm, belief, executing)
         self._q, self._last, self._hold_t, self._hold_f = ref.q, ref.last, ref.hold_t, ref.hold_f
         self._p, self._r_prod, self._r_zero = ref.p, ref.r_prod, ref.r_zero
+        self._s = 0     # P(A) = _p * 2 ** -_s (see the module's docstring)
+        self.guard = bool(guard)
+        while 0.0 < self._p < _TINY:
+            self._p *= _UP
+            self._s += SCALE_BITS
         self._open: dict[str, int] = ref.open
         self._a, self._d, self._pi, self._lam = cm.appear, cm.disappear, cm.pi, cm.lam
         self._order: list[CompiledHappening] = []
@@ -200,8 +293,8 @@ class IncrementalEvaluator:
             raise InputError(f"{c.happening}: {action} is already open")
         facts_log: list[tuple[int, float, int, int, int]] = []
         log = facts_log.append
-        p, r_prod, r_zero = self._p, self._r_prod, self._r_zero
-        self._log.append((p, r_prod, r_zero, facts_log, opened.get(action)))
+        p, scale, r_prod, r_zero = self._p, self._s, self._r_prod, self._r_zero
+        self._log.append((p, scale, r_prod, r_zero, facts_log, opened.get(action)))
         # Conditions are required in S(i-1) (rule 2 fixes them).
         for f, v in c.conditions:
             qf, lf, tf, ff = q[f], last[f], ht[f], hf[f]
@@ -382,13 +475,28 @@ class IncrementalEvaluator:
                     else:
                         r_prod *= s
             opened[action] = i
-        if p > 1.0:
+        if p > 1.0 and not scale:
             # Round-off only: the product of stay factors is divided back out when holds are
             # released, and may come back a hair above 1 (e.g. 1.0000000000000002).
             p = 1.0
+        if p < _TINY or scale:
+            # Long or improbable prefixes only: P(A) is below 2^-512 (see the module's docstring).
+            return self._push_scaled(c, p, scale, r_prod, r_zero)
         self._p, self._r_prod, self._r_zero = p, r_prod, r_zero
         order.append(c)
         return p
+
+    def _push_scaled(self, c: CompiledHappening, p: float, scale: int, r_prod: float, r_zero: int) -> float:
+        """Finish a push whose ``P(A)`` is ``p · 2^-scale`` with ``p < 2^-512`` or ``scale > 0``."""
+        while 0.0 < p < _TINY:
+            p *= _UP        # exact: a power of two
+            scale += SCALE_BITS
+        self._p, self._s, self._r_prod, self._r_zero = p, scale, r_prod, r_zero
+        self._order.append(c)
+        plain = ldexp(p, -scale)
+        if plain < MIN_NORMAL and p > 0.0 and self.guard:
+            raise Underflow(f"P(A) = 10^{log10_of_scaled(p, scale):.3f} after {c.happening}")
+        return plain
 
     def pop(self) -> None:
         """Remove the last happening, restoring the state before its push exactly.
@@ -401,8 +509,8 @@ class IncrementalEvaluator:
         if not self._order:
             raise IndexError("pop from an empty prefix")
         c = self._order.pop()
-        p, r_prod, r_zero, facts_log, was_open = self._log.pop()
-        self._p, self._r_prod, self._r_zero = p, r_prod, r_zero
+        p, scale, r_prod, r_zero, facts_log, was_open = self._log.pop()
+        self._p, self._s, self._r_prod, self._r_zero = p, scale, r_prod, r_zero
         q, last, ht, hf = self._q, self._last, self._hold_t, self._hold_f
         for f, qf, lf, tf, ff in reversed(facts_log):
             q[f] = qf
@@ -417,8 +525,18 @@ class IncrementalEvaluator:
 
     @property
     def p_actions(self) -> float:
-        """``P(A)`` of the current prefix (1.0 for the empty prefix with nothing executing)."""
-        return self._p
+        """``P(A)`` of the current prefix (1.0 for the empty prefix with nothing executing), a plain float."""
+        return ldexp(self._p, -self._s) if self._s else self._p
+
+    @property
+    def scaled_p_actions(self) -> tuple[float, int]:
+        """``(p, s)`` with ``P(A) = p · 2^-s``, exact beyond the smallest float (module docstring)."""
+        return self._p, self._s
+
+    def log_p_actions(self) -> float:
+        """``log P(A)`` (natural; ``-inf`` for 0), computed from :attr:`scaled_p_actions`."""
+        p = self._p
+        return log(p) - self._s * _LOG2 if p > 0.0 else -inf
 
     @property
     def order(self) -> tuple[Happening, ...]:
@@ -454,15 +572,49 @@ class IncrementalEvaluator:
         return ChainState(self._q, self._last, self._hold_t, self._hold_f)
 
     def p_success(self) -> float:
-        """``P(A ∩ G)`` of the current prefix: ``P(A)`` times the goal at the last layer."""
+        """``P(A ∩ G)`` of the current prefix: ``P(A)`` times the goal at the last layer, a plain float.
+
+        Raises
+        ------
+        Underflow
+            If :attr:`guard` is set and the value is positive but below :data:`MIN_NORMAL`.
+        """
         p = self._p
+        if not self._s:
+            n = len(self._order)
+            for f, v in self._goal:
+                if v is None:
+                    return 0.0
+                q = self._q_at(f, n)
+                p *= q if v else 1.0 - q
+            if p >= MIN_NORMAL or p == 0.0:
+                return p
+        p, scale = self.scaled_p_success()
+        if self.guard and p > 0.0 and ldexp(p, -scale) < MIN_NORMAL:
+            raise Underflow(f"P(A ∩ G) = 10^{log10_of_scaled(p, scale):.3f}")
+        return ldexp(p, -scale) if scale else p
+
+    def scaled_p_success(self) -> tuple[float, int]:
+        """``(p, s)`` with ``P(A ∩ G) = p · 2^-s``: the goal's factors multiplied into :attr:`scaled_p_actions`.
+
+        Where :meth:`p_success` is a normal float, ``ldexp(p, -s)`` is it bit for bit.
+        """
+        p, scale = self._p, self._s
         n = len(self._order)
         for f, v in self._goal:
             if v is None:
-                return 0.0
+                return 0.0, 0
             q = self._q_at(f, n)
             p *= q if v else 1.0 - q
-        return p
+            while 0.0 < p < _TINY:
+                p *= _UP
+                scale += SCALE_BITS
+        return p, scale
+
+    def log_p_success(self) -> float:
+        """``log P(A ∩ G)`` (natural; ``-inf`` for 0), computed from :meth:`scaled_p_success`."""
+        p, scale = self.scaled_p_success()
+        return log(p) - scale * _LOG2 if p > 0.0 else -inf
 
     def key(self) -> Hashable:
         """Return a hashable of the per-fact distributions at the last layer and the open actions.
@@ -476,10 +628,53 @@ class IncrementalEvaluator:
                 frozenset(self._open))
 
 
+class LogEvaluator(IncrementalEvaluator):
+    """The incremental evaluator whose values are :class:`LogProb`: ``log P(A)``, ``log P(A ∩ G)``.
+
+    The arithmetic is the scaled one of :class:`IncrementalEvaluator` (the same
+    mantissa and scale, push for push); only the values returned are logs, so
+    that PGen's branch and bound compares values that no float could hold
+    (docs/MODEL.md section 9).  Never guarded.
+
+    >>> from olisipo_pgm.data import bundled
+    >>> from olisipo_pgm.pddl import load_problem
+    >>> from olisipo_pgm.model import load_model
+    >>> b = bundled("sf3/p1")
+    >>> problem = load_problem(*b.pddl_paths())
+    >>> ev = LogEvaluator(problem, load_model(b.model, problem))
+    >>> x = ev.push(Happening.parse("start (go_maintain_machine m1)"))
+    >>> type(x).__name__, round(float(x), 12) == round(log(0.735), 12)
+    ('LogProb', True)
+    """
+
+    __slots__ = ()
+
+    def __init__(self, problem: GroundProblem, model: ProbabilityModel,
+                 belief: Mapping[str, float] | None = None, executing: Iterable[str] = ()):
+        super().__init__(problem, model, belief, executing, guard=False)
+
+    def push_compiled(self, c: CompiledHappening) -> LogProb:
+        """:meth:`IncrementalEvaluator.push_compiled`, returning ``log P(A)`` as a :class:`LogProb`."""
+        IncrementalEvaluator.push_compiled(self, c)
+        return LogProb(self.log_p_actions())
+
+    @property
+    def p_actions(self) -> LogProb:
+        """``log P(A)`` as a :class:`LogProb`."""
+        return LogProb(self.log_p_actions())
+
+    def p_success(self) -> LogProb:
+        """``log P(A ∩ G)`` as a :class:`LogProb`."""
+        return LogProb(self.log_p_success())
+
+
 def evaluate_order(problem: GroundProblem, model: ProbabilityModel, order: Iterable[Happening],
                    belief: Mapping[str, float] | None = None,
                    executing: Iterable[str] = ()) -> Evaluation:
     """Return ``P(A)`` and ``P(A ∩ G)`` of a total order of happenings, exactly as docs/MODEL.md section 3.
+
+    The two floats are plain (0 or subnormal below the smallest float); their
+    ``log10`` is kept beyond it (:attr:`Evaluation.log10_p_actions`, ``.log10_p_success``).
 
     An action the order leaves open puts no requirement on its over-all literals
     (:func:`olisipo_pgm.compiled.release_open_actions`); the incremental evaluator's
@@ -498,7 +693,8 @@ def evaluate_order(problem: GroundProblem, model: ProbabilityModel, order: Itera
     ev = IncrementalEvaluator(problem, model, belief, executing)
     for h in order:
         ev.push(h)
-    return Evaluation(ev.p_actions, ev.p_success())
+    return Evaluation(ev.p_actions, ev.p_success(), log10_of_scaled(*ev.scaled_p_actions),
+                      log10_of_scaled(*ev.scaled_p_success()))
 
 
 def required_literals(problem: GroundProblem, order: Sequence[Happening],
