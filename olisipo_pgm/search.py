@@ -98,12 +98,14 @@ from __future__ import annotations
 import time
 from collections.abc import Iterable, Iterator, Sequence
 from dataclasses import dataclass, field
+from math import exp, inf, log
 from typing import NamedTuple
 
 from .bounds import GoalBound
 from .compiled import CompiledHappening, compile_model
 from .errors import InputError
-from .evaluator import IncrementalEvaluator, evaluate_order
+from .evaluator import (LOG_ZERO, MIN_NORMAL, IncrementalEvaluator, LogEvaluator, Underflow, evaluate_order,
+                        log10_of_scaled)
 from .model import ProbabilityModel, belief_from_state
 from .partial_order import IncrementalSTN, PlanGraph, is_consistent
 from .pddl import GroundProblem, Happening, HappeningKind
@@ -112,6 +114,7 @@ __all__ = ["SearchStats", "SearchResult", "PGen", "pgen", "enumerate_orders", "e
 
 _START, _END, _INSTANT = 0, 1, 2
 _INF = float("inf")
+_LN10 = log(10.0)
 
 
 @dataclass(frozen=True, slots=True)
@@ -171,6 +174,10 @@ class SearchResult:
         An upper bound on the optimal ``P(A ∩ G)``: ``p_success`` when proven
         optimal, otherwise the largest bound of the subtrees the budget left
         unexplored (None when not computed, e.g. by the exhaustive search).
+    log10_p_success, log10_p_actions, log10_p_bound : float or None
+        ``log10`` of the three, set when the search ran in log space because
+        values fell below the smallest float (the plain floats are then 0 or
+        subnormal); ``-inf`` for 0.  None otherwise.
     """
 
     order: tuple[Happening, ...]
@@ -180,6 +187,9 @@ class SearchResult:
     optimal: bool
     stats: SearchStats = field(default_factory=SearchStats)
     p_bound: float | None = None
+    log10_p_success: float | None = None
+    log10_p_actions: float | None = None
+    log10_p_bound: float | None = None
 
     @property
     def gap(self) -> float:
@@ -188,14 +198,25 @@ class SearchResult:
 
     @property
     def found(self) -> bool:
-        """Whether a solution with a positive ``P(A ∩ G)`` was found."""
-        return self.p_success > 0.0
+        """Whether a solution with a positive ``P(A ∩ G)`` was found (perhaps below the smallest float)."""
+        return self.p_success > 0.0 or (self.log10_p_success is not None and self.log10_p_success > -inf)
 
     def to_json(self) -> dict:
-        """The JSON form printed by ``olisipo search --json``."""
-        return {"order": [str(h) for h in self.order], "nodes": list(self.nodes),
-                "p_success": self.p_success, "p_actions": self.p_actions, "optimal": self.optimal,
-                "found": self.found, "p_bound": self.p_bound, "stats": self.stats.to_json()}
+        """The JSON form printed by ``olisipo search --json``.
+
+        A probability below the smallest normal float is ``null``, with its
+        ``log10_*`` beside it (which a search in log space always gives).
+        """
+        out = {"order": [str(h) for h in self.order], "nodes": list(self.nodes),
+               "p_success": self.p_success, "p_actions": self.p_actions, "optimal": self.optimal,
+               "found": self.found, "p_bound": self.p_bound, "stats": self.stats.to_json()}
+        for name in ("p_success", "p_actions", "p_bound"):
+            lg = getattr(self, "log10_" + name)
+            if lg is not None:
+                out["log10_" + name] = lg if lg > -inf else None
+                if lg > -inf and out[name] < MIN_NORMAL:
+                    out[name] = None
+        return out
 
 
 class _Budget(Exception):
@@ -257,13 +278,13 @@ class _Counters:
 
 
 class _Incumbent:
-    """The best solution so far: ``P(A ∩ G)``, ``P(A)`` and its nodes."""
+    """The best solution so far: ``P(A ∩ G)``, ``P(A)`` and its nodes (``zero``: 0.0, or ``LOG_ZERO`` in log space)."""
 
     __slots__ = ("p", "pa", "nodes")
 
-    def __init__(self) -> None:
-        self.p = 0.0
-        self.pa = 0.0
+    def __init__(self, zero: float = 0.0) -> None:
+        self.p = zero
+        self.pa = zero
         self.nodes: tuple[int, ...] | None = None
 
 
@@ -510,8 +531,32 @@ class PGen:
         ------
         InputError
             If the state names an unknown fact or ``executing`` an unknown action.
+
+        Notes
+        -----
+        A first pass compares plain floats.  Should a prefix's ``P(A)`` or a
+        solution's ``P(A ∩ G)`` fall below the smallest normal float before an
+        incumbent at least that large is held, the plain comparisons stop being
+        exact (two values that underflow to 0 tie), and the search starts again
+        in log space (:class:`olisipo_pgm.evaluator.LogEvaluator`) within what is
+        left of the budget; the result then carries ``log10_*`` values
+        (docs/MODEL.md section 9).  Otherwise every number and decision is the
+        plain pass's.
         """
         t0 = time.perf_counter()
+        counts = _Counters()   # shared by both passes: max_nodes and the stats count them together
+        try:
+            return self._search(state, executing, budget, max_nodes, hints, transpositions, goal_bound,
+                                t0, counts, log_space=False)
+        except Underflow:
+            while len(self._stn):   # the pass stopped wherever the value fell
+                self._stn.pop()
+        return self._search(state, executing, budget, max_nodes, hints, transpositions, goal_bound,
+                            t0, counts, log_space=True)
+
+    def _search(self, state, executing, budget, max_nodes, hints, transpositions, goal_bound, t0: float,
+                counts: _Counters, log_space: bool) -> SearchResult:
+        """One pass of :meth:`search`: plain floats, guarded (:class:`Underflow`), or log space."""
         problem = self.problem
         if state is None:
             state_set, belief = problem.init, None
@@ -520,10 +565,12 @@ class PGen:
             belief = belief_from_state(state_set, problem.facts)
         ex = frozenset(executing)
         s0, o0 = self._start_masks(state_set, ex)
-        ev = IncrementalEvaluator(problem, self.model, belief=belief, executing=ex)
+        if log_space:
+            ev = LogEvaluator(problem, self.model, belief=belief, executing=ex)
+        else:
+            ev = IncrementalEvaluator(problem, self.model, belief=belief, executing=ex, guard=True)
         stn = self._stn   # built once per graph; every search leaves it empty
-        counts = _Counters()
-        inc = _Incumbent()
+        inc = _Incumbent(LOG_ZERO if log_space else 0.0)
         tt = _Transpositions(bool(transpositions))
         frontier: list[float] = []   # bounds of the subtrees a spent budget left unexplored
         prefix: list[int] = []
@@ -534,6 +581,8 @@ class PGen:
             ps = ev.p_success()
             if ps > inc.p:
                 inc.p, inc.pa, inc.nodes = ps, pa, tuple(prefix)
+                if not log_space and ps >= MIN_NORMAL:
+                    ev.guard = False   # what falls below the smallest float now falls below the incumbent
 
         gpos, gneg = self.cm.goal_pos, self.cm.goal_neg
         # The empty order: the goal already holds with nothing open.
@@ -552,11 +601,29 @@ class PGen:
         stats = counts.stats(time.perf_counter() - t0)
         best_p = inc.p
         p_bound = best_p if optimal else max([best_p, *frontier])
+        if log_space:
+            return self._log_space_result(inc.nodes, optimal, stats, p_bound, belief, ex)
         node_ids, haps = self._node_ids, self._haps
         if inc.nodes is None:
             return SearchResult((), (), 0.0, 0.0, optimal, stats, p_bound)
         return SearchResult(tuple(haps[k] for k in inc.nodes), tuple(node_ids[k] for k in inc.nodes),
                             best_p, inc.pa, optimal, stats, p_bound)
+
+    def _log_space_result(self, nodes: tuple[int, ...] | None, optimal: bool, stats: SearchStats,
+                          log_bound: float, belief, executing: frozenset[str]) -> SearchResult:
+        """The result of a pass in log space: Γ replayed on the scaled evaluator, values and their log10."""
+        log10_bound = log_bound / _LN10
+        if nodes is None:
+            return SearchResult((), (), 0.0, 0.0, optimal, stats, exp(log_bound), log10_p_bound=log10_bound)
+        ev = IncrementalEvaluator(self.problem, self.model, belief=belief, executing=executing)
+        for k in nodes:
+            ev.push_compiled(self._nodes[k].compiled)
+        log10_ps = log10_of_scaled(*ev.scaled_p_success())
+        p_success = ev.p_success()
+        p_bound, log10_bound = (p_success, log10_ps) if optimal else (exp(log_bound), log10_bound)
+        return SearchResult(tuple(self._haps[k] for k in nodes), tuple(self._node_ids[k] for k in nodes),
+                            p_success, ev.p_actions, optimal, stats, p_bound, log10_p_success=log10_ps,
+                            log10_p_actions=log10_of_scaled(*ev.scaled_p_actions), log10_p_bound=log10_bound)
 
     def _try_hints(self, hints, s0: int, o0: int, ev: IncrementalEvaluator, prefix: list[int],
                    solution, inc: _Incumbent) -> None:
@@ -800,21 +867,28 @@ def exhaustive_search(problem: GroundProblem, model: ProbabilityModel, graph: Pl
 
     Each order is evaluated from scratch with
     :func:`olisipo_pgm.evaluator.evaluate_order`; the first order of largest
-    ``P(A ∩ G)`` is returned, with ``optimal=True``.  ``state`` is read as by
+    ``P(A ∩ G)`` is returned, with ``optimal=True``.  Values below the smallest
+    normal float are compared by their ``log10`` (and then returned with it).  ``state`` is read as by
     :meth:`PGen.search` (``None``: ``:init`` with the model's layer-0 belief).
     """
     t0 = time.perf_counter()
     s0 = problem.init if state is None else frozenset(state)
     ex = frozenset(executing)
     belief = None if state is None else belief_from_state(s0, problem.facts)
-    best: tuple[float, float, tuple[int, ...]] | None = None
+    best: tuple[tuple[float, float], object, tuple[int, ...]] | None = None
     count = 0
     for nodes in enumerate_orders(problem, graph, s0, ex):
         count += 1
         e = evaluate_order(problem, model, [graph.happening(n) for n in nodes], belief=belief, executing=ex)
-        if e.p_success > 0.0 and (best is None or e.p_success > best[0]):
-            best = (e.p_success, e.p_actions, nodes)
+        # plain values decide where they are normal floats; below, their logs do
+        value = (e.p_success if e.p_success >= MIN_NORMAL else 0.0, e.log10_p_success)
+        if e.log10_p_success > -inf and (best is None or value > best[0]):
+            best = (value, e, nodes)
     stats = SearchStats(solutions=count, seconds=time.perf_counter() - t0)
     if best is None:
         return SearchResult((), (), 0.0, 0.0, True, stats)
-    return SearchResult(tuple(graph.happening(n) for n in best[2]), best[2], best[0], best[1], True, stats)
+    _, e, nodes = best
+    logs = {} if e.p_success >= MIN_NORMAL else {
+        "log10_p_success": e.log10_p_success, "log10_p_actions": e.log10_p_actions, "log10_p_bound": None}
+    return SearchResult(tuple(graph.happening(n) for n in nodes), nodes, e.p_success, e.p_actions, True, stats,
+                        **logs)
