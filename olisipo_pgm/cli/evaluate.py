@@ -8,8 +8,8 @@ from pathlib import Path
 
 from ..errors import InputError
 from .common import (add_json_arg, add_model_arg, add_plan_args, add_problem_args, add_state_arg,
-                     check_draw_path, emit_json, load_model_from_args, load_problem_from_args, no_plan_message,
-                     plan_from_args, read_state)
+                     check_draw_path, emit_json, format_probability, load_model_from_args, load_problem_from_args,
+                     no_plan_message, plan_from_args, probability_json, read_state)
 
 ORDER = 30
 
@@ -130,7 +130,11 @@ def run(args: argparse.Namespace) -> int:
         raise InputError(f"invalid order: {exc}") from None
     out: dict = {"order": [str(h) for h in order]}
     if args.method not in ("exact",):
-        out["fast"] = {"p_actions": ev.p_actions, "p_success": ev.p_success()}
+        from ..evaluator import log10_of_scaled
+
+        # below the smallest float a probability is given by its log10 (docs/MODEL.md section 9)
+        out["fast"] = {**probability_json("p_actions", ev.p_actions, log10_of_scaled(*ev.scaled_p_actions)),
+                       **probability_json("p_success", ev.p_success(), log10_of_scaled(*ev.scaled_p_success()))}
     pruned = None
     if args.export:
         from ..export import export_format
@@ -162,7 +166,7 @@ def run(args: argparse.Namespace) -> int:
     if args.export:
         from ..export import write_dbn
 
-        values = out.get("fast") or out.get("exact") or {}
+        values = out.get("fast") or out.get("exact") or {}   # (None: below the smallest float)
         written = write_dbn(pruned, args.export, values.get("p_actions"), values.get("p_success"))
         out["export"] = {"format": written.format, "paths": [str(p) for p in written.paths]}
     if args.json:
@@ -176,7 +180,11 @@ def run(args: argparse.Namespace) -> int:
             r = out[key]
             extra = (f"   ({r['method']}, pruned DBN: {r['nodes']} nodes, {r['edges']} edges)"
                      if key == "exact" else "")
-            print(f"{key:<5}  P(A) = {r['p_actions']:.6f}   P(A ∩ G) = {r['p_success']:.6f}{extra}")
+            pa, ps = (format_probability(r[k] or 0.0, r.get("log10_" + k), fixed=True)
+                      for k in ("p_actions", "p_success"))
+            if key == "exact" and "fast" in out and r["p_success"] == 0.0 and out["fast"]["p_success"] is None:
+                extra += "   (exact inference underflows to 0 below the smallest float)"
+            print(f"{key:<5}  P(A) = {pa}   P(A ∩ G) = {ps}{extra}")
     if "draw" in out:
         print(f"pruned DBN drawn to {args.draw} ({out['draw']['method']})")
     if "export" in out:

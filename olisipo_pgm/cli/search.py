@@ -6,7 +6,7 @@ import argparse
 
 from ..errors import InputError
 from .common import (add_json_arg, add_model_arg, add_plan_args, add_problem_args, add_state_arg, emit_json,
-                     load_model_from_args, load_problem_from_args, no_plan_message, number, plan_from_args,
+                     format_probability, load_model_from_args, load_problem_from_args, no_plan_message, number, plan_from_args,
                      read_state)
 
 ORDER = 40
@@ -55,8 +55,11 @@ def format_result(result, state_label: str) -> str:
                      + ("" if result.optimal else " within the budget"))
     else:
         lines.append(f"Γ from {state_label}: {len(result.order)} happenings,"
-                     f" P(A ∩ G) = {result.p_success:.6g}, P(A) = {result.p_actions:.6g},"
+                     f" P(A ∩ G) = {format_probability(result.p_success, result.log10_p_success)},"
+                     f" P(A) = {format_probability(result.p_actions, result.log10_p_actions)},"
                      f" {'proven optimal' if result.optimal else 'not proven optimal (budget)'}")
+        if result.log10_p_success is not None:
+            lines.append("  (values below the smallest float: searched in log space, docs/MODEL.md section 9)")
         w = len(str(len(result.order)))
         for i, (h, n) in enumerate(zip(result.order, result.nodes), 1):
             lines.append(f"  {i:>{w}}. {h}   [node {n}]")
