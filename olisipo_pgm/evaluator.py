@@ -33,19 +33,19 @@ writes them out for speed and is tested against it bit for bit.
 ``P(A)`` is a product of one factor per requirement, so it falls below the
 smallest float on long or improbable plans while each fact's distribution does
 not.  It is kept as a mantissa ``p`` and an integer scale ``s``:
-``P(A) = p · 2^-s``.  ``s`` is 0 until ``p`` falls below ``2^-512``; then ``p``
-is multiplied by ``2^512`` (exactly: a power of two only moves the exponent) as
-often as needed.  Floating-point rounding does not depend on the exponent away
-from subnormals, so whenever the plain product is a normal float, ``p · 2^-s``
-is that product bit for bit; below, the plain product would be subnormal or 0
-while ``p`` keeps its 53 bits.  :attr:`IncrementalEvaluator.p_actions` and
-:meth:`~IncrementalEvaluator.p_success` return the plain float (``ldexp``);
-:attr:`~IncrementalEvaluator.scaled_p_actions`,
-:meth:`~IncrementalEvaluator.scaled_p_success` the pair and
-:meth:`~IncrementalEvaluator.log_p_actions`,
-:meth:`~IncrementalEvaluator.log_p_success` the natural log.  One happening's
-own factors must multiply to more than ``2^-510`` for the mantissa to stay
-normal within its push (150 conditions at 0.1 each would not).
+``P(A) = p · 2^-s``.  ``s`` is 0 until ``p`` falls below ``2^-512``; from then
+on, whenever ``p`` falls below 1 it is brought back into ``[2^511, 2^512)`` by a
+power of two (exact: only the exponent moves).  Floating-point rounding does not
+depend on the exponent away from subnormals, so whenever the plain product is a
+normal float, ``p · 2^-s`` is that product bit for bit; below, the plain product
+would be subnormal or 0 while ``p`` keeps its 53 bits.  A push whose own factors
+take the mantissa below the normal floats is redone from the same value with its
+mantissa near ``2^512`` (room for factors down to ``2^-1533``).
+:attr:`IncrementalEvaluator.p_actions` and :meth:`~IncrementalEvaluator.p_success`
+return the plain float (``ldexp``); :attr:`~IncrementalEvaluator.scaled_p_actions`
+and :meth:`~IncrementalEvaluator.scaled_p_success` the pair,
+:meth:`~IncrementalEvaluator.log_p_actions` and
+:meth:`~IncrementalEvaluator.log_p_success` the natural log.
 :class:`LogEvaluator` returns :class:`LogProb` values, for PGen's search in
 log space (docs/MODEL.md section 9).
 
@@ -80,7 +80,7 @@ from __future__ import annotations
 
 from collections.abc import Hashable, Iterable, Mapping, Sequence
 from dataclasses import dataclass, field
-from math import inf, ldexp, log, log10
+from math import frexp, inf, ldexp, log, log10
 from typing import NamedTuple
 
 from .compiled import (CompiledHappening, ReferenceEvaluator, check_executing, compile_model, drift,
@@ -100,10 +100,19 @@ _START, _END = HappeningKind.START, HappeningKind.END
 
 #: The smallest positive normal float (``sys.float_info.min``): below it a plain product loses bits.
 MIN_NORMAL = 2.0 ** -1022
-#: The mantissa of ``P(A)`` is rescaled when it falls below ``_TINY``, by ``2 ** SCALE_BITS``.
+#: The mantissa of ``P(A)`` is rescaled when it falls below ``2 ** -SCALE_BITS`` (and, once scaled,
+#: below 1), to ``[2 ** (SCALE_BITS - 1), 2 ** SCALE_BITS)``.
 SCALE_BITS = 512
 _TINY = 2.0 ** -SCALE_BITS
-_UP = 2.0 ** SCALE_BITS
+_HIGH = 2.0 ** (SCALE_BITS - 1)
+
+
+def _normalize(p: float, scale: int) -> tuple[float, int]:
+    """``(p', s')`` with ``p' · 2^-s' = p · 2^-scale`` exactly and ``p'`` in ``[2^511, 2^512)`` (0 stays 0)."""
+    if p == 0.0:
+        return 0.0, scale
+    m, e = frexp(p)
+    return ldexp(m, SCALE_BITS), scale + SCALE_BITS - e
 _LOG2 = log(2.0)
 _LOG10_2 = log10(2.0)
 
@@ -235,9 +244,8 @@ class IncrementalEvaluator:
         self._p, self._r_prod, self._r_zero = ref.p, ref.r_prod, ref.r_zero
         self._s = 0     # P(A) = _p * 2 ** -_s (see the module's docstring)
         self.guard = bool(guard)
-        while 0.0 < self._p < _TINY:
-            self._p *= _UP
-            self._s += SCALE_BITS
+        if self._p < _TINY:
+            self._p, self._s = _normalize(self._p, 0)
         self._open: dict[str, int] = ref.open
         self._a, self._d, self._pi, self._lam = cm.appear, cm.disappear, cm.pi, cm.lam
         self._order: list[CompiledHappening] = []
@@ -488,9 +496,21 @@ class IncrementalEvaluator:
 
     def _push_scaled(self, c: CompiledHappening, p: float, scale: int, r_prod: float, r_zero: int) -> float:
         """Finish a push whose ``P(A)`` is ``p · 2^-scale`` with ``p < 2^-512`` or ``scale > 0``."""
-        while 0.0 < p < _TINY:
-            p *= _UP        # exact: a power of two
-            scale += SCALE_BITS
+        p_before = self._log[-1][0]
+        if p < MIN_NORMAL and 0.0 < p_before < _HIGH:
+            # The push's own factors may have taken the mantissa below the normal floats: redo it
+            # from the same value with its mantissa in [2^511, 2^512) (exact), which leaves room
+            # for factors down to 2^-1533.  The second push starts that high, so it does not come here.
+            self._order.append(c)
+            self.pop()
+            s_before = self._s
+            self._p, self._s = _normalize(p_before, s_before)
+            try:
+                return self.push_compiled(c)
+            finally:   # a pop restores the representation the prefix had, not the renormalized one
+                self._log[-1] = (p_before, s_before, *self._log[-1][2:])
+        if p < 1.0 and (scale or p < _TINY):
+            p, scale = _normalize(p, scale)   # exact: the exponent moves, not the bits
         self._p, self._s, self._r_prod, self._r_zero = p, scale, r_prod, r_zero
         self._order.append(c)
         plain = ldexp(p, -scale)
@@ -606,9 +626,8 @@ class IncrementalEvaluator:
                 return 0.0, 0
             q = self._q_at(f, n)
             p *= q if v else 1.0 - q
-            while 0.0 < p < _TINY:
-                p *= _UP
-                scale += SCALE_BITS
+            if p < 1.0 and (scale or p < _TINY):
+                p, scale = _normalize(p, scale)
         return p, scale
 
     def log_p_success(self) -> float:

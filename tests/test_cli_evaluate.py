@@ -108,3 +108,38 @@ def test_method_by_exact_name(method, capsys):
     out = _json(capsys)
     assert out["exact"]["method"] == method
     assert out["exact"]["p_success"] == pytest.approx(out["fast"]["p_success"], abs=1e-12)
+
+
+def test_values_below_the_smallest_float_are_given_by_their_log10(tmp_path, capsys):
+    """Success 1e-30 per action on a 12-machine chain: P(A) is about 10^-360; 0 is never printed for it."""
+    import math
+    from types import MappingProxyType
+
+    from olisipo_pgm.generator import factory_domain, factory_problem, random_model
+    from olisipo_pgm.model import dump_model_yaml
+    from olisipo_pgm.pddl import load_problem
+
+    (tmp_path / "d.pddl").write_text(factory_domain("sf"))
+    (tmp_path / "p.pddl").write_text(factory_problem("sf", 12))
+    problem = load_problem(tmp_path / "d.pddl", tmp_path / "p.pddl")
+    model = random_model(problem, 5)
+    tiny = tmp_path / "tiny.yaml"
+    tiny.write_text(dump_model_yaml(type(model)(**{
+        **{k: getattr(model, k) for k in ("effects", "appears", "disappears", "initial", "init", "source")},
+        "successes": MappingProxyType({a: 1e-30 for a in problem.actions})})))
+    order = tmp_path / "order.txt"
+    order.write_text("".join(f"{k} (go_maintain_machine m{i})\n" for i in range(1, 13) for k in ("start", "end")))
+    args = ["evaluate", str(tmp_path / "d.pddl"), str(tmp_path / "p.pddl"), "--model", str(tiny),
+            "--order-file", str(order), "--method"]
+    assert main([*args, "both", "--json"]) == 0
+    out = _json(capsys)
+    fast = out["fast"]
+    assert fast["p_actions"] is None and fast["p_success"] is None
+    assert -400 < fast["log10_p_success"] < fast["log10_p_actions"] < -308
+    assert out["exact"]["p_success"] < 2.0 ** -1022     # pgmpy multiplies plain floats
+    assert main([*args, "both"]) == 0
+    text = capsys.readouterr().out
+    line = next(x for x in text.splitlines() if x.startswith("fast"))
+    assert f"P(A ∩ G) = 10^{fast['log10_p_success']:.3f}" in line and "0.000000" not in line
+    assert "exact inference underflows" in text
+    assert math.isfinite(fast["log10_p_actions"])

@@ -347,3 +347,150 @@ def test_an_action_left_open_puts_no_requirement_on_its_over_all_literals():
     # Executing at layer 0 and never ended: no requirement either; ended: (f) must hold in S0.
     assert evaluate_order(problem, model, [], executing=["(a)"]).p_actions == 1.0
     assert evaluate_order(problem, model, [end], executing=["(a)"]).p_actions == pytest.approx(1.0)
+
+
+# ------------------------------------------------------------------------------------------------
+# Beyond the smallest float: the scaled P(A) and its log (docs/MODEL.md section 9)
+# ------------------------------------------------------------------------------------------------
+
+from dataclasses import replace as _replace  # noqa: E402
+from types import MappingProxyType  # noqa: E402
+
+from olisipo_pgm.compiled import ReferenceEvaluator, compile_model  # noqa: E402
+from olisipo_pgm.evaluator import (MIN_NORMAL, LogEvaluator, LogProb, Underflow,  # noqa: E402
+                                   log10_of_scaled)
+
+
+class LogValue:
+    """A probability held as its natural log: ``x * q`` adds ``log q`` (the reference's only operation)."""
+
+    __slots__ = ("log",)
+
+    def __init__(self, lg: float):
+        self.log = lg
+
+    def __mul__(self, q: float) -> "LogValue":
+        return LogValue(self.log + math.log(q)) if q > 0.0 else LogValue(-math.inf)
+
+    def __gt__(self, q: float) -> bool:
+        return self.log > math.log(q)
+
+
+class LogReference(ReferenceEvaluator):
+    """:class:`ReferenceEvaluator` with ``P(A)`` in log space: every ``self.p *= x`` of its helpers adds ``log x``."""
+
+    @property
+    def p(self):
+        return self._logp
+
+    @p.setter
+    def p(self, value):
+        self._logp = value if isinstance(value, LogValue) else LogValue(math.log(value) if value > 0 else -math.inf)
+
+    def log_p_success(self) -> float:
+        got = self.p_success()
+        return got.log if isinstance(got, LogValue) else (math.log(got) if got > 0 else -math.inf)
+
+
+def scaled_model(model: ProbabilityModel, problem, factor: float) -> ProbabilityModel:
+    """``model`` with every action's success multiplied by ``factor`` (to reach underflow in a few layers)."""
+    return _replace(model, successes=MappingProxyType({a: model.success(a) * factor for a in problem.actions}))
+
+
+def _close(a: float, b: float) -> bool:
+    return a == b or math.isclose(a, b, rel_tol=1e-12, abs_tol=1e-9)
+
+
+@settings(max_examples=150)
+@given(cases(max_length=10), st.sampled_from([1.0, 1e-40, 1e-120, 1e-300]))
+def test_scaled_values_are_the_plain_ones_where_those_are_normal_and_the_log_reference_below(case, factor):
+    """Bit for bit the plain reference wherever its value is a normal float; its log beyond."""
+    model = scaled_model(case.model, case.problem, factor)
+    cm = compile_model(case.problem, model)
+    ev = IncrementalEvaluator(case.problem, model, case.belief, case.executing)
+    lev = LogEvaluator(case.problem, model, case.belief, case.executing)
+    ref = ReferenceEvaluator(cm, case.belief, case.executing)
+    lref = LogReference(cm, case.belief, case.executing)
+    for h in case.order:
+        c = cm.happening(h)
+        got, plain = ev.push_compiled(c), ref.push(c)
+        lgot = lev.push_compiled(c)
+        lref.push(c)
+        m, s = ev.scaled_p_actions
+        assert type(lgot) is LogProb and float(lgot) == ev.log_p_actions()
+        for value, log_value, reference, log_reference in (
+                (ev.p_actions, ev.log_p_actions(), plain, lref.p.log),
+                (ev.p_success(), ev.log_p_success(), ref.p_success(), lref.log_p_success())):
+            if reference >= MIN_NORMAL or reference == 0.0 and log_reference == -math.inf:
+                assert value == reference
+            assert _close(log_value, log_reference)
+        if plain >= MIN_NORMAL:
+            assert got == plain and math.ldexp(m, -s) == plain
+        else:
+            assert got == math.ldexp(m, -s)   # 0 or subnormal: the plain float of the exact value
+    # pops restore the scale as well
+    for _ in case.order:
+        ev.pop()
+    assert ev.scaled_p_actions == (ReferenceEvaluator(cm, case.belief, case.executing).p, 0)
+
+
+def _sf_chain(machines: int):
+    from olisipo_pgm.generator import factory_domain, factory_problem
+    from olisipo_pgm.pddl import load_problem
+
+    import tempfile
+    from pathlib import Path
+
+    d = Path(tempfile.mkdtemp(prefix="olisipo-underflow-"))
+    (d / "domain.pddl").write_text(factory_domain("sf"))
+    (d / "problem.pddl").write_text(factory_problem("sf", machines))
+    problem = load_problem(d / "domain.pddl", d / "problem.pddl")
+    order = [H(f"{k} (go_maintain_machine m{i})") for i in range(1, machines + 1) for k in ("start", "end")]
+    return problem, order
+
+
+def test_below_the_smallest_float_agrees_with_exact_inference():
+    """Success 1e-30 per action: P(A) leaves the floats after 11 starts; VE on the same DBN agrees in log10.
+
+    A start's success is a factor of ``P(A)`` on its own (docs/MODEL.md section 3),
+    so exact inference runs on the model with every success 1 and the successes'
+    log10 is added: the numbers VE multiplies stay normal floats.
+    """
+    from olisipo_pgm.dbn import build_pruned_dbn
+    from olisipo_pgm.exact import evaluate_dbn
+    from olisipo_pgm.generator import random_model
+
+    problem, order = _sf_chain(12)
+    base = random_model(problem, 5)
+    one = _replace(base, successes=MappingProxyType({}))
+    tiny = _replace(base, successes=MappingProxyType({a: 1e-30 for a in problem.actions}))
+    e = evaluate_order(problem, tiny, order)
+    assert e.p_actions < MIN_NORMAL and e.p_success < MIN_NORMAL      # the plain floats are gone
+    exact = evaluate_dbn(build_pruned_dbn(problem, one, order), "ve")
+    assert exact.p_success > 1e-30                                    # a normal float
+    shift = 12 * math.log10(1e-30)
+    assert math.isclose(e.log10_p_actions, math.log10(exact.p_actions) + shift, rel_tol=0, abs_tol=1e-9)
+    assert math.isclose(e.log10_p_success, math.log10(exact.p_success) + shift, rel_tol=0, abs_tol=1e-9)
+    # the same DBN with the tiny successes: whatever VE gets, it is the plain float of the same value or 0
+    direct = evaluate_dbn(build_pruned_dbn(problem, tiny, order), "ve")
+    assert direct.p_success < MIN_NORMAL
+
+
+def test_the_guard_raises_underflow_and_the_log_evaluator_never_does():
+    from olisipo_pgm.generator import random_model
+
+    problem, order = _sf_chain(12)
+    tiny = _replace(random_model(problem, 5), successes=MappingProxyType({a: 1e-30 for a in problem.actions}))
+    ev = IncrementalEvaluator(problem, tiny, guard=True)
+    with pytest.raises(Underflow, match=r"P\(A\) = 10\^-3"):
+        for h in order:
+            ev.push(h)
+    assert ev.layer == 21   # the 11th start: (1e-30)^11 < 2^-1022
+    lev = LogEvaluator(problem, tiny)
+    values = [lev.push(h) for h in order]
+    assert all(type(v) is LogProb for v in values) and values == sorted(values, reverse=True)
+    assert math.isclose(float(lev.p_success()) / math.log(10),
+                        evaluate_order(problem, tiny, order).log10_p_success, rel_tol=1e-12)
+    assert log10_of_scaled(0.0, 7) == -math.inf
+    with pytest.raises(TypeError):
+        values[0] * values[1]

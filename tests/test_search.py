@@ -307,3 +307,109 @@ def test_cli_search_text_and_errors(capsys, tmp_path):
     assert "expected a list of facts" in capsys.readouterr().err
     assert main(["search", "sf3/p1", "--executing", "(nothing m1)"]) == 2
     assert "--executing" in capsys.readouterr().err
+
+
+# ------------------------------------------------------------------------------------------------
+# Below the smallest float: the search in log space (docs/MODEL.md section 9)
+# ------------------------------------------------------------------------------------------------
+
+from dataclasses import replace as _replace  # noqa: E402
+from types import MappingProxyType  # noqa: E402
+
+from olisipo_pgm.evaluator import MIN_NORMAL  # noqa: E402
+from olisipo_pgm.generator import ModelRanges, factory_domain, factory_problem, write_factory  # noqa: E402
+
+
+def _tiny(model: ProbabilityModel, problem, factor: float) -> ProbabilityModel:
+    return _replace(model, successes=MappingProxyType({a: model.success(a) * factor for a in problem.actions}))
+
+
+def _log_pass(problem, model, graph, state, executing):
+    """PGen's pass in log space, forced (the search engages it only on underflow)."""
+    import time
+
+    from olisipo_pgm.search import _Counters
+
+    return PGen(problem, model, graph)._search(state, executing, None, None, None, True, True,
+                                               time.perf_counter(), _Counters(), log_space=True)
+
+
+def test_two_orders_below_the_smallest_float_are_told_apart(tmp_path):
+    """Both orders' plain P(A ∩ G) are 0.0; their logs differ, and PGen returns the better one."""
+    from olisipo_pgm.pddl import load_problem
+
+    (tmp_path / "d.pddl").write_text(factory_domain("sf"))
+    (tmp_path / "p.pddl").write_text(factory_problem("sf", 2))
+    problem = load_problem(tmp_path / "d.pddl", tmp_path / "p.pddl")
+    w1, w2 = "(machine_is_working m1)", "(machine_is_working m2)"
+    model = ProbabilityModel(successes={a: 1e-170 for a in problem.actions},
+                             effects={(a, f): 0.9 for a, act in problem.actions.items()
+                                      for f in (lit.fact for lit in act.end_effects)},
+                             appears={}, disappears={w1: 0.3, w2: 0.01}, init=problem.init, source="<test>")
+    plan = parse_plan_text("0.0: (go_maintain_machine m1) [1.0]\n1.01: (go_maintain_machine m2) [1.0]\n",
+                           problem, "sf2.plan")
+    graph = relax(build_plan_graph(problem, plan))
+    orders = {}
+    for first, second in (("m1", "m2"), ("m2", "m1")):
+        order = [Happening.parse(f"{k} (go_maintain_machine {m})") for m in (first, second) for k in ("start", "end")]
+        orders[first] = e = evaluate_order(problem, model, order)
+        assert e.p_success == 0.0 and e.log10_p_success > -700   # plain: 0.0; in fact about 10^-341
+    assert orders["m1"].log10_p_success > orders["m2"].log10_p_success + 0.1
+    got = PGen(problem, model, graph).search()
+    best = exhaustive_search(problem, model, graph)
+    assert got.found and got.optimal and got.p_success == 0.0
+    assert got.log10_p_success >= orders["m1"].log10_p_success
+    assert math.isclose(got.log10_p_success, best.log10_p_success, rel_tol=0, abs_tol=1e-9)
+    assert problem.run(got.order).valid
+    e = evaluate_order(problem, model, got.order)
+    assert got.log10_p_success == e.log10_p_success and got.log10_p_actions == e.log10_p_actions
+    out = got.to_json()
+    assert out["p_success"] is None and out["log10_p_success"] == got.log10_p_success and out["found"]
+
+
+@settings(max_examples=60)
+@given(search_cases())
+def test_the_log_space_pass_is_the_plain_search_where_floats_suffice(case):
+    problem, model, graph, state, executing = case
+    plain = pgen(problem, model, graph, state, executing)
+    logs = _log_pass(problem, model, graph, state, executing)
+    assert plain.log10_p_success is None           # nothing fell below the smallest float
+    assert logs.found == plain.found and logs.optimal
+    assert math.isclose(logs.p_success, plain.p_success, rel_tol=1e-12, abs_tol=0.0)
+    if logs.nodes == plain.nodes:
+        assert (logs.p_success, logs.p_actions) == (plain.p_success, plain.p_actions)   # bit for bit
+
+
+@settings(max_examples=60)
+@given(search_cases(), st.sampled_from([1e-120, 1e-300]))
+def test_branch_and_bound_equals_exhaustive_below_the_smallest_float(case, factor):
+    problem, model, graph, state, executing = case
+    model = _tiny(model, problem, factor)
+    best = exhaustive_search(problem, model, graph, state, executing)
+    got = pgen(problem, model, graph, state, executing)
+    assert got.optimal and got.found == best.found
+    if best.found:
+        lb = best.log10_p_success if best.log10_p_success is not None else math.log10(best.p_success)
+        lg = got.log10_p_success if got.log10_p_success is not None else math.log10(got.p_success)
+        assert math.isclose(lg, lb, rel_tol=1e-12, abs_tol=1e-9)
+        assert problem.run(got.order, state, executing).valid and is_consistent(graph, got.nodes)
+
+
+def test_cli_search_returns_an_order_on_a_160_happening_factory(tmp_path, capsys):
+    """SF with 80 machines, spontaneous losses and no gains: every order's P(A ∩ G) is below 1e-308."""
+    import json
+
+    from olisipo_pgm.cli import main
+
+    g = write_factory(tmp_path, "sf", 80, seed=0, ranges=ModelRanges(appear=(0.0, 0.0), disappear=(0.05, 0.1)))
+    plan = tmp_path / "plan.plan"
+    plan.write_text("".join(f"{i * 1.01:.2f}: (go_maintain_machine m{i + 1}) [1.0]\n" for i in range(80)))
+    args = ["search", str(g.domain), str(g.problem), "--plan", str(plan), "--model", str(g.models[0]),
+            "--budget", "2"]
+    assert main([*args, "--json"]) == 0
+    out = json.loads(capsys.readouterr().out)
+    assert out["found"] and len(out["order"]) == 160
+    assert out["p_success"] is None and -600 < out["log10_p_success"] < -308
+    assert main(args) == 0
+    text = capsys.readouterr().out
+    assert "Γ from :init: 160 happenings, P(A ∩ G) = 10^-" in text and "log space" in text

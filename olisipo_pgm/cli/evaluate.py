@@ -182,7 +182,7 @@ def run(args: argparse.Namespace) -> int:
                      if key == "exact" else "")
             pa, ps = (format_probability(r[k] or 0.0, r.get("log10_" + k), fixed=True)
                       for k in ("p_actions", "p_success"))
-            if key == "exact" and "fast" in out and r["p_success"] == 0.0 and out["fast"]["p_success"] is None:
+            if key == "exact" and "fast" in out and r["p_success"] < 2.0 ** -1022 and out["fast"]["p_success"] is None:
                 extra += "   (exact inference underflows to 0 below the smallest float)"
             print(f"{key:<5}  P(A) = {pa}   P(A ∩ G) = {ps}{extra}")
     if "draw" in out:
