@@ -228,7 +228,7 @@ class IncrementalEvaluator:
     """
 
     __slots__ = ("problem", "model", "cm", "_known", "_q", "_last", "_hold_t", "_hold_f", "_a", "_d", "_pi",
-                 "_lam", "_p", "_s", "_r_prod", "_r_zero", "_open", "_order", "_log", "_goal", "guard")
+                 "_lam", "_p", "_s", "_scales", "_r_prod", "_r_zero", "_open", "_order", "_log", "_goal", "guard")
 
     def __init__(self, problem: GroundProblem, model: ProbabilityModel,
                  belief: Mapping[str, float] | None = None, executing: Iterable[str] = (),
@@ -243,6 +243,7 @@ class IncrementalEvaluator:
         self._q, self._last, self._hold_t, self._hold_f = ref.q, ref.last, ref.hold_t, ref.hold_f
         self._p, self._r_prod, self._r_zero = ref.p, ref.r_prod, ref.r_zero
         self._s = 0     # P(A) = _p * 2 ** -_s (see the module's docstring)
+        self._scales: list[int] = []   # the scale before each push that left _s > 0 (for pop)
         self.guard = bool(guard)
         if self._p < _TINY:
             self._p, self._s = _normalize(self._p, 0)
@@ -301,8 +302,8 @@ class IncrementalEvaluator:
             raise InputError(f"{c.happening}: {action} is already open")
         facts_log: list[tuple[int, float, int, int, int]] = []
         log = facts_log.append
-        p, scale, r_prod, r_zero = self._p, self._s, self._r_prod, self._r_zero
-        self._log.append((p, scale, r_prod, r_zero, facts_log, opened.get(action)))
+        p, r_prod, r_zero = self._p, self._r_prod, self._r_zero
+        self._log.append((p, r_prod, r_zero, facts_log, opened.get(action)))
         # Conditions are required in S(i-1) (rule 2 fixes them).
         for f, v in c.conditions:
             qf, lf, tf, ff = q[f], last[f], ht[f], hf[f]
@@ -483,36 +484,43 @@ class IncrementalEvaluator:
                     else:
                         r_prod *= s
             opened[action] = i
-        if p > 1.0 and not scale:
+        if p > 1.0 and not self._s:
             # Round-off only: the product of stay factors is divided back out when holds are
             # released, and may come back a hair above 1 (e.g. 1.0000000000000002).
             p = 1.0
-        if p < _TINY or scale:
+        if p < 2.0 ** -512 or self._s:   # (the constant is folded; _TINY)
             # Long or improbable prefixes only: P(A) is below 2^-512 (see the module's docstring).
-            return self._push_scaled(c, p, scale, r_prod, r_zero)
+            return self._push_scaled(c, p, r_prod, r_zero)
         self._p, self._r_prod, self._r_zero = p, r_prod, r_zero
         order.append(c)
         return p
 
-    def _push_scaled(self, c: CompiledHappening, p: float, scale: int, r_prod: float, r_zero: int) -> float:
-        """Finish a push whose ``P(A)`` is ``p · 2^-scale`` with ``p < 2^-512`` or ``scale > 0``."""
+    def _push_scaled(self, c: CompiledHappening, p: float, r_prod: float, r_zero: int) -> float:
+        """Finish a push whose ``P(A)`` is ``p · 2^-s`` (``s = _s``) with ``p < 2^-512`` or ``s > 0``."""
+        scale = self._s
         p_before = self._log[-1][0]
         if p < MIN_NORMAL and 0.0 < p_before < _HIGH:
             # The push's own factors may have taken the mantissa below the normal floats: redo it
             # from the same value with its mantissa in [2^511, 2^512) (exact), which leaves room
             # for factors down to 2^-1533.  The second push starts that high, so it does not come here.
             self._order.append(c)
+            if scale:
+                self._scales.append(scale)   # what this pop takes back
             self.pop()
-            s_before = self._s
-            self._p, self._s = _normalize(p_before, s_before)
+            self._p, self._s = _normalize(p_before, scale)
             try:
                 return self.push_compiled(c)
             finally:   # a pop restores the representation the prefix had, not the renormalized one
-                self._log[-1] = (p_before, s_before, *self._log[-1][2:])
+                self._log[-1] = (p_before, *self._log[-1][1:])
+                self._scales[-1] = scale     # (the second push ends scaled, so it logged its scale)
+        new_scale = scale
         if p < 1.0 and (scale or p < _TINY):
-            p, scale = _normalize(p, scale)   # exact: the exponent moves, not the bits
-        self._p, self._s, self._r_prod, self._r_zero = p, scale, r_prod, r_zero
+            p, new_scale = _normalize(p, scale)   # exact: the exponent moves, not the bits
+        if new_scale:
+            self._scales.append(scale)
+        self._p, self._s, self._r_prod, self._r_zero = p, new_scale, r_prod, r_zero
         self._order.append(c)
+        scale = new_scale
         plain = ldexp(p, -scale)
         if plain < MIN_NORMAL and p > 0.0 and self.guard:
             raise Underflow(f"P(A) = 10^{log10_of_scaled(p, scale):.3f} after {c.happening}")
@@ -529,8 +537,10 @@ class IncrementalEvaluator:
         if not self._order:
             raise IndexError("pop from an empty prefix")
         c = self._order.pop()
-        p, scale, r_prod, r_zero, facts_log, was_open = self._log.pop()
-        self._p, self._s, self._r_prod, self._r_zero = p, scale, r_prod, r_zero
+        p, r_prod, r_zero, facts_log, was_open = self._log.pop()
+        self._p, self._r_prod, self._r_zero = p, r_prod, r_zero
+        if self._s:     # the push left P(A) scaled: it logged the scale before it
+            self._s = self._scales.pop()
         q, last, ht, hf = self._q, self._last, self._hold_t, self._hold_f
         for f, qf, lf, tf, ff in reversed(facts_log):
             q[f] = qf

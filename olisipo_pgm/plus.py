@@ -77,7 +77,7 @@ from dataclasses import dataclass
 from .compiled import compile_model
 from .dispatch import DEFAULT_MAX_HAPPENINGS, DEFAULT_MAX_REPLANS, Observation
 from .errors import OlisipoError
-from .evaluator import evaluate_order
+from .evaluator import MIN_NORMAL, evaluate_order
 from .executor import OlisipoExecutor
 from .model import ProbabilityModel, belief_from_state
 from .partial_order import build_plan_graph, relax
@@ -551,8 +551,11 @@ def _own_order(problem: GroundProblem, model: ProbabilityModel, prep: _Prepared,
     if not problem.run(order, state=state, executing=executing).valid:
         return None
     ev = evaluate_order(problem, model, order, belief=belief_from_state(state, problem.facts), executing=executing)
-    if not ev.p_success > 0.0:
+    if not ev.log10_p_success > -math.inf:   # (a value below the smallest float is still a value)
         return None
+    if ev.p_success < MIN_NORMAL:
+        return SearchResult(order, tuple(nodes), ev.p_success, ev.p_actions, optimal=False,
+                            log10_p_success=ev.log10_p_success, log10_p_actions=ev.log10_p_actions)
     return SearchResult(order, tuple(nodes), ev.p_success, ev.p_actions, optimal=False)
 
 

@@ -278,7 +278,7 @@ class _Counters:
 
 
 class _Incumbent:
-    """The best solution so far: ``P(A ∩ G)``, ``P(A)`` and its nodes (``zero``: 0.0, or ``LOG_ZERO`` in log space)."""
+    """The best solution so far: ``P(A ∩ G)``, ``P(A)`` and its nodes (from ``zero``: 0.0, or ``LOG_ZERO``)."""
 
     __slots__ = ("p", "pa", "nodes")
 

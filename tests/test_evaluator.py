@@ -411,6 +411,7 @@ def test_scaled_values_are_the_plain_ones_where_those_are_normal_and_the_log_ref
     lev = LogEvaluator(case.problem, model, case.belief, case.executing)
     ref = ReferenceEvaluator(cm, case.belief, case.executing)
     lref = LogReference(cm, case.belief, case.executing)
+    states = [ev.scaled_p_actions]
     for h in case.order:
         c = cm.happening(h)
         got, plain = ev.push_compiled(c), ref.push(c)
@@ -428,9 +429,15 @@ def test_scaled_values_are_the_plain_ones_where_those_are_normal_and_the_log_ref
             assert got == plain and math.ldexp(m, -s) == plain
         else:
             assert got == math.ldexp(m, -s)   # 0 or subnormal: the plain float of the exact value
-    # pops restore the scale as well
-    for _ in case.order:
+        states.append((m, s))
+    # pops restore the mantissa and the scale each prefix had, and pushing again gives the same
+    for k in range(len(case.order), 0, -1):
         ev.pop()
+        assert ev.scaled_p_actions == states[k - 1]
+        if k % 2:
+            ev.push(case.order[k - 1])
+            assert ev.scaled_p_actions == states[k]
+            ev.pop()
     assert ev.scaled_p_actions == (ReferenceEvaluator(cm, case.belief, case.executing).p, 0)
 
 

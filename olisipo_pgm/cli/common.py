@@ -33,7 +33,8 @@ from typing import Any
 from ..data import Bundled, bundled, is_bundled
 from ..errors import InputError
 
-__all__ = ["format_probability", "probability_json", "ProblemSpec", "add_problem_args", "add_plan_args", "add_model_arg", "add_json_arg",
+__all__ = ["MIN_NORMAL", "format_probability", "probability_json",
+           "ProblemSpec", "add_problem_args", "add_plan_args", "add_model_arg", "add_json_arg",
            "add_state_arg", "problem_spec", "load_problem_from_args", "load_model_from_args",
            "planner_from_args", "plan_from_args", "emit_json", "resolve_path", "read_state",
            "parse_state_text", "no_plan_message", "plain_text", "DETERMINISTIC", "MODEL_REQUIRED_HELP",
@@ -449,7 +450,7 @@ def emit_json(obj: Any) -> None:
 
 
 #: The smallest positive normal float: a probability below it is reported by its log10.
-_MIN_NORMAL = 2.0 ** -1022
+MIN_NORMAL = 2.0 ** -1022
 
 
 def format_probability(p: float, log10_p: float | None = None, fixed: bool = False) -> str:
@@ -462,7 +463,7 @@ def format_probability(p: float, log10_p: float | None = None, fixed: bool = Fal
     >>> format_probability(0.25, fixed=True), format_probability(1e-98, fixed=True), format_probability(0.0, -330.12)
     ('0.250000', '1e-98', '10^-330.120')
     """
-    if p < _MIN_NORMAL and log10_p is not None and log10_p > -math.inf:
+    if p < MIN_NORMAL and log10_p is not None and log10_p > -math.inf:
         return f"10^{log10_p:.3f}"
     if fixed and (p == 0.0 or p >= 1e-4):
         return f"{p:.6f}"
@@ -475,6 +476,6 @@ def probability_json(name: str, p: float, log10_p: float | None) -> dict:
     >>> probability_json("p_success", 0.5, -0.30103), probability_json("p_success", 0.0, -400.5)
     ({'p_success': 0.5}, {'p_success': None, 'log10_p_success': -400.5})
     """
-    if p < _MIN_NORMAL and log10_p is not None and log10_p > -math.inf:
+    if p < MIN_NORMAL and log10_p is not None and log10_p > -math.inf:
         return {name: None, "log10_" + name: log10_p}
     return {name: p}

@@ -8,7 +8,7 @@ from pathlib import Path
 
 from ..errors import InputError
 from .common import (add_json_arg, add_model_arg, add_plan_args, add_problem_args, add_state_arg,
-                     check_draw_path, emit_json, format_probability, load_model_from_args, load_problem_from_args,
+                     MIN_NORMAL, check_draw_path, emit_json, format_probability, load_model_from_args, load_problem_from_args,
                      no_plan_message, plan_from_args, probability_json, read_state)
 
 ORDER = 30
@@ -182,7 +182,7 @@ def run(args: argparse.Namespace) -> int:
                      if key == "exact" else "")
             pa, ps = (format_probability(r[k] or 0.0, r.get("log10_" + k), fixed=True)
                       for k in ("p_actions", "p_success"))
-            if key == "exact" and "fast" in out and r["p_success"] < 2.0 ** -1022 and out["fast"]["p_success"] is None:
+            if key == "exact" and "fast" in out and out["fast"]["p_success"] is None and r["p_success"] < MIN_NORMAL:
                 extra += "   (exact inference underflows to 0 below the smallest float)"
             print(f"{key:<5}  P(A) = {pa}   P(A ∩ G) = {ps}{extra}")
     if "draw" in out:

@@ -6,7 +6,8 @@ import argparse
 
 from ..errors import InputError
 from .common import (add_json_arg, add_model_arg, add_plan_args, add_problem_args, add_state_arg, emit_json,
-                     format_probability, load_model_from_args, load_problem_from_args, no_plan_message, number, plan_from_args,
+                     format_probability,
+                     load_model_from_args, load_problem_from_args, no_plan_message, number, plan_from_args,
                      read_state)
 
 ORDER = 40
