@@ -98,7 +98,7 @@ from __future__ import annotations
 import time
 from collections.abc import Iterable, Iterator, Sequence
 from dataclasses import dataclass, field
-from math import exp, inf, log
+from math import exp, log
 from typing import NamedTuple
 
 from .bounds import GoalBound
@@ -199,7 +199,7 @@ class SearchResult:
     @property
     def found(self) -> bool:
         """Whether a solution with a positive ``P(A ∩ G)`` was found (perhaps below the smallest float)."""
-        return self.p_success > 0.0 or (self.log10_p_success is not None and self.log10_p_success > -inf)
+        return self.p_success > 0.0 or (self.log10_p_success is not None and self.log10_p_success > -_INF)
 
     def to_json(self) -> dict:
         """The JSON form printed by ``olisipo search --json``.
@@ -213,8 +213,8 @@ class SearchResult:
         for name in ("p_success", "p_actions", "p_bound"):
             lg = getattr(self, "log10_" + name)
             if lg is not None:
-                out["log10_" + name] = lg if lg > -inf else None
-                if lg > -inf and out[name] < MIN_NORMAL:
+                out["log10_" + name] = lg if lg > -_INF else None
+                if lg > -_INF and out[name] < MIN_NORMAL:
                     out[name] = None
         return out
 
@@ -545,6 +545,7 @@ class PGen:
         """
         t0 = time.perf_counter()
         counts = _Counters()   # shared by both passes: max_nodes and the stats count them together
+        hints = None if hints is None else list(hints)   # read by both passes
         try:
             return self._search(state, executing, budget, max_nodes, hints, transpositions, goal_bound,
                                 t0, counts, log_space=False)
@@ -868,8 +869,9 @@ def exhaustive_search(problem: GroundProblem, model: ProbabilityModel, graph: Pl
     Each order is evaluated from scratch with
     :func:`olisipo_pgm.evaluator.evaluate_order`; the first order of largest
     ``P(A ∩ G)`` is returned, with ``optimal=True``.  Values below the smallest
-    normal float are compared by their ``log10`` (and then returned with it).  ``state`` is read as by
-    :meth:`PGen.search` (``None``: ``:init`` with the model's layer-0 belief).
+    normal float are compared by their ``log10`` (and then returned with it).
+    ``state`` is read as by :meth:`PGen.search` (``None``: ``:init`` with the
+    model's layer-0 belief).
     """
     t0 = time.perf_counter()
     s0 = problem.init if state is None else frozenset(state)
@@ -882,7 +884,7 @@ def exhaustive_search(problem: GroundProblem, model: ProbabilityModel, graph: Pl
         e = evaluate_order(problem, model, [graph.happening(n) for n in nodes], belief=belief, executing=ex)
         # plain values decide where they are normal floats; below, their logs do
         value = (e.p_success if e.p_success >= MIN_NORMAL else 0.0, e.log10_p_success)
-        if e.log10_p_success > -inf and (best is None or value > best[0]):
+        if e.log10_p_success > -_INF and (best is None or value > best[0]):
             best = (value, e, nodes)
     stats = SearchStats(solutions=count, seconds=time.perf_counter() - t0)
     if best is None:
