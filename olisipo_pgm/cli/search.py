@@ -11,6 +11,18 @@ from .common import (add_json_arg, add_model_arg, add_plan_args, add_problem_arg
 
 ORDER = 40
 
+#: Seconds ``olisipo search`` gives PGen unless ``--budget`` says otherwise (``--budget none``: no limit).
+DEFAULT_BUDGET = 10.0
+
+_SECONDS = number(float, 0, what="seconds or 'none'")
+
+
+def read_budget(text: str) -> float | None:
+    """``--budget``: seconds (a finite number >= 0), or ``none`` for an unbounded search (a proof)."""
+    if text.strip().lower() == "none":
+        return None
+    return _SECONDS(text)
+
 
 def register(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser(
@@ -25,8 +37,11 @@ def register(sub: argparse._SubParsersAction) -> None:
     add_state_arg(p, "the observed state, its true facts", "the problem's :init")
     p.add_argument("--executing", metavar="ACTION", nargs="+", action="extend", default=[],
                    help='actions executing at the observation, e.g. "(go_maintain_machine m1)"')
-    p.add_argument("--budget", metavar="SECONDS", type=number(float, 0, what="seconds"),
-                   help="time budget: return the best order found so far (then not proven optimal)")
+    p.add_argument("--budget", metavar="SECONDS", type=read_budget, default=DEFAULT_BUDGET,
+                   help=f"time budget of the search (default {DEFAULT_BUDGET:g} s): when it is spent, the"
+                        " best order found so far is printed, not proven optimal, with an upper bound on"
+                        " the optimum; 'none' searches until the order is proven optimal (which can take"
+                        " very long on large plans)")
     p.add_argument("--max-nodes", metavar="N", type=number(int, 1, what="the number of nodes"),
                    help="budget in expanded search nodes")
     p.add_argument("--exhaustive", action="store_true",
@@ -48,7 +63,7 @@ def read_executing(names: list[str], problem) -> frozenset[str]:
     return frozenset(out)
 
 
-def format_result(result, state_label: str) -> str:
+def format_result(result, state_label: str, budget_label: str = "the budget") -> str:
     lines = []
     if not result.found:
         lines.append(f"no order of Π^f reaches the goal from {state_label}"
@@ -64,6 +79,9 @@ def format_result(result, state_label: str) -> str:
     lines.append(f"search: {s.expanded} expanded, pruned {s.pruned_bound} by the bound, {s.pruned_temporal}"
                  f" by time, {s.pruned_inapplicable} dead ends, {s.solutions} solutions, {s.transpositions}"
                  f" transpositions, {s.seconds * 1000:.2f} ms")
+    if not result.optimal:
+        bound = "" if result.p_bound is None else f"; the optimum is at most P(A ∩ G) = {result.p_bound:.6g}"
+        lines.append(f"budget: {budget_label} ended the search before its proof{bound}")
     return "\n".join(lines)
 
 
@@ -89,8 +107,13 @@ def run(args: argparse.Namespace) -> int:
     else:
         result = PGen(problem, model, graph).search(state, executing, budget=args.budget,
                                                     max_nodes=args.max_nodes)
+    budget_bound = not args.exhaustive and not result.optimal   # only a budget leaves a search unproven
     if args.json:
-        emit_json(result.to_json())
+        emit_json({**result.to_json(), "budget": None if args.exhaustive else args.budget,
+                   "max_nodes": args.max_nodes, "budget_bound": budget_bound})
     else:
-        print(format_result(result, ":init" if args.state is None else args.state))
+        nodes_spent = args.max_nodes is not None and result.stats.expanded > args.max_nodes
+        label = (f"the budget of {args.max_nodes} nodes" if nodes_spent
+                 else f"the budget of {args.budget:g} s (--budget)" if args.budget is not None else "the budget")
+        print(format_result(result, ":init" if args.state is None else args.state, label))
     return 0 if result.found else 1

@@ -13,7 +13,7 @@ import argparse
 
 from ..dispatch import DISPATCHERS, make_dispatcher
 from ..errors import InputError
-from .common import (HAPPENINGS, REPLANS, SEED, TRIALS, add_json_arg, add_model_arg, add_plan_args,
+from .common import (HAPPENINGS, REPLANS, SECONDS, SEED, TRIALS, add_json_arg, add_model_arg, add_plan_args,
                      add_problem_args, emit_json, load_model_from_args, load_problem_from_args, plain_text,
                      plan_from_args, planner_from_args)
 
@@ -40,8 +40,18 @@ def register(sub) -> None:
                    help="closed loop: replan budget (default 10)")
     p.add_argument("--max-happenings", type=HAPPENINGS, default=200, metavar="N",
                    help="closed loop: happening budget (default 200)")
+    p.add_argument("--pgen-budget", type=SECONDS, default=None, metavar="SECONDS",
+                   help="closed loop: seconds per PGen call of the searching dispatchers (olisipo,"
+                        " olisipo-plus); when spent, PGen's best order so far is used (default: none, every"
+                        " search proven optimal, as in the paper; with a budget the outcomes depend on the"
+                        " machine's speed)")
     add_json_arg(p)
     p.set_defaults(func=run)
+
+
+def _searching() -> list[str]:
+    """The registered dispatchers that take a PGen budget (the ``budget`` option)."""
+    return [name for name in DISPATCHERS if "budget" in DISPATCHERS[name].options()]
 
 
 def _order(args, spec, problem):
@@ -66,9 +76,14 @@ def run(args: argparse.Namespace) -> int:
     spec, problem = load_problem_from_args(args)
     model = load_model_from_args(args, spec, problem)
     if args.dispatcher is None:
+        if args.pgen_budget is not None:
+            raise InputError("--pgen-budget is for closed-loop runs (--dispatcher); an open loop runs no PGen")
         return _open_loop(args, spec, problem, model)
     if args.order:
         raise InputError("--order is for --open-loop runs; a dispatcher makes its own order")
+    if args.pgen_budget is not None and args.dispatcher not in _searching():
+        raise InputError(f"--pgen-budget: dispatcher {args.dispatcher} runs no PGen; expected one of"
+                         f" {', '.join(_searching())}")
     return _closed_loop(args, spec, problem, model)
 
 
@@ -109,22 +124,24 @@ def _closed_loop(args, spec, problem, model) -> int:
     # reason in the outcome (docs/MODEL.md section 8).
     inner.plan(problem)
     planner = CachedPlanner(inner.tolerant())
+    options = {} if args.pgen_budget is None else {"budget": args.pgen_budget}
     outcomes = []
     for k in range(args.trials):
         o = run_trial(problem, model,
                       lambda: make_dispatcher(args.dispatcher, problem, model, planner, args.max_replans,
-                                              args.max_happenings),
+                                              args.max_happenings, **options),
                       trial_seed(args.seed, spec.name, k), name=spec.name, trial=k, master_seed=args.seed)
         outcomes.append(o)
     s = summarise_outcomes((o.success, o.replans, o.happenings) for o in outcomes)
-    out = {"problem": spec.name, "dispatcher": args.dispatcher, **s.to_json(),
+    out = {"problem": spec.name, "dispatcher": args.dispatcher, "pgen_budget": args.pgen_budget, **s.to_json(),
            "outcomes": [{"trial": o.trial, "success": o.success, "replans": o.replans,
                          "happenings": o.happenings, "reason": o.reason} for o in outcomes]}
     if args.json:
         emit_json(out)
     else:
         print(f"{spec.name}, {args.dispatcher}: success {s.successes}/{s.trials} = {s.rate:.4f}"
-              f" [95% Wilson {s.wilson[0]:.4f}, {s.wilson[1]:.4f}]")
+              f" [95% Wilson {s.wilson[0]:.4f}, {s.wilson[1]:.4f}]"
+              + ("" if args.pgen_budget is None else f"; PGen budget {args.pgen_budget:g} s per call"))
         fmt = lambda v: "-" if v is None else f"{v:.3f}"  # noqa: E731
         print(f"mean replans over successes {fmt(s.mean_replans_success)}, mean happenings over successes"
               f" {fmt(s.mean_happenings_success)}, over failures {fmt(s.mean_happenings_failure)}")
