@@ -95,6 +95,7 @@ True
 
 from __future__ import annotations
 
+import math
 import time
 from collections.abc import Iterable, Iterator, Sequence
 from dataclasses import dataclass, field
@@ -134,6 +135,12 @@ class SearchStats:
         Subproblems skipped because they had been explored already.
     seconds : float
         Wall-clock time of the call.
+    first_solution : float or None
+        Seconds from the start of the call to the first order with a positive
+        ``P(A ∩ G)`` (a hint, the greedy incumbent or the search's), None when none was found.
+    incumbent : float
+        ``P(A ∩ G)`` of the greedy, locally improved incumbent the search pruned
+        against (0 when it found none or was not run).
     """
 
     expanded: int = 0
@@ -143,6 +150,8 @@ class SearchStats:
     solutions: int = 0
     transpositions: int = 0
     seconds: float = 0.0
+    first_solution: float | None = None
+    incumbent: float = 0.0
 
     def to_json(self) -> dict:
         return {k: getattr(self, k) for k in self.__slots__}
@@ -245,24 +254,32 @@ class _Counters:
     """The running counts of one search (what becomes its :class:`SearchStats`)."""
 
     __slots__ = ("expanded", "pruned_bound", "pruned_temporal", "pruned_inapplicable", "solutions",
-                 "transpositions")
+                 "transpositions", "incumbent")
 
     def __init__(self) -> None:
         self.expanded = self.pruned_bound = self.pruned_temporal = self.pruned_inapplicable = 0
         self.solutions = self.transpositions = 0
+        self.incumbent = 0.0
 
-    def stats(self, seconds: float) -> SearchStats:
+    def stats(self, seconds: float, first_solution: float | None = None) -> SearchStats:
         return SearchStats(self.expanded, self.pruned_bound, self.pruned_temporal, self.pruned_inapplicable,
-                           self.solutions, self.transpositions, seconds)
+                           self.solutions, self.transpositions, seconds, first_solution, self.incumbent)
 
 
 class _Incumbent:
-    """The best solution so far: ``P(A ∩ G)``, ``P(A)`` and its nodes."""
+    """The best solution so far: ``P(A ∩ G)``, ``P(A)`` and its nodes, and the pruning threshold.
 
-    __slots__ = ("p", "pa", "nodes")
+    ``p`` is what the search prunes against (``bound <= p``); it is the value
+    ``ps`` of the recorded solution ``nodes``, or just below a strict lower
+    bound ``L`` from an order the search has not recorded (see
+    :meth:`PGen._raise_floor`): then ``p = nextafter(L, 0)`` and ``ps < L``.
+    """
+
+    __slots__ = ("p", "ps", "pa", "nodes")
 
     def __init__(self) -> None:
         self.p = 0.0
+        self.ps = 0.0
         self.pa = 0.0
         self.nodes: tuple[int, ...] | None = None
 
@@ -324,6 +341,7 @@ class PGen:
         self._node_tuples = tuple(tuple(n) for n in nodes)   # for the hot loops (see _branch_and_bound)
         self._inv_cache: dict[int, tuple[int, int]] = {0: (0, 0)}
         self._couple = self._coupling()
+        self._position = {n: k for k, n in enumerate(self._node_ids)}
         self._stn = IncrementalSTN(graph)
         self.bound = GoalBound(cm, self._haps, self._act_bit)
         # applicable children per (state, open, used): static data, so kept across searches
@@ -476,7 +494,7 @@ class PGen:
     def search(self, state: Iterable[str] | None = None, executing: Iterable[str] = (), *,
                budget: float | None = None, max_nodes: int | None = None,
                hints: Iterable[Sequence[int]] | None = None, transpositions: bool = True,
-               goal_bound: bool = True) -> SearchResult:
+               goal_bound: bool = True, incumbent: bool = True) -> SearchResult:
         """Return the best order of Π^f's happenings from ``state`` with ``executing`` open.
 
         Parameters
@@ -501,6 +519,11 @@ class PGen:
         goal_bound : bool
             Whether to prune with the goal bound on top of ``P(A)`` (exact; off
             only to measure it, or to run the paper's bound alone).
+        incumbent : bool
+            Whether to build a greedy, locally improved order first and prune
+            against its value (:meth:`_improve_incumbent`).  A completed search
+            returns the same result either way; with a spent budget, the
+            greedy order is returned when the search recorded nothing better.
 
         Returns
         -------
@@ -527,44 +550,104 @@ class PGen:
         tt = _Transpositions(bool(transpositions))
         frontier: list[float] = []   # bounds of the subtrees a spent budget left unexplored
         prefix: list[int] = []
+        first: list[float | None] = [None]   # seconds to the first solution
+        deadline = None if budget is None else t0 + float(budget)
 
         def solution(pa: float) -> None:
             """Evaluate the prefix as a solution (its P(A) is ``pa``) and keep it if it is the best."""
             counts.solutions += 1
             ps = ev.p_success()
             if ps > inc.p:
-                inc.p, inc.pa, inc.nodes = ps, pa, tuple(prefix)
+                inc.p, inc.ps, inc.pa, inc.nodes = ps, ps, pa, tuple(prefix)
+                if first[0] is None:
+                    first[0] = time.perf_counter() - t0
 
         gpos, gneg = self.cm.goal_pos, self.cm.goal_neg
         # The empty order: the goal already holds with nothing open.
         if s0 & gpos == gpos and not s0 & gneg and not o0:
             solution(ev.p_actions)
-        self._try_hints(hints, s0, o0, ev, prefix, solution, inc)
         optimal = True
+        floor = None
+        started = False   # whether the branch and bound runs (it records the root's bound if cut there)
         try:
-            self._branch_and_bound(ev, s0, o0, budget, max_nodes, t0, goal_bound, counts, inc, tt,
+            self._try_hints(hints, s0, o0, ev, prefix, solution, inc, deadline)
+            goal_factor = self.bound.bind(ev.chain_state()) if goal_bound else None
+            if incumbent:
+                floor = self._improve_incumbent(ev, s0, o0, goal_factor, inc, deadline)
+                if floor is not None:
+                    counts.incumbent = floor[0]
+                    if first[0] is None:
+                        first[0] = time.perf_counter() - t0
+                    self._raise_floor(inc, floor[0])
+            started = True
+            self._branch_and_bound(ev, s0, o0, deadline, max_nodes, goal_factor, counts, inc, tt,
                                    frontier, prefix, solution)
         except _Budget:
             optimal = False
+            if not started:   # cut among the hints: the root is unexplored, bounded by its P(A)
+                frontier.append(ev.p_actions)
         finally:
             while len(stn):
                 stn.pop()
-        stats = counts.stats(time.perf_counter() - t0)
-        best_p = inc.p
-        p_bound = best_p if optimal else max([best_p, *frontier])
+        stats = counts.stats(time.perf_counter() - t0, first[0])
         node_ids, haps = self._node_ids, self._haps
-        if inc.nodes is None:
+        if floor is not None and floor[0] > inc.ps:
+            # Only when the budget ended the search before it recorded an order as good as the
+            # incumbent: a completed search records one at least as good (see _raise_floor; the
+            # tests check that the results with and without the incumbent are the same).
+            best_p, best_pa, best_nodes = floor
+        else:
+            best_p, best_pa, best_nodes = inc.ps, inc.pa, inc.nodes
+        p_bound = best_p if optimal else max([best_p, *frontier])
+        if best_nodes is None:
             return SearchResult((), (), 0.0, 0.0, optimal, stats, p_bound)
-        return SearchResult(tuple(haps[k] for k in inc.nodes), tuple(node_ids[k] for k in inc.nodes),
-                            best_p, inc.pa, optimal, stats, p_bound)
+        return SearchResult(tuple(haps[k] for k in best_nodes), tuple(node_ids[k] for k in best_nodes),
+                            best_p, best_pa, optimal, stats, p_bound)
+
+    @staticmethod
+    def _raise_floor(inc: _Incumbent, value: float) -> None:
+        """Prune against ``value``, an order's ``P(A ∩ G)``, without recording that order.
+
+        Why the result of a completed search does not change (so that the
+        committed reproduction stays byte for byte the same).  The depth-first
+        search returns the first order, in its own order of visit, among those
+        of maximal value ``V*`` (the hints aside, which are recorded before and
+        keep winning ties): it records a solution only when it is strictly
+        better (``ps > inc.p``), and prunes a prefix only when its bound is at
+        most ``inc.p``.  Setting ``inc.p = nextafter(L, 0)``, the largest float
+        below ``L``, makes ``bound <= inc.p`` the same test as ``bound < L``
+        and ``ps > inc.p`` the same as ``ps >= L``.  Every prefix of the first
+        maximal order has a bound ``>= V* >= L`` (the bound is exact), so it is
+        never pruned and the order is recorded when it is reached (unless an
+        earlier order of value ``V*`` was recorded, which cannot be: it is the
+        first); what is pruned besides cannot reach ``L`` and holds no order of
+        value ``V*``.  The transposition table stays exact too: a subproblem is
+        skipped when it was explored before with a ``P(A)`` at least as large;
+        after that exploration every completion of the earlier copy that is
+        ``>= L`` (or better than the solution recorded then) was recorded, so the
+        later copy, whose values are those of the earlier one scaled by a
+        ``P(A)`` no larger, holds nothing better than what was recorded, nor
+        anything ``>= L`` that was not recorded before it in the order of visit.
+        The only change is what is pruned; the tests compare the results
+        with and without the incumbent (tests/test_search.py).
+        """
+        threshold = math.nextafter(value, 0.0)
+        if threshold > inc.p:
+            inc.p = threshold
 
     def _try_hints(self, hints, s0: int, o0: int, ev: IncrementalEvaluator, prefix: list[int],
-                   solution, inc: _Incumbent) -> None:
-        """Incumbents from cheap orders (the plan's own order by default), kept when valid."""
+                   solution, inc: _Incumbent, deadline: float | None = None) -> None:
+        """Incumbents from cheap orders (the plan's own order by default), kept when valid.
+
+        The first hint is always tried (it costs one pass over the order); raises
+        :class:`_Budget` when the deadline passes before a later one.
+        """
         node_ids, haps, stn = self._node_ids, self._haps, self._stn
         gpos, gneg = self.cm.goal_pos, self.cm.goal_neg
-        pos = {n: k for k, n in enumerate(node_ids)}
-        for hint in ((tuple(node_ids),) if hints is None else hints):
+        pos = self._position
+        for i, hint in enumerate((tuple(node_ids),) if hints is None else hints):
+            if i and deadline is not None and time.perf_counter() > deadline:
+                raise _Budget
             ks = [pos.get(n) for n in hint]
             if None in ks or len(set(ks)) != len(ks):
                 continue
@@ -587,8 +670,137 @@ class PGen:
                 stn.pop()
             prefix.clear()
 
-    def _branch_and_bound(self, ev: IncrementalEvaluator, s0: int, o0: int, budget: float | None,
-                          max_nodes: int | None, t0: float, goal_bound: bool, counts: _Counters,
+    def _improve_incumbent(self, ev: IncrementalEvaluator, s0: int, o0: int, goal_factor,
+                           inc: _Incumbent, deadline: float | None
+                           ) -> tuple[float, float, tuple[int, ...]] | None:
+        """A greedy order, improved by adjacent swaps: ``(P(A ∩ G), P(A), nodes)``, or None.
+
+        The greedy order appends, from the root, the applicable and temporally
+        consistent happening whose ``P(A) · goal bound`` is largest (the first in
+        node order on ties), keeping the best solution met on the way, until
+        nothing left can beat it.  The local improvement then swaps adjacent
+        happenings of the best order known (the greedy one or a hint's) while
+        that keeps the order valid (applicable, STN-consistent, a solution)
+        and raises ``P(A ∩ G)`` (first improvement, a few passes).  Both stop
+        at the deadline and return what they have (the branch and bound then
+        raises :class:`_Budget` at its first node).  The evaluator and the STN
+        are left as found.
+        Runs in ``O(n²)`` pushes for ``n`` nodes per pass.
+        """
+        stn, node_ids, compiled = self._stn, self._node_ids, tuple(node.compiled for node in self._nodes)
+        full = (1 << len(node_ids)) - 1
+        best: tuple[float, float, tuple[int, ...]] | None = None
+        best_ps = inc.ps
+        # -- greedy descent
+        s, o, used = s0, o0, 0
+        path: list[int] = []
+        try:
+            while True:
+                if deadline is not None and time.perf_counter() > deadline:
+                    break
+                kids = self._children_cache.get((s, o, used)) or self._applicable_children(s, o, used)
+                pa_here = ev.p_actions
+                layer = len(path) + 1
+                pick = None
+                pick_score = best_ps
+                for k, succ, comp, ns, no, nused, sol, remaining, gkey in kids:
+                    if pa_here * succ <= pick_score:
+                        continue
+                    p = ev.push_compiled(comp)
+                    if nused == full or goal_factor is None:
+                        score = p
+                    else:
+                        score = p * goal_factor(gkey, remaining, layer)
+                    ev.pop()
+                    if score > pick_score:
+                        if stn.push(node_ids[k]):
+                            stn.pop()
+                            pick, pick_score = (k, ns, no, nused, sol), score
+                if pick is None:
+                    break
+                k, s, o, used, sol = pick
+                stn.push(node_ids[k])
+                pa = ev.push_compiled(compiled[k])
+                path.append(k)
+                if sol:
+                    ps = ev.p_success()
+                    if ps > best_ps:
+                        best_ps, best = ps, (ps, pa, tuple(path))
+        finally:
+            for _ in path:
+                ev.pop()
+                stn.pop()
+        # -- local improvement by adjacent swaps of the best order known
+        start = best if best is not None else (
+            (inc.ps, inc.pa, inc.nodes) if inc.nodes is not None and inc.ps > 0.0 else None)
+        if start is None:
+            return None
+        improved = self._swap_improve(ev, s0, o0, start, deadline)
+        if best is None and improved[0] <= inc.ps:
+            return None   # the hint itself, unimproved: it is recorded already
+        return improved
+
+    def _swap_improve(self, ev: IncrementalEvaluator, s0: int, o0: int,
+                      start: tuple[float, float, tuple[int, ...]], deadline: float | None,
+                      passes: int = 3) -> tuple[float, float, tuple[int, ...]]:
+        """First-improvement adjacent swaps of ``start``'s order (see :meth:`_improve_incumbent`)."""
+        stn, node_ids = self._stn, self._node_ids
+        compiled = tuple(node.compiled for node in self._nodes)
+        gpos, gneg = self.cm.goal_pos, self.cm.goal_neg
+        best_ps, best_pa, order = start[0], start[1], list(start[2])
+        step = self._step
+
+        def value_of_rest(rest, s: int, o: int) -> tuple[float, float] | None:
+            """Push ``rest`` after the current prefix; its (P(A ∩ G), P(A)) if a valid solution better than best."""
+            depth = 0
+            try:
+                pa = ev.p_actions
+                for k in rest:
+                    nxt = step(k, s, o)
+                    if nxt is None or not stn.push(node_ids[k]):
+                        return None
+                    pa = ev.push_compiled(compiled[k])
+                    depth += 1
+                    if pa <= best_ps:
+                        return None
+                    s, o = nxt
+                if s & gpos != gpos or s & gneg or o:
+                    return None
+                ps = ev.p_success()
+                return (ps, pa) if ps > best_ps else None
+            finally:
+                for _ in range(depth):
+                    ev.pop()
+                    stn.pop()
+
+        for _ in range(passes):
+            changed = False
+            s, o, depth = s0, o0, 0
+            try:
+                for i in range(len(order) - 1):
+                    if deadline is not None and time.perf_counter() > deadline:
+                        return best_ps, best_pa, tuple(order)
+                    trial = [order[i + 1], order[i], *order[i + 2:]]
+                    got = value_of_rest(trial, s, o)
+                    if got is not None:
+                        best_ps, best_pa = got
+                        order[i:] = trial
+                        changed = True
+                    # extend the shared prefix by order[i] (a prefix of a valid order: always valid)
+                    s, o = step(order[i], s, o)
+                    stn.push(node_ids[order[i]])
+                    ev.push_compiled(compiled[order[i]])
+                    depth += 1
+            finally:
+                for _ in range(depth):
+                    ev.pop()
+                    stn.pop()
+            if not changed:
+                break
+        return best_ps, best_pa, tuple(order)
+
+    def _branch_and_bound(self, ev: IncrementalEvaluator, s0: int, o0: int, deadline: float | None,
+                          max_nodes: int | None, goal_factor, counts: _Counters,
                           inc: _Incumbent, tt: _Transpositions, frontier: list[float], prefix: list[int],
                           solution) -> None:
         """The depth-first branch and bound from the root; raises :class:`_Budget` when the budget is spent.
@@ -614,8 +826,6 @@ class PGen:
         children_get, applicable_children = self._children_cache.get, self._applicable_children
         order_independent = self._order_independent
         full = (1 << n_nodes) - 1
-        goal_factor = self.bound.bind(ev.chain_state()) if goal_bound else None
-        deadline = None if budget is None else t0 + float(budget)
         node_cap = None if max_nodes is None else int(max_nodes)
         table, met = tt.table, tt.met
         # only subtrees with this many nodes left are worth the evaluator's key

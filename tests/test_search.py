@@ -259,6 +259,108 @@ def test_budgeted_answers_are_valid(case, nodes):
 
 
 # ------------------------------------------------------------------------------------------------
+# The greedy, locally improved incumbent (issue 12): a strict lower bound that changes no result
+# ------------------------------------------------------------------------------------------------
+
+
+def assert_same_result(a: SearchResult, b: SearchResult) -> None:
+    """The same order and values, bit for bit (what the committed reproduction relies on)."""
+    assert (a.nodes, a.p_success, a.p_actions, a.optimal, a.p_bound) == (
+        b.nodes, b.p_success, b.p_actions, b.optimal, b.p_bound)
+
+
+@st.composite
+def larger_search_cases(draw):
+    """Like :func:`search_cases` with plans of up to 6 steps (no enumeration: results are compared)."""
+    problem = draw(problems(max_facts=5, max_durative=3, max_instant=2))
+    model = draw(models(problem))
+    names = sorted(problem.actions)
+    steps = []
+    for _ in range(draw(st.integers(1, 6))):
+        a = draw(st.sampled_from(names))
+        act = problem.actions[a]
+        t = draw(st.sampled_from([0.0, 0.5, 1.0, 1.5, 2.0, 3.0]))
+        steps.append(PlanStep(t, a, act.duration[0] if act.durative else None))
+    graph = relax(build_plan_graph(problem, TimedPlan(tuple(steps), "hypothesis")))
+    state = frozenset(draw(st.lists(st.sampled_from(problem.facts), unique=True)))
+    return problem, model, graph, state, ()
+
+
+@settings(max_examples=80)
+@given(search_cases())
+def test_with_the_incumbent_branch_and_bound_still_equals_exhaustive(case):
+    problem, model, graph, state, executing = case
+    best = exhaustive_search(problem, model, graph, state, executing)
+    searcher = PGen(problem, model, graph)
+    for hints in (None, ()):
+        with_inc = searcher.search(state, executing, hints=hints, incumbent=True)
+        without = searcher.search(state, executing, hints=hints, incumbent=False)
+        assert_same_result(with_inc, without)
+        assert with_inc.optimal and with_inc.found == best.found
+        if best.found:
+            assert math.isclose(with_inc.p_success, best.p_success, rel_tol=1e-9, abs_tol=1e-300)
+            assert_valid(with_inc, problem, model, graph, state, executing)
+        # the incumbent is a valid order's value: never above the optimum
+        assert with_inc.stats.incumbent <= best.p_success * (1 + 1e-12)
+
+
+@settings(max_examples=60, deadline=None)
+@given(larger_search_cases(), st.booleans())
+def test_the_incumbent_changes_no_completed_result(case, transpositions):
+    problem, model, graph, state, executing = case
+    searcher = PGen(problem, model, graph)
+    plain = searcher.search(state, executing, transpositions=transpositions, incumbent=False)
+    fresh = PGen(problem, model, graph).search(state, executing, transpositions=transpositions, incumbent=True)
+    again = searcher.search(state, executing, transpositions=transpositions, incumbent=True)
+    assert_same_result(plain, fresh)
+    assert_same_result(plain, again)
+
+
+@settings(max_examples=40)
+@given(search_cases(), st.integers(1, 6))
+def test_budgeted_answers_with_the_incumbent_are_valid_and_bounded(case, nodes):
+    problem, model, graph, state, executing = case
+    best = exhaustive_search(problem, model, graph, state, executing)
+    got = pgen(problem, model, graph, state, executing, max_nodes=nodes, hints=())
+    if got.found:
+        assert_valid(got, problem, model, graph, state, executing)
+        assert got.p_success <= best.p_success * (1 + 1e-9)
+        # the answer is at least the incumbent's value
+        assert got.p_success >= got.stats.incumbent
+    assert got.p_bound >= best.p_success * (1 - 1e-9)
+
+
+@pytest.mark.parametrize("name", ["sf3/p1", "af3/p4"])
+def test_the_incumbent_changes_no_result_on_the_paper_configurations(name, factory_graphs):
+    problem, graph = factory_graphs[name.split("/")[0]]
+    model = load_model(bundled(name).model, problem)
+    searcher = PGen(problem, model, graph)
+    nodes = graph.nodes()
+    # from :init and from the states after each prefix of the plan's own order
+    for cut in range(len(nodes)):
+        run = problem.run(tuple(graph.happening(n) for n in nodes[:cut]), require_goal=False)
+        if not run.valid:
+            break
+        state, executing = run.state, run.executing
+        a = searcher.search(state, executing, incumbent=True)
+        b = searcher.search(state, executing, incumbent=False)
+        assert_same_result(a, b)
+
+
+def test_the_incumbent_is_returned_when_the_budget_ends_the_search_first(factory_graphs):
+    problem, graph = factory_graphs["af3"]
+    model = load_model(bundled("af3/p4").model, problem)
+    full = PGen(problem, model, graph).search()
+    # no hints and one node: the branch and bound records nothing, the greedy order is the answer
+    got = PGen(problem, model, graph).search(hints=(), max_nodes=1)
+    assert not got.optimal and got.found
+    assert got.p_success == got.stats.incumbent > 0.0
+    assert_valid(got, problem, model, graph)
+    assert got.p_success <= full.p_success and got.p_bound >= full.p_success
+    assert got.stats.first_solution is not None and got.stats.first_solution <= got.stats.seconds
+
+
+# ------------------------------------------------------------------------------------------------
 # The command line
 # ------------------------------------------------------------------------------------------------
 
