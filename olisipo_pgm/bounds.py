@@ -15,7 +15,16 @@ bounded fact by fact:
 - every other goal literal gives at most the best of drifting on its own
   (:func:`olisipo_pgm.compiled.closed_form`) and an effect of an unused node
   (times that start's success when the action touches no other goal fact
-  and no landmark counted it).
+  and no landmark counted it);
+- decay before the goal layer: the goal is read at the order's last layer,
+  and at least ``m`` more happenings follow, one for each action open now
+  (its end) or counted by a landmark (its start) -- distinct actions, so
+  distinct nodes.  Without an effect, a goal literal therefore drifts for
+  between ``m`` and ``remaining`` layers, and its factor is at most the larger
+  of the two ends of that range (the closed form is monotone in the number of
+  layers); the ``m`` end is multiplied by :data:`DECAY_SLACK` so that the
+  evaluator's own rounding (it drifts from the fact's last layer in one step)
+  can never put a completion a hair above the bound.
 
 Facts and starts are separate factors of ``P(A ∩ G)``, each counted once, so
 the product bounds every completion (``tests/test_bounds.py`` checks it
@@ -38,7 +47,11 @@ from typing import NamedTuple
 from .compiled import CompiledModel, closed_form, drift
 from .pddl import Happening, HappeningKind
 
-__all__ = ["GoalBound", "LooseTerm", "Achiever", "FirstAchiever", "ActionNeeds", "Landmarks"]
+__all__ = ["GoalBound", "LooseTerm", "Achiever", "FirstAchiever", "ActionNeeds", "Landmarks", "DECAY_SLACK"]
+
+#: Relative margin on the decay-aware part of the bound: rounding in the evaluator is ~1e-16 per
+#: operation, so the bound stays above every completion's computed value with room to spare.
+DECAY_SLACK = 1.0 + 1e-12
 
 
 class Achiever(NamedTuple):
@@ -333,6 +346,10 @@ class GoalBound:
             _, out, seen, counted = got
             if out is None:
                 return 0.0
+            # at least this many happenings follow: an end per open action, a start per counted one
+            needed = (o | counted).bit_count()
+            if needed > remaining:
+                needed = remaining
             for (f, v, toward, lam, piv, own, achs), q in zip(loose_terms, qs):
                 if seen >> f & 1:
                     continue
@@ -341,6 +358,10 @@ class GoalBound:
                 qv = q if v else 1.0 - q
                 best = qv
                 if piv is not None and remaining:
+                    if needed:
+                        x = (piv + lam ** needed * (qv - piv)) * DECAY_SLACK   # closed_form, written out
+                        if x < best:
+                            best = x
                     x = piv + lam ** remaining * (qv - piv)    # closed_form, written out
                     if x > best:
                         best = x
@@ -424,13 +445,18 @@ class GoalBound:
                         out *= needs.success
                     stack.extend(needs.start)
                     stack.extend(needs.overall)
-        # Every other goal literal: staying, drifting for the rest, or an unused node's effect.
+        # Every other goal literal: drifting for between `needed` and `remaining` layers (the
+        # goal is read at the last layer), or an unused node's effect.
+        needed = min(bin(open_mask | counted).count("1"), remaining)
         for t in self.loose:
             if seen >> t.fact & 1 or t.lam < 0.0:
                 continue
-            best = p_value(t.fact, t.value)
+            q = p_value(t.fact, t.value)
+            best = q
             if t.pi is not None and remaining:
-                best = max(best, closed_form(best, remaining, t.pi, t.lam))
+                if needed:
+                    best = min(best, closed_form(q, needed, t.pi, t.lam) * DECAY_SLACK)
+                best = max(best, closed_form(q, remaining, t.pi, t.lam))
             if best < 1.0:
                 for a in t.achievers:
                     if used >> a.node & 1:
