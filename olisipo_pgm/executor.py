@@ -63,7 +63,7 @@ from .evaluator import required_literals
 from .model import ProbabilityModel
 from .partial_order import PlanGraph, build_plan_graph, relax
 from .pddl import GroundProblem, Happening, HappeningKind
-from .search import PGen, SearchResult
+from .search import PGen, SearchResult, SearchStats
 
 __all__ = ["Observation", "Decision", "Dispatcher", "TraceStep", "OlisipoExecutor", "ExecutorBug",
            "DEFAULT_MAX_REPLANS", "DEFAULT_MAX_HAPPENINGS"]
@@ -198,6 +198,14 @@ class OlisipoExecutor:
         Happenings that may be dispatched (failed attempts included); needing one more is a failure.
     budget : float, optional
         Seconds per PGen call; when spent, PGen returns its best order so far.
+    warm_start : bool
+        Whether a PGen call starts from what the previous ones left (the
+        default): the same :class:`~olisipo_pgm.search.PGen` per plan, whose
+        caches of applicable children and landmark bounds stay valid from any
+        observation, and every suffix of the previous Γ as a strict lower
+        bound (``floors``), which changes no decision of a search that
+        completes.  Off, every call builds a fresh PGen with no floors (to
+        measure the saving).
 
     Attributes
     ----------
@@ -208,6 +216,10 @@ class OlisipoExecutor:
     pgen_calls : int
     pgen_seconds : float
         Time spent in PGen, in total.
+    pgen_nodes : int
+        Prefixes PGen expanded, in total.
+    pgen_stats : list of SearchStats
+        One per PGen call, in order (nodes, seconds, time to the first solution).
     gammas : list of SearchResult
         Every Γ made, in order.
     trace : list of TraceStep
@@ -218,30 +230,33 @@ class OlisipoExecutor:
 
     name = "olisipo"
     #: Options :func:`olisipo_pgm.dispatch.make_dispatcher` passes on.
-    OPTIONS = ("budget",)
+    OPTIONS = ("budget", "warm_start")
 
     @classmethod
     def create(cls, problem: GroundProblem, model: ProbabilityModel, planner, *,
                max_replans: int = DEFAULT_MAX_REPLANS, max_happenings: int = DEFAULT_MAX_HAPPENINGS,
-               budget: float | None = None) -> OlisipoExecutor:
+               budget: float | None = None, warm_start: bool = True) -> OlisipoExecutor:
         """The registry's factory (:mod:`olisipo_pgm.dispatch`)."""
         return cls(problem, model, planner, max_replans=max_replans, max_happenings=max_happenings,
-                   budget=budget)
+                   budget=budget, warm_start=warm_start)
 
     def __init__(self, problem: GroundProblem, model: ProbabilityModel, planner,
                  max_replans: int = DEFAULT_MAX_REPLANS, max_happenings: int = DEFAULT_MAX_HAPPENINGS,
-                 budget: float | None = None):
+                 budget: float | None = None, warm_start: bool = True):
         self.problem = problem
         self.model = model
         self.planner = planner
         self.max_replans = int(max_replans)
         self.max_happenings = int(max_happenings)
         self.budget = budget
+        self.warm_start = bool(warm_start)
         self.happenings = 0
         self.replans = 0
         self.plans = 0
         self.pgen_calls = 0
         self.pgen_seconds = 0.0
+        self.pgen_nodes = 0
+        self.pgen_stats: list[SearchStats] = []
         self.gammas: list[SearchResult] = []
         self.trace: list[TraceStep] = []
         self.plan = None
@@ -267,10 +282,17 @@ class OlisipoExecutor:
         self._pgen = PGen(self.problem, self.model, self.relaxed_graph)
 
     def _search(self, state: frozenset[str], executing: frozenset[str],
-                hints: Iterable[Sequence[int]]) -> SearchResult:
+                hints: Iterable[Sequence[int]], floors: Iterable[Sequence[int]] = ()) -> SearchResult:
         t0 = time.perf_counter()
         try:
-            return self._pgen.search(state, executing, budget=self.budget, hints=hints)
+            if self.warm_start:
+                result = self._pgen.search(state, executing, budget=self.budget, hints=hints, floors=floors)
+            else:
+                pgen = PGen(self.problem, self.model, self.relaxed_graph)
+                result = pgen.search(state, executing, budget=self.budget, hints=hints)
+            self.pgen_nodes += result.stats.expanded
+            self.pgen_stats.append(result.stats)
+            return result
         finally:
             self.pgen_calls += 1
             self.pgen_seconds += time.perf_counter() - t0
@@ -364,9 +386,13 @@ class OlisipoExecutor:
         layer = self._compatible(state, executing)
         if layer is None:
             hints = [self.relaxed_graph.nodes()]
+            floors = []
             if prev_gamma is not None and self._expect is not None:
                 hints.append(self._gamma_nodes[self._expect:])
-            result = self._search(state, executing, hints)
+                # a warm start: the previous Γ from each earlier layer too (a happening redone
+                # after a perturbation), as strict lower bounds that change no completed decision
+                floors = [self._gamma_nodes[i:] for i in range(self._expect - 1, -1, -1)]
+            result = self._search(state, executing, hints, floors)
             if not result.found:
                 finish = self._instead_of_replanning(state, executing)
                 if finish is not None:

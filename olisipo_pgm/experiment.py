@@ -237,14 +237,18 @@ class Timing:
     pgen: float = 0.0           # of ``dispatcher``: inside PGen (dispatchers with ``pgen_seconds``)
     planner_calls: int = 0
     planner_misses: int = 0
+    pgen_calls: int = 0         # PGen calls (dispatchers with ``pgen_calls``)
+    pgen_nodes: int = 0         # prefixes PGen expanded (dispatchers with ``pgen_nodes``)
+
+    _FIELDS = ("trials", "total", "dispatcher", "planner", "world", "pgen", "planner_calls", "planner_misses",
+               "pgen_calls", "pgen_nodes")
 
     def add(self, other: Timing) -> None:
-        for f in ("trials", "total", "dispatcher", "planner", "world", "pgen", "planner_calls", "planner_misses"):
+        for f in self._FIELDS:
             setattr(self, f, getattr(self, f) + getattr(other, f))
 
     def to_json(self) -> dict[str, float]:
-        return {f: getattr(self, f) for f in ("trials", "total", "dispatcher", "planner", "world", "pgen",
-                                              "planner_calls", "planner_misses")}
+        return {f: getattr(self, f) for f in self._FIELDS}
 
 
 class _TimedPlanner:
@@ -355,6 +359,8 @@ def run_trial(problem: GroundProblem, model: ProbabilityModel, make: Callable[[]
         timing.planner += t_plan
         timing.dispatcher += t_disp - t_plan
         timing.pgen += float(getattr(disp, "pgen_seconds", 0.0))
+        timing.pgen_calls += int(getattr(disp, "pgen_calls", 0))
+        timing.pgen_nodes += int(getattr(disp, "pgen_nodes", 0))
     if world_out is not None:
         world_out.append(world)
     return TrialOutcome(name, getattr(disp, "name", "?"), trial, success, int(disp.replans), world.happenings,

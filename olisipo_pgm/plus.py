@@ -431,11 +431,11 @@ class OlisipoPlusExecutor(OlisipoExecutor):
         # the planner's error as of the episode's own question, not of the process's last one
         return text if not self._no_plan_error else f"{text}: {self._no_plan_error}"
 
-    def _search(self, state: frozenset[str], executing: frozenset[str], hints) -> SearchResult:
+    def _search(self, state: frozenset[str], executing: frozenset[str], hints, floors=()) -> SearchResult:
         pending, self._pending = self._pending, None
         if pending is not None and pending[0] == state and pending[1] == executing:
             return pending[2]
-        return super()._search(state, executing, hints)
+        return super()._search(state, executing, hints, floors)
 
     def _choose(self, state: frozenset[str], executing: frozenset[str], violated: frozenset[str], first: bool,
                 horizon: int):

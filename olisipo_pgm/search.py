@@ -494,7 +494,8 @@ class PGen:
     def search(self, state: Iterable[str] | None = None, executing: Iterable[str] = (), *,
                budget: float | None = None, max_nodes: int | None = None,
                hints: Iterable[Sequence[int]] | None = None, transpositions: bool = True,
-               goal_bound: bool = True, incumbent: bool = True) -> SearchResult:
+               goal_bound: bool = True, incumbent: bool = True,
+               floors: Iterable[Sequence[int]] | None = None) -> SearchResult:
         """Return the best order of Π^f's happenings from ``state`` with ``executing`` open.
 
         Parameters
@@ -524,6 +525,11 @@ class PGen:
             against its value (:meth:`_improve_incumbent`).  A completed search
             returns the same result either way; with a spent budget, the
             greedy order is returned when the search recorded nothing better.
+        floors : iterable of sequences of int, optional
+            Node orders whose value, when valid, is used like the greedy
+            incumbent's: as a strict lower bound only, so that, unlike
+            ``hints``, they never change the result of a completed search
+            (the executor passes the suffixes of the previous Γ: a warm start).
 
         Returns
         -------
@@ -572,8 +578,9 @@ class PGen:
         try:
             self._try_hints(hints, s0, o0, ev, prefix, solution, inc, deadline)
             goal_factor = self.bound.bind(ev.chain_state()) if goal_bound else None
-            if incumbent:
-                floor = self._improve_incumbent(ev, s0, o0, goal_factor, inc, deadline)
+            if incumbent or floors:
+                floor = self._improve_incumbent(ev, s0, o0, goal_factor, inc, deadline, incumbent,
+                                                () if floors is None else floors)
                 if floor is not None:
                     counts.incumbent = floor[0]
                     if first[0] is None:
@@ -671,9 +678,14 @@ class PGen:
             prefix.clear()
 
     def _improve_incumbent(self, ev: IncrementalEvaluator, s0: int, o0: int, goal_factor,
-                           inc: _Incumbent, deadline: float | None
+                           inc: _Incumbent, deadline: float | None, greedy: bool = True,
+                           floors: Iterable[Sequence[int]] = ()
                            ) -> tuple[float, float, tuple[int, ...]] | None:
         """A greedy order, improved by adjacent swaps: ``(P(A ∩ G), P(A), nodes)``, or None.
+
+        ``floors`` (node orders, e.g. the previous Γ's suffixes) compete with
+        the greedy order for the start of the local improvement; None is
+        returned when nothing beats the recorded incumbent ``inc``.
 
         The greedy order appends, from the root, the applicable and temporally
         consistent happening whose ``P(A) · goal bound`` is largest (the first in
@@ -691,11 +703,22 @@ class PGen:
         full = (1 << len(node_ids)) - 1
         best: tuple[float, float, tuple[int, ...]] | None = None
         best_ps = inc.ps
+        # -- orders given by the caller
+        pos = self._position
+        for i, order in enumerate(floors):
+            if i and deadline is not None and time.perf_counter() > deadline:
+                break
+            ks = [pos.get(n) for n in order]
+            if None in ks or len(set(ks)) != len(ks):
+                continue
+            got = self._evaluate_rest(ev, ks, s0, o0, best_ps)
+            if got is not None:
+                best_ps, best = got[0], (got[0], got[1], tuple(ks))
         # -- greedy descent
         s, o, used = s0, o0, 0
         path: list[int] = []
         try:
-            while True:
+            while greedy:
                 if deadline is not None and time.perf_counter() > deadline:
                     break
                 kids = self._children_cache.get((s, o, used)) or self._applicable_children(s, o, used)
@@ -740,38 +763,44 @@ class PGen:
             return None   # the hint itself, unimproved: it is recorded already
         return improved
 
+    def _evaluate_rest(self, ev: IncrementalEvaluator, rest: Sequence[int], s: int, o: int,
+                       above: float) -> tuple[float, float] | None:
+        """Push the nodes ``rest`` after the evaluator's and the STN's prefix (whose state is ``s``, open ``o``).
+
+        Returns ``(P(A ∩ G), P(A))`` when the whole is a valid solution worth more
+        than ``above``, else None; the evaluator and the STN are left as found.
+        """
+        stn, node_ids, step = self._stn, self._node_ids, self._step
+        gpos, gneg = self.cm.goal_pos, self.cm.goal_neg
+        depth = 0
+        try:
+            pa = ev.p_actions
+            for k in rest:
+                nxt = step(k, s, o)
+                if nxt is None or not stn.push(node_ids[k]):
+                    return None
+                pa = ev.push_compiled(self._nodes[k].compiled)
+                depth += 1
+                if pa <= above:
+                    return None   # P(A) bounds P(A ∩ G) and never increases
+                s, o = nxt
+            if s & gpos != gpos or s & gneg or o:
+                return None
+            ps = ev.p_success()
+            return (ps, pa) if ps > above else None
+        finally:
+            for _ in range(depth):
+                ev.pop()
+                stn.pop()
+
     def _swap_improve(self, ev: IncrementalEvaluator, s0: int, o0: int,
                       start: tuple[float, float, tuple[int, ...]], deadline: float | None,
                       passes: int = 3) -> tuple[float, float, tuple[int, ...]]:
         """First-improvement adjacent swaps of ``start``'s order (see :meth:`_improve_incumbent`)."""
         stn, node_ids = self._stn, self._node_ids
         compiled = tuple(node.compiled for node in self._nodes)
-        gpos, gneg = self.cm.goal_pos, self.cm.goal_neg
         best_ps, best_pa, order = start[0], start[1], list(start[2])
         step = self._step
-
-        def value_of_rest(rest, s: int, o: int) -> tuple[float, float] | None:
-            """Push ``rest`` after the current prefix; its (P(A ∩ G), P(A)) if a valid solution better than best."""
-            depth = 0
-            try:
-                pa = ev.p_actions
-                for k in rest:
-                    nxt = step(k, s, o)
-                    if nxt is None or not stn.push(node_ids[k]):
-                        return None
-                    pa = ev.push_compiled(compiled[k])
-                    depth += 1
-                    if pa <= best_ps:
-                        return None
-                    s, o = nxt
-                if s & gpos != gpos or s & gneg or o:
-                    return None
-                ps = ev.p_success()
-                return (ps, pa) if ps > best_ps else None
-            finally:
-                for _ in range(depth):
-                    ev.pop()
-                    stn.pop()
 
         for _ in range(passes):
             changed = False
@@ -781,7 +810,7 @@ class PGen:
                     if deadline is not None and time.perf_counter() > deadline:
                         return best_ps, best_pa, tuple(order)
                     trial = [order[i + 1], order[i], *order[i + 2:]]
-                    got = value_of_rest(trial, s, o)
+                    got = self._evaluate_rest(ev, trial, s, o, best_ps)
                     if got is not None:
                         best_ps, best_pa = got
                         order[i:] = trial

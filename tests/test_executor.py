@@ -293,3 +293,24 @@ def test_the_first_plan_is_made_from_the_observed_state_when_it_is_not_init(sf3)
     d = ex.next(Observation(start, frozenset()))
     assert planner.calls == [start]
     assert d.kind == "dispatch" and d.happening.action != "(go_maintain_machine m1)"
+
+
+@pytest.mark.parametrize("name", ["sf3/p9", "af3/p2"])
+def test_a_warm_start_changes_no_decision_and_is_counted(name, load_bundled):
+    from olisipo_pgm.planning import CachedPlanner, make_planner
+
+    problem = load_bundled(name.split("/")[0])
+    model = load_model(bundled(name).model, problem)
+    planner = CachedPlanner(make_planner("tamer"))
+    perturbed = 0
+    for seed in range(8):
+        warm, dw, _ = run_in_world(problem, model, planner, seed, check_replans=False)
+        cold, dc, _ = run_in_world(problem, model, planner, seed, check_replans=False, warm_start=False)
+        assert [s.decision for s in warm.trace] == [s.decision for s in cold.trace]
+        assert [g.nodes for g in warm.gammas] == [g.nodes for g in cold.gammas]
+        assert [g.p_success for g in warm.gammas] == [g.p_success for g in cold.gammas]
+        for ex in (warm, cold):
+            assert len(ex.pgen_stats) == ex.pgen_calls
+            assert ex.pgen_nodes == sum(s.expanded for s in ex.pgen_stats)
+        perturbed += warm.pgen_calls > 1
+    assert perturbed   # some trials called PGen again after a perturbation

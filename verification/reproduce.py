@@ -49,6 +49,9 @@ def _split(t) -> str:
     out = ", ".join(f"{name} {sec:.1f} s ({100 * sec / tot:.0f}%)" for name, sec in parts)
     if t.pgen:
         out += f"; of the executor, PGen {t.pgen:.1f} s"
+        if t.pgen_calls:
+            out += (f" ({t.pgen_calls} calls, {t.pgen_nodes} nodes expanded,"
+                    f" {1000 * t.pgen / t.pgen_calls:.2f} ms per call)")
     return out + f"; planner calls {t.planner_calls}, of which cache misses {t.planner_misses}"
 
 
