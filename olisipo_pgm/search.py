@@ -112,6 +112,9 @@ from .pddl import GroundProblem, Happening, HappeningKind
 __all__ = ["SearchStats", "SearchResult", "PGen", "pgen", "enumerate_orders", "exhaustive_search"]
 
 _START, _END, _INSTANT = 0, 1, 2
+#: Expanded prefixes after which the greedy/floor incumbent is computed (a search that finishes
+#: sooner never computes it: it would cost more than it saves).
+LIFT_NODES = 128
 _INF = float("inf")
 
 
@@ -343,6 +346,7 @@ class PGen:
         self._couple = self._coupling()
         self._position = {n: k for k, n in enumerate(self._node_ids)}
         self._stn = IncrementalSTN(graph)
+        self._stn_aside: IncrementalSTN | None = None   # the incumbent's, built when first needed
         self.bound = GoalBound(cm, self._haps, self._act_bit)
         # applicable children per (state, open, used): static data, so kept across searches
         self._children_cache: dict[tuple[int, int, int], tuple[_Child, ...]] = {}
@@ -495,7 +499,7 @@ class PGen:
                budget: float | None = None, max_nodes: int | None = None,
                hints: Iterable[Sequence[int]] | None = None, transpositions: bool = True,
                goal_bound: bool = True, incumbent: bool = True,
-               floors: Iterable[Sequence[int]] | None = None) -> SearchResult:
+               floors: Iterable[Sequence[int]] | None = None, incumbent_after: int = LIFT_NODES) -> SearchResult:
         """Return the best order of Π^f's happenings from ``state`` with ``executing`` open.
 
         Parameters
@@ -530,6 +534,10 @@ class PGen:
             incumbent's: as a strict lower bound only, so that, unlike
             ``hints``, they never change the result of a completed search
             (the executor passes the suffixes of the previous Γ: a warm start).
+        incumbent_after : int
+            The incumbent and the floors are computed once the branch and bound
+            has expanded this many prefixes (or a fifth of ``budget`` or
+            ``max_nodes``) without finishing; 1 computes them at the root.
 
         Returns
         -------
@@ -573,22 +581,35 @@ class PGen:
         if s0 & gpos == gpos and not s0 & gneg and not o0:
             solution(ev.p_actions)
         optimal = True
-        floor = None
+        lifted: list = [None]   # the incumbent (P(A ∩ G), P(A), nodes) once computed
         started = False   # whether the branch and bound runs (it records the root's bound if cut there)
+
+        def lift() -> None:
+            """Compute the greedy/floor incumbent aside and prune against it from now on (see _raise_floor).
+
+            Called by the branch and bound once it has expanded ``LIFT_NODES`` prefixes or spent a
+            fifth of its budget without finishing: searches that finish quickly (every search of the
+            paper's configurations) pay nothing for it.  It runs on its own evaluator and STN, since
+            the search's are in the middle of a prefix.
+            """
+            aside = IncrementalEvaluator(problem, self.model, belief=belief, executing=ex)
+            factor = self.bound.bind(aside.chain_state()) if goal_bound else None
+            got = self._improve_incumbent(aside, s0, o0, factor, inc, deadline, incumbent,
+                                          () if floors is None else floors, stn=self._aside_stn())
+            if got is not None:
+                lifted[0] = got
+                counts.incumbent = got[0]
+                if first[0] is None:
+                    first[0] = time.perf_counter() - t0
+                self._raise_floor(inc, got[0])
+
         try:
             self._try_hints(hints, s0, o0, ev, prefix, solution, inc, deadline)
             goal_factor = self.bound.bind(ev.chain_state()) if goal_bound else None
-            if incumbent or floors:
-                floor = self._improve_incumbent(ev, s0, o0, goal_factor, inc, deadline, incumbent,
-                                                () if floors is None else floors)
-                if floor is not None:
-                    counts.incumbent = floor[0]
-                    if first[0] is None:
-                        first[0] = time.perf_counter() - t0
-                    self._raise_floor(inc, floor[0])
             started = True
             self._branch_and_bound(ev, s0, o0, deadline, max_nodes, goal_factor, counts, inc, tt,
-                                   frontier, prefix, solution)
+                                   frontier, prefix, solution,
+                                   lift if incumbent or floors else None, t0, incumbent_after)
         except _Budget:
             optimal = False
             if not started:   # cut among the hints: the root is unexplored, bounded by its P(A)
@@ -598,6 +619,7 @@ class PGen:
                 stn.pop()
         stats = counts.stats(time.perf_counter() - t0, first[0])
         node_ids, haps = self._node_ids, self._haps
+        floor = lifted[0]
         if floor is not None and floor[0] > inc.ps:
             # Only when the budget ended the search before it recorded an order as good as the
             # incumbent: a completed search records one at least as good (see _raise_floor; the
@@ -677,9 +699,15 @@ class PGen:
                 stn.pop()
             prefix.clear()
 
+    def _aside_stn(self) -> IncrementalSTN:
+        """A second STN of Π^f, for the incumbent computed while the search's STN holds a prefix."""
+        if self._stn_aside is None:
+            self._stn_aside = IncrementalSTN(self.graph)
+        return self._stn_aside
+
     def _improve_incumbent(self, ev: IncrementalEvaluator, s0: int, o0: int, goal_factor,
                            inc: _Incumbent, deadline: float | None, greedy: bool = True,
-                           floors: Iterable[Sequence[int]] = ()
+                           floors: Iterable[Sequence[int]] = (), stn: IncrementalSTN | None = None
                            ) -> tuple[float, float, tuple[int, ...]] | None:
         """A greedy order, improved by adjacent swaps: ``(P(A ∩ G), P(A), nodes)``, or None.
 
@@ -699,7 +727,8 @@ class PGen:
         are left as found.
         Runs in ``O(n²)`` pushes for ``n`` nodes per pass.
         """
-        stn, node_ids, compiled = self._stn, self._node_ids, tuple(node.compiled for node in self._nodes)
+        stn = self._stn if stn is None else stn
+        node_ids, compiled = self._node_ids, tuple(node.compiled for node in self._nodes)
         full = (1 << len(node_ids)) - 1
         best: tuple[float, float, tuple[int, ...]] | None = None
         best_ps = inc.ps
@@ -711,7 +740,7 @@ class PGen:
             ks = [pos.get(n) for n in order]
             if None in ks or len(set(ks)) != len(ks):
                 continue
-            got = self._evaluate_rest(ev, ks, s0, o0, best_ps)
+            got = self._evaluate_rest(ev, ks, s0, o0, best_ps, stn)
             if got is not None:
                 best_ps, best = got[0], (got[0], got[1], tuple(ks))
         # -- greedy descent
@@ -758,19 +787,19 @@ class PGen:
             (inc.ps, inc.pa, inc.nodes) if inc.nodes is not None and inc.ps > 0.0 else None)
         if start is None:
             return None
-        improved = self._swap_improve(ev, s0, o0, start, deadline)
+        improved = self._swap_improve(ev, s0, o0, start, deadline, stn=stn)
         if best is None and improved[0] <= inc.ps:
             return None   # the hint itself, unimproved: it is recorded already
         return improved
 
     def _evaluate_rest(self, ev: IncrementalEvaluator, rest: Sequence[int], s: int, o: int,
-                       above: float) -> tuple[float, float] | None:
+                       above: float, stn: IncrementalSTN) -> tuple[float, float] | None:
         """Push the nodes ``rest`` after the evaluator's and the STN's prefix (whose state is ``s``, open ``o``).
 
         Returns ``(P(A ∩ G), P(A))`` when the whole is a valid solution worth more
         than ``above``, else None; the evaluator and the STN are left as found.
         """
-        stn, node_ids, step = self._stn, self._node_ids, self._step
+        node_ids, step = self._node_ids, self._step
         gpos, gneg = self.cm.goal_pos, self.cm.goal_neg
         depth = 0
         try:
@@ -795,9 +824,10 @@ class PGen:
 
     def _swap_improve(self, ev: IncrementalEvaluator, s0: int, o0: int,
                       start: tuple[float, float, tuple[int, ...]], deadline: float | None,
-                      passes: int = 3) -> tuple[float, float, tuple[int, ...]]:
+                      passes: int = 3, stn: IncrementalSTN | None = None) -> tuple[float, float, tuple[int, ...]]:
         """First-improvement adjacent swaps of ``start``'s order (see :meth:`_improve_incumbent`)."""
-        stn, node_ids = self._stn, self._node_ids
+        stn = self._stn if stn is None else stn
+        node_ids = self._node_ids
         compiled = tuple(node.compiled for node in self._nodes)
         best_ps, best_pa, order = start[0], start[1], list(start[2])
         step = self._step
@@ -810,7 +840,7 @@ class PGen:
                     if deadline is not None and time.perf_counter() > deadline:
                         return best_ps, best_pa, tuple(order)
                     trial = [order[i + 1], order[i], *order[i + 2:]]
-                    got = self._evaluate_rest(ev, trial, s, o, best_ps)
+                    got = self._evaluate_rest(ev, trial, s, o, best_ps, stn)
                     if got is not None:
                         best_ps, best_pa = got
                         order[i:] = trial
@@ -831,7 +861,7 @@ class PGen:
     def _branch_and_bound(self, ev: IncrementalEvaluator, s0: int, o0: int, deadline: float | None,
                           max_nodes: int | None, goal_factor, counts: _Counters,
                           inc: _Incumbent, tt: _Transpositions, frontier: list[float], prefix: list[int],
-                          solution) -> None:
+                          solution, lift=None, t0: float = 0.0, lift_after: int = LIFT_NODES) -> None:
         """The depth-first branch and bound from the root; raises :class:`_Budget` when the budget is spent.
 
         The hot loop.  ``dfs`` is a closure over local bindings of everything it reads
@@ -856,17 +886,31 @@ class PGen:
         order_independent = self._order_independent
         full = (1 << n_nodes) - 1
         node_cap = None if max_nodes is None else int(max_nodes)
+        # when to compute the incumbent (lift): after LIFT_NODES expansions or a fifth of the budget
+        lift_nodes = int(lift_after)
+        if node_cap is not None:
+            lift_nodes = min(lift_nodes, max(1, node_cap // 5))
+        lift_time = None if lift is None or deadline is None else t0 + (deadline - t0) / 5.0
+        lift_pending = [lift is not None]
         table, met = tt.table, tt.met
         # only subtrees with this many nodes left are worth the evaluator's key
         key_depth = max(3, n_nodes // 2)
 
         def dfs(s: int, o: int, used: int, is_solution: bool) -> None:
             counts.expanded += 1
-            if (deadline is not None and time.perf_counter() > deadline) or (
-                    node_cap is not None and counts.expanded > node_cap):
-                if not prefix:   # the root itself is unexplored (deeper, the parent records the bound)
+            if deadline is not None:
+                now = time.perf_counter()
+                if now > deadline:
+                    if not prefix:   # the root itself is unexplored (deeper, the parent records the bound)
+                        frontier.append(ev.p_actions)
+                    raise _Budget
+            if node_cap is not None and counts.expanded > node_cap:
+                if not prefix:
                     frontier.append(ev.p_actions)
                 raise _Budget
+            if lift_pending[0] and (counts.expanded >= lift_nodes or (lift_time is not None and now > lift_time)):
+                lift_pending[0] = False
+                lift()   # raises inc.p; the frames' copies of it are refreshed after each child
             pruned_bound = pruned_temporal = 0
             try:
                 best_p = inc.p

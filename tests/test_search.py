@@ -292,8 +292,8 @@ def test_with_the_incumbent_branch_and_bound_still_equals_exhaustive(case):
     problem, model, graph, state, executing = case
     best = exhaustive_search(problem, model, graph, state, executing)
     searcher = PGen(problem, model, graph)
-    for hints in (None, ()):
-        with_inc = searcher.search(state, executing, hints=hints, incumbent=True)
+    for hints, after in ((None, 1), ((), 1), (None, 3), ((), 2)):
+        with_inc = searcher.search(state, executing, hints=hints, incumbent=True, incumbent_after=after)
         without = searcher.search(state, executing, hints=hints, incumbent=False)
         assert_same_result(with_inc, without)
         assert with_inc.optimal and with_inc.found == best.found
@@ -305,15 +305,21 @@ def test_with_the_incumbent_branch_and_bound_still_equals_exhaustive(case):
 
 
 @settings(max_examples=60, deadline=None)
-@given(larger_search_cases(), st.booleans())
-def test_the_incumbent_changes_no_completed_result(case, transpositions):
+@given(larger_search_cases(), st.booleans(), st.integers(1, 12))
+def test_the_incumbent_changes_no_completed_result(case, transpositions, after):
     problem, model, graph, state, executing = case
     searcher = PGen(problem, model, graph)
     plain = searcher.search(state, executing, transpositions=transpositions, incumbent=False)
-    fresh = PGen(problem, model, graph).search(state, executing, transpositions=transpositions, incumbent=True)
-    again = searcher.search(state, executing, transpositions=transpositions, incumbent=True)
+    fresh = PGen(problem, model, graph).search(state, executing, transpositions=transpositions, incumbent=True,
+                                               incumbent_after=after)
+    again = searcher.search(state, executing, transpositions=transpositions, incumbent=True, incumbent_after=after)
+    # the plan's own order reversed and rotated as floors: strict lower bounds too
+    nodes = graph.nodes()
+    floored = searcher.search(state, executing, transpositions=transpositions, incumbent_after=after,
+                              floors=[nodes[::-1], nodes[1:] + nodes[:1], nodes])
     assert_same_result(plain, fresh)
     assert_same_result(plain, again)
+    assert_same_result(plain, floored)
 
 
 @settings(max_examples=40)
@@ -342,9 +348,11 @@ def test_the_incumbent_changes_no_result_on_the_paper_configurations(name, facto
         if not run.valid:
             break
         state, executing = run.state, run.executing
-        a = searcher.search(state, executing, incumbent=True)
+        a = searcher.search(state, executing, incumbent=True, incumbent_after=1)
         b = searcher.search(state, executing, incumbent=False)
+        c = searcher.search(state, executing, incumbent_after=5, floors=[nodes, nodes[cut:]])
         assert_same_result(a, b)
+        assert_same_result(c, b)
 
 
 def test_the_incumbent_is_returned_when_the_budget_ends_the_search_first(factory_graphs):
