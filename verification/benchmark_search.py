@@ -249,8 +249,9 @@ def summarise_anytime(rows: list[dict]) -> list[str]:
 
     for label, names in (("SF3-SF6", [f"sf{m}" for m in range(3, 7)]), ("AF3-AF10", [f"af{m}" for m in range(3, 11)])):
         got, done = proven_within(names, 10.0)
+        missed = [r["problem"] for r in got if r not in done]
         lines.append(f"proven optimal within 10 s, {label}: {len(done)} of {len(got)}"
-                     f" ({', '.join(r['problem'] for r in got if r not in done) or 'all'} missed)")
+                     + (f" (missed: {', '.join(missed)})" if missed else ""))
     g2 = [r for r in ok if r["problem"].startswith("delivery/") and r["problem"].endswith("_g2")]
     if g2:
         times = [r["proof_seconds"] if r["proof_seconds"] is not None else float("inf") for r in g2]
@@ -390,8 +391,9 @@ def main(argv: list[str] | None = None) -> int:
     with tempfile.TemporaryDirectory() as tmp:
         work = Path(tmp)
         rows = _problem_rows(args.quick, args.seed, work, log)
-        log(f"\n### Anytime PGen from :init: fresh PGen per run, budgets {', '.join(f'{b:g}' for b in budgets)} s,"
-            f" proof capped at {proof_cap:g} s (run only where 10 s did not prove)\n")
+        log(f"\n### Anytime PGen from :init: fresh PGen per run, budgets {', '.join(f'{b:g}' for b in budgets)} s"
+            + (f", then a proof capped at {proof_cap:g} s where {budgets[-1]:g} s did not give one\n"
+               if proof_cap > budgets[-1] else " (no longer proof)\n"))
         log(ANYTIME_HEADER)
         anytime = bench_anytime(rows, proof_cap, budgets)
         text.extend(_anytime_line(r) for r in anytime)
