@@ -18,8 +18,9 @@ bounded fact by fact:
   and no landmark counted it);
 - decay before the goal layer: the goal is read at the order's last layer,
   and at least ``m`` more happenings follow, one for each action open now
-  (its end) or counted by a landmark (its start) -- distinct actions, so
-  distinct nodes.  Without an effect, a goal literal therefore drifts for
+  (its end) and, for each action counted by a landmark and not open, its
+  start and, if it is durative, its end (nothing is open at the end) --
+  distinct actions, so distinct nodes.  Without an effect, a goal literal therefore drifts for
   between ``m`` and ``remaining`` layers, and its factor is at most the larger
   of the two ends of that range (the closed form is monotone in the number of
   layers); the ``m`` end is multiplied by :data:`DECAY_SLACK` so that the
@@ -189,6 +190,11 @@ class GoalBound:
             act = problem.actions[name]
             self.actions[bit] = ActionNeeds(model.success(name), pairs(act.start_conditions),
                                             pairs(act.overall_conditions), pairs(act.end_conditions))
+        #: the bits of the durative actions: a counted start of one needs its end too
+        self.durative_bits = 0
+        for name, bit in action_bits.items():
+            if problem.actions[name].durative:
+                self.durative_bits |= bit
         # (used, open, state) -> a Landmarks record as an exact tuple (see bind)
         self._landmark_cache: dict[tuple[int, int, int], tuple] = {}
 
@@ -229,6 +235,7 @@ class GoalBound:
         ev_q, ev_last, ev_hold_t, ev_hold_f = chains
         ev_lam, ev_pi = self.cm.lam, self.cm.pi
         landmark_cache = self._landmark_cache
+        durative_bits = self.durative_bits
 
         def landmarks(used: int, o: int, s_det: int, layer: int, qs: list[float]) -> tuple:
             """The landmark loop: ``(tests, out, seen, counted)`` (``out`` None: the bound is 0)."""
@@ -347,7 +354,9 @@ class GoalBound:
             if out is None:
                 return 0.0
             # at least this many happenings follow: an end per open action, a start per counted one
-            needed = (o | counted).bit_count()
+            # and, when that action is durative and not open, its end too
+            fresh = counted & ~o
+            needed = o.bit_count() + fresh.bit_count() + (fresh & durative_bits).bit_count()
             if needed > remaining:
                 needed = remaining
             for (f, v, toward, lam, piv, own, achs), q in zip(loose_terms, qs):
@@ -447,7 +456,9 @@ class GoalBound:
                     stack.extend(needs.overall)
         # Every other goal literal: drifting for between `needed` and `remaining` layers (the
         # goal is read at the last layer), or an unused node's effect.
-        needed = min(bin(open_mask | counted).count("1"), remaining)
+        fresh = counted & ~open_mask
+        needed = min(bin(open_mask).count("1") + bin(fresh).count("1") + bin(fresh & self.durative_bits).count("1"),
+                     remaining)
         for t in self.loose:
             if seen >> t.fact & 1 or t.lam < 0.0:
                 continue
