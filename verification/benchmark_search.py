@@ -162,6 +162,12 @@ def _run(problem, model, graph, budget: float | None):
     return result, time.perf_counter() - t0
 
 
+def needs_no_proof_run(name: str) -> bool:
+    """Problems whose proof is not attempted beyond the largest budget (3-goal delivery: the gap
+    after 10 s is above 95 %, a proof would only spend the run's time)."""
+    return name.startswith("delivery/") and name.endswith("_g3")
+
+
 def bench_anytime(rows, proof_cap: float, budgets=ANYTIME) -> list[dict]:
     """The anytime table: one dict per problem (see the module's docstring)."""
     out = []
@@ -184,7 +190,7 @@ def bench_anytime(rows, proof_cap: float, budgets=ANYTIME) -> list[dict]:
                 r["first_solution"] = res.stats.first_solution
             if res.optimal:
                 proven = (res.p_success, res.stats.seconds)
-        if proven is None and proof_cap > budgets[-1]:
+        if proven is None and proof_cap > budgets[-1] and not needs_no_proof_run(name):
             res, wall = _run(problem, model, graph, proof_cap)
             r["overruns"].append(wall - (1.1 * proof_cap + 0.05))
             r["proof_cap"] = proof_cap
@@ -364,14 +370,15 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--repeats", type=int, default=None, help="repeats per paper configuration")
     ap.add_argument("--seed", type=int, default=0, help="seed of the random probability files and trials")
     ap.add_argument("--proof-cap", type=float, default=None,
-                    help="seconds for a proof where 10 s did not give one (default 30; 0 with --quick)")
-    ap.add_argument("--warm-trials", type=int, default=None, help="trials per delivery problem (default 8)")
+                    help="seconds for a proof where 10 s did not give one, except on 3-goal delivery"
+                         " (default 25; 0 with --quick)")
+    ap.add_argument("--warm-trials", type=int, default=None, help="trials per delivery problem (default 6)")
     ap.add_argument("--warm-budget", type=float, default=2.0, help="PGen budget in the warm trials (default 2 s)")
     ap.add_argument("--json", metavar="FILE", help="also write the rows as JSON")
     ap.add_argument("--out", metavar="FILE", help="also write the printed tables to this file")
     args = ap.parse_args(argv)
     repeats = args.repeats or (5 if args.quick else 30)
-    proof_cap = args.proof_cap if args.proof_cap is not None else (0.0 if args.quick else 30.0)
+    proof_cap = args.proof_cap if args.proof_cap is not None else (0.0 if args.quick else 25.0)
     budgets = (0.1, 1.0) if args.quick else ANYTIME
     text: list[str] = []
 
@@ -392,7 +399,8 @@ def main(argv: list[str] | None = None) -> int:
         work = Path(tmp)
         rows = _problem_rows(args.quick, args.seed, work, log)
         log(f"\n### Anytime PGen from :init: fresh PGen per run, budgets {', '.join(f'{b:g}' for b in budgets)} s"
-            + (f", then a proof capped at {proof_cap:g} s where {budgets[-1]:g} s did not give one\n"
+            + (f", then a proof capped at {proof_cap:g} s where {budgets[-1]:g} s did not give one"
+               " (not on 3-goal delivery)\n"
                if proof_cap > budgets[-1] else " (no longer proof)\n"))
         log(ANYTIME_HEADER)
         anytime = bench_anytime(rows, proof_cap, budgets)
@@ -403,7 +411,7 @@ def main(argv: list[str] | None = None) -> int:
             log(line)
         warm_names = (["delivery/w4_m3_g3"] if args.quick else
                       ["delivery/w4_m3_g2", "delivery/w4_m3_g3", "delivery/w5_m4_g3", "delivery/w6_m4_g3"])
-        warm = bench_warm(warm_names, args.warm_budget, args.warm_trials or (3 if args.quick else 8),
+        warm = bench_warm(warm_names, args.warm_budget, args.warm_trials or (3 if args.quick else 6),
                           args.seed, work)
         results["warm"] = warm
         log("")
