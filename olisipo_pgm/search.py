@@ -95,6 +95,7 @@ True
 
 from __future__ import annotations
 
+import math
 import time
 from collections.abc import Iterable, Iterator, Sequence
 from dataclasses import dataclass, field
@@ -113,6 +114,9 @@ from .pddl import GroundProblem, Happening, HappeningKind
 __all__ = ["SearchStats", "SearchResult", "PGen", "pgen", "enumerate_orders", "exhaustive_search"]
 
 _START, _END, _INSTANT = 0, 1, 2
+#: Expanded prefixes after which the greedy/floor incumbent is computed (a search that finishes
+#: sooner never computes it: it would cost more than it saves).
+LIFT_NODES = 128
 _INF = float("inf")
 _LN10 = log(10.0)
 
@@ -137,6 +141,12 @@ class SearchStats:
         Subproblems skipped because they had been explored already.
     seconds : float
         Wall-clock time of the call.
+    first_solution : float or None
+        Seconds from the start of the call to the first order with a positive
+        ``P(A ∩ G)`` (a hint, the greedy incumbent or the search's), None when none was found.
+    incumbent : float
+        ``P(A ∩ G)`` of the greedy, locally improved incumbent the search pruned
+        against (0 when it found none or was not run).
     """
 
     expanded: int = 0
@@ -146,6 +156,8 @@ class SearchStats:
     solutions: int = 0
     transpositions: int = 0
     seconds: float = 0.0
+    first_solution: float | None = None
+    incumbent: float = 0.0
 
     def to_json(self) -> dict:
         return {k: getattr(self, k) for k in self.__slots__}
@@ -266,24 +278,34 @@ class _Counters:
     """The running counts of one search (what becomes its :class:`SearchStats`)."""
 
     __slots__ = ("expanded", "pruned_bound", "pruned_temporal", "pruned_inapplicable", "solutions",
-                 "transpositions")
+                 "transpositions", "incumbent")
 
     def __init__(self) -> None:
         self.expanded = self.pruned_bound = self.pruned_temporal = self.pruned_inapplicable = 0
         self.solutions = self.transpositions = 0
+        self.incumbent = 0.0
 
-    def stats(self, seconds: float) -> SearchStats:
+    def stats(self, seconds: float, first_solution: float | None = None) -> SearchStats:
         return SearchStats(self.expanded, self.pruned_bound, self.pruned_temporal, self.pruned_inapplicable,
-                           self.solutions, self.transpositions, seconds)
+                           self.solutions, self.transpositions, seconds, first_solution, self.incumbent)
 
 
 class _Incumbent:
-    """The best solution so far: ``P(A ∩ G)``, ``P(A)`` and its nodes (from ``zero``: 0.0, or ``LOG_ZERO``)."""
+    """The best solution so far: ``P(A ∩ G)``, ``P(A)`` and its nodes, and the pruning threshold.
 
-    __slots__ = ("p", "pa", "nodes")
+    Values start from ``zero``: 0.0, or ``LOG_ZERO`` in the search in log space.
+
+    ``p`` is what the search prunes against (``bound <= p``); it is the value
+    ``ps`` of the recorded solution ``nodes``, or just below a strict lower
+    bound ``L`` from an order the search has not recorded (see
+    :meth:`PGen._raise_floor`): then ``p = nextafter(L, 0)`` and ``ps < L``.
+    """
+
+    __slots__ = ("p", "ps", "pa", "nodes")
 
     def __init__(self, zero: float = 0.0) -> None:
         self.p = zero
+        self.ps = zero
         self.pa = zero
         self.nodes: tuple[int, ...] | None = None
 
@@ -345,7 +367,9 @@ class PGen:
         self._node_tuples = tuple(tuple(n) for n in nodes)   # for the hot loops (see _branch_and_bound)
         self._inv_cache: dict[int, tuple[int, int]] = {0: (0, 0)}
         self._couple = self._coupling()
+        self._position = {n: k for k, n in enumerate(self._node_ids)}
         self._stn = IncrementalSTN(graph)
+        self._stn_aside: IncrementalSTN | None = None   # the incumbent's, built when first needed
         self.bound = GoalBound(cm, self._haps, self._act_bit)
         # applicable children per (state, open, used): static data, so kept across searches
         self._children_cache: dict[tuple[int, int, int], tuple[_Child, ...]] = {}
@@ -497,7 +521,8 @@ class PGen:
     def search(self, state: Iterable[str] | None = None, executing: Iterable[str] = (), *,
                budget: float | None = None, max_nodes: int | None = None,
                hints: Iterable[Sequence[int]] | None = None, transpositions: bool = True,
-               goal_bound: bool = True) -> SearchResult:
+               goal_bound: bool = True, incumbent: bool = True,
+               floors: Iterable[Sequence[int]] | None = None, incumbent_after: int = LIFT_NODES) -> SearchResult:
         """Return the best order of Π^f's happenings from ``state`` with ``executing`` open.
 
         Parameters
@@ -522,6 +547,20 @@ class PGen:
         goal_bound : bool
             Whether to prune with the goal bound on top of ``P(A)`` (exact; off
             only to measure it, or to run the paper's bound alone).
+        incumbent : bool
+            Whether to build a greedy, locally improved order first and prune
+            against its value (:meth:`_improve_incumbent`).  A completed search
+            returns the same result either way; with a spent budget, the
+            greedy order is returned when the search recorded nothing better.
+        floors : iterable of sequences of int, optional
+            Node orders whose value, when valid, is used like the greedy
+            incumbent's: as a strict lower bound only, so that, unlike
+            ``hints``, they never change the result of a completed search
+            (the executor passes the suffixes of the previous Γ: a warm start).
+        incumbent_after : int
+            The incumbent and the floors are computed once the branch and bound
+            has expanded this many prefixes (or a fifth of ``budget`` or
+            ``max_nodes``) without finishing; 1 computes them at the root.
 
         Returns
         -------
@@ -546,17 +585,20 @@ class PGen:
         t0 = time.perf_counter()
         counts = _Counters()   # shared by both passes: max_nodes and the stats count them together
         hints = None if hints is None else list(hints)   # read by both passes
+        floors = None if floors is None else list(floors)
+        options = (incumbent, floors, incumbent_after)
         try:
             return self._search(state, executing, budget, max_nodes, hints, transpositions, goal_bound,
-                                t0, counts, log_space=False)
+                                t0, counts, False, *options)
         except Underflow:
             while len(self._stn):   # the pass stopped wherever the value fell
                 self._stn.pop()
         return self._search(state, executing, budget, max_nodes, hints, transpositions, goal_bound,
-                            t0, counts, log_space=True)
+                            t0, counts, True, *options)
 
     def _search(self, state, executing, budget, max_nodes, hints, transpositions, goal_bound, t0: float,
-                counts: _Counters, log_space: bool) -> SearchResult:
+                counts: _Counters, log_space: bool, incumbent: bool = True, floors=None,
+                incumbent_after: int = LIFT_NODES) -> SearchResult:
         """One pass of :meth:`search`: plain floats, guarded (:class:`Underflow`), or log space."""
         problem = self.problem
         if state is None:
@@ -575,40 +617,114 @@ class PGen:
         tt = _Transpositions(bool(transpositions))
         frontier: list[float] = []   # bounds of the subtrees a spent budget left unexplored
         prefix: list[int] = []
+        first: list[float | None] = [None]   # seconds to the first solution
+        deadline = None if budget is None else t0 + float(budget)
 
         def solution(pa: float) -> None:
             """Evaluate the prefix as a solution (its P(A) is ``pa``) and keep it if it is the best."""
             counts.solutions += 1
             ps = ev.p_success()
             if ps > inc.p:
-                inc.p, inc.pa, inc.nodes = ps, pa, tuple(prefix)
+                inc.p, inc.ps, inc.pa, inc.nodes = ps, ps, pa, tuple(prefix)
                 if not log_space and ps >= MIN_NORMAL:
                     ev.guard = False   # what falls below the smallest float now falls below the incumbent
+                if first[0] is None:
+                    first[0] = time.perf_counter() - t0
 
         gpos, gneg = self.cm.goal_pos, self.cm.goal_neg
         # The empty order: the goal already holds with nothing open.
         if s0 & gpos == gpos and not s0 & gneg and not o0:
             solution(ev.p_actions)
-        self._try_hints(hints, s0, o0, ev, prefix, solution, inc)
         optimal = True
+        lifted: list = [None]   # the incumbent (P(A ∩ G), P(A), nodes) once computed
+        started = False   # whether the branch and bound runs (it records the root's bound if cut there)
+
+        def lift() -> None:
+            """Compute the greedy/floor incumbent aside and prune against it from now on (see _raise_floor).
+
+            Called by the branch and bound once it has expanded ``LIFT_NODES`` prefixes or spent a
+            fifth of its budget without finishing: searches that finish quickly (every search of the
+            paper's configurations) pay nothing for it.  It runs on its own evaluator and STN, since
+            the search's are in the middle of a prefix.
+            """
+            aside = IncrementalEvaluator(problem, self.model, belief=belief, executing=ex)
+            factor = self.bound.bind(aside.chain_state()) if goal_bound else None
+            got = self._improve_incumbent(aside, s0, o0, factor, inc, deadline, incumbent,
+                                          () if floors is None else floors, stn=self._aside_stn())
+            if got is not None:
+                lifted[0] = got
+                counts.incumbent = got[0]
+                if first[0] is None:
+                    first[0] = time.perf_counter() - t0
+                self._raise_floor(inc, got[0])
+                if got[0] >= MIN_NORMAL:
+                    ev.guard = False   # as after a solution: what falls below it is pruned anyway
+
         try:
-            self._branch_and_bound(ev, s0, o0, budget, max_nodes, t0, goal_bound, counts, inc, tt,
-                                   frontier, prefix, solution)
+            self._try_hints(hints, s0, o0, ev, prefix, solution, inc, deadline)
+            goal_factor = self.bound.bind(ev.chain_state()) if goal_bound else None
+            started = True
+            self._branch_and_bound(ev, s0, o0, deadline, max_nodes, goal_factor, counts, inc, tt,
+                                   frontier, prefix, solution,
+                                   # the floors are plain floats: none in log space (pruning only)
+                                   lift if (incumbent or floors) and not log_space else None, t0,
+                                   incumbent_after)
         except _Budget:
             optimal = False
+            if not started:   # cut among the hints: the root is unexplored, bounded by its P(A)
+                frontier.append(ev.p_actions)
         finally:
             while len(stn):
                 stn.pop()
-        stats = counts.stats(time.perf_counter() - t0)
-        best_p = inc.p
-        p_bound = best_p if optimal else max([best_p, *frontier])
-        if log_space:
+        stats = counts.stats(time.perf_counter() - t0, first[0])
+        if log_space:   # no floors in log space (see lift): the incumbent is the recorded solution
+            p_bound = inc.p if optimal else max([inc.p, *frontier])
             return self._log_space_result(inc.nodes, optimal, stats, p_bound, belief, ex)
         node_ids, haps = self._node_ids, self._haps
-        if inc.nodes is None:
+        floor = lifted[0]
+        if floor is not None and floor[0] > inc.ps:
+            # Only when the budget ended the search before it recorded an order as good as the
+            # incumbent: a completed search records one at least as good (see _raise_floor; the
+            # tests check that the results with and without the incumbent are the same).
+            best_p, best_pa, best_nodes = floor
+        else:
+            best_p, best_pa, best_nodes = inc.ps, inc.pa, inc.nodes
+        p_bound = best_p if optimal else max([best_p, *frontier])
+        if best_nodes is None:
             return SearchResult((), (), 0.0, 0.0, optimal, stats, p_bound)
-        return SearchResult(tuple(haps[k] for k in inc.nodes), tuple(node_ids[k] for k in inc.nodes),
-                            best_p, inc.pa, optimal, stats, p_bound)
+        return SearchResult(tuple(haps[k] for k in best_nodes), tuple(node_ids[k] for k in best_nodes),
+                            best_p, best_pa, optimal, stats, p_bound)
+
+    @staticmethod
+    def _raise_floor(inc: _Incumbent, value: float) -> None:
+        """Prune against ``value``, an order's ``P(A ∩ G)``, without recording that order.
+
+        Why the result of a completed search does not change (so that the
+        committed reproduction stays byte for byte the same).  The depth-first
+        search returns the first order, in its own order of visit, among those
+        of maximal value ``V*`` (the hints aside, which are recorded before and
+        keep winning ties): it records a solution only when it is strictly
+        better (``ps > inc.p``), and prunes a prefix only when its bound is at
+        most ``inc.p``.  Setting ``inc.p = nextafter(L, 0)``, the largest float
+        below ``L``, makes ``bound <= inc.p`` the same test as ``bound < L``
+        and ``ps > inc.p`` the same as ``ps >= L``.  Every prefix of the first
+        maximal order has a bound ``>= V* >= L`` (the bound is exact), so it is
+        never pruned and the order is recorded when it is reached (unless an
+        earlier order of value ``V*`` was recorded, which cannot be: it is the
+        first); what is pruned besides cannot reach ``L`` and holds no order of
+        value ``V*``.  The transposition table stays exact too: a subproblem is
+        skipped when it was explored before with a ``P(A)`` at least as large;
+        after that exploration every completion of the earlier copy that is
+        ``>= L`` (or better than the solution recorded then) was recorded, so the
+        later copy, whose values are those of the earlier one scaled by a
+        ``P(A)`` no larger, holds nothing better than what was recorded, nor
+        anything ``>= L`` that was not recorded before it in the order of visit.
+        The only change is what is pruned; the tests compare the results
+        with and without the incumbent (tests/test_search.py).
+        """
+        threshold = math.nextafter(value, 0.0)
+        if threshold > inc.p:
+            inc.p = threshold
 
     def _log_space_result(self, nodes: tuple[int, ...] | None, optimal: bool, stats: SearchStats,
                           log_bound: float, belief, executing: frozenset[str]) -> SearchResult:
@@ -627,12 +743,18 @@ class PGen:
                             log10_p_actions=log10_of_scaled(*ev.scaled_p_actions), log10_p_bound=log10_bound)
 
     def _try_hints(self, hints, s0: int, o0: int, ev: IncrementalEvaluator, prefix: list[int],
-                   solution, inc: _Incumbent) -> None:
-        """Incumbents from cheap orders (the plan's own order by default), kept when valid."""
+                   solution, inc: _Incumbent, deadline: float | None = None) -> None:
+        """Incumbents from cheap orders (the plan's own order by default), kept when valid.
+
+        The first hint is always tried (it costs one pass over the order); raises
+        :class:`_Budget` when the deadline passes before a later one.
+        """
         node_ids, haps, stn = self._node_ids, self._haps, self._stn
         gpos, gneg = self.cm.goal_pos, self.cm.goal_neg
-        pos = {n: k for k, n in enumerate(node_ids)}
-        for hint in ((tuple(node_ids),) if hints is None else hints):
+        pos = self._position
+        for i, hint in enumerate((tuple(node_ids),) if hints is None else hints):
+            if i and deadline is not None and time.perf_counter() > deadline:
+                raise _Budget
             ks = [pos.get(n) for n in hint]
             if None in ks or len(set(ks)) != len(ks):
                 continue
@@ -655,10 +777,169 @@ class PGen:
                 stn.pop()
             prefix.clear()
 
-    def _branch_and_bound(self, ev: IncrementalEvaluator, s0: int, o0: int, budget: float | None,
-                          max_nodes: int | None, t0: float, goal_bound: bool, counts: _Counters,
+    def _aside_stn(self) -> IncrementalSTN:
+        """A second STN of Π^f, for the incumbent computed while the search's STN holds a prefix."""
+        if self._stn_aside is None:
+            self._stn_aside = IncrementalSTN(self.graph)
+        return self._stn_aside
+
+    def _improve_incumbent(self, ev: IncrementalEvaluator, s0: int, o0: int, goal_factor,
+                           inc: _Incumbent, deadline: float | None, greedy: bool = True,
+                           floors: Iterable[Sequence[int]] = (), stn: IncrementalSTN | None = None
+                           ) -> tuple[float, float, tuple[int, ...]] | None:
+        """A greedy order, improved by adjacent swaps: ``(P(A ∩ G), P(A), nodes)``, or None.
+
+        ``floors`` (node orders, e.g. the previous Γ's suffixes) compete with
+        the greedy order for the start of the local improvement; None is
+        returned when nothing beats the recorded incumbent ``inc``.
+
+        The greedy order appends, from the root, the applicable and temporally
+        consistent happening whose ``P(A) · goal bound`` is largest (the first in
+        node order on ties), keeping the best solution met on the way, until
+        nothing left can beat it.  The local improvement then swaps adjacent
+        happenings of the best order known (the greedy one or a hint's) while
+        that keeps the order valid (applicable, STN-consistent, a solution)
+        and raises ``P(A ∩ G)`` (first improvement, a few passes).  Both stop
+        at the deadline and return what they have (the branch and bound then
+        raises :class:`_Budget` at its first node).  The evaluator and the STN
+        are left as found.
+        Runs in ``O(n²)`` pushes for ``n`` nodes per pass.
+        """
+        stn = self._stn if stn is None else stn
+        node_ids, compiled = self._node_ids, tuple(node.compiled for node in self._nodes)
+        full = (1 << len(node_ids)) - 1
+        best: tuple[float, float, tuple[int, ...]] | None = None
+        best_ps = inc.ps
+        # -- orders given by the caller
+        pos = self._position
+        for i, order in enumerate(floors):
+            if i and deadline is not None and time.perf_counter() > deadline:
+                break
+            ks = [pos.get(n) for n in order]
+            if None in ks or len(set(ks)) != len(ks):
+                continue
+            got = self._evaluate_rest(ev, ks, s0, o0, best_ps, stn)
+            if got is not None:
+                best_ps, best = got[0], (got[0], got[1], tuple(ks))
+        # -- greedy descent
+        s, o, used = s0, o0, 0
+        path: list[int] = []
+        try:
+            while greedy:
+                if deadline is not None and time.perf_counter() > deadline:
+                    break
+                kids = self._children_cache.get((s, o, used)) or self._applicable_children(s, o, used)
+                pa_here = ev.p_actions
+                layer = len(path) + 1
+                pick = None
+                pick_score = best_ps
+                for k, succ, comp, ns, no, nused, sol, remaining, gkey in kids:
+                    if pa_here * succ <= pick_score:
+                        continue
+                    p = ev.push_compiled(comp)
+                    if nused == full or goal_factor is None:
+                        score = p
+                    else:
+                        score = p * goal_factor(gkey, remaining, layer)
+                    ev.pop()
+                    if score > pick_score:
+                        if stn.push(node_ids[k]):
+                            stn.pop()
+                            pick, pick_score = (k, ns, no, nused, sol), score
+                if pick is None:
+                    break
+                k, s, o, used, sol = pick
+                stn.push(node_ids[k])
+                pa = ev.push_compiled(compiled[k])
+                path.append(k)
+                if sol:
+                    ps = ev.p_success()
+                    if ps > best_ps:
+                        best_ps, best = ps, (ps, pa, tuple(path))
+        finally:
+            for _ in path:
+                ev.pop()
+                stn.pop()
+        # -- local improvement by adjacent swaps of the best order known
+        start = best if best is not None else (
+            (inc.ps, inc.pa, inc.nodes) if inc.nodes is not None and inc.ps > 0.0 else None)
+        if start is None:
+            return None
+        improved = self._swap_improve(ev, s0, o0, start, deadline, stn=stn)
+        if best is None and improved[0] <= inc.ps:
+            return None   # the hint itself, unimproved: it is recorded already
+        return improved
+
+    def _evaluate_rest(self, ev: IncrementalEvaluator, rest: Sequence[int], s: int, o: int,
+                       above: float, stn: IncrementalSTN) -> tuple[float, float] | None:
+        """Push the nodes ``rest`` after the evaluator's and the STN's prefix (whose state is ``s``, open ``o``).
+
+        Returns ``(P(A ∩ G), P(A))`` when the whole is a valid solution worth more
+        than ``above``, else None; the evaluator and the STN are left as found.
+        """
+        node_ids, step = self._node_ids, self._step
+        gpos, gneg = self.cm.goal_pos, self.cm.goal_neg
+        depth = 0
+        try:
+            pa = ev.p_actions
+            for k in rest:
+                nxt = step(k, s, o)
+                if nxt is None or not stn.push(node_ids[k]):
+                    return None
+                pa = ev.push_compiled(self._nodes[k].compiled)
+                depth += 1
+                if pa <= above:
+                    return None   # P(A) bounds P(A ∩ G) and never increases
+                s, o = nxt
+            if s & gpos != gpos or s & gneg or o:
+                return None
+            ps = ev.p_success()
+            return (ps, pa) if ps > above else None
+        finally:
+            for _ in range(depth):
+                ev.pop()
+                stn.pop()
+
+    def _swap_improve(self, ev: IncrementalEvaluator, s0: int, o0: int,
+                      start: tuple[float, float, tuple[int, ...]], deadline: float | None,
+                      passes: int = 3, stn: IncrementalSTN | None = None) -> tuple[float, float, tuple[int, ...]]:
+        """First-improvement adjacent swaps of ``start``'s order (see :meth:`_improve_incumbent`)."""
+        stn = self._stn if stn is None else stn
+        node_ids = self._node_ids
+        compiled = tuple(node.compiled for node in self._nodes)
+        best_ps, best_pa, order = start[0], start[1], list(start[2])
+        step = self._step
+
+        for _ in range(passes):
+            changed = False
+            s, o, depth = s0, o0, 0
+            try:
+                for i in range(len(order) - 1):
+                    if deadline is not None and time.perf_counter() > deadline:
+                        return best_ps, best_pa, tuple(order)
+                    trial = [order[i + 1], order[i], *order[i + 2:]]
+                    got = self._evaluate_rest(ev, trial, s, o, best_ps, stn)
+                    if got is not None:
+                        best_ps, best_pa = got
+                        order[i:] = trial
+                        changed = True
+                    # extend the shared prefix by order[i] (a prefix of a valid order: always valid)
+                    s, o = step(order[i], s, o)
+                    stn.push(node_ids[order[i]])
+                    ev.push_compiled(compiled[order[i]])
+                    depth += 1
+            finally:
+                for _ in range(depth):
+                    ev.pop()
+                    stn.pop()
+            if not changed:
+                break
+        return best_ps, best_pa, tuple(order)
+
+    def _branch_and_bound(self, ev: IncrementalEvaluator, s0: int, o0: int, deadline: float | None,
+                          max_nodes: int | None, goal_factor, counts: _Counters,
                           inc: _Incumbent, tt: _Transpositions, frontier: list[float], prefix: list[int],
-                          solution) -> None:
+                          solution, lift=None, t0: float = 0.0, lift_after: int = LIFT_NODES) -> None:
         """The depth-first branch and bound from the root; raises :class:`_Budget` when the budget is spent.
 
         The hot loop.  ``dfs`` is a closure over local bindings of everything it reads
@@ -682,20 +963,32 @@ class PGen:
         children_get, applicable_children = self._children_cache.get, self._applicable_children
         order_independent = self._order_independent
         full = (1 << n_nodes) - 1
-        goal_factor = self.bound.bind(ev.chain_state()) if goal_bound else None
-        deadline = None if budget is None else t0 + float(budget)
         node_cap = None if max_nodes is None else int(max_nodes)
+        # when to compute the incumbent (lift): after LIFT_NODES expansions or a fifth of the budget
+        lift_nodes = int(lift_after)
+        if node_cap is not None:
+            lift_nodes = min(lift_nodes, max(1, node_cap // 5))
+        lift_time = None if lift is None or deadline is None else t0 + (deadline - t0) / 5.0
+        lift_pending = [lift is not None]
         table, met = tt.table, tt.met
         # only subtrees with this many nodes left are worth the evaluator's key
         key_depth = max(3, n_nodes // 2)
 
         def dfs(s: int, o: int, used: int, is_solution: bool) -> None:
             counts.expanded += 1
-            if (deadline is not None and time.perf_counter() > deadline) or (
-                    node_cap is not None and counts.expanded > node_cap):
-                if not prefix:   # the root itself is unexplored (deeper, the parent records the bound)
+            if deadline is not None:
+                now = time.perf_counter()
+                if now > deadline:
+                    if not prefix:   # the root itself is unexplored (deeper, the parent records the bound)
+                        frontier.append(ev.p_actions)
+                    raise _Budget
+            if node_cap is not None and counts.expanded > node_cap:
+                if not prefix:
                     frontier.append(ev.p_actions)
                 raise _Budget
+            if lift_pending[0] and (counts.expanded >= lift_nodes or (lift_time is not None and now > lift_time)):
+                lift_pending[0] = False
+                lift()   # raises inc.p; the frames' copies of it are refreshed after each child
             pruned_bound = pruned_temporal = 0
             try:
                 best_p = inc.p
