@@ -138,7 +138,9 @@ class ProblemConfig:
     """A problem with its probability file and planner, as plain paths (picklable to workers).
 
     ``planner`` is a unified-planning engine name (``tamer``), ``plan_file`` a
-    fixed plan, ``planner_cmd`` an external command (see :func:`olisipo_pgm.planning.make_planner`).
+    fixed plan, ``planner_cmd`` an external command (see :func:`olisipo_pgm.planning.make_planner`);
+    ``planner_timeout`` (seconds, None: none) and ``planner_memory`` (MiB, None: none; by default
+    :data:`olisipo_pgm.planning.DEFAULT_PLANNER_MEMORY`) limit each call.
     """
 
     name: str
@@ -149,6 +151,7 @@ class ProblemConfig:
     plan_file: str | None = None
     planner_cmd: str | None = None
     planner_timeout: float | None = None
+    planner_memory: float | None = 2048   # olisipo_pgm.planning.DEFAULT_PLANNER_MEMORY (not imported here)
 
 
 def bundled_config(name: str, planner: str | None = None) -> ProblemConfig:
@@ -387,7 +390,7 @@ def _load(config: ProblemConfig):
             model = (ProbabilityModel.default(problem) if config.model is None
                      else load_model(config.model, problem))
             inner = make_planner(name=config.planner, plan_file=config.plan_file, command=config.planner_cmd,
-                                 timeout=config.planner_timeout)
+                                 timeout=config.planner_timeout, memory_mib=config.planner_memory)
             planner = _TimedPlanner(CachedPlanner(inner.tolerant() if hasattr(inner, "tolerant") else inner))
             hit = _WORKER[config] = (problem, model, planner)
         return hit
@@ -406,7 +409,7 @@ def check_config(config: ProblemConfig) -> None:
     from .planning import make_planner
 
     make_planner(name=config.planner, plan_file=config.plan_file, command=config.planner_cmd,
-                 timeout=config.planner_timeout).plan(problem)
+                 timeout=config.planner_timeout, memory_mib=config.planner_memory).plan(problem)
 
 
 def _run_chunk(config: ProblemConfig, dispatcher: str, trials: Sequence[int], seed: int,

@@ -62,13 +62,18 @@ from __future__ import annotations
 
 import abc
 import contextlib
+import gc
 import importlib
 import importlib.util
 import math
 import os
+import pickle
 import re
+import select
 import shlex
+import signal
 import subprocess
+import sys
 import tempfile
 import time
 import warnings
@@ -98,6 +103,7 @@ __all__ = [
     "PlannerSpec",
     "PLANNERS",
     "DEFAULT_PLANNER_TIMEOUT",
+    "DEFAULT_PLANNER_MEMORY",
     "register_planner",
     "installed_planners",
     "describe_planners",
@@ -698,6 +704,10 @@ def _quiet_up() -> None:
 #: Default wall-clock limit of one planner call in the command line, in seconds.
 DEFAULT_PLANNER_TIMEOUT = 60.0
 
+#: Default memory limit of one planner call, in MiB (``--planner-memory``): the address space the
+#: planner's process may use (for a unified-planning engine, what it may add to the forked process).
+DEFAULT_PLANNER_MEMORY = 2048
+
 
 @dataclass(frozen=True, slots=True)
 class NoPlan:
@@ -787,12 +797,17 @@ class Planner(abc.ABC):
     timeout : float, optional
         Wall-clock limit of one call in seconds, for adapters that honour it;
         a planner that runs out of time found no plan.
+    memory_mib : float, optional
+        Memory limit of one call in MiB (default :data:`DEFAULT_PLANNER_MEMORY`;
+        None: none), for adapters that run the planner in a child process
+        (every one but a plan file); a planner that runs out of memory found no plan.
 
     Attributes
     ----------
     name : str
         The planner's name as printed (``tamer``, ``lpg``, a file path, a command).
     timeout : float or None
+    memory_mib : float or None
     last_failure : str or None
         Why the last call gave no plan; None after a call that returned a plan.
     last_error : str or None
@@ -809,10 +824,14 @@ class Planner(abc.ABC):
     #: simultaneous steps varies from process to process (PDDL 2.1 gives it no meaning).
     sort_simultaneous: bool = False
 
-    def __init__(self, timeout: float | None = None):
+    def __init__(self, timeout: float | None = None, memory_mib: float | None = DEFAULT_PLANNER_MEMORY):
         if timeout is not None and not timeout > 0:
             raise PlannerError(f"planner timeout: expected a positive number of seconds, found {timeout}")
+        if memory_mib is not None and not (isinstance(memory_mib, (int, float)) and math.isfinite(memory_mib)
+                                           and memory_mib > 0):
+            raise PlannerError(f"planner memory limit: expected a positive number of MiB, found {memory_mib}")
         self.timeout = timeout
+        self.memory_mib = memory_mib
         self.last_failure: str | None = None
         self.last_error: str | None = None
         self.calls = 0
@@ -988,6 +1007,177 @@ def _first_line(text: str, default: str) -> str:
     return text.splitlines()[0] if text else default
 
 
+# ------------------------------------------------------------------------------------------------
+# Planner processes: a memory limit inside the child, a wall-clock limit enforced by the parent
+# ------------------------------------------------------------------------------------------------
+
+_MIB = 1 << 20
+
+#: What a planner that could not allocate memory tends to print (Python, C++, C and glibc).
+_OUT_OF_MEMORY = re.compile(r"MemoryError|bad_alloc|out of memory|cannot allocate memory|memory exhausted",
+                            re.IGNORECASE)
+
+
+def _set_address_limit(limit: int) -> None:
+    """Limit this process's address space to ``limit`` bytes (``RLIMIT_AS``), never above the hard limit."""
+    import resource
+
+    _, hard = resource.getrlimit(resource.RLIMIT_AS)
+    if hard != resource.RLIM_INFINITY:
+        limit = min(limit, hard)
+    resource.setrlimit(resource.RLIMIT_AS, (limit, hard))
+
+
+def _memory_preexec(memory_mib: float | None) -> Callable[[], None] | None:
+    """The ``preexec_fn`` of a planner command: its address space limited to ``memory_mib`` MiB.
+
+    The limit is absolute here: ``exec`` gives the planner a fresh address space.
+    """
+    if memory_mib is None:
+        return None
+    limit = int(memory_mib * _MIB)
+    return lambda: _set_address_limit(limit)
+
+
+def _address_space() -> int:
+    """The size of this process's address space in bytes (Linux ``/proc/self/statm``), 0 where unknown."""
+    try:
+        with open("/proc/self/statm") as fh:
+            return int(fh.read().split()[0]) * os.sysconf("SC_PAGE_SIZE")
+    except (OSError, ValueError, IndexError):
+        return 0
+
+
+def _memory_reason(who: str, memory_mib: float | None) -> str:
+    """``planner tamer: ran out of memory (limit 2048 MiB)``."""
+    limit = "" if memory_mib is None else f" (limit {memory_mib:g} MiB)"
+    return f"{who}: ran out of memory{limit}"
+
+
+def _died_reason(who: str, returncode: int, memory_mib: float | None, output: str = "") -> str:
+    """Why a planner process that died on a signal gave no plan."""
+    sig = _signal_name(returncode)
+    memory = ("" if memory_mib is None or -returncode not in (signal.SIGABRT, signal.SIGSEGV, signal.SIGKILL,
+                                                               signal.SIGBUS)
+              else f"; perhaps out of memory, limit {memory_mib:g} MiB")
+    last = f" (last output: {output}{memory})" if output else (f" ({memory[2:]})" if memory else "")
+    return f"{who} died on {sig} without a plan{last}"
+
+
+#: Planner children that answered and are still exiting; reaped by :func:`_reap_children`.
+_CHILDREN: list[int] = []
+
+
+def _reap_children() -> None:
+    """Wait for the planner children that have exited since they answered (no zombies are kept)."""
+    for pid in list(_CHILDREN):
+        try:
+            done, _ = os.waitpid(pid, os.WNOHANG)
+        except ChildProcessError:
+            done = pid
+        if done:
+            _CHILDREN.remove(pid)
+
+
+def _run_in_child(solve: Callable[[], TimedPlan | NoPlan], who: str, timeout: float | None,
+                  memory_mib: float | None) -> TimedPlan | NoPlan:
+    """Run ``solve()`` in a forked child under a memory limit; the parent kills it after ``timeout`` s.
+
+    The child inherits the parent's address space (the problem, the loaded
+    engines), so its limit is what the call may *add* to it: ``RLIMIT_AS`` is
+    set to the address space at the fork plus ``memory_mib``.  Its answer (a
+    plan, a :class:`NoPlan`, or an error's message) comes back pickled through
+    a pipe; nothing else of the child survives it.  Out of memory, a timeout
+    and a death on a signal are :class:`NoPlan` with a one-line reason; an
+    error the adapter raised is raised here again as :class:`PlannerError`.
+    Without ``os.fork`` (Windows) ``solve()`` runs in this process, unbounded.
+    """
+    if not hasattr(os, "fork"):   # pragma: no cover - the project runs on Linux and macOS
+        return solve()
+    _reap_children()
+    limit = None if memory_mib is None else _address_space() + int(memory_mib * _MIB)
+    for stream in (sys.stdout, sys.stderr):   # what is buffered would be written twice
+        with contextlib.suppress(Exception):
+            stream.flush()
+    r, w = os.pipe()
+    pid = os.fork()
+    if pid == 0:   # the child: runs solve() and exits, whatever happens
+        code = 0
+        try:
+            os.close(r)
+            gc.disable()   # a collection would touch, hence copy, every page of the parent's objects
+            for sig in (signal.SIGINT, signal.SIGTERM):   # not the parent's handlers
+                signal.signal(sig, signal.SIG_DFL)
+            if limit is not None:
+                _set_address_limit(limit)
+            try:
+                answer = ("ok", solve())
+            except MemoryError:
+                answer = ("memory", "")
+            except (PlannerError, PlanError) as exc:
+                answer = ("error", str(exc))
+            except BaseException as exc:   # noqa: BLE001 - reported to the parent as one line
+                answer = ("error", f"{who} crashed: {type(exc).__name__}: {_first_line(str(exc), '')}")
+            try:
+                data = pickle.dumps(answer, protocol=pickle.HIGHEST_PROTOCOL)
+            except MemoryError:
+                data = pickle.dumps(("memory", ""))
+            view = memoryview(data)
+            while view:
+                view = view[os.write(w, view):]
+            os.close(w)   # the parent reads the end of the answer now, not after this process is torn down
+        except BaseException:   # noqa: BLE001 - the parent reports the missing answer
+            code = 70
+        finally:
+            os._exit(code)
+    os.close(w)
+    chunks: list[bytes] = []
+    deadline = None if timeout is None else time.monotonic() + timeout
+    finished = timed_out = False
+    try:
+        while True:
+            wait = None if deadline is None else max(0.0, deadline - time.monotonic())
+            if not select.select([r], [], [], wait)[0]:
+                timed_out = True
+                break
+            chunk = os.read(r, 1 << 16)
+            if not chunk:
+                break
+            chunks.append(chunk)
+        finished = True
+    finally:
+        os.close(r)
+        if not finished or timed_out:
+            with contextlib.suppress(ProcessLookupError):
+                os.kill(pid, signal.SIGKILL)
+    if timed_out:
+        os.waitpid(pid, 0)
+        return NoPlan(f"{who}: timed out after {timeout:g} s")
+    try:
+        kind, value = pickle.loads(b"".join(chunks)) if chunks else (None, None)
+    except Exception:   # noqa: BLE001 - a torn answer: the child died while writing it
+        kind, value = None, None
+    if kind is not None:
+        # the answer is complete: the child's exit (tearing down a copy of this address space) is
+        # waited for at the next call, not now
+        _CHILDREN.append(pid)
+        _reap_children()
+    else:
+        returncode = os.waitstatus_to_exitcode(os.waitpid(pid, 0)[1])
+    if kind == "ok":
+        return value
+    if kind == "memory":
+        return NoPlan(_memory_reason(who, memory_mib))
+    if kind == "error":
+        if _OUT_OF_MEMORY.search(value) and memory_mib is not None:
+            return NoPlan(_memory_reason(who, memory_mib))
+        raise PlannerError(value)
+    if returncode < 0:
+        return NoPlan(_died_reason(who, returncode, memory_mib))
+    return NoPlan(f"{who}: its process ended (status {returncode}) without an answer")
+
+
+
 class UPPlanner(Planner):
     """A unified-planning ``OneshotPlanner`` engine by name (``tamer``, ``aries``, ...).
 
@@ -996,16 +1186,32 @@ class UPPlanner(Planner):
     engine : str
         The engine's name in unified-planning's factory.
     timeout : float, optional
-        Passed to the engine (tamer ignores it).
+        Passed to the engine, and enforced: the engine runs in a child process,
+        killed when the time is up (tamer itself ignores timeouts).
+    memory_mib : float, optional
+        What the engine's process may add to this one's address space, in MiB
+        (default :data:`DEFAULT_PLANNER_MEMORY`; None: no limit).
+
+    Every call runs the engine in a forked child process
+    (:func:`_run_in_child`): running out of memory or time, or dying, is "no
+    plan" with the reason, and this process keeps nothing of the engine's run.
     """
 
     sort_simultaneous = True   # tamer lists simultaneous steps in an order that follows memory addresses
 
-    def __init__(self, engine: str = "tamer", timeout: float | None = None):
-        super().__init__(timeout)
+    def __init__(self, engine: str = "tamer", timeout: float | None = None,
+                 memory_mib: float | None = DEFAULT_PLANNER_MEMORY):
+        super().__init__(timeout, memory_mib)
         self.name = engine
 
     def _plan(self, request: PlanRequest) -> TimedPlan | NoPlan:
+        _quiet_up()
+        _ = request.up_problem   # built here, once: the child plans it, this process validates the plan
+        return _run_in_child(lambda: self._solve(request), f"planner {self.name}", self.timeout,
+                             self.memory_mib)
+
+    def _solve(self, request: PlanRequest) -> TimedPlan | NoPlan:
+        """Solve ``request`` with the engine in this process (what the child of :meth:`_plan` runs)."""
         from unified_planning.engines import PlanGenerationResultStatus as S
         from unified_planning.plans import PlanKind
         from unified_planning.shortcuts import OneshotPlanner
@@ -1148,12 +1354,16 @@ class LPGPlanner(Planner):
         LPG's random seed (LPG is a local-search planner): a fixed seed makes runs repeatable.
     timeout : float, optional
         CPU time limit passed to LPG (``-cputime``), and a wall-clock limit on the process.
+    memory_mib : float, optional
+        Address-space limit of the LPG process in MiB (default :data:`DEFAULT_PLANNER_MEMORY`;
+        None: none); running out of it is "no plan".
     """
 
     name = "lpg"
 
-    def __init__(self, seed: int = 1, timeout: float | None = None):
-        super().__init__(timeout)
+    def __init__(self, seed: int = 1, timeout: float | None = None,
+                 memory_mib: float | None = DEFAULT_PLANNER_MEMORY):
+        super().__init__(timeout, memory_mib)
         self.seed = seed
 
     def __repr__(self) -> str:
@@ -1171,7 +1381,8 @@ class LPGPlanner(Planner):
                 cmd += ["-cputime", str(int(max(1, self.timeout)))]
             try:
                 proc = subprocess.run(cmd, cwd=tmp, capture_output=True, text=True,
-                                      timeout=None if self.timeout is None else self.timeout + 5)
+                                      timeout=None if self.timeout is None else self.timeout + 5,
+                                      preexec_fn=_memory_preexec(self.memory_mib))
             except subprocess.TimeoutExpired:
                 return NoPlan(f"planner lpg: timed out after {self.timeout:g} s")
             except OSError as exc:
@@ -1181,6 +1392,8 @@ class LPGPlanner(Planner):
         if text is not None and _LPG_NO_SOLUTION.search(text):
             return NoPlan("planner lpg: no solution")
         if text is None:
+            if self.memory_mib is not None and _OUT_OF_MEMORY.search(proc.stdout + proc.stderr):
+                return NoPlan(_memory_reason("planner lpg", self.memory_mib))
             if proc.returncode < 0:
                 return NoPlan(f"planner lpg died on {_signal_name(proc.returncode)} without a plan"
                               f" (last output: {_tail(proc)})")
@@ -1198,12 +1411,13 @@ class PlanFilePlanner(Planner):
     Parameters
     ----------
     path : str or Path
-    timeout : float, optional
-        Ignored (reading a file takes no time worth limiting).
+    timeout, memory_mib : float, optional
+        Ignored (reading a file takes no time or memory worth limiting).
     """
 
-    def __init__(self, path: str | Path, timeout: float | None = None):
-        super().__init__(timeout)
+    def __init__(self, path: str | Path, timeout: float | None = None,
+                 memory_mib: float | None = DEFAULT_PLANNER_MEMORY):
+        super().__init__(timeout, memory_mib)
         self.path = str(path)
         self.name = self.path
 
@@ -1229,9 +1443,15 @@ class CommandPlanner(Planner):
     template : str
     timeout : float, optional
         Wall-clock limit; a planner that runs out of time found no plan.
+    memory_mib : float, optional
+        Address-space limit of the command's processes in MiB (``RLIMIT_AS``, inherited by
+        what the shell starts; default :data:`DEFAULT_PLANNER_MEMORY`; None: none).  A
+        command that runs out of it (it prints ``MemoryError``, ``bad_alloc``, ``out of
+        memory``...) found no plan.
     """
 
-    def __init__(self, template: str, timeout: float | None = None):
+    def __init__(self, template: str, timeout: float | None = None,
+                 memory_mib: float | None = DEFAULT_PLANNER_MEMORY):
         for key in ("{domain}", "{problem}"):
             if key not in template:
                 raise PlannerError(f"planner command {template!r}: expected a {key} field, e.g."
@@ -1241,7 +1461,7 @@ class CommandPlanner(Planner):
         except (KeyError, IndexError, ValueError) as exc:
             raise PlannerError(f"planner command {template!r}: bad template ({exc}); the fields are"
                                " {domain}, {problem} and {plan}") from None
-        super().__init__(timeout)
+        super().__init__(timeout, memory_mib)
         self.template = template
         self.name = template
 
@@ -1254,7 +1474,7 @@ class CommandPlanner(Planner):
                                        plan=shlex.quote(plan_path))
             try:
                 proc = subprocess.run(cmd, shell=True, cwd=tmp, capture_output=True, text=True,
-                                      timeout=self.timeout)
+                                      timeout=self.timeout, preexec_fn=_memory_preexec(self.memory_mib))
             except subprocess.TimeoutExpired:
                 return NoPlan(f"planner command {self.template!r}: timed out after {self.timeout:g} s")
             if "{plan}" in self.template:
@@ -1269,6 +1489,9 @@ class CommandPlanner(Planner):
         return plan
 
     def _no_plan(self, proc: subprocess.CompletedProcess) -> NoPlan:
+        if self.memory_mib is not None and proc.returncode != 0 and _OUT_OF_MEMORY.search(
+                (proc.stdout or "") + (proc.stderr or "")):
+            return NoPlan(_memory_reason(f"planner command {self.template!r}", self.memory_mib))
         if proc.returncode < 0:
             return NoPlan(f"planner command {self.template!r} died on {_signal_name(proc.returncode)}"
                           f" without a plan (last output: {_tail(proc)})")
@@ -1345,9 +1568,9 @@ class PlannerSpec:
 
     The target (``module:attribute``) is imported on first use, as in
     unified-planning's engine factory, so that listing the planners imports
-    none of them.  The factory is called as ``factory(timeout=...)`` for a
-    planner by name, or ``factory(argument, timeout=...)`` for a source that
-    takes one (a plan file, a command).
+    none of them.  The factory is called as ``factory(timeout=..., memory_mib=...)``
+    for a planner by name, or ``factory(argument, timeout=..., memory_mib=...)``
+    for a source that takes one (a plan file, a command).
 
     Attributes
     ----------
@@ -1380,12 +1603,13 @@ class PlannerSpec:
         module, _, attr = self.target.partition(":")
         return getattr(importlib.import_module(module), attr)
 
-    def create(self, *args, timeout: float | None = None) -> Planner:
+    def create(self, *args, timeout: float | None = None,
+               memory_mib: float | None = DEFAULT_PLANNER_MEMORY) -> Planner:
         """Return a fresh planner from this entry."""
         if not self.installed():
             raise PlannerError(f"planner {self.name} is not installed: {self.install}; installed:"
                                f" {', '.join(installed_planners()) or 'none'}")
-        return self.resolve()(*args, timeout=timeout, **dict(self.kwargs))
+        return self.resolve()(*args, timeout=timeout, memory_mib=memory_mib, **dict(self.kwargs))
 
 
 _REGISTRY: dict[str, PlannerSpec] = {}
@@ -1463,7 +1687,8 @@ def describe_planners() -> str:
 
 
 def make_planner(name: str | None = None, plan_file: str | Path | None = None,
-                 command: str | None = None, timeout: float | None = None) -> Planner:
+                 command: str | None = None, timeout: float | None = None,
+                 memory_mib: float | None = DEFAULT_PLANNER_MEMORY) -> Planner:
     """Return the planner asked for: an engine by name (default ``tamer``), a plan file, or a command.
 
     The front door to the registry (:data:`PLANNERS`).
@@ -1477,7 +1702,10 @@ def make_planner(name: str | None = None, plan_file: str | Path | None = None,
     command : str, optional
         A command template with ``{domain}`` and ``{problem}`` (and optionally ``{plan}``).
     timeout : float, optional
-        Time limit of one call, in seconds, for planners that honour it (tamer does not).
+        Wall-clock limit of one call, in seconds (None: none).
+    memory_mib : float, optional
+        Memory limit of one call, in MiB (default :data:`DEFAULT_PLANNER_MEMORY`; None: none);
+        see :class:`Planner`.
 
     Raises
     ------
@@ -1493,21 +1721,21 @@ def make_planner(name: str | None = None, plan_file: str | Path | None = None,
     if len(given) > 1:
         raise PlannerError("expected one plan source: a planner name, a plan file or a planner command")
     if plan_file is not None:
-        return _REGISTRY["file"].create(plan_file, timeout=timeout)
+        return _REGISTRY["file"].create(plan_file, timeout=timeout, memory_mib=memory_mib)
     if command is not None:
-        return _REGISTRY["command"].create(command, timeout=timeout)
+        return _REGISTRY["command"].create(command, timeout=timeout, memory_mib=memory_mib)
     engine = (name or "tamer").strip().lower()
     spec = _REGISTRY.get(engine)
     if spec is not None and spec.argument is None:
-        return spec.create(timeout=timeout)
+        return spec.create(timeout=timeout, memory_mib=memory_mib)
     if spec is None and engine not in ("file", "command") and _up_engine_installed(engine):
-        return UPPlanner(engine, timeout)
+        return UPPlanner(engine, timeout, memory_mib)
     raise PlannerError(f"unknown planner {engine!r}: expected one of {describe_planners()}")
 
 
 # The project's own plan sources, peers in one table.
 register_planner("tamer", "olisipo_pgm.planning:UPPlanner",
-                 "unified-planning's Tamer engine (up-tamer, a dependency); ignores timeouts",
+                 "unified-planning's Tamer engine (up-tamer, a dependency), run in a child process",
                  kwargs={"engine": "tamer"}, installed=lambda: _module_installed("up_tamer"),
                  install="pip install up-tamer")
 register_planner("aries", "olisipo_pgm.planning:UPPlanner",

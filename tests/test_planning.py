@@ -132,6 +132,7 @@ def test_one_source_only():
 
 
 def test_tamer_refuses_delivery_types(load_bundled):
+    # the error is raised in tamer's child process and raised again here
     problem = load_bundled("delivery/w4_m3_g2")
     with pytest.raises(PlannerError, match="tamer"):
         make_planner("tamer").plan(problem)
@@ -677,3 +678,59 @@ def test_tamer_on_a_type_hierarchy_says_it_is_the_engine_and_points_to_lpg():
     with pytest.raises(PlannerError, match=r"does not support type hierarchies \(machine - waypoint\), a limit"
                        r" of tamer, not of the domain; use another planner, e\.g\. --planner lpg"):
         make_planner("tamer").plan(problem)
+
+
+# -- resource limits (issue 13) ----------------------------------------------------------------------
+
+
+def test_a_command_planner_out_of_memory_is_no_plan_with_the_limit(af3):
+    hog = f"{shlex.quote(sys.executable)} -c 'x = bytearray(10 ** 9)' {{domain}} {{problem}}"
+    planner = make_planner(command=hog, memory_mib=200)
+    assert planner.memory_mib == 200
+    assert planner.plan(af3) is None
+    assert planner.last_failure == f"planner command {hog!r}: ran out of memory (limit 200 MiB)"
+    # the same command under no limit gets its gigabyte and prints no plan: the limit made the difference
+    free = make_planner(command=hog, memory_mib=None)
+    assert free.plan(af3) is None and "ran out of memory" not in free.last_failure
+
+
+def test_tamer_runs_in_a_child_process_with_the_same_plan(af3):
+    from olisipo_pgm.planning import PlanRequest
+
+    planner = make_planner("tamer")
+    assert planner.memory_mib == 2048
+    request = PlanRequest(af3, None)
+    in_child, here = planner._plan(request), planner._solve(request)
+    assert isinstance(in_child, TimedPlan)
+    assert sort_simultaneous_steps(in_child) == sort_simultaneous_steps(here)
+
+
+def test_tamer_out_of_memory_is_no_plan_with_the_limit(tmp_path):
+    # g and (not g) in the goal: tamer's search grows without bound (20 GB in issue 13's probe); the
+    # loader refuses such a goal, so tamer is handed unified-planning's reading of the file directly
+    from unified_planning.io import PDDLReader
+
+    from olisipo_pgm.data import bundled
+    from olisipo_pgm.planning import PlanRequest
+
+    b = bundled("sf3")
+    text = Path(b.problem).read_text().replace("(machine_is_maintained m3)",
+                                               "(machine_is_maintained m3) (not (machine_is_maintained m3))")
+    (tmp_path / "p.pddl").write_text(text)
+    request = PlanRequest(load_problem(*b.pddl_paths()), None)
+    request._up = PDDLReader().parse_problem(str(b.domain), str(tmp_path / "p.pddl"))
+    out = UPPlanner("tamer", timeout=120, memory_mib=200)._plan(request)
+    assert out == NoPlan("planner tamer: ran out of memory (limit 200 MiB)")
+
+
+def test_tamer_timeout_is_enforced_by_killing_its_process(af3):
+    planner = UPPlanner("tamer", timeout=1e-3)
+    assert planner.plan(af3) is None
+    assert planner.last_failure == "planner tamer: timed out after 0.001 s"
+
+
+def test_memory_limit_must_be_positive():
+    for bad in (0, -1, float("nan"), float("inf")):
+        with pytest.raises(PlannerError, match="memory limit"):
+            UPPlanner("tamer", memory_mib=bad)
+    assert UPPlanner("tamer", memory_mib=None).memory_mib is None

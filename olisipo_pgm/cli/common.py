@@ -16,7 +16,7 @@ The rules every command follows:
   as PDDL-like text ``(robot_at m2) (machine_is_working m2)`` or as a YAML or
   JSON list ``["(robot_at m2)"]`` (:func:`read_state`).
 * ``--planner``: the names of :data:`olisipo_pgm.planning.PLANNERS`, with
-  what is installed on this machine; ``--planner-timeout`` limits each call.
+  what is installed on this machine; ``--planner-timeout`` and ``--planner-memory`` limit each call.
 """
 
 from __future__ import annotations
@@ -130,6 +130,8 @@ REPLANS = number(int, 0, what="the replan budget")
 HAPPENINGS = number(int, 1, what="the happening budget")
 #: Seconds (``--planner-timeout``, ``--pgen-budget``): positive and finite.
 SECONDS = number(float, 0, exclusive=True, what="seconds")
+#: ``--planner-memory``: a positive, finite number of MiB.
+MIB = number(float, 0, exclusive=True, what="MiB")
 
 
 def check_draw_path(value: str, option: str = "--draw") -> None:
@@ -196,8 +198,11 @@ def add_problem_args(p: argparse.ArgumentParser) -> None:
 
 
 def add_plan_args(p: argparse.ArgumentParser, timeout: bool = True) -> None:
-    """Add the plan source (``--planner``, ``--plan``, ``--planner-cmd``) and, with ``timeout``, ``--planner-timeout``."""
-    from ..planning import DEFAULT_PLANNER_TIMEOUT, describe_planners
+    """Add the plan source (``--planner``, ``--plan``, ``--planner-cmd``) and, with ``timeout``, its limits.
+
+    The limits are ``--planner-timeout`` and ``--planner-memory``.
+    """
+    from ..planning import DEFAULT_PLANNER_MEMORY, DEFAULT_PLANNER_TIMEOUT, describe_planners
 
     g = p.add_argument_group("plan source (one of)")
     g = g.add_mutually_exclusive_group()
@@ -212,7 +217,12 @@ def add_plan_args(p: argparse.ArgumentParser, timeout: bool = True) -> None:
         return
     p.add_argument("--planner-timeout", metavar="SECONDS", type=SECONDS, default=DEFAULT_PLANNER_TIMEOUT,
                    help=f"wall-clock limit of each planner call, replans included; a planner out of time"
-                        f" found no plan (default {DEFAULT_PLANNER_TIMEOUT:g}; tamer ignores it)")
+                        f" found no plan (default {DEFAULT_PLANNER_TIMEOUT:g}; tamer and aries run in a"
+                        " child process, killed when the time is up)")
+    p.add_argument("--planner-memory", metavar="MIB", type=MIB, default=DEFAULT_PLANNER_MEMORY,
+                   help=f"memory limit of each planner call in MiB (the address space of the planner's"
+                        f" process; for tamer and aries what their child process adds to this one); a"
+                        f" planner out of memory found no plan (default {DEFAULT_PLANNER_MEMORY:g})")
 
 
 def add_model_arg(p: argparse.ArgumentParser, required: bool = True) -> None:
@@ -295,15 +305,16 @@ def load_model_from_args(args: argparse.Namespace, spec: ProblemSpec, problem, r
 
 
 def planner_from_args(args: argparse.Namespace, spec: ProblemSpec):
-    """The planner the arguments ask for (an engine, a plan file or a command), with its timeout."""
-    from ..planning import make_planner
+    """The planner the arguments ask for (an engine, a plan file or a command), with its limits."""
+    from ..planning import DEFAULT_PLANNER_MEMORY, make_planner
 
     return make_planner(name=getattr(args, "planner", None) or (None if getattr(args, "plan", None)
                                                                  or getattr(args, "planner_cmd", None)
                                                                  else spec.planner),
                         plan_file=getattr(args, "plan", None),
                         command=getattr(args, "planner_cmd", None),
-                        timeout=getattr(args, "planner_timeout", None))
+                        timeout=getattr(args, "planner_timeout", None),
+                        memory_mib=getattr(args, "planner_memory", DEFAULT_PLANNER_MEMORY))
 
 
 def plan_from_args(args: argparse.Namespace, spec: ProblemSpec, problem, state=None):

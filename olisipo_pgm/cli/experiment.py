@@ -104,6 +104,9 @@ def configs_from_args(args: argparse.Namespace) -> list:
     timeout = getattr(args, "planner_timeout", None)
     if timeout is not None:
         out = [dataclasses.replace(c, planner_timeout=timeout) for c in out]
+    memory = getattr(args, "planner_memory", None)
+    if memory is not None:
+        out = [dataclasses.replace(c, planner_memory=memory) for c in out]
     if not out:
         raise InputError("expected bundled names (sf3/p1, 'af3/*') or --domain FILE --problem FILE --model FILE")
     return out
