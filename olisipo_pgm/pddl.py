@@ -244,6 +244,8 @@ class GroundProblem:
         ``either`` type), by the user's name; empty when nothing was renamed.
         Every output uses the user's names; only code that builds
         unified-planning expressions needs this.
+    added_facts, deleted_facts : frozenset of str
+        The facts some happening adds, and deletes (computed from ``actions``).
     """
 
     name: str
@@ -260,10 +262,15 @@ class GroundProblem:
     up_problem: Any = field(compare=False, repr=False)
     up_names: Mapping[str, str] = field(default_factory=lambda: MappingProxyType({}), compare=False, repr=False)
     fact_index: Mapping[str, int] = field(init=False, compare=False, repr=False)
+    added_facts: frozenset[str] = field(init=False, compare=False, repr=False)
+    deleted_facts: frozenset[str] = field(init=False, compare=False, repr=False)
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "fact_index",
                            MappingProxyType({f: i for i, f in enumerate(self.facts)}))
+        effects = [lit for a in self.actions.values() for lit in a.start_effects + a.end_effects]
+        object.__setattr__(self, "added_facts", frozenset(lit.fact for lit in effects if lit.positive))
+        object.__setattr__(self, "deleted_facts", frozenset(lit.fact for lit in effects if not lit.positive))
 
     # -- vocabulary ---------------------------------------------------------------------------
 
@@ -329,6 +336,40 @@ class GroundProblem:
     def goal_holds(self, state: frozenset[str] | set[str]) -> bool:
         """Return whether every goal literal holds in ``state``."""
         return all(lit.holds(state) for lit in self.goal)
+
+    def unreachable_goal(self, state: frozenset[str] | None = None) -> str | None:
+        """Say why no plan from ``state`` (``:init`` if None) can reach the goal, judged on the goal alone.
+
+        Two reasons are found without planning: the goal requires a fact and
+        its negation; or it requires a fact no action changes (none adds it,
+        or none deletes it) with the other value where the plan starts.
+
+        Returns
+        -------
+        str or None
+            ``"the goal requires both (g) and (not (g))"``, ``"the goal requires
+            (g), which no action adds and :init lacks"`` (``the observed state``
+            for a state), or None when neither applies.
+
+        Examples
+        --------
+        >>> from olisipo_pgm.data import bundled
+        >>> p = load_problem(*bundled("sf3").pddl_paths())
+        >>> p.unreachable_goal() is None
+        True
+        """
+        wanted = {lit.fact for lit in self.goal if lit.positive}
+        for lit in self.goal:
+            if not lit.positive and lit.fact in wanted:
+                return f"the goal requires both {lit.fact} and {lit}"
+        s = self.init if state is None else state
+        where = ":init" if state is None else "the observed state"
+        for lit in self.goal:
+            if lit.positive and lit.fact not in s and lit.fact not in self.added_facts:
+                return f"the goal requires {lit.fact}, which no action adds and {where} lacks"
+            if not lit.positive and lit.fact in s and lit.fact not in self.deleted_facts:
+                return f"the goal requires {lit}, which no action deletes and {where} has"
+        return None
 
     def successor(self, state: frozenset[str], h: Happening) -> frozenset[str]:
         """Return the state after ``h`` with every effect taking place."""
@@ -1065,12 +1106,12 @@ def load_problem(domain: str | Path, problem: str | Path) -> GroundProblem:
     goal = tuple(dict.fromkeys(Literal(canonical_fact(pred, (v for _, v in args)), pos)
                                for pred, args, pos in goal_t if pred not in ("<false>", "=")))
     if false_goal:
-        raise PDDLError("the goal is statically false", problem)
+        raise PDDLError("the goal is statically false", problem, *_goal_place(problem))
 
     schemas = {a.name.lower(): tuple(_type_name(prm.type, names) for prm in a.parameters)
                for a in upp.actions}
     objects = {o.name.lower(): _type_name(o.type, names) for o in upp.all_objects}
-    return GroundProblem(
+    ground = GroundProblem(
         name=upp.name,
         domain_name=domain_name(domain),
         facts=tuple(sorted(facts)),
@@ -1085,6 +1126,23 @@ def load_problem(domain: str | Path, problem: str | Path) -> GroundProblem:
         up_problem=upp,
         up_names=MappingProxyType({u: i for i, u in names.items()}),
     )
+    # a goal no plan can reach from :init is the problem file's error, refused before any planner
+    # searches for it (tamer grew to 20 GB on g and (not g), issue 13; docs/MODEL.md section 9.2)
+    why = ground.unreachable_goal()
+    if why is not None:
+        raise PDDLError(f"{why}: no plan can reach it", problem, *_goal_place(problem))
+    return ground
+
+
+def _goal_place(problem: str) -> tuple[int | None, int | None]:
+    """``(line, col)`` of the problem's ``(:goal``, or ``(None, None)``."""
+    from .pddl_text import find_construct
+
+    try:
+        text = Path(problem).read_text(errors="replace")
+    except OSError:
+        return None, None
+    return find_construct(text, problem, (":goal",)) or (None, None)
 
 
 def _type_name(t, names: Mapping[str, str] | None = None) -> str:

@@ -780,7 +780,9 @@ class Planner(abc.ABC):
     gave it, or a :class:`NoPlan` (or None) when it found none.  :meth:`plan`
     then, for every adapter alike:
 
-    1. canonicalises the state (refusing unknown facts);
+    1. canonicalises the state (refusing unknown facts), and gives no plan
+       without calling the adapter when the goal alone shows that none exists
+       (:meth:`GroundProblem.unreachable_goal`);
     2. orders simultaneous steps deterministically where the adapter's own
        order is not reproducible (:attr:`sort_simultaneous`);
     3. validates the plan against the problem from that state
@@ -869,7 +871,10 @@ class Planner(abc.ABC):
         self.last_failure = self.last_error = None
         t0 = time.perf_counter()
         try:
-            out = self._plan(request)
+            # a goal no plan can reach, seen on the goal alone, costs no planner call (a runaway one on
+            # g and (not g)); from :init the loader has refused it already
+            unreachable = problem.unreachable_goal(request.state)
+            out = NoPlan(unreachable) if unreachable is not None else self._plan(request)
             if out is None or isinstance(out, NoPlan):
                 self.last_failure = out.reason if out is not None else f"planner {self.name} found no plan"
                 return None

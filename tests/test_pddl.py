@@ -479,3 +479,47 @@ def test_duration_in_an_effect_is_numeric_change_with_its_place(tmp_path):
     with pytest.raises(UnsupportedFeatureError, match=r"numeric change \(increase\) with \?duration") as e:
         load_problem(d, p)
     assert (e.value.path, e.value.line, e.value.col) == (str(d), 11, 12)
+
+
+# -- goals no plan can reach (issue 13) ------------------------------------------------------------
+
+
+@pytest.mark.parametrize("goal, why", [
+    ("(and (at t1 p2) (not (at t1 p2)))", "the goal requires both (at t1 p2) and (not (at t1 p2))"),
+    # the same fact after grounding: names are case-insensitive, equality is decided
+    ("(and (AT T1 P2) (not (= p1 p2)) (not (at t1 p2)))",
+     "the goal requires both (at t1 p2) and (not (at t1 p2))"),
+])
+def test_a_contradictory_goal_is_refused_at_its_place(tmp_path, goal, why):
+    d, p = _write(tmp_path, DUR, DUR_PROBLEM.replace("(:goal (and (at t1 p2) (not (= p1 p2))))",
+                                                     f"\n  (:goal {goal})"))
+    with pytest.raises(PDDLError) as e:
+        load_problem(d, p)
+    assert str(e.value) == f"{p}:6:3: {why}: no plan can reach it"
+
+
+@pytest.mark.parametrize("init, goal, why", [
+    ("(p o1)", "(and (q) (r))", "the goal requires (r), which no action adds and :init lacks"),
+    ("(p o1)", "(and (q) (not (p o1)))", "the goal requires (not (p o1)), which no action deletes and :init has"),
+])
+def test_a_goal_on_a_fact_no_action_changes_is_refused(tmp_path, init, goal, why):
+    d, p = _write(tmp_path, FEAT.format(pre="(p ?x)", eff="(q)"),
+                  f"(define (problem x) (:domain feat) (:objects o1 o2 - obj)\n(:init {init})\n(:goal {goal}))")
+    with pytest.raises(PDDLError) as e:
+        load_problem(d, p)
+    assert str(e.value) == f"{p}:3:1: {why}: no plan can reach it"
+
+
+def test_a_static_goal_that_holds_in_init_is_accepted_and_unreachable_from_a_state(tmp_path):
+    from olisipo_pgm.planning import make_planner
+
+    d, p = _write(tmp_path, FEAT.format(pre="(p ?x)", eff="(q)"),
+                  "(define (problem x) (:domain feat) (:objects o1 o2 - obj) (:init (p o1)) (:goal (and (q) (p o1))))")
+    problem = load_problem(d, p)
+    assert problem.unreachable_goal() is None
+    why = "the goal requires (p o1), which no action adds and the observed state lacks"
+    assert problem.unreachable_goal(frozenset({"(p o2)"})) == why
+    # inside a trial that is "no plan", found without calling the planner (this command would fail)
+    planner = make_planner(command="exit 3 {domain} {problem}")
+    assert planner.plan(problem, frozenset({"(p o2)"})) is None
+    assert planner.last_failure == why and planner.last_error is None
