@@ -104,6 +104,7 @@ __all__ = [
     "PLANNERS",
     "DEFAULT_PLANNER_TIMEOUT",
     "DEFAULT_PLANNER_MEMORY",
+    "UP_VALIDATION_MAX_STEPS",
     "register_planner",
     "installed_planners",
     "describe_planners",
@@ -404,15 +405,23 @@ def read_plan_file(path: str | Path, problem: GroundProblem) -> TimedPlan:
 # ------------------------------------------------------------------------------------------------
 
 
+#: Plans of at most this many steps also get unified-planning's opinion in :func:`validate_plan`
+#: (its validator takes time quadratic in the plan's length: 9 s for 500 steps, 85 s for 2000).
+UP_VALIDATION_MAX_STEPS = 200
+
+
 def validate_plan(plan: TimedPlan, problem: GroundProblem, state: frozenset[str] | None = None,
-                  up_problem=None) -> TimedPlan:
+                  up_problem=None, up_check: bool | None = None) -> TimedPlan:
     """Check that ``plan`` solves ``problem`` from ``state`` (``:init`` if None); return it.
 
     Durations are checked against the actions' bounds, then the happenings
     are run time point by time point with PDDL 2.1's semantics
-    (:func:`check_timed_happenings`), then unified-planning's time-triggered
-    validator gives its opinion on ``up_problem`` (by default the problem,
-    re-initialised to ``state``).
+    (:func:`check_timed_happenings`, time linear in the plan's length), then,
+    for plans of at most :data:`UP_VALIDATION_MAX_STEPS` steps,
+    unified-planning's time-triggered validator gives its opinion on
+    ``up_problem`` (by default the problem, re-initialised to ``state``).
+    ``up_check=True`` asks for that opinion whatever the length, ``False``
+    never; the tests cross-check the two validators on small plans.
 
     Raises
     ------
@@ -437,7 +446,8 @@ def validate_plan(plan: TimedPlan, problem: GroundProblem, state: frozenset[str]
         bad = planned[index]
         raise PlanError(f"invalid plan: happening {index + 1} at time {float(bad.time):g} fails:"
                         f" {reason}", plan.source, plan.steps[bad.step].line)
-    _validate_with_up(plan, problem, state, up_problem)
+    if up_check or (up_check is None and len(plan.steps) <= UP_VALIDATION_MAX_STEPS):
+        _validate_with_up(plan, problem, state, up_problem)
     return plan
 
 
@@ -466,8 +476,12 @@ def check_timed_happenings(planned, problem: GroundProblem,
     state : frozenset of str, optional
         Where the plan starts; ``:init`` by default.
     """
-    s = problem.init if state is None else frozenset(state)
+    # Linear in the plan's length (issue 13): the state is updated in place, and after a time point
+    # only the over-all conditions it can have broken are checked again (those on a fact it changed,
+    # and those of the actions it started); the others held after the previous point and still hold.
+    s = set(problem.init if state is None else state)
     executing: set[str] = set()
+    watchers: dict[str, set[str]] = {}   # fact -> executing actions with an over-all condition on it
     i, n = 0, len(planned)
     while i < n:
         j = i
@@ -495,12 +509,24 @@ def check_timed_happenings(planned, problem: GroundProblem,
             for lit in problem.effects(x.happening):
                 (adds if lit.positive else dels).add(lit.fact)
         # the add wins (docs/MODEL.md section 3), as in a sequential run of non-interfering happenings
-        s = frozenset((s - (dels - adds)) | adds)
-        executing -= ending
+        changed = {f for f in adds if f not in s} | {f for f in dels - adds if f in s}
+        s -= dels - adds
+        s |= adds
+        for action in ending:
+            executing.discard(action)
+            for lit in problem.invariants(action):
+                watchers.get(lit.fact, set()).discard(action)
         # a start whose own end is at the same point (a zero duration) leaves nothing executing
         ended_steps = {x.step for x in group if x.happening.is_end}
-        executing |= {x.happening.action for x in group if x.happening.is_start and x.step not in ended_steps}
-        for other in sorted(executing):
+        started = {x.happening.action for x in group if x.happening.is_start and x.step not in ended_steps}
+        executing |= started
+        for action in started:
+            for lit in problem.invariants(action):
+                watchers.setdefault(lit.fact, set()).add(action)
+        suspects = set(started)
+        for f in changed:
+            suspects |= watchers.get(f, set())
+        for other in sorted(suspects):
             for lit in problem.invariants(other):
                 if not lit.holds(s):
                     k = next((k for k, x in enumerate(group, i)
@@ -516,20 +542,30 @@ def check_timed_happenings(planned, problem: GroundProblem,
 
 
 def _interference(group, problem: GroundProblem) -> tuple[int, int, str] | None:
-    """The first pair of happenings at one time point whose effects conflict (one adds, one deletes)."""
+    """The first pair ``(a, b)`` of happenings at one time point whose effects conflict (one adds, one deletes).
+
+    Found through an index of who adds and who deletes each fact, so that a
+    point without a conflict costs time linear in its effects.
+    """
     if len(group) < 2:
         return None
     effs = [problem.effects(x.happening) for x in group]
-    for a in range(len(group)):
-        adds_a = {lit.fact for lit in effs[a] if lit.positive}
-        dels_a = {lit.fact for lit in effs[a] if not lit.positive}
-        for b in range(a + 1, len(group)):
-            if group[a].step == group[b].step:
-                continue
-            both = (adds_a & {lit.fact for lit in effs[b] if not lit.positive}) | (
-                dels_a & {lit.fact for lit in effs[b] if lit.positive})
-            if both:
-                return a, b, f"one adds and the other deletes {min(both)}"
+    adders: dict[str, list[int]] = {}
+    deleters: dict[str, list[int]] = {}
+    for a, lits in enumerate(effs):
+        for lit in lits:
+            (adders if lit.positive else deleters).setdefault(lit.fact, []).append(a)
+    for a, lits in enumerate(effs):
+        rivals = [b for lit in lits for b in (deleters if lit.positive else adders).get(lit.fact, ())
+                  if b > a and group[b].step != group[a].step]
+        if rivals:
+            b = min(rivals)
+            adds_a = {lit.fact for lit in lits if lit.positive}
+            dels_a = {lit.fact for lit in lits if not lit.positive}
+            adds_b = {lit.fact for lit in effs[b] if lit.positive}
+            dels_b = {lit.fact for lit in effs[b] if not lit.positive}
+            both = (adds_a & dels_b) | (dels_a & adds_b)
+            return a, b, f"one adds and the other deletes {min(both)}"
     return None
 
 

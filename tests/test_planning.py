@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import re
 import shlex
 import sys
 from fractions import Fraction
@@ -734,3 +735,65 @@ def test_memory_limit_must_be_positive():
         with pytest.raises(PlannerError, match="memory limit"):
             UPPlanner("tamer", memory_mib=bad)
     assert UPPlanner("tamer", memory_mib=None).memory_mib is None
+
+
+# -- our validator against unified-planning's, on many small plans (issue 13) ----------------------
+
+
+def _mutants(plan: TimedPlan, problem, rng, k: int) -> list[TimedPlan]:
+    """``plan`` and ``k`` mutants of it: a dropped step, two steps' times swapped, a start moved, a
+    variable duration changed within its bounds (unified-planning is given a fixed duration's value)."""
+    out = [plan]
+    steps = plan.steps
+    for n in range(k):
+        s = list(steps)
+        kind = n % 4
+        a = rng.randrange(len(s))
+        if kind == 0 and len(s) > 1:
+            del s[a]
+        elif kind == 1 and len(s) > 1:
+            b = rng.choice([i for i in range(len(s)) if i != a])
+            s[a], s[b] = (PlanStep(s[b].time, s[a].action, s[a].duration),
+                          PlanStep(s[a].time, s[b].action, s[b].duration))
+        elif kind == 3 and problem.actions[s[a].action].duration[0] < problem.actions[s[a].action].duration[1]:
+            lo, hi = problem.actions[s[a].action].duration
+            s[a] = PlanStep(s[a].time, s[a].action, round(rng.uniform(lo, hi), 3))
+        else:
+            s[a] = PlanStep(max(0.0, s[a].time + rng.choice([-1.0, -0.5, 0.5, 1.0])), s[a].action, s[a].duration)
+        out.append(TimedPlan(tuple(s), "mutant"))
+    return out
+
+
+def _unchecked_by_up(reason: str | None) -> bool:
+    """unified-planning's validator checks an over-all condition at the points inside the interval,
+    not right after the start: a start whose own invariant is false just after it passes there.
+    PDDL 2.1 (and VAL) refuse it; so do we (docs/MODEL.md section 9.2)."""
+    m = reason is not None and re.match(r"start (\(.*?\)): breaks over-all condition .* of (\(.*\))$", reason)
+    return bool(m) and m.group(1) == m.group(2)
+
+
+@pytest.mark.parametrize("name", ["sf3", "af3", "skip_door/r1_w3", "ipc/depots/p01", "ipc/driverlog/p01",
+                                  "ipc/rovers/p01", "ipc/satellite/p01", "delivery/w4_m3_g2"])
+def test_our_validator_agrees_with_unified_planning_on_mutated_plans(load_bundled, name):
+    import random
+
+    from olisipo_pgm.data import bundled
+
+    b = bundled(name)
+    if b.planner == "lpg" and lpg_binary() is None:
+        pytest.skip("up-lpg (the lpg extra) is not installed")
+    problem = load_bundled(name)
+    plan = make_planner(b.planner).plan(problem)
+    verdicts = []
+    for m in _mutants(plan, problem, random.Random(name), 11):
+        try:
+            planned = m.happenings(problem)
+        except PlanError:
+            continue
+        ours = check_timed_happenings(planned, problem)
+        if _unchecked_by_up(None if ours is None else ours[1]):
+            continue
+        theirs = up_verdict(m, problem)
+        assert (ours is None) == (theirs is None), (m.steps, ours, theirs)
+        verdicts.append(ours is None)
+    assert verdicts[0] and not all(verdicts), verdicts   # the plan itself is valid, some mutants are not
