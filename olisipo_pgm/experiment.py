@@ -887,7 +887,8 @@ def run_experiment(configs: Sequence[ProblemConfig], dispatchers: Sequence[str] 
                    overwrite: bool = False, max_replans: int = 10, max_happenings: int = 200,
                    chunk_size: int | None = None,
                    progress: Callable[[int], None] | None = None, ceiling: bool = False,
-                   dispatcher_options: Mapping[str, Any] | None = None) -> ExperimentResult:
+                   dispatcher_options: Mapping[str, Any] | None = None,
+                   dask_timeout: float = 10.0) -> ExperimentResult:
     """Run ``trials`` trials of every dispatcher on every configuration; write and summarise them.
 
     Parameters
@@ -906,6 +907,9 @@ def run_experiment(configs: Sequence[ProblemConfig], dispatchers: Sequence[str] 
         or an existing ``distributed.Client``.
     scheduler : str, optional
         Address of a Dask scheduler, e.g. ``tcp://10.0.0.1:8786``.
+    dask_timeout : float
+        Seconds to wait for a connection to ``scheduler``; an unreachable scheduler is an
+        :class:`InputError`.
     out : path
         Results directory; outcomes go to ``out/trials.jsonl``.
     resume : bool
@@ -1012,7 +1016,8 @@ def run_experiment(configs: Sequence[ProblemConfig], dispatchers: Sequence[str] 
         writer = _ResultsWriter(path, kept, resume)
         try:
             write_atomic(meta_path, json.dumps(settings) + "\n")
-            for rows, tj in _execute(tasks, seed, max_replans, max_happenings, workers, backend, scheduler,
+            for rows, tj in _execute(tasks, seed, max_replans, max_happenings, workers, backend,
+                                     (scheduler, dask_timeout),
                                      options):
                 added = writer.append(rows)
                 new.extend(added)
@@ -1055,8 +1060,38 @@ def _ceilings(configs: Sequence[ProblemConfig], outdir: Path, horizon: int) -> d
     return out
 
 
+def _connect(client_class, scheduler: str, timeout: float):
+    """A ``distributed.Client`` of ``scheduler``, connected within ``timeout`` seconds, or an InputError.
+
+    distributed's own ``timeout`` bounds the TCP connection, not the handshake:
+    a listener that never answers keeps ``Client()`` waiting for ever.  So the
+    client is built in a daemon thread that this one waits for at most
+    ``timeout`` seconds (plus one); a thread that is still waiting is left behind.
+    """
+    import threading
+
+    box: dict[str, Any] = {}
+
+    def connect() -> None:
+        try:
+            box["client"] = client_class(scheduler, timeout=timeout)
+        except BaseException as exc:   # noqa: BLE001 - reported below, in this thread
+            box["error"] = exc
+
+    thread = threading.Thread(target=connect, name="olisipo-dask-connect", daemon=True)
+    thread.start()
+    thread.join(timeout + 1.0)
+    if "client" in box:
+        return box["client"]
+    exc = box.get("error")
+    why = "no answer" if exc is None else (str(exc).strip().splitlines() or [type(exc).__name__])[0]
+    raise InputError(f"--scheduler: cannot connect to a Dask scheduler at {scheduler} within {timeout:g} s:"
+                     f" {why}")
+
+
 def _execute(tasks, seed, max_replans, max_happenings, workers, backend, scheduler, options=()) -> Iterator:
-    """Yield ``(rows, timing)`` per chunk as chunks finish."""
+    """Yield ``(rows, timing)`` per chunk as chunks finish; ``scheduler`` is ``(address, connect timeout)``."""
+    scheduler, connect_timeout = scheduler
     if not tasks:
         return
     if workers == 1 and backend == "loky":
@@ -1073,7 +1108,7 @@ def _execute(tasks, seed, max_replans, max_happenings, workers, backend, schedul
         except ImportError:
             raise InputError("the dask backend needs dask[distributed]: pip install 'olisipo_pgm[dask]'") from None
         if scheduler is not None:
-            client = Client(scheduler)
+            client = _connect(Client, scheduler, connect_timeout)
         else:
             try:
                 get_client()

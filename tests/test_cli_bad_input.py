@@ -60,6 +60,9 @@ def _error(capsys, argv) -> str:
     (["experiment", "sf3/p1", "--pgen-budget", "nan"], "--pgen-budget"),
     (["experiment", "sf3/p1", "--trials", "2.5"], "--trials"),
     (["plan", "sf3", "--planner-timeout", "-5"], "--planner-timeout"),
+    (["plan", "sf3", "--planner-memory", "0"], "--planner-memory"),
+    (["experiment", "sf3/p1", "--planner-memory", "nan"], "--planner-memory"),
+    (["experiment", "sf3/p1", "--dask-timeout", "-1"], "--dask-timeout"),
     (["optimum", "sf3/p1", "--horizon", "-1"], "--horizon"),
 ])
 def test_numeric_flags_are_finite_and_in_range(capsys, argv, flag):
@@ -85,6 +88,36 @@ def test_an_unreachable_dask_scheduler_is_refused_quickly(tmp_path, capsys):
     err = _error(capsys, ["experiment", "sf3/p1", "--trials", "2", "--backend", "dask", "--scheduler",
                           f"tcp://127.0.0.1:{port}", "--out", str(tmp_path)])
     assert "cannot reach a Dask scheduler" in err
+
+
+def test_a_dask_scheduler_that_never_answers_is_refused_after_dask_timeout(tmp_path, capsys):
+    # the port accepts connections (the TCP probe passes) but nothing speaks Dask on it: distributed's
+    # own timeout does not bound its handshake, --dask-timeout does
+    pytest.importorskip("distributed")
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        s.listen(5)
+        port = s.getsockname()[1]
+        err = _error(capsys, ["experiment", "sf3/p1", "--trials", "2", "--backend", "dask", "--scheduler",
+                              f"tcp://127.0.0.1:{port}", "--dask-timeout", "1", "--out", str(tmp_path)])
+    assert err == f"--scheduler: cannot connect to a Dask scheduler at tcp://127.0.0.1:{port} within 1 s: no answer"
+
+
+def test_planner_out_of_memory_is_one_line_and_exit_1(capsys):
+    hog = f"{sys.executable} -c 'x = bytearray(10 ** 9)' {{domain}} {{problem}}"
+    assert main(["plan", "sf3", "--planner-cmd", hog, "--planner-memory", "200"]) == 1
+    out = capsys.readouterr().out.strip()
+    assert out == f"no plan found for sf3: planner command {hog!r}: ran out of memory (limit 200 MiB)"
+
+
+def test_a_goal_no_plan_can_reach_is_one_line_and_exit_2(tmp_path, capsys):
+    b = bundled("sf3")
+    p = tmp_path / "p.pddl"
+    p.write_text(Path(b.problem).read_text().replace("(machine_is_maintained m3)",
+                                                     "(machine_is_maintained m3) (not (machine_is_maintained m3))"))
+    err = _error(capsys, ["plan", str(b.domain), str(p)])
+    assert err == (f"{p}:14:1: the goal requires both (machine_is_maintained m3) and"
+                   " (not (machine_is_maintained m3)): no plan can reach it")
 
 
 def test_simulate_open_loop_refuses_an_end_before_its_start_as_evaluate_does(capsys):

@@ -17,7 +17,7 @@ length the script prints the median wall-clock seconds of
 
 Usage::
 
-    python verification/benchmark_validation.py              # 500 1000 2000 30000 steps, ours only
+    python verification/benchmark_validation.py              # 499 999 1999 29999 steps, ours only
     python verification/benchmark_validation.py --up         # and unified-planning's up to 2000 steps
     python verification/benchmark_validation.py --steps 100 200 --repeats 5
 
@@ -64,10 +64,10 @@ def median_seconds(fn, repeats: int) -> float:
 
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    ap.add_argument("--steps", type=int, nargs="+", default=[500, 1000, 2000, 30000])
+    ap.add_argument("--steps", type=int, nargs="+", default=[499, 999, 1999, 29999])
     ap.add_argument("--repeats", type=int, default=3, help="repeats per length for ours (median)")
     ap.add_argument("--up", action="store_true", help="also time unified-planning's validator (slow)")
-    ap.add_argument("--up-max", type=int, default=2000, help="longest plan given to unified-planning")
+    ap.add_argument("--up-max", type=int, default=2001, help="longest plan given to unified-planning")
     args = ap.parse_args(argv)
 
     problem = load_problem(*bundled("af3").pddl_paths())

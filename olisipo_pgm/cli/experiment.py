@@ -68,6 +68,9 @@ def register(sub) -> None:
     p.add_argument("--backend", choices=["loky", "dask"], default="loky",
                    help="joblib backend: local processes (loky, default) or a Dask cluster")
     p.add_argument("--scheduler", metavar="ADDR", help="Dask scheduler address, e.g. tcp://host:8786")
+    p.add_argument("--dask-timeout", metavar="SECONDS", type=SECONDS, default=DASK_TIMEOUT,
+                   help="with --scheduler: seconds to wait for the scheduler to answer; one that does not"
+                        f" is refused in one line (default {DASK_TIMEOUT:g})")
     p.add_argument("--resume", action="store_true", help="keep the trials already in OUT and run the rest")
     p.add_argument("--overwrite", action="store_true", help="discard the trials already in OUT")
     p.set_defaults(func=run)
@@ -121,6 +124,10 @@ def parse_dispatchers(text: str) -> list[str]:
     return list(dict.fromkeys(ds))
 
 
+#: Default ``--dask-timeout``: seconds to wait for a Dask scheduler's connection.
+DASK_TIMEOUT = 10.0
+
+
 def execute(args: argparse.Namespace, configs, resume: bool, overwrite: bool, backend: str = "loky",
             scheduler: str | None = None, title: str = "experiment") -> int:
     """Run, report and print; shared by ``experiment`` and ``demo``."""
@@ -162,7 +169,8 @@ def _run_and_report(args, configs, dispatchers, budget, options, workers, out, b
                                 overwrite=overwrite, max_replans=args.max_replans,
                                 max_happenings=args.max_happenings, progress=progress,
                                 ceiling=getattr(args, "ceiling", False),
-                                dispatcher_options=options)
+                                dispatcher_options=options,
+                                dask_timeout=getattr(args, "dask_timeout", DASK_TIMEOUT))
     except KeyboardInterrupt:
         if bar is not None:
             bar.close()
@@ -211,6 +219,6 @@ def run(args: argparse.Namespace) -> int:
     if args.scheduler and args.backend != "dask":
         raise InputError("--scheduler goes with --backend dask")
     if args.scheduler:
-        check_scheduler(args.scheduler)
+        check_scheduler(args.scheduler, args.dask_timeout)
     configs = configs_from_args(args)
     return execute(args, configs, args.resume, args.overwrite, args.backend, args.scheduler)
