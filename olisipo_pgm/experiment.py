@@ -67,7 +67,7 @@ __all__ = [
     "ExperimentResult", "Timing", "wilson_interval", "improvement_interval", "trial_seed", "run_trial",
     "make_dispatcher", "summarise", "summarise_outcomes", "run_experiment", "read_outcomes",
     "bundled_config", "file_config", "chunked", "Ceiling", "compute_ceiling", "check_config",
-    "results_lock", "write_atomic", "LOCK_NAME",
+    "results_lock", "write_atomic", "atomic_path", "LOCK_NAME",
 ]
 
 #: z of the paper's Wilson intervals (Eq. 4).
@@ -614,6 +614,17 @@ LOCK_NAME = ".olisipo-lock"
 #: Prefix of the temporary files an atomic rewrite makes in the results folder.
 _TMP_PREFIX = ".olisipo-tmp-"
 
+
+def _umask() -> int:
+    mask = os.umask(0o022)
+    os.umask(mask)
+    return mask
+
+
+#: The mode of a file an atomic rewrite makes: what ``open(path, "w")`` would give
+#: (``mkstemp`` makes its files readable by their owner only).
+_FILE_MODE = 0o666 & ~_umask()
+
 # Results folders this process holds the lock of: resolved path -> [fd, depth].
 _HELD: dict[str, list[int]] = {}
 _HELD_LOCK = threading.Lock()
@@ -695,8 +706,40 @@ def _fsync_dir(folder: Path) -> None:
         os.close(fd)
 
 
-def write_atomic(path: str | Path, text: str) -> None:
-    """Replace ``path`` by ``text`` atomically: a temporary file in the same folder, fsynced, renamed.
+@contextlib.contextmanager
+def atomic_path(path: str | Path) -> Iterator[Path]:
+    """Yield a temporary path in ``path``'s folder for a writer that wants a file name; rename it over ``path``.
+
+    The temporary name ends with ``path``'s own name (``.olisipo-tmp-XXXX.fig4_sf3.png``), so
+    writers that read the format from the suffix (matplotlib) see the right one.  If the block
+    raises, the temporary file is removed and ``path`` keeps its old content.
+
+    Raises
+    ------
+    InputError
+        If the folder cannot be written.
+    """
+    path = Path(path)
+    try:
+        fd, tmp = tempfile.mkstemp(prefix=_TMP_PREFIX, suffix="." + path.name, dir=path.parent)
+    except OSError as exc:
+        raise InputError(f"cannot write in the folder: {exc.strerror}", str(path.parent)) from None
+    os.close(fd)
+    try:
+        yield Path(tmp)
+        with open(tmp, "rb+") as fh:
+            os.fsync(fh.fileno())
+        os.chmod(tmp, _FILE_MODE)
+        os.replace(tmp, path)
+    except BaseException:
+        with contextlib.suppress(OSError):
+            os.unlink(tmp)
+        raise
+    _fsync_dir(path.parent)
+
+
+def write_atomic(path: str | Path, text: str | bytes) -> None:
+    """Replace ``path`` by ``text`` (or bytes) atomically: a temporary file in the same folder, fsynced, renamed.
 
     A crash at any point leaves either the old file or the new one, never a
     mix or an empty file (the temporary file is removed by the next run in
@@ -713,10 +756,11 @@ def write_atomic(path: str | Path, text: str) -> None:
     except OSError as exc:
         raise InputError(f"cannot write in the folder: {exc.strerror}", str(path.parent)) from None
     try:
-        with os.fdopen(fd, "w") as fh:
+        with os.fdopen(fd, "wb" if isinstance(text, bytes) else "w") as fh:
             fh.write(text)
             fh.flush()
             os.fsync(fh.fileno())
+        os.chmod(tmp, _FILE_MODE)
         os.replace(tmp, path)
     except BaseException:
         with contextlib.suppress(OSError):

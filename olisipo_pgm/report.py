@@ -30,7 +30,8 @@ from pathlib import Path
 from typing import Any
 
 from .data import DATA_DIR
-from .experiment import (ExperimentResult, ProblemSummary, improvement_interval, summarise_outcomes)
+from .experiment import (ExperimentResult, ProblemSummary, improvement_interval, summarise_outcomes,
+                         atomic_path, write_atomic)
 
 __all__ = ["DIFFERENCES", "TABLE_NOTE", "MEAN_COLUMNS", "table_rows", "table_markdown", "write_table_csv", "paper_summaries",
            "comparison_markdown", "comparison_rows", "plot_distributions", "write_report", "read_paper_trials"]
@@ -149,12 +150,14 @@ def write_table_csv(summaries: Sequence[ProblemSummary], path: str | Path) -> Pa
     for r in rows:
         cols.extend(k for k in r if k not in cols)
     path = Path(path)
-    with open(path, "w", newline="") as fh:
-        w = csv.DictWriter(fh, fieldnames=cols)
-        w.writeheader()
-        for r in rows:
-            w.writerow({k: ("" if v is None else (round(v, 6) if isinstance(v, float) else v))
-                        for k, v in r.items()})
+    buf = io.StringIO(newline="")
+    w = csv.DictWriter(buf, fieldnames=cols)
+    w.writeheader()
+    for r in rows:
+        w.writerow({k: ("" if v is None else (round(v, 6) if isinstance(v, float) else v))
+                    for k, v in r.items()})
+    # bytes: the csv module's \r\n line ends as written, whatever the platform
+    write_atomic(path, buf.getvalue().encode())
     return path
 
 
@@ -432,8 +435,11 @@ def plot_distributions(summaries: Sequence[ProblemSummary], outdir: str | Path, 
             ax.grid(axis="y", alpha=0.3)
             fig.tight_layout()
             path = outdir / f"{fname}_{re.sub(r'[^A-Za-z0-9_.-]+', '_', g)}{suffix}.png"
-            fig.savefig(path, dpi=FIGURE_DPI)
-            plt.close(fig)
+            try:
+                with atomic_path(path) as tmp:
+                    fig.savefig(tmp, dpi=FIGURE_DPI, format="png")
+            finally:
+                plt.close(fig)
             paths.append(path)
     return paths
 
@@ -447,6 +453,10 @@ def write_report(result: ExperimentResult | Sequence[ProblemSummary], outdir: st
                  compare: bool = True, plots: bool = True, extra: Mapping[str, Any] | None = None,
                  domains: Mapping[str, str] | None = None) -> dict[str, Any]:
     """Write ``table.md``, ``table.csv``, ``summary.json``, ``comparison.md`` and the figures.
+
+    Every file is written to a temporary file in ``outdir`` and renamed over
+    the old one (:func:`olisipo_pgm.experiment.write_atomic`): a write that
+    fails or is killed leaves the previous file whole.
 
     Parameters
     ----------
@@ -472,7 +482,7 @@ def write_report(result: ExperimentResult | Sequence[ProblemSummary], outdir: st
     outdir = Path(outdir)
     outdir.mkdir(parents=True, exist_ok=True)
     table = table_markdown(summaries)
-    (outdir / "table.md").write_text(table)
+    write_atomic(outdir / "table.md", table)
     write_table_csv(summaries, outdir / "table.csv")
     out: dict[str, Any] = {"table_md": outdir / "table.md", "table_csv": outdir / "table.csv", "table": table}
     summary = {"problems": [s.to_json() for s in summaries]}
@@ -482,12 +492,12 @@ def write_report(result: ExperimentResult | Sequence[ProblemSummary], outdir: st
     comp = ""
     if paper:
         comp = comparison_markdown(summaries, paper)
-        (outdir / "comparison.md").write_text(comp)
+        write_atomic(outdir / "comparison.md", comp)
         out["comparison"] = outdir / "comparison.md"
         summary["paper"] = [s.to_json() for s in paper]
     out["comparison_text"] = comp
-    (outdir / "summary.json").write_text(json.dumps(summary, indent=1, allow_nan=False,
-                                                    default=_json_default) + "\n")
+    write_atomic(outdir / "summary.json", json.dumps(summary, indent=1, allow_nan=False,
+                                                     default=_json_default) + "\n")
     out["summary"] = outdir / "summary.json"
     figs: list[Path] = []
     if plots:

@@ -156,3 +156,51 @@ def test_figures_of_your_own_domain_name_it(tmp_path, monkeypatch):
         "fig4_replans_success", "fig5_happenings_success", "fig6_happenings_failure"))
     assert seen[0]["title"] == "this run: domain factory, replans on successful trials"
     assert seen[0]["ticks"] == ["p01/probs"]
+
+
+def test_a_failing_write_leaves_the_previous_report_whole(tmp_path, monkeypatch):
+    # every file of a report is written beside it and renamed over it: a write that fails half way
+    # (here: the disk fills up after the first half of each file) leaves the last report as it was
+    import os
+
+    import olisipo_pgm.experiment as experiment
+
+    write_report(fake(), tmp_path)
+    before = {p.name: p.read_bytes() for p in tmp_path.iterdir()}
+    assert {"table.md", "table.csv", "summary.json", "comparison.md"} <= set(before)
+    assert any(n.endswith(".png") for n in before)
+    class DiskFull:
+        def __init__(self, fh):
+            self.fh = fh
+
+        def __enter__(self):
+            return self
+
+        def __exit__(self, *exc):
+            self.fh.close()
+
+        def write(self, data):
+            self.fh.write(data[:len(data) // 2])
+            raise OSError(28, "No space left on device")
+
+        def __getattr__(self, name):
+            return getattr(self.fh, name)
+
+    real_fdopen = os.fdopen
+    monkeypatch.setattr(experiment.os, "fdopen", lambda *a, **k: DiskFull(real_fdopen(*a, **k)))
+    with pytest.raises(OSError, match="No space left"):
+        write_report(fake("sf3/p2"), tmp_path)
+    monkeypatch.undo()
+    # a figure whose drawing fails half way
+    from matplotlib.figure import Figure
+
+    def broken_savefig(fig, path, *args, **kwargs):
+        Path(path).write_bytes(b"\x89PNG half")
+        raise RuntimeError("renderer crashed")
+
+    monkeypatch.setattr(Figure, "savefig", broken_savefig)
+    with pytest.raises(RuntimeError, match="renderer crashed"):
+        from olisipo_pgm.report import plot_distributions
+        plot_distributions(fake("sf3/p2"), tmp_path)
+    after = {p.name: p.read_bytes() for p in tmp_path.iterdir()}
+    assert after == before   # the same files, the same bytes, no temporary file left

@@ -24,6 +24,7 @@ from __future__ import annotations
 import argparse
 import dataclasses
 import gzip
+import io
 import json
 import os
 import platform
@@ -37,7 +38,7 @@ HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE.parent))
 
 from olisipo_pgm.data import expand_names  # noqa: E402
-from olisipo_pgm.experiment import bundled_config, run_experiment  # noqa: E402
+from olisipo_pgm.experiment import bundled_config, run_experiment, write_atomic  # noqa: E402
 from olisipo_pgm.report import write_report  # noqa: E402
 
 
@@ -139,7 +140,7 @@ def _seed_ceilings(path: Path, configs, out: Path, horizon: int) -> None:
         key = json.dumps([c.name, c.domain, c.problem, c.model, horizon])
         known[key] = {"p_optimal_give_up": r["p_optimal_give_up"], "horizon": horizon, "states": r["states"],
                       "seconds": r["seconds"], "error": None}
-    (out / "ceiling.json").write_text(json.dumps(known, indent=1, sort_keys=True) + "\n")
+    write_atomic(out / "ceiling.json", json.dumps(known, indent=1, sort_keys=True) + "\n")
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -229,14 +230,15 @@ def main(argv: list[str] | None = None) -> int:
     # The outcomes in problem, dispatcher, trial order (not completion order), gzipped without a
     # timestamp: the same run gives the same file.
     raw = out / "trials.jsonl"
-    with open(out / "trials.jsonl.gz", "wb") as fh, \
-            gzip.GzipFile(fileobj=fh, mode="wb", compresslevel=9, mtime=0) as dst:
+    packed = io.BytesIO()
+    with gzip.GzipFile(fileobj=packed, mode="wb", compresslevel=9, mtime=0) as dst:
         for o in r.outcomes:
             dst.write((json.dumps(o.to_json()) + "\n").encode())
+    write_atomic(out / "trials.jsonl.gz", packed.getvalue())   # the old file stays whole until then
     raw.unlink()
     (out / "settings.json").unlink(missing_ok=True)
     (out / "ceiling.json").unlink(missing_ok=True)   # the values are in summary.json
-    (out / "timings.json").write_text(json.dumps(timings, indent=1) + "\n")
+    write_atomic(out / "timings.json", json.dumps(timings, indent=1) + "\n")
 
     lines = [f"full reproduction: {len(configs)} configurations x {args.trials} trials x {len(ds)} dispatchers in"
              f" {wall:.1f} s wall ({args.workers} workers); load average before"
@@ -297,7 +299,7 @@ def main(argv: list[str] | None = None) -> int:
               " `fig6_happenings_failure_*.png` (ours) and `*_paper.png` (from the paper's raw trials);"
               " `table.csv`, `summary.json` (every number, distributions, failure reasons, timings),"
               " `trials.jsonl.gz` (every trial).", ""]
-    (out / "README.md").write_text("\n".join(readme))
+    write_atomic(out / "README.md", "\n".join(readme))
     print(rep["table"])
     print(rep["comparison_text"])
     print("\n".join(lines))
