@@ -1105,12 +1105,18 @@ def _died_reason(who: str, returncode: int, memory_mib: float | None, output: st
     return f"{who} died on {sig} without a plan{last}"
 
 
-#: Planner children that answered and are still exiting; reaped by :func:`_reap_children`.
+#: Planner processes that were closed and may still be exiting; reaped by :func:`_reap_children`.
 _CHILDREN: list[int] = []
+
+#: The pipe ends of every live :class:`_PlannerProcess` of this process (a new child closes them,
+#: so that a closed process sees the end of its requests).
+_PIPES: set[int] = set()
+
+_HEADER = 8   # bytes of a message's length, big-endian
 
 
 def _reap_children() -> None:
-    """Wait for the planner children that have exited since they answered (no zombies are kept)."""
+    """Wait for the planner processes that have exited since they were closed (no zombies are kept)."""
     for pid in list(_CHILDREN):
         try:
             done, _ = os.waitpid(pid, os.WNOHANG)
@@ -1120,103 +1126,192 @@ def _reap_children() -> None:
             _CHILDREN.remove(pid)
 
 
-def _run_in_child(solve: Callable[[], TimedPlan | NoPlan], who: str, timeout: float | None,
-                  memory_mib: float | None) -> TimedPlan | NoPlan:
-    """Run ``solve()`` in a forked child under a memory limit; the parent kills it after ``timeout`` s.
+def _write_message(fd: int, data: bytes) -> None:
+    view = memoryview(len(data).to_bytes(_HEADER, "big") + data)
+    while view:
+        view = view[os.write(fd, view):]
 
-    The child inherits the parent's address space (the problem, the loaded
-    engines), so its limit is what the call may *add* to it: ``RLIMIT_AS`` is
-    set to the address space at the fork plus ``memory_mib``.  Its answer (a
-    plan, a :class:`NoPlan`, or an error's message) comes back pickled through
-    a pipe; nothing else of the child survives it.  Out of memory, a timeout
-    and a death on a signal are :class:`NoPlan` with a one-line reason; an
-    error the adapter raised is raised here again as :class:`PlannerError`.
-    Without ``os.fork`` (Windows) ``solve()`` runs in this process, unbounded.
+
+def _read_message(fd: int, deadline: float | None) -> tuple[bytes | None, bool]:
+    """Read one message; return ``(data, timed_out)`` (data None at the end of the pipe or a timeout)."""
+    buf = bytearray()
+    want = _HEADER
+    header = True
+    while len(buf) < want:
+        wait = None if deadline is None else max(0.0, deadline - time.monotonic())
+        if not select.select([fd], [], [], wait)[0]:
+            return None, True
+        chunk = os.read(fd, min(1 << 20, want - len(buf)))
+        if not chunk:
+            return None, False
+        buf += chunk
+        if header and len(buf) == _HEADER:
+            want = _HEADER + int.from_bytes(buf, "big")
+            header = False
+    return bytes(buf[_HEADER:]), False
+
+
+class _PlannerProcess:
+    """A forked child process that runs one planner's calls on one problem, one call at a time.
+
+    The child is forked at the first call, so it shares this process's
+    address space as it was then (the problem, the imported engine); a call
+    sends it the state to plan from (pickled) and reads back the answer (a
+    plan, a :class:`NoPlan`, or an error's message).  It keeps serving calls,
+    so a call costs a pipe's round trip, not a fork.  Its address space is
+    limited (``RLIMIT_AS``) to the one at the fork plus ``memory_mib``; it
+    ends itself after running out of memory, or when it has grown past half
+    the limit.  The parent kills it when a call runs past its timeout.  A
+    call that finds it gone (killed, dead, ended) forks a new one.
+
+    Parameters
+    ----------
+    solve : callable
+        ``solve(state) -> TimedPlan | NoPlan``, run in the child.
+    who : str
+        ``planner tamer``, for the reasons.
+    memory_mib : float or None
     """
-    if not hasattr(os, "fork"):   # pragma: no cover - the project runs on Linux and macOS
-        return solve()
-    _reap_children()
-    limit = None if memory_mib is None else _address_space() + int(memory_mib * _MIB)
-    for stream in (sys.stdout, sys.stderr):   # what is buffered would be written twice
-        with contextlib.suppress(Exception):
-            stream.flush()
-    r, w = os.pipe()
-    pid = os.fork()
-    if pid == 0:   # the child: runs solve() and exits, whatever happens
-        code = 0
-        try:
-            os.close(r)
-            gc.disable()   # a collection would touch, hence copy, every page of the parent's objects
-            for sig in (signal.SIGINT, signal.SIGTERM):   # not the parent's handlers
-                signal.signal(sig, signal.SIG_DFL)
-            if limit is not None:
-                _set_address_limit(limit)
+
+    def __init__(self, solve: Callable[[frozenset[str] | None], TimedPlan | NoPlan], who: str,
+                 memory_mib: float | None):
+        import threading
+
+        self.solve = solve
+        self.who = who
+        self.memory_mib = memory_mib
+        self.lock = threading.Lock()    # one call at a time (the plus executor plans from threads)
+        self.pid: int | None = None
+        self.owner: int | None = None   # the process that forked it (a fork of ours must not use it)
+        self.requests = self.answers = -1
+        self.forks = 0
+
+    def call(self, state: frozenset[str] | None, timeout: float | None) -> TimedPlan | NoPlan:
+        """Plan from ``state`` in the child; a timeout, running out of memory or a death is a NoPlan."""
+        with self.lock:
+            _reap_children()
+            if self.pid is not None and self.owner == os.getpid() and self._exited():
+                self._close_pipes()   # it died between calls (killed from outside): reaped, replaced
+                self.pid = None
+            if self.pid is None or self.owner != os.getpid():
+                self._fork()
+            deadline = None if timeout is None else time.monotonic() + timeout
             try:
-                answer = ("ok", solve())
+                _write_message(self.requests, pickle.dumps(state, protocol=pickle.HIGHEST_PROTOCOL))
+                data, timed_out = _read_message(self.answers, deadline)
+            except OSError:   # the child is gone (a broken pipe): said below
+                data, timed_out = None, False
+            except BaseException:   # interrupted while it works: it is not left running
+                self.close(kill=True)
+                raise
+            if timed_out:
+                self.close(kill=True)
+                return NoPlan(f"{self.who}: timed out after {timeout:g} s")
+            if data is None:
+                returncode = self.close(wait=True)
+                if returncode is not None and returncode < 0:
+                    return NoPlan(_died_reason(self.who, returncode, self.memory_mib))
+                return NoPlan(f"{self.who}: its process ended (status {returncode}) without an answer")
+            (kind, value), retire = pickle.loads(data)
+            if retire:
+                self.close()
+        if kind == "ok":
+            return value
+        if kind == "memory" or (_OUT_OF_MEMORY.search(value) and self.memory_mib is not None):
+            return NoPlan(_memory_reason(self.who, self.memory_mib))
+        raise PlannerError(value)
+
+    def close(self, kill: bool = False, wait: bool = False) -> int | None:
+        """End the child (its requests' pipe closed; ``kill``: SIGKILL); with ``wait``, its return code."""
+        if self.pid is None or self.owner != os.getpid():
+            self.pid = None
+            return None
+        self._close_pipes()
+        pid, self.pid = self.pid, None
+        if kill:
+            with contextlib.suppress(ProcessLookupError):
+                os.kill(pid, signal.SIGKILL)
+        if wait or kill:
+            try:
+                return os.waitstatus_to_exitcode(os.waitpid(pid, 0)[1])
+            except ChildProcessError:
+                return None
+        _CHILDREN.append(pid)   # it exits on the end of its requests; reaped at a later call
+        return None
+
+    def _exited(self) -> bool:
+        """Whether the child has exited (reaping it)."""
+        try:
+            return os.waitpid(self.pid, os.WNOHANG)[0] != 0
+        except ChildProcessError:   # reaped by someone else
+            return True
+
+    def _close_pipes(self) -> None:
+        for fd in (self.requests, self.answers):
+            _PIPES.discard(fd)
+            with contextlib.suppress(OSError):
+                os.close(fd)
+        self.requests = self.answers = -1
+
+    def __del__(self):
+        with contextlib.suppress(Exception):
+            self.close()
+
+    def _fork(self) -> None:
+        limit = None if self.memory_mib is None else _address_space() + int(self.memory_mib * _MIB)
+        for stream in (sys.stdout, sys.stderr):   # what is buffered would be written twice
+            with contextlib.suppress(Exception):
+                stream.flush()
+        req_r, req_w = os.pipe()
+        ans_r, ans_w = os.pipe()
+        pid = os.fork()
+        if pid == 0:   # the child: serves calls until its requests end, then exits, whatever happens
+            code = 0
+            try:
+                for fd in (req_w, ans_r, *_PIPES):
+                    with contextlib.suppress(OSError):
+                        os.close(fd)
+                # the parent's objects are left out of every collection: a collection would touch,
+                # hence copy, every page they are on
+                gc.freeze()
+                for sig in (signal.SIGINT, signal.SIGTERM):   # not the parent's handlers
+                    signal.signal(sig, signal.SIG_DFL)
+                if limit is not None:
+                    _set_address_limit(limit)
+                self._serve(req_r, ans_w, limit)
+            except BaseException:   # noqa: BLE001 - the parent reports the missing answer
+                code = 70
+            finally:
+                os._exit(code)
+        os.close(req_r)
+        os.close(ans_w)
+        self.pid, self.owner, self.requests, self.answers = pid, os.getpid(), req_w, ans_r
+        _PIPES.update((req_w, ans_r))
+        self.forks += 1
+
+    def _serve(self, requests: int, answers: int, limit: int | None) -> None:
+        """The child's loop: read a state, plan, answer; return at the end of the requests."""
+        while True:
+            data, _ = _read_message(requests, None)
+            if data is None:
+                return
+            try:
+                answer = ("ok", self.solve(pickle.loads(data)))
             except MemoryError:
                 answer = ("memory", "")
             except (PlannerError, PlanError) as exc:
                 answer = ("error", str(exc))
-            except BaseException as exc:   # noqa: BLE001 - reported to the parent as one line
-                answer = ("error", f"{who} crashed: {type(exc).__name__}: {_first_line(str(exc), '')}")
+            except Exception as exc:   # noqa: BLE001 - reported to the parent as one line
+                answer = ("error", f"{self.who} crashed: {type(exc).__name__}: {_first_line(str(exc), '')}")
+            retire = answer[0] == "memory" or (
+                limit is not None and _address_space() > limit - int(self.memory_mib * _MIB) // 2)
             try:
-                data = pickle.dumps(answer, protocol=pickle.HIGHEST_PROTOCOL)
+                out = pickle.dumps((answer, retire), protocol=pickle.HIGHEST_PROTOCOL)
             except MemoryError:
-                data = pickle.dumps(("memory", ""))
-            view = memoryview(data)
-            while view:
-                view = view[os.write(w, view):]
-            os.close(w)   # the parent reads the end of the answer now, not after this process is torn down
-        except BaseException:   # noqa: BLE001 - the parent reports the missing answer
-            code = 70
-        finally:
-            os._exit(code)
-    os.close(w)
-    chunks: list[bytes] = []
-    deadline = None if timeout is None else time.monotonic() + timeout
-    finished = timed_out = False
-    try:
-        while True:
-            wait = None if deadline is None else max(0.0, deadline - time.monotonic())
-            if not select.select([r], [], [], wait)[0]:
-                timed_out = True
-                break
-            chunk = os.read(r, 1 << 16)
-            if not chunk:
-                break
-            chunks.append(chunk)
-        finished = True
-    finally:
-        os.close(r)
-        if not finished or timed_out:
-            with contextlib.suppress(ProcessLookupError):
-                os.kill(pid, signal.SIGKILL)
-    if timed_out:
-        os.waitpid(pid, 0)
-        return NoPlan(f"{who}: timed out after {timeout:g} s")
-    try:
-        kind, value = pickle.loads(b"".join(chunks)) if chunks else (None, None)
-    except Exception:   # noqa: BLE001 - a torn answer: the child died while writing it
-        kind, value = None, None
-    if kind is not None:
-        # the answer is complete: the child's exit (tearing down a copy of this address space) is
-        # waited for at the next call, not now
-        _CHILDREN.append(pid)
-        _reap_children()
-    else:
-        returncode = os.waitstatus_to_exitcode(os.waitpid(pid, 0)[1])
-    if kind == "ok":
-        return value
-    if kind == "memory":
-        return NoPlan(_memory_reason(who, memory_mib))
-    if kind == "error":
-        if _OUT_OF_MEMORY.search(value) and memory_mib is not None:
-            return NoPlan(_memory_reason(who, memory_mib))
-        raise PlannerError(value)
-    if returncode < 0:
-        return NoPlan(_died_reason(who, returncode, memory_mib))
-    return NoPlan(f"{who}: its process ended (status {returncode}) without an answer")
-
+                out, retire = pickle.dumps((("memory", ""), True)), True
+            _write_message(answers, out)
+            if retire:
+                return
 
 
 class UPPlanner(Planner):
@@ -1233,10 +1328,14 @@ class UPPlanner(Planner):
         What the engine's process may add to this one's address space, in MiB
         (default :data:`DEFAULT_PLANNER_MEMORY`; None: no limit).
 
-    Every call runs the engine in a forked child process
-    (:func:`_run_in_child`): running out of memory or time, or dying, is "no
-    plan" with the reason, and this process keeps nothing of the engine's run.
+    Every call runs the engine in a child process forked from this one
+    (:class:`_PlannerProcess`, one per problem, kept for the next calls on it):
+    running out of memory or time, or dying, is "no plan" with the reason, and
+    this process keeps nothing of the engine's run.
     """
+
+    #: Problems whose planner process is kept (the oldest one's process ends beyond this).
+    processes_kept = 4
 
     sort_simultaneous = True   # tamer lists simultaneous steps in an order that follows memory addresses
 
@@ -1244,12 +1343,35 @@ class UPPlanner(Planner):
                  memory_mib: float | None = DEFAULT_PLANNER_MEMORY):
         super().__init__(timeout, memory_mib)
         self.name = engine
+        self._processes: dict[int, tuple[GroundProblem, _PlannerProcess]] = {}
 
     def _plan(self, request: PlanRequest) -> TimedPlan | NoPlan:
-        _quiet_up()
-        _ = request.up_problem   # built here, once: the child plans it, this process validates the plan
-        return _run_in_child(lambda: self._solve(request), f"planner {self.name}", self.timeout,
-                             self.memory_mib)
+        return self.process(request.problem).call(request.state, self.timeout)
+
+    def process(self, problem: GroundProblem) -> _PlannerProcess:
+        """The process that plans ``problem`` (forked at its first call)."""
+        hit = self._processes.pop(id(problem), None)
+        if hit is None or hit[0] is not problem:
+            _quiet_up()
+            from unified_planning.shortcuts import get_environment
+
+            get_environment().factory.engine(self.name)   # imported here, once, not in every child
+
+            def solve(state, problem=problem):
+                return self._solve(PlanRequest(problem, state))
+
+            hit = (problem, _PlannerProcess(solve, f"planner {self.name}", self.memory_mib))
+        self._processes[id(problem)] = hit   # most recent last; the problem is kept so its id is not reused
+        while len(self._processes) > self.processes_kept:
+            oldest = next(iter(self._processes))
+            self._processes.pop(oldest)[1].close()
+        return hit[1]
+
+    def close(self) -> None:
+        """End every planner process of this planner (they also end with this process)."""
+        for _, proc in self._processes.values():
+            proc.close()
+        self._processes.clear()
 
     def _solve(self, request: PlanRequest) -> TimedPlan | NoPlan:
         """Solve ``request`` with the engine in this process (what the child of :meth:`_plan` runs)."""

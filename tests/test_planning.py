@@ -709,19 +709,42 @@ def test_tamer_runs_in_a_child_process_with_the_same_plan(af3):
 def test_tamer_out_of_memory_is_no_plan_with_the_limit(tmp_path):
     # g and (not g) in the goal: tamer's search grows without bound (20 GB in issue 13's probe); the
     # loader refuses such a goal, so tamer is handed unified-planning's reading of the file directly
+    import dataclasses
+
     from unified_planning.io import PDDLReader
 
     from olisipo_pgm.data import bundled
-    from olisipo_pgm.planning import PlanRequest
 
     b = bundled("sf3")
     text = Path(b.problem).read_text().replace("(machine_is_maintained m3)",
                                                "(machine_is_maintained m3) (not (machine_is_maintained m3))")
     (tmp_path / "p.pddl").write_text(text)
-    request = PlanRequest(load_problem(*b.pddl_paths()), None)
-    request._up = PDDLReader().parse_problem(str(b.domain), str(tmp_path / "p.pddl"))
-    out = UPPlanner("tamer", timeout=120, memory_mib=200)._plan(request)
-    assert out == NoPlan("planner tamer: ran out of memory (limit 200 MiB)")
+    problem = dataclasses.replace(load_problem(*b.pddl_paths()),
+                                  up_problem=PDDLReader().parse_problem(str(b.domain), str(tmp_path / "p.pddl")))
+    planner = UPPlanner("tamer", timeout=120, memory_mib=200)
+    assert planner.plan(problem) is None
+    assert planner.last_failure == "planner tamer: ran out of memory (limit 200 MiB)"
+    # the process that ran out ended itself; the next call gets a fresh one
+    assert planner.process(problem).pid is None
+
+
+def test_the_planner_process_serves_every_call_on_its_problem_and_is_replaced_when_gone(af3, sf3):
+    import os
+    import signal
+
+    planner = make_planner("tamer")
+    first = planner.plan(af3)
+    proc = planner.process(af3)
+    state = af3.successor(af3.init, first.order(af3)[0])
+    assert planner.plan(af3, state) is not None and planner.plan(af3) == first
+    assert proc.forks == 1 and proc.pid is not None
+    os.kill(proc.pid, signal.SIGKILL)   # from outside, between calls
+    while Path(f"/proc/{proc.pid}/stat").read_text().split(")")[-1].split()[0] != "Z":
+        pass   # dead, not yet reaped: the next call reaps it
+    assert planner.plan(af3) == first and proc.forks == 2
+    assert planner.plan(sf3) is not None and planner.process(sf3) is not proc
+    planner.close()
+    assert proc.pid is None
 
 
 def test_tamer_timeout_is_enforced_by_killing_its_process(af3):
