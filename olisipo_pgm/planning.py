@@ -77,6 +77,7 @@ import sys
 import tempfile
 import time
 import warnings
+import weakref
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
 from fractions import Fraction
@@ -1357,8 +1358,10 @@ class UPPlanner(Planner):
 
             get_environment().factory.engine(self.name)   # imported here, once, not in every child
 
+            planner = weakref.ref(self)   # no cycle: a planner dropped ends its processes at once
+
             def solve(state, problem=problem):
-                return self._solve(PlanRequest(problem, state))
+                return planner()._solve(PlanRequest(problem, state))
 
             hit = (problem, _PlannerProcess(solve, f"planner {self.name}", self.memory_mib))
         self._processes[id(problem)] = hit   # most recent last; the problem is kept so its id is not reused
@@ -1366,6 +1369,10 @@ class UPPlanner(Planner):
             oldest = next(iter(self._processes))
             self._processes.pop(oldest)[1].close()
         return hit[1]
+
+    def __del__(self):
+        with contextlib.suppress(Exception):
+            self.close()
 
     def close(self) -> None:
         """End every planner process of this planner (they also end with this process)."""
