@@ -1109,10 +1109,6 @@ def _died_reason(who: str, returncode: int, memory_mib: float | None, output: st
 #: Planner processes that were closed and may still be exiting; reaped by :func:`_reap_children`.
 _CHILDREN: list[int] = []
 
-#: The pipe ends of every live :class:`_PlannerProcess` of this process (a new child closes them,
-#: so that a closed process sees the end of its requests).
-_PIPES: set[int] = set()
-
 _HEADER = 8   # bytes of a message's length, big-endian
 
 
@@ -1125,6 +1121,18 @@ def _reap_children() -> None:
             done = pid
         if done:
             _CHILDREN.remove(pid)
+
+
+def _close_descriptors_except(keep: tuple[int, ...]) -> None:
+    """Close every file descriptor of this process but those in ``keep``."""
+    try:
+        fds = [int(name) for name in os.listdir("/proc/self/fd")]
+    except OSError:   # not Linux
+        fds = list(range(3, 256))
+    for fd in fds:
+        if fd not in keep:
+            with contextlib.suppress(OSError):
+                os.close(fd)
 
 
 def _write_message(fd: int, data: bytes) -> None:
@@ -1249,7 +1257,6 @@ class _PlannerProcess:
 
     def _close_pipes(self) -> None:
         for fd in (self.requests, self.answers):
-            _PIPES.discard(fd)
             with contextlib.suppress(OSError):
                 os.close(fd)
         self.requests = self.answers = -1
@@ -1269,9 +1276,10 @@ class _PlannerProcess:
         if pid == 0:   # the child: serves calls until its requests end, then exits, whatever happens
             code = 0
             try:
-                for fd in (req_w, ans_r, *_PIPES):
-                    with contextlib.suppress(OSError):
-                        os.close(fd)
+                # every descriptor but the standard streams and its own two pipe ends: another
+                # process's pipes, and a results folder's lock (an flock held while any copy of its
+                # descriptor is open: the next run on that folder would be refused)
+                _close_descriptors_except((0, 1, 2, req_r, ans_w))
                 # the parent's objects are left out of every collection: a collection would touch,
                 # hence copy, every page they are on
                 gc.freeze()
@@ -1287,7 +1295,6 @@ class _PlannerProcess:
         os.close(req_r)
         os.close(ans_w)
         self.pid, self.owner, self.requests, self.answers = pid, os.getpid(), req_w, ans_r
-        _PIPES.update((req_w, ans_r))
         self.forks += 1
 
     def _serve(self, requests: int, answers: int, limit: int | None) -> None:
