@@ -67,7 +67,7 @@ __all__ = [
     "ExperimentResult", "Timing", "wilson_interval", "improvement_interval", "trial_seed", "run_trial",
     "make_dispatcher", "summarise", "summarise_outcomes", "run_experiment", "read_outcomes",
     "bundled_config", "file_config", "chunked", "Ceiling", "compute_ceiling", "check_config",
-    "results_lock", "write_atomic", "LOCK_NAME",
+    "results_lock", "write_atomic", "atomic_path", "LOCK_NAME",
 ]
 
 #: z of the paper's Wilson intervals (Eq. 4).
@@ -138,7 +138,9 @@ class ProblemConfig:
     """A problem with its probability file and planner, as plain paths (picklable to workers).
 
     ``planner`` is a unified-planning engine name (``tamer``), ``plan_file`` a
-    fixed plan, ``planner_cmd`` an external command (see :func:`olisipo_pgm.planning.make_planner`).
+    fixed plan, ``planner_cmd`` an external command (see :func:`olisipo_pgm.planning.make_planner`);
+    ``planner_timeout`` (seconds, None: none) and ``planner_memory`` (MiB, None: none; by default
+    :data:`olisipo_pgm.planning.DEFAULT_PLANNER_MEMORY`) limit each call.
     """
 
     name: str
@@ -149,6 +151,7 @@ class ProblemConfig:
     plan_file: str | None = None
     planner_cmd: str | None = None
     planner_timeout: float | None = None
+    planner_memory: float | None = 2048   # olisipo_pgm.planning.DEFAULT_PLANNER_MEMORY (not imported here)
 
 
 def bundled_config(name: str, planner: str | None = None) -> ProblemConfig:
@@ -393,7 +396,7 @@ def _load(config: ProblemConfig):
             model = (ProbabilityModel.default(problem) if config.model is None
                      else load_model(config.model, problem))
             inner = make_planner(name=config.planner, plan_file=config.plan_file, command=config.planner_cmd,
-                                 timeout=config.planner_timeout)
+                                 timeout=config.planner_timeout, memory_mib=config.planner_memory)
             planner = _TimedPlanner(CachedPlanner(inner.tolerant() if hasattr(inner, "tolerant") else inner))
             hit = _WORKER[config] = (problem, model, planner)
         return hit
@@ -412,7 +415,7 @@ def check_config(config: ProblemConfig) -> None:
     from .planning import make_planner
 
     make_planner(name=config.planner, plan_file=config.plan_file, command=config.planner_cmd,
-                 timeout=config.planner_timeout).plan(problem)
+                 timeout=config.planner_timeout, memory_mib=config.planner_memory).plan(problem)
 
 
 def _run_chunk(config: ProblemConfig, dispatcher: str, trials: Sequence[int], seed: int,
@@ -617,6 +620,17 @@ LOCK_NAME = ".olisipo-lock"
 #: Prefix of the temporary files an atomic rewrite makes in the results folder.
 _TMP_PREFIX = ".olisipo-tmp-"
 
+
+def _umask() -> int:
+    mask = os.umask(0o022)
+    os.umask(mask)
+    return mask
+
+
+#: The mode of a file an atomic rewrite makes: what ``open(path, "w")`` would give
+#: (``mkstemp`` makes its files readable by their owner only).
+_FILE_MODE = 0o666 & ~_umask()
+
 # Results folders this process holds the lock of: resolved path -> [fd, depth].
 _HELD: dict[str, list[int]] = {}
 _HELD_LOCK = threading.Lock()
@@ -698,8 +712,40 @@ def _fsync_dir(folder: Path) -> None:
         os.close(fd)
 
 
-def write_atomic(path: str | Path, text: str) -> None:
-    """Replace ``path`` by ``text`` atomically: a temporary file in the same folder, fsynced, renamed.
+@contextlib.contextmanager
+def atomic_path(path: str | Path) -> Iterator[Path]:
+    """Yield a temporary path in ``path``'s folder for a writer that wants a file name; rename it over ``path``.
+
+    The temporary name ends with ``path``'s own name (``.olisipo-tmp-XXXX.fig4_sf3.png``), so
+    writers that read the format from the suffix (matplotlib) see the right one.  If the block
+    raises, the temporary file is removed and ``path`` keeps its old content.
+
+    Raises
+    ------
+    InputError
+        If the folder cannot be written.
+    """
+    path = Path(path)
+    try:
+        fd, tmp = tempfile.mkstemp(prefix=_TMP_PREFIX, suffix="." + path.name, dir=path.parent)
+    except OSError as exc:
+        raise InputError(f"cannot write in the folder: {exc.strerror}", str(path.parent)) from None
+    os.close(fd)
+    try:
+        yield Path(tmp)
+        with open(tmp, "rb+") as fh:
+            os.fsync(fh.fileno())
+        os.chmod(tmp, _FILE_MODE)
+        os.replace(tmp, path)
+    except BaseException:
+        with contextlib.suppress(OSError):
+            os.unlink(tmp)
+        raise
+    _fsync_dir(path.parent)
+
+
+def write_atomic(path: str | Path, text: str | bytes) -> None:
+    """Replace ``path`` by ``text`` (or bytes) atomically: a temporary file in the same folder, fsynced, renamed.
 
     A crash at any point leaves either the old file or the new one, never a
     mix or an empty file (the temporary file is removed by the next run in
@@ -716,10 +762,11 @@ def write_atomic(path: str | Path, text: str) -> None:
     except OSError as exc:
         raise InputError(f"cannot write in the folder: {exc.strerror}", str(path.parent)) from None
     try:
-        with os.fdopen(fd, "w") as fh:
+        with os.fdopen(fd, "wb" if isinstance(text, bytes) else "w") as fh:
             fh.write(text)
             fh.flush()
             os.fsync(fh.fileno())
+        os.chmod(tmp, _FILE_MODE)
         os.replace(tmp, path)
     except BaseException:
         with contextlib.suppress(OSError):
@@ -890,7 +937,8 @@ def run_experiment(configs: Sequence[ProblemConfig], dispatchers: Sequence[str] 
                    overwrite: bool = False, max_replans: int = 10, max_happenings: int = 200,
                    chunk_size: int | None = None,
                    progress: Callable[[int], None] | None = None, ceiling: bool = False,
-                   dispatcher_options: Mapping[str, Any] | None = None) -> ExperimentResult:
+                   dispatcher_options: Mapping[str, Any] | None = None,
+                   dask_timeout: float = 10.0) -> ExperimentResult:
     """Run ``trials`` trials of every dispatcher on every configuration; write and summarise them.
 
     Parameters
@@ -909,6 +957,9 @@ def run_experiment(configs: Sequence[ProblemConfig], dispatchers: Sequence[str] 
         or an existing ``distributed.Client``.
     scheduler : str, optional
         Address of a Dask scheduler, e.g. ``tcp://10.0.0.1:8786``.
+    dask_timeout : float
+        Seconds to wait for a connection to ``scheduler``; an unreachable scheduler is an
+        :class:`InputError`.
     out : path
         Results directory; outcomes go to ``out/trials.jsonl``.
     resume : bool
@@ -1015,7 +1066,8 @@ def run_experiment(configs: Sequence[ProblemConfig], dispatchers: Sequence[str] 
         writer = _ResultsWriter(path, kept, resume)
         try:
             write_atomic(meta_path, json.dumps(settings) + "\n")
-            for rows, tj in _execute(tasks, seed, max_replans, max_happenings, workers, backend, scheduler,
+            for rows, tj in _execute(tasks, seed, max_replans, max_happenings, workers, backend,
+                                     (scheduler, dask_timeout),
                                      options):
                 added = writer.append(rows)
                 new.extend(added)
@@ -1058,8 +1110,38 @@ def _ceilings(configs: Sequence[ProblemConfig], outdir: Path, horizon: int) -> d
     return out
 
 
+def _connect(client_class, scheduler: str, timeout: float):
+    """A ``distributed.Client`` of ``scheduler``, connected within ``timeout`` seconds, or an InputError.
+
+    distributed's own ``timeout`` bounds the TCP connection, not the handshake:
+    a listener that never answers keeps ``Client()`` waiting for ever.  So the
+    client is built in a daemon thread that this one waits for at most
+    ``timeout`` seconds (plus one); a thread that is still waiting is left behind.
+    """
+    import threading
+
+    box: dict[str, Any] = {}
+
+    def connect() -> None:
+        try:
+            box["client"] = client_class(scheduler, timeout=timeout)
+        except BaseException as exc:   # noqa: BLE001 - reported below, in this thread
+            box["error"] = exc
+
+    thread = threading.Thread(target=connect, name="olisipo-dask-connect", daemon=True)
+    thread.start()
+    thread.join(timeout + 1.0)
+    if "client" in box:
+        return box["client"]
+    exc = box.get("error")
+    why = "no answer" if exc is None else (str(exc).strip().splitlines() or [type(exc).__name__])[0]
+    raise InputError(f"--scheduler: cannot connect to a Dask scheduler at {scheduler} within {timeout:g} s:"
+                     f" {why}")
+
+
 def _execute(tasks, seed, max_replans, max_happenings, workers, backend, scheduler, options=()) -> Iterator:
-    """Yield ``(rows, timing)`` per chunk as chunks finish."""
+    """Yield ``(rows, timing)`` per chunk as chunks finish; ``scheduler`` is ``(address, connect timeout)``."""
+    scheduler, connect_timeout = scheduler
     if not tasks:
         return
     if workers == 1 and backend == "loky":
@@ -1076,7 +1158,7 @@ def _execute(tasks, seed, max_replans, max_happenings, workers, backend, schedul
         except ImportError:
             raise InputError("the dask backend needs dask[distributed]: pip install 'olisipo_pgm[dask]'") from None
         if scheduler is not None:
-            client = Client(scheduler)
+            client = _connect(Client, scheduler, connect_timeout)
         else:
             try:
                 get_client()

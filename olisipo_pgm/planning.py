@@ -62,16 +62,22 @@ from __future__ import annotations
 
 import abc
 import contextlib
+import gc
 import importlib
 import importlib.util
 import math
 import os
+import pickle
 import re
+import select
 import shlex
+import signal
 import subprocess
+import sys
 import tempfile
 import time
 import warnings
+import weakref
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
 from fractions import Fraction
@@ -98,6 +104,8 @@ __all__ = [
     "PlannerSpec",
     "PLANNERS",
     "DEFAULT_PLANNER_TIMEOUT",
+    "DEFAULT_PLANNER_MEMORY",
+    "UP_VALIDATION_MAX_STEPS",
     "register_planner",
     "installed_planners",
     "describe_planners",
@@ -398,15 +406,23 @@ def read_plan_file(path: str | Path, problem: GroundProblem) -> TimedPlan:
 # ------------------------------------------------------------------------------------------------
 
 
+#: Plans of at most this many steps also get unified-planning's opinion in :func:`validate_plan`
+#: (its validator takes time quadratic in the plan's length: 9 s for 500 steps, 85 s for 2000).
+UP_VALIDATION_MAX_STEPS = 200
+
+
 def validate_plan(plan: TimedPlan, problem: GroundProblem, state: frozenset[str] | None = None,
-                  up_problem=None) -> TimedPlan:
+                  up_problem=None, up_check: bool | None = None) -> TimedPlan:
     """Check that ``plan`` solves ``problem`` from ``state`` (``:init`` if None); return it.
 
     Durations are checked against the actions' bounds, then the happenings
     are run time point by time point with PDDL 2.1's semantics
-    (:func:`check_timed_happenings`), then unified-planning's time-triggered
-    validator gives its opinion on ``up_problem`` (by default the problem,
-    re-initialised to ``state``).
+    (:func:`check_timed_happenings`, time linear in the plan's length), then,
+    for plans of at most :data:`UP_VALIDATION_MAX_STEPS` steps,
+    unified-planning's time-triggered validator gives its opinion on
+    ``up_problem`` (by default the problem, re-initialised to ``state``).
+    ``up_check=True`` asks for that opinion whatever the length, ``False``
+    never; the tests cross-check the two validators on small plans.
 
     Raises
     ------
@@ -431,7 +447,8 @@ def validate_plan(plan: TimedPlan, problem: GroundProblem, state: frozenset[str]
         bad = planned[index]
         raise PlanError(f"invalid plan: happening {index + 1} at time {float(bad.time):g} fails:"
                         f" {reason}", plan.source, plan.steps[bad.step].line)
-    _validate_with_up(plan, problem, state, up_problem)
+    if up_check or (up_check is None and len(plan.steps) <= UP_VALIDATION_MAX_STEPS):
+        _validate_with_up(plan, problem, state, up_problem)
     return plan
 
 
@@ -460,8 +477,12 @@ def check_timed_happenings(planned, problem: GroundProblem,
     state : frozenset of str, optional
         Where the plan starts; ``:init`` by default.
     """
-    s = problem.init if state is None else frozenset(state)
+    # Linear in the plan's length (issue 13): the state is updated in place, and after a time point
+    # only the over-all conditions it can have broken are checked again (those on a fact it changed,
+    # and those of the actions it started); the others held after the previous point and still hold.
+    s = set(problem.init if state is None else state)
     executing: set[str] = set()
+    watchers: dict[str, set[str]] = {}   # fact -> executing actions with an over-all condition on it
     i, n = 0, len(planned)
     while i < n:
         j = i
@@ -489,12 +510,24 @@ def check_timed_happenings(planned, problem: GroundProblem,
             for lit in problem.effects(x.happening):
                 (adds if lit.positive else dels).add(lit.fact)
         # the add wins (docs/MODEL.md section 3), as in a sequential run of non-interfering happenings
-        s = frozenset((s - (dels - adds)) | adds)
-        executing -= ending
+        changed = {f for f in adds if f not in s} | {f for f in dels - adds if f in s}
+        s -= dels - adds
+        s |= adds
+        for action in ending:
+            executing.discard(action)
+            for lit in problem.invariants(action):
+                watchers.get(lit.fact, set()).discard(action)
         # a start whose own end is at the same point (a zero duration) leaves nothing executing
         ended_steps = {x.step for x in group if x.happening.is_end}
-        executing |= {x.happening.action for x in group if x.happening.is_start and x.step not in ended_steps}
-        for other in sorted(executing):
+        started = {x.happening.action for x in group if x.happening.is_start and x.step not in ended_steps}
+        executing |= started
+        for action in started:
+            for lit in problem.invariants(action):
+                watchers.setdefault(lit.fact, set()).add(action)
+        suspects = set(started)
+        for f in changed:
+            suspects |= watchers.get(f, set())
+        for other in sorted(suspects):
             for lit in problem.invariants(other):
                 if not lit.holds(s):
                     k = next((k for k, x in enumerate(group, i)
@@ -510,20 +543,30 @@ def check_timed_happenings(planned, problem: GroundProblem,
 
 
 def _interference(group, problem: GroundProblem) -> tuple[int, int, str] | None:
-    """The first pair of happenings at one time point whose effects conflict (one adds, one deletes)."""
+    """The first pair ``(a, b)`` of happenings at one time point whose effects conflict (one adds, one deletes).
+
+    Found through an index of who adds and who deletes each fact, so that a
+    point without a conflict costs time linear in its effects.
+    """
     if len(group) < 2:
         return None
     effs = [problem.effects(x.happening) for x in group]
-    for a in range(len(group)):
-        adds_a = {lit.fact for lit in effs[a] if lit.positive}
-        dels_a = {lit.fact for lit in effs[a] if not lit.positive}
-        for b in range(a + 1, len(group)):
-            if group[a].step == group[b].step:
-                continue
-            both = (adds_a & {lit.fact for lit in effs[b] if not lit.positive}) | (
-                dels_a & {lit.fact for lit in effs[b] if lit.positive})
-            if both:
-                return a, b, f"one adds and the other deletes {min(both)}"
+    adders: dict[str, list[int]] = {}
+    deleters: dict[str, list[int]] = {}
+    for a, lits in enumerate(effs):
+        for lit in lits:
+            (adders if lit.positive else deleters).setdefault(lit.fact, []).append(a)
+    for a, lits in enumerate(effs):
+        rivals = [b for lit in lits for b in (deleters if lit.positive else adders).get(lit.fact, ())
+                  if b > a and group[b].step != group[a].step]
+        if rivals:
+            b = min(rivals)
+            adds_a = {lit.fact for lit in lits if lit.positive}
+            dels_a = {lit.fact for lit in lits if not lit.positive}
+            adds_b = {lit.fact for lit in effs[b] if lit.positive}
+            dels_b = {lit.fact for lit in effs[b] if not lit.positive}
+            both = (adds_a & dels_b) | (dels_a & adds_b)
+            return a, b, f"one adds and the other deletes {min(both)}"
     return None
 
 
@@ -698,6 +741,10 @@ def _quiet_up() -> None:
 #: Default wall-clock limit of one planner call in the command line, in seconds.
 DEFAULT_PLANNER_TIMEOUT = 60.0
 
+#: Default memory limit of one planner call, in MiB (``--planner-memory``): the address space the
+#: planner's process may use (for a unified-planning engine, what it may add to the forked process).
+DEFAULT_PLANNER_MEMORY = 2048
+
 
 @dataclass(frozen=True, slots=True)
 class NoPlan:
@@ -770,7 +817,9 @@ class Planner(abc.ABC):
     gave it, or a :class:`NoPlan` (or None) when it found none.  :meth:`plan`
     then, for every adapter alike:
 
-    1. canonicalises the state (refusing unknown facts);
+    1. canonicalises the state (refusing unknown facts), and gives no plan
+       without calling the adapter when the goal alone shows that none exists
+       (:meth:`GroundProblem.unreachable_goal`);
     2. orders simultaneous steps deterministically where the adapter's own
        order is not reproducible (:attr:`sort_simultaneous`);
     3. validates the plan against the problem from that state
@@ -787,12 +836,17 @@ class Planner(abc.ABC):
     timeout : float, optional
         Wall-clock limit of one call in seconds, for adapters that honour it;
         a planner that runs out of time found no plan.
+    memory_mib : float, optional
+        Memory limit of one call in MiB (default :data:`DEFAULT_PLANNER_MEMORY`;
+        None: none), for adapters that run the planner in a child process
+        (every one but a plan file); a planner that runs out of memory found no plan.
 
     Attributes
     ----------
     name : str
         The planner's name as printed (``tamer``, ``lpg``, a file path, a command).
     timeout : float or None
+    memory_mib : float or None
     last_failure : str or None
         Why the last call gave no plan; None after a call that returned a plan.
     last_error : str or None
@@ -809,10 +863,14 @@ class Planner(abc.ABC):
     #: simultaneous steps varies from process to process (PDDL 2.1 gives it no meaning).
     sort_simultaneous: bool = False
 
-    def __init__(self, timeout: float | None = None):
+    def __init__(self, timeout: float | None = None, memory_mib: float | None = DEFAULT_PLANNER_MEMORY):
         if timeout is not None and not timeout > 0:
             raise PlannerError(f"planner timeout: expected a positive number of seconds, found {timeout}")
+        if memory_mib is not None and not (isinstance(memory_mib, (int, float)) and math.isfinite(memory_mib)
+                                           and memory_mib > 0):
+            raise PlannerError(f"planner memory limit: expected a positive number of MiB, found {memory_mib}")
         self.timeout = timeout
+        self.memory_mib = memory_mib
         self.last_failure: str | None = None
         self.last_error: str | None = None
         self.calls = 0
@@ -850,7 +908,10 @@ class Planner(abc.ABC):
         self.last_failure = self.last_error = None
         t0 = time.perf_counter()
         try:
-            out = self._plan(request)
+            # a goal no plan can reach, seen on the goal alone, costs no planner call (a runaway one on
+            # g and (not g)); from :init the loader has refused it already
+            unreachable = problem.unreachable_goal(request.state)
+            out = NoPlan(unreachable) if unreachable is not None else self._plan(request)
             if out is None or isinstance(out, NoPlan):
                 self.last_failure = out.reason if out is not None else f"planner {self.name} found no plan"
                 return None
@@ -988,6 +1049,279 @@ def _first_line(text: str, default: str) -> str:
     return text.splitlines()[0] if text else default
 
 
+# ------------------------------------------------------------------------------------------------
+# Planner processes: a memory limit inside the child, a wall-clock limit enforced by the parent
+# ------------------------------------------------------------------------------------------------
+
+_MIB = 1 << 20
+
+#: What a planner that could not allocate memory tends to print (Python, C++, C and glibc).
+_OUT_OF_MEMORY = re.compile(r"MemoryError|bad_alloc|out of memory|cannot allocate memory|memory exhausted",
+                            re.IGNORECASE)
+
+
+def _set_address_limit(limit: int) -> None:
+    """Limit this process's address space to ``limit`` bytes (``RLIMIT_AS``), never above the hard limit."""
+    import resource
+
+    _, hard = resource.getrlimit(resource.RLIMIT_AS)
+    if hard != resource.RLIM_INFINITY:
+        limit = min(limit, hard)
+    resource.setrlimit(resource.RLIMIT_AS, (limit, hard))
+
+
+def _memory_preexec(memory_mib: float | None) -> Callable[[], None] | None:
+    """The ``preexec_fn`` of a planner command: its address space limited to ``memory_mib`` MiB.
+
+    The limit is absolute here: ``exec`` gives the planner a fresh address space.
+    """
+    if memory_mib is None:
+        return None
+    limit = int(memory_mib * _MIB)
+    return lambda: _set_address_limit(limit)
+
+
+def _address_space() -> int:
+    """The size of this process's address space in bytes (Linux ``/proc/self/statm``), 0 where unknown."""
+    try:
+        with open("/proc/self/statm") as fh:
+            return int(fh.read().split()[0]) * os.sysconf("SC_PAGE_SIZE")
+    except (OSError, ValueError, IndexError):
+        return 0
+
+
+def _memory_reason(who: str, memory_mib: float | None) -> str:
+    """``planner tamer: ran out of memory (limit 2048 MiB)``."""
+    limit = "" if memory_mib is None else f" (limit {memory_mib:g} MiB)"
+    return f"{who}: ran out of memory{limit}"
+
+
+def _died_reason(who: str, returncode: int, memory_mib: float | None, output: str = "") -> str:
+    """Why a planner process that died on a signal gave no plan."""
+    sig = _signal_name(returncode)
+    memory = ("" if memory_mib is None or -returncode not in (signal.SIGABRT, signal.SIGSEGV, signal.SIGKILL,
+                                                               signal.SIGBUS)
+              else f"; perhaps out of memory, limit {memory_mib:g} MiB")
+    last = f" (last output: {output}{memory})" if output else (f" ({memory[2:]})" if memory else "")
+    return f"{who} died on {sig} without a plan{last}"
+
+
+#: Planner processes that were closed and may still be exiting; reaped by :func:`_reap_children`.
+_CHILDREN: list[int] = []
+
+_HEADER = 8   # bytes of a message's length, big-endian
+
+
+def _reap_children() -> None:
+    """Wait for the planner processes that have exited since they were closed (no zombies are kept)."""
+    for pid in list(_CHILDREN):
+        try:
+            done, _ = os.waitpid(pid, os.WNOHANG)
+        except ChildProcessError:
+            done = pid
+        if done:
+            _CHILDREN.remove(pid)
+
+
+def _close_descriptors_except(keep: tuple[int, ...]) -> None:
+    """Close every file descriptor of this process but those in ``keep``."""
+    try:
+        fds = [int(name) for name in os.listdir("/proc/self/fd")]
+    except OSError:   # not Linux
+        fds = list(range(3, 256))
+    for fd in fds:
+        if fd not in keep:
+            with contextlib.suppress(OSError):
+                os.close(fd)
+
+
+def _write_message(fd: int, data: bytes) -> None:
+    view = memoryview(len(data).to_bytes(_HEADER, "big") + data)
+    while view:
+        view = view[os.write(fd, view):]
+
+
+def _read_message(fd: int, deadline: float | None) -> tuple[bytes | None, bool]:
+    """Read one message; return ``(data, timed_out)`` (data None at the end of the pipe or a timeout)."""
+    buf = bytearray()
+    want = _HEADER
+    header = True
+    while len(buf) < want:
+        wait = None if deadline is None else max(0.0, deadline - time.monotonic())
+        if not select.select([fd], [], [], wait)[0]:
+            return None, True
+        chunk = os.read(fd, min(1 << 20, want - len(buf)))
+        if not chunk:
+            return None, False
+        buf += chunk
+        if header and len(buf) == _HEADER:
+            want = _HEADER + int.from_bytes(buf, "big")
+            header = False
+    return bytes(buf[_HEADER:]), False
+
+
+class _PlannerProcess:
+    """A forked child process that runs one planner's calls on one problem, one call at a time.
+
+    The child is forked at the first call, so it shares this process's
+    address space as it was then (the problem, the imported engine); a call
+    sends it the state to plan from (pickled) and reads back the answer (a
+    plan, a :class:`NoPlan`, or an error's message).  It keeps serving calls,
+    so a call costs a pipe's round trip, not a fork.  Its address space is
+    limited (``RLIMIT_AS``) to the one at the fork plus ``memory_mib``; it
+    ends itself after running out of memory, or when it has grown past half
+    the limit.  The parent kills it when a call runs past its timeout.  A
+    call that finds it gone (killed, dead, ended) forks a new one.
+
+    Parameters
+    ----------
+    solve : callable
+        ``solve(state) -> TimedPlan | NoPlan``, run in the child.
+    who : str
+        ``planner tamer``, for the reasons.
+    memory_mib : float or None
+    """
+
+    def __init__(self, solve: Callable[[frozenset[str] | None], TimedPlan | NoPlan], who: str,
+                 memory_mib: float | None):
+        import threading
+
+        self.solve = solve
+        self.who = who
+        self.memory_mib = memory_mib
+        self.lock = threading.Lock()    # one call at a time (the plus executor plans from threads)
+        self.pid: int | None = None
+        self.owner: int | None = None   # the process that forked it (a fork of ours must not use it)
+        self.requests = self.answers = -1
+        self.forks = 0
+
+    def call(self, state: frozenset[str] | None, timeout: float | None) -> TimedPlan | NoPlan:
+        """Plan from ``state`` in the child; a timeout, running out of memory or a death is a NoPlan."""
+        with self.lock:
+            _reap_children()
+            if self.pid is not None and self.owner == os.getpid() and self._exited():
+                self._close_pipes()   # it died between calls (killed from outside): reaped, replaced
+                self.pid = None
+            if self.pid is None or self.owner != os.getpid():
+                self._fork()
+            deadline = None if timeout is None else time.monotonic() + timeout
+            try:
+                _write_message(self.requests, pickle.dumps(state, protocol=pickle.HIGHEST_PROTOCOL))
+                data, timed_out = _read_message(self.answers, deadline)
+            except OSError:   # the child is gone (a broken pipe): said below
+                data, timed_out = None, False
+            except BaseException:   # interrupted while it works: it is not left running
+                self.close(kill=True)
+                raise
+            if timed_out:
+                self.close(kill=True)
+                return NoPlan(f"{self.who}: timed out after {timeout:g} s")
+            if data is None:
+                returncode = self.close(wait=True)
+                if returncode is not None and returncode < 0:
+                    return NoPlan(_died_reason(self.who, returncode, self.memory_mib))
+                return NoPlan(f"{self.who}: its process ended (status {returncode}) without an answer")
+            (kind, value), retire = pickle.loads(data)
+            if retire:
+                self.close()
+        if kind == "ok":
+            return value
+        if kind == "memory" or (_OUT_OF_MEMORY.search(value) and self.memory_mib is not None):
+            return NoPlan(_memory_reason(self.who, self.memory_mib))
+        raise PlannerError(value)
+
+    def close(self, kill: bool = False, wait: bool = False) -> int | None:
+        """End the child (its requests' pipe closed; ``kill``: SIGKILL); with ``wait``, its return code."""
+        if self.pid is None or self.owner != os.getpid():
+            self.pid = None
+            return None
+        self._close_pipes()
+        pid, self.pid = self.pid, None
+        if kill:
+            with contextlib.suppress(ProcessLookupError):
+                os.kill(pid, signal.SIGKILL)
+        if wait or kill:
+            try:
+                return os.waitstatus_to_exitcode(os.waitpid(pid, 0)[1])
+            except ChildProcessError:
+                return None
+        _CHILDREN.append(pid)   # it exits on the end of its requests; reaped at a later call
+        return None
+
+    def _exited(self) -> bool:
+        """Whether the child has exited (reaping it)."""
+        try:
+            return os.waitpid(self.pid, os.WNOHANG)[0] != 0
+        except ChildProcessError:   # reaped by someone else
+            return True
+
+    def _close_pipes(self) -> None:
+        for fd in (self.requests, self.answers):
+            with contextlib.suppress(OSError):
+                os.close(fd)
+        self.requests = self.answers = -1
+
+    def __del__(self):
+        with contextlib.suppress(Exception):
+            self.close()
+
+    def _fork(self) -> None:
+        limit = None if self.memory_mib is None else _address_space() + int(self.memory_mib * _MIB)
+        for stream in (sys.stdout, sys.stderr):   # what is buffered would be written twice
+            with contextlib.suppress(Exception):
+                stream.flush()
+        req_r, req_w = os.pipe()
+        ans_r, ans_w = os.pipe()
+        pid = os.fork()
+        if pid == 0:   # the child: serves calls until its requests end, then exits, whatever happens
+            code = 0
+            try:
+                # every descriptor but the standard streams and its own two pipe ends: another
+                # process's pipes, and a results folder's lock (an flock held while any copy of its
+                # descriptor is open: the next run on that folder would be refused)
+                _close_descriptors_except((0, 1, 2, req_r, ans_w))
+                # the parent's objects are left out of every collection: a collection would touch,
+                # hence copy, every page they are on
+                gc.freeze()
+                for sig in (signal.SIGINT, signal.SIGTERM):   # not the parent's handlers
+                    signal.signal(sig, signal.SIG_DFL)
+                if limit is not None:
+                    _set_address_limit(limit)
+                self._serve(req_r, ans_w, limit)
+            except BaseException:   # noqa: BLE001 - the parent reports the missing answer
+                code = 70
+            finally:
+                os._exit(code)
+        os.close(req_r)
+        os.close(ans_w)
+        self.pid, self.owner, self.requests, self.answers = pid, os.getpid(), req_w, ans_r
+        self.forks += 1
+
+    def _serve(self, requests: int, answers: int, limit: int | None) -> None:
+        """The child's loop: read a state, plan, answer; return at the end of the requests."""
+        while True:
+            data, _ = _read_message(requests, None)
+            if data is None:
+                return
+            try:
+                answer = ("ok", self.solve(pickle.loads(data)))
+            except MemoryError:
+                answer = ("memory", "")
+            except (PlannerError, PlanError) as exc:
+                answer = ("error", str(exc))
+            except Exception as exc:   # noqa: BLE001 - reported to the parent as one line
+                answer = ("error", f"{self.who} crashed: {type(exc).__name__}: {_first_line(str(exc), '')}")
+            retire = answer[0] == "memory" or (
+                limit is not None and _address_space() > limit - int(self.memory_mib * _MIB) // 2)
+            try:
+                out = pickle.dumps((answer, retire), protocol=pickle.HIGHEST_PROTOCOL)
+            except MemoryError:
+                out, retire = pickle.dumps((("memory", ""), True)), True
+            _write_message(answers, out)
+            if retire:
+                return
+
+
 class UPPlanner(Planner):
     """A unified-planning ``OneshotPlanner`` engine by name (``tamer``, ``aries``, ...).
 
@@ -996,16 +1330,65 @@ class UPPlanner(Planner):
     engine : str
         The engine's name in unified-planning's factory.
     timeout : float, optional
-        Passed to the engine (tamer ignores it).
+        Passed to the engine, and enforced: the engine runs in a child process,
+        killed when the time is up (tamer itself ignores timeouts).
+    memory_mib : float, optional
+        What the engine's process may add to this one's address space, in MiB
+        (default :data:`DEFAULT_PLANNER_MEMORY`; None: no limit).
+
+    Every call runs the engine in a child process forked from this one
+    (:class:`_PlannerProcess`, one per problem, kept for the next calls on it):
+    running out of memory or time, or dying, is "no plan" with the reason, and
+    this process keeps nothing of the engine's run.
     """
+
+    #: Problems whose planner process is kept (the oldest one's process ends beyond this).
+    processes_kept = 4
 
     sort_simultaneous = True   # tamer lists simultaneous steps in an order that follows memory addresses
 
-    def __init__(self, engine: str = "tamer", timeout: float | None = None):
-        super().__init__(timeout)
+    def __init__(self, engine: str = "tamer", timeout: float | None = None,
+                 memory_mib: float | None = DEFAULT_PLANNER_MEMORY):
+        super().__init__(timeout, memory_mib)
         self.name = engine
+        self._processes: dict[int, tuple[GroundProblem, _PlannerProcess]] = {}
 
     def _plan(self, request: PlanRequest) -> TimedPlan | NoPlan:
+        return self.process(request.problem).call(request.state, self.timeout)
+
+    def process(self, problem: GroundProblem) -> _PlannerProcess:
+        """The process that plans ``problem`` (forked at its first call)."""
+        hit = self._processes.pop(id(problem), None)
+        if hit is None or hit[0] is not problem:
+            _quiet_up()
+            from unified_planning.shortcuts import get_environment
+
+            get_environment().factory.engine(self.name)   # imported here, once, not in every child
+
+            planner = weakref.ref(self)   # no cycle: a planner dropped ends its processes at once
+
+            def solve(state, problem=problem):
+                return planner()._solve(PlanRequest(problem, state))
+
+            hit = (problem, _PlannerProcess(solve, f"planner {self.name}", self.memory_mib))
+        self._processes[id(problem)] = hit   # most recent last; the problem is kept so its id is not reused
+        while len(self._processes) > self.processes_kept:
+            oldest = next(iter(self._processes))
+            self._processes.pop(oldest)[1].close()
+        return hit[1]
+
+    def __del__(self):
+        with contextlib.suppress(Exception):
+            self.close()
+
+    def close(self) -> None:
+        """End every planner process of this planner (they also end with this process)."""
+        for _, proc in self._processes.values():
+            proc.close()
+        self._processes.clear()
+
+    def _solve(self, request: PlanRequest) -> TimedPlan | NoPlan:
+        """Solve ``request`` with the engine in this process (what the child of :meth:`_plan` runs)."""
         from unified_planning.engines import PlanGenerationResultStatus as S
         from unified_planning.plans import PlanKind
         from unified_planning.shortcuts import OneshotPlanner
@@ -1148,12 +1531,16 @@ class LPGPlanner(Planner):
         LPG's random seed (LPG is a local-search planner): a fixed seed makes runs repeatable.
     timeout : float, optional
         CPU time limit passed to LPG (``-cputime``), and a wall-clock limit on the process.
+    memory_mib : float, optional
+        Address-space limit of the LPG process in MiB (default :data:`DEFAULT_PLANNER_MEMORY`;
+        None: none); running out of it is "no plan".
     """
 
     name = "lpg"
 
-    def __init__(self, seed: int = 1, timeout: float | None = None):
-        super().__init__(timeout)
+    def __init__(self, seed: int = 1, timeout: float | None = None,
+                 memory_mib: float | None = DEFAULT_PLANNER_MEMORY):
+        super().__init__(timeout, memory_mib)
         self.seed = seed
 
     def __repr__(self) -> str:
@@ -1171,7 +1558,8 @@ class LPGPlanner(Planner):
                 cmd += ["-cputime", str(int(max(1, self.timeout)))]
             try:
                 proc = subprocess.run(cmd, cwd=tmp, capture_output=True, text=True,
-                                      timeout=None if self.timeout is None else self.timeout + 5)
+                                      timeout=None if self.timeout is None else self.timeout + 5,
+                                      preexec_fn=_memory_preexec(self.memory_mib))
             except subprocess.TimeoutExpired:
                 return NoPlan(f"planner lpg: timed out after {self.timeout:g} s")
             except OSError as exc:
@@ -1181,6 +1569,8 @@ class LPGPlanner(Planner):
         if text is not None and _LPG_NO_SOLUTION.search(text):
             return NoPlan("planner lpg: no solution")
         if text is None:
+            if self.memory_mib is not None and _OUT_OF_MEMORY.search(proc.stdout + proc.stderr):
+                return NoPlan(_memory_reason("planner lpg", self.memory_mib))
             if proc.returncode < 0:
                 return NoPlan(f"planner lpg died on {_signal_name(proc.returncode)} without a plan"
                               f" (last output: {_tail(proc)})")
@@ -1198,12 +1588,13 @@ class PlanFilePlanner(Planner):
     Parameters
     ----------
     path : str or Path
-    timeout : float, optional
-        Ignored (reading a file takes no time worth limiting).
+    timeout, memory_mib : float, optional
+        Ignored (reading a file takes no time or memory worth limiting).
     """
 
-    def __init__(self, path: str | Path, timeout: float | None = None):
-        super().__init__(timeout)
+    def __init__(self, path: str | Path, timeout: float | None = None,
+                 memory_mib: float | None = DEFAULT_PLANNER_MEMORY):
+        super().__init__(timeout, memory_mib)
         self.path = str(path)
         self.name = self.path
 
@@ -1229,9 +1620,15 @@ class CommandPlanner(Planner):
     template : str
     timeout : float, optional
         Wall-clock limit; a planner that runs out of time found no plan.
+    memory_mib : float, optional
+        Address-space limit of the command's processes in MiB (``RLIMIT_AS``, inherited by
+        what the shell starts; default :data:`DEFAULT_PLANNER_MEMORY`; None: none).  A
+        command that runs out of it (it prints ``MemoryError``, ``bad_alloc``, ``out of
+        memory``...) found no plan.
     """
 
-    def __init__(self, template: str, timeout: float | None = None):
+    def __init__(self, template: str, timeout: float | None = None,
+                 memory_mib: float | None = DEFAULT_PLANNER_MEMORY):
         for key in ("{domain}", "{problem}"):
             if key not in template:
                 raise PlannerError(f"planner command {template!r}: expected a {key} field, e.g."
@@ -1241,7 +1638,7 @@ class CommandPlanner(Planner):
         except (KeyError, IndexError, ValueError) as exc:
             raise PlannerError(f"planner command {template!r}: bad template ({exc}); the fields are"
                                " {domain}, {problem} and {plan}") from None
-        super().__init__(timeout)
+        super().__init__(timeout, memory_mib)
         self.template = template
         self.name = template
 
@@ -1254,7 +1651,7 @@ class CommandPlanner(Planner):
                                        plan=shlex.quote(plan_path))
             try:
                 proc = subprocess.run(cmd, shell=True, cwd=tmp, capture_output=True, text=True,
-                                      timeout=self.timeout)
+                                      timeout=self.timeout, preexec_fn=_memory_preexec(self.memory_mib))
             except subprocess.TimeoutExpired:
                 return NoPlan(f"planner command {self.template!r}: timed out after {self.timeout:g} s")
             if "{plan}" in self.template:
@@ -1269,6 +1666,9 @@ class CommandPlanner(Planner):
         return plan
 
     def _no_plan(self, proc: subprocess.CompletedProcess) -> NoPlan:
+        if self.memory_mib is not None and proc.returncode != 0 and _OUT_OF_MEMORY.search(
+                (proc.stdout or "") + (proc.stderr or "")):
+            return NoPlan(_memory_reason(f"planner command {self.template!r}", self.memory_mib))
         if proc.returncode < 0:
             return NoPlan(f"planner command {self.template!r} died on {_signal_name(proc.returncode)}"
                           f" without a plan (last output: {_tail(proc)})")
@@ -1345,9 +1745,9 @@ class PlannerSpec:
 
     The target (``module:attribute``) is imported on first use, as in
     unified-planning's engine factory, so that listing the planners imports
-    none of them.  The factory is called as ``factory(timeout=...)`` for a
-    planner by name, or ``factory(argument, timeout=...)`` for a source that
-    takes one (a plan file, a command).
+    none of them.  The factory is called as ``factory(timeout=..., memory_mib=...)``
+    for a planner by name, or ``factory(argument, timeout=..., memory_mib=...)``
+    for a source that takes one (a plan file, a command).
 
     Attributes
     ----------
@@ -1380,12 +1780,13 @@ class PlannerSpec:
         module, _, attr = self.target.partition(":")
         return getattr(importlib.import_module(module), attr)
 
-    def create(self, *args, timeout: float | None = None) -> Planner:
+    def create(self, *args, timeout: float | None = None,
+               memory_mib: float | None = DEFAULT_PLANNER_MEMORY) -> Planner:
         """Return a fresh planner from this entry."""
         if not self.installed():
             raise PlannerError(f"planner {self.name} is not installed: {self.install}; installed:"
                                f" {', '.join(installed_planners()) or 'none'}")
-        return self.resolve()(*args, timeout=timeout, **dict(self.kwargs))
+        return self.resolve()(*args, timeout=timeout, memory_mib=memory_mib, **dict(self.kwargs))
 
 
 _REGISTRY: dict[str, PlannerSpec] = {}
@@ -1463,7 +1864,8 @@ def describe_planners() -> str:
 
 
 def make_planner(name: str | None = None, plan_file: str | Path | None = None,
-                 command: str | None = None, timeout: float | None = None) -> Planner:
+                 command: str | None = None, timeout: float | None = None,
+                 memory_mib: float | None = DEFAULT_PLANNER_MEMORY) -> Planner:
     """Return the planner asked for: an engine by name (default ``tamer``), a plan file, or a command.
 
     The front door to the registry (:data:`PLANNERS`).
@@ -1477,7 +1879,10 @@ def make_planner(name: str | None = None, plan_file: str | Path | None = None,
     command : str, optional
         A command template with ``{domain}`` and ``{problem}`` (and optionally ``{plan}``).
     timeout : float, optional
-        Time limit of one call, in seconds, for planners that honour it (tamer does not).
+        Wall-clock limit of one call, in seconds (None: none).
+    memory_mib : float, optional
+        Memory limit of one call, in MiB (default :data:`DEFAULT_PLANNER_MEMORY`; None: none);
+        see :class:`Planner`.
 
     Raises
     ------
@@ -1493,21 +1898,21 @@ def make_planner(name: str | None = None, plan_file: str | Path | None = None,
     if len(given) > 1:
         raise PlannerError("expected one plan source: a planner name, a plan file or a planner command")
     if plan_file is not None:
-        return _REGISTRY["file"].create(plan_file, timeout=timeout)
+        return _REGISTRY["file"].create(plan_file, timeout=timeout, memory_mib=memory_mib)
     if command is not None:
-        return _REGISTRY["command"].create(command, timeout=timeout)
+        return _REGISTRY["command"].create(command, timeout=timeout, memory_mib=memory_mib)
     engine = (name or "tamer").strip().lower()
     spec = _REGISTRY.get(engine)
     if spec is not None and spec.argument is None:
-        return spec.create(timeout=timeout)
+        return spec.create(timeout=timeout, memory_mib=memory_mib)
     if spec is None and engine not in ("file", "command") and _up_engine_installed(engine):
-        return UPPlanner(engine, timeout)
+        return UPPlanner(engine, timeout, memory_mib)
     raise PlannerError(f"unknown planner {engine!r}: expected one of {describe_planners()}")
 
 
 # The project's own plan sources, peers in one table.
 register_planner("tamer", "olisipo_pgm.planning:UPPlanner",
-                 "unified-planning's Tamer engine (up-tamer, a dependency); ignores timeouts",
+                 "unified-planning's Tamer engine (up-tamer, a dependency), run in a child process",
                  kwargs={"engine": "tamer"}, installed=lambda: _module_installed("up_tamer"),
                  install="pip install up-tamer")
 register_planner("aries", "olisipo_pgm.planning:UPPlanner",

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import re
 import shlex
 import sys
 from fractions import Fraction
@@ -132,6 +133,7 @@ def test_one_source_only():
 
 
 def test_tamer_refuses_delivery_types(load_bundled):
+    # the error is raised in tamer's child process and raised again here
     problem = load_bundled("delivery/w4_m3_g2")
     with pytest.raises(PlannerError, match="tamer"):
         make_planner("tamer").plan(problem)
@@ -677,3 +679,144 @@ def test_tamer_on_a_type_hierarchy_says_it_is_the_engine_and_points_to_lpg():
     with pytest.raises(PlannerError, match=r"does not support type hierarchies \(machine - waypoint\), a limit"
                        r" of tamer, not of the domain; use another planner, e\.g\. --planner lpg"):
         make_planner("tamer").plan(problem)
+
+
+# -- resource limits (issue 13) ----------------------------------------------------------------------
+
+
+def test_a_command_planner_out_of_memory_is_no_plan_with_the_limit(af3):
+    hog = f"{shlex.quote(sys.executable)} -c 'x = bytearray(10 ** 9)' {{domain}} {{problem}}"
+    planner = make_planner(command=hog, memory_mib=200)
+    assert planner.memory_mib == 200
+    assert planner.plan(af3) is None
+    assert planner.last_failure == f"planner command {hog!r}: ran out of memory (limit 200 MiB)"
+    # the same command under no limit gets its gigabyte and prints no plan: the limit made the difference
+    free = make_planner(command=hog, memory_mib=None)
+    assert free.plan(af3) is None and "ran out of memory" not in free.last_failure
+
+
+def test_tamer_runs_in_a_child_process_with_the_same_plan(af3):
+    from olisipo_pgm.planning import PlanRequest
+
+    planner = make_planner("tamer")
+    assert planner.memory_mib == 2048
+    request = PlanRequest(af3, None)
+    in_child, here = planner._plan(request), planner._solve(request)
+    assert isinstance(in_child, TimedPlan)
+    assert sort_simultaneous_steps(in_child) == sort_simultaneous_steps(here)
+
+
+def test_tamer_out_of_memory_is_no_plan_with_the_limit(tmp_path):
+    # g and (not g) in the goal: tamer's search grows without bound (20 GB in issue 13's probe); the
+    # loader refuses such a goal, so tamer is handed unified-planning's reading of the file directly
+    import dataclasses
+
+    from unified_planning.io import PDDLReader
+
+    from olisipo_pgm.data import bundled
+
+    b = bundled("sf3")
+    text = Path(b.problem).read_text().replace("(machine_is_maintained m3)",
+                                               "(machine_is_maintained m3) (not (machine_is_maintained m3))")
+    (tmp_path / "p.pddl").write_text(text)
+    problem = dataclasses.replace(load_problem(*b.pddl_paths()),
+                                  up_problem=PDDLReader().parse_problem(str(b.domain), str(tmp_path / "p.pddl")))
+    planner = UPPlanner("tamer", timeout=120, memory_mib=200)
+    assert planner.plan(problem) is None
+    assert planner.last_failure == "planner tamer: ran out of memory (limit 200 MiB)"
+    # the process that ran out ended itself; the next call gets a fresh one
+    assert planner.process(problem).pid is None
+
+
+def test_the_planner_process_serves_every_call_on_its_problem_and_is_replaced_when_gone(af3, sf3):
+    import os
+    import signal
+
+    planner = make_planner("tamer")
+    first = planner.plan(af3)
+    proc = planner.process(af3)
+    state = af3.successor(af3.init, first.order(af3)[0])
+    assert planner.plan(af3, state) is not None and planner.plan(af3) == first
+    assert proc.forks == 1 and proc.pid is not None
+    os.kill(proc.pid, signal.SIGKILL)   # from outside, between calls
+    while Path(f"/proc/{proc.pid}/stat").read_text().split(")")[-1].split()[0] != "Z":
+        pass   # dead, not yet reaped: the next call reaps it
+    assert planner.plan(af3) == first and proc.forks == 2
+    assert planner.plan(sf3) is not None and planner.process(sf3) is not proc
+    planner.close()
+    assert proc.pid is None
+
+
+def test_tamer_timeout_is_enforced_by_killing_its_process(af3):
+    planner = UPPlanner("tamer", timeout=1e-3)
+    assert planner.plan(af3) is None
+    assert planner.last_failure == "planner tamer: timed out after 0.001 s"
+
+
+def test_memory_limit_must_be_positive():
+    for bad in (0, -1, float("nan"), float("inf")):
+        with pytest.raises(PlannerError, match="memory limit"):
+            UPPlanner("tamer", memory_mib=bad)
+    assert UPPlanner("tamer", memory_mib=None).memory_mib is None
+
+
+# -- our validator against unified-planning's, on many small plans (issue 13) ----------------------
+
+
+def _mutants(plan: TimedPlan, problem, rng, k: int) -> list[TimedPlan]:
+    """``plan`` and ``k`` mutants of it: a dropped step, two steps' times swapped, a start moved, a
+    variable duration changed within its bounds (unified-planning is given a fixed duration's value)."""
+    out = [plan]
+    steps = plan.steps
+    for n in range(k):
+        s = list(steps)
+        kind = n % 4
+        a = rng.randrange(len(s))
+        if kind == 0 and len(s) > 1:
+            del s[a]
+        elif kind == 1 and len(s) > 1:
+            b = rng.choice([i for i in range(len(s)) if i != a])
+            s[a], s[b] = (PlanStep(s[b].time, s[a].action, s[a].duration),
+                          PlanStep(s[a].time, s[b].action, s[b].duration))
+        elif kind == 3 and problem.actions[s[a].action].duration[0] < problem.actions[s[a].action].duration[1]:
+            lo, hi = problem.actions[s[a].action].duration
+            s[a] = PlanStep(s[a].time, s[a].action, round(rng.uniform(lo, hi), 3))
+        else:
+            s[a] = PlanStep(max(0.0, s[a].time + rng.choice([-1.0, -0.5, 0.5, 1.0])), s[a].action, s[a].duration)
+        out.append(TimedPlan(tuple(s), "mutant"))
+    return out
+
+
+def _unchecked_by_up(reason: str | None) -> bool:
+    """unified-planning's validator checks an over-all condition at the points inside the interval,
+    not right after the start: a start whose own invariant is false just after it passes there.
+    PDDL 2.1 (and VAL) refuse it; so do we (docs/MODEL.md section 9.2)."""
+    m = reason is not None and re.match(r"start (\(.*?\)): breaks over-all condition .* of (\(.*\))$", reason)
+    return bool(m) and m.group(1) == m.group(2)
+
+
+@pytest.mark.parametrize("name", ["sf3", "af3", "skip_door/r1_w3", "ipc/depots/p01", "ipc/driverlog/p01",
+                                  "ipc/rovers/p01", "ipc/satellite/p01", "delivery/w4_m3_g2"])
+def test_our_validator_agrees_with_unified_planning_on_mutated_plans(load_bundled, name):
+    import random
+
+    from olisipo_pgm.data import bundled
+
+    b = bundled(name)
+    if b.planner == "lpg" and lpg_binary() is None:
+        pytest.skip("up-lpg (the lpg extra) is not installed")
+    problem = load_bundled(name)
+    plan = make_planner(b.planner).plan(problem)
+    verdicts = []
+    for m in _mutants(plan, problem, random.Random(name), 11):
+        try:
+            planned = m.happenings(problem)
+        except PlanError:
+            continue
+        ours = check_timed_happenings(planned, problem)
+        if _unchecked_by_up(None if ours is None else ours[1]):
+            continue
+        theirs = up_verdict(m, problem)
+        assert (ours is None) == (theirs is None), (m.steps, ours, theirs)
+        verdicts.append(ours is None)
+    assert verdicts[0] and not all(verdicts), verdicts   # the plan itself is valid, some mutants are not
