@@ -102,6 +102,7 @@ __all__ = [
     "installed_planners",
     "describe_planners",
     "make_planner",
+    "default_planner",
     "parse_plan_text",
     "read_plan_file",
     "validate_plan",
@@ -1503,6 +1504,31 @@ def make_planner(name: str | None = None, plan_file: str | Path | None = None,
     if spec is None and engine not in ("file", "command") and _up_engine_installed(engine):
         return UPPlanner(engine, timeout)
     raise PlannerError(f"unknown planner {engine!r}: expected one of {describe_planners()}")
+
+
+def default_planner(problem: GroundProblem) -> tuple[str, str | None]:
+    """Name the planner to use on ``problem`` when the user names none, and why if not ``tamer``.
+
+    ``tamer`` is the default; where it declares that it does not support a
+    feature of the problem (:func:`_engine_limit`: a type hierarchy, for
+    up-tamer) and LPG is installed, ``lpg`` is used instead (docs/MODEL.md,
+    section 9).  The choice depends on the problem's features only, never on
+    a planner run, so it is the same on every machine that has both planners.
+
+    Returns
+    -------
+    (str, str or None)
+        The planner's name, and the one-line reason when it is not ``tamer``.
+
+    >>> from olisipo_pgm.data import bundled
+    >>> from olisipo_pgm.pddl import load_problem
+    >>> default_planner(load_problem(*bundled("sf3").pddl_paths()))
+    ('tamer', None)
+    """
+    limit = _engine_limit("tamer", problem.up_problem, problem)
+    if limit is None or lpg_binary() is None:
+        return "tamer", None
+    return "lpg", f"tamer, the default planner, cannot solve this problem: {limit}"
 
 
 # The project's own plan sources, peers in one table.

@@ -38,6 +38,24 @@ def test_experiment_from_files_and_text_output(tmp_path, capsys):
     assert "| problem/p3 |" in out and "figures (3)" in out and "trials.jsonl" in out
 
 
+@pytest.mark.skipif(__import__("olisipo_pgm.planning").planning.lpg_binary() is None,
+                    reason="up-lpg (the lpg extra) is not installed")
+def test_experiment_from_files_with_a_type_hierarchy_defaults_to_lpg(tmp_path, capsys):
+    from pathlib import Path
+
+    h = Path(__file__).parent / "data" / "hierarchy"
+    code = main(["experiment", "--domain", str(h / "domain.pddl"), "--problem", str(h / "problem.pddl"),
+                 "--model", "deterministic", "--trials", "2", "--workers", "1", "--dispatchers", "esterel",
+                 "--out", str(tmp_path), "--no-plots", "--json"])
+    out, err = capsys.readouterr()
+    assert code == 0 and json.loads(out)["problems"][0]["dispatchers"]["esterel"]["successes"] == 2
+    assert "olisipo: planner lpg: tamer, the default planner, cannot solve" in err
+    settings = json.loads((tmp_path / "summary.json").read_text())["settings"]
+    assert settings["planners"] == {"problem": "lpg"}
+    assert settings["planner_choice"]["planner"] == "lpg"
+    assert "type hierarchies" in settings["planner_choice"]["because"]
+
+
 def test_experiment_refuses_to_overwrite_then_resumes(tmp_path, capsys):
     argv = ["experiment", "sf3/p2", "--trials", "3", "--workers", "1", "--dispatchers", "esterel",
             "--out", str(tmp_path), "--no-plots"]

@@ -76,6 +76,35 @@ def test_plan_delivery_uses_lpg_by_default(capsys):
     assert code == 0 and " from lpg: " in out.splitlines()[0]
 
 
+HIERARCHY = Path(__file__).parent / "data" / "hierarchy"
+
+
+@pytest.mark.skipif(lpg_binary() is None, reason="up-lpg (the lpg extra) is not installed")
+def test_plan_files_with_a_type_hierarchy_default_to_lpg_and_say_why(capsys):
+    files = (str(HIERARCHY / "domain.pddl"), str(HIERARCHY / "problem.pddl"))
+    code, out, err = run(capsys, "plan", *files)
+    assert code == 0 and " from lpg: " in out.splitlines()[0]
+    assert len(err.strip().splitlines()) == 1
+    assert err.startswith("olisipo: planner lpg: tamer, the default planner, cannot solve this problem:")
+    assert "type hierarchies (truck - vehicle)" in err and "--planner" in err
+    code, out, err = run(capsys, "plan", *files, "--json")
+    js = json.loads(out)
+    assert code == 0 and js["planner"] == "lpg" and "type hierarchies" in js["planner_choice"]
+    code, out, err = run(capsys, "plan", *files, "--planner", "tamer")   # named: kept, and refused
+    assert code == 2 and "planner tamer cannot solve" in err and "--planner lpg" in err
+    code, out, err = run(capsys, "plan", *files, "--planner", "lpg", "--json")
+    assert code == 0 and err == "" and "planner_choice" not in json.loads(out)
+
+
+def test_plan_bundled_flat_types_stay_on_tamer(capsys):
+    from olisipo_pgm.data import bundled
+
+    b = bundled("af3")
+    code, out, err = run(capsys, "plan", str(b.domain), str(b.problem), "--json")
+    js = json.loads(out)
+    assert code == 0 and err == "" and js["planner"] == "tamer" and "planner_choice" not in js
+
+
 def test_plan_unknown_planner(capsys):
     code, out, err = run(capsys, "plan", "sf3", "--planner", "nope")
     assert code == 2 and out == ""

@@ -13,7 +13,7 @@ from olisipo_pgm.errors import InputError, PlanError, PlannerError
 from olisipo_pgm.pddl import Happening, load_problem
 from olisipo_pgm.planning import (PLANNERS, CachedPlanner, CommandPlanner, LPGPlanner, NoPlan, PlanFilePlanner,
                                   Planner, PlannerSpec, PlanStep, SupportsPlan, TimedPlan, UPPlanner,
-                                  available_engines, describe_planners, installed_planners, lpg_binary,
+                                  available_engines, default_planner, describe_planners, installed_planners, lpg_binary,
                                   make_planner, parse_plan_text, problem_from_state, read_plan_file,
                                   register_planner, sort_simultaneous_steps, up_verdict, validate_plan)
 from olisipo_pgm.planning import check_timed_happenings
@@ -474,6 +474,34 @@ def test_timestamps_of_the_public_step_accessor(toy):
     assert got == [(Fraction(1, 10), "start (slow)", 0), (Fraction(23, 10), "end (slow)", 0),
                    (Fraction(23, 10), "(use_p)", 1)]
     assert plan.order(toy) == tuple(x.happening for x in plan.happenings(toy))
+
+
+# -- the default planner ---------------------------------------------------------------------------
+
+HIERARCHY = DATA / "hierarchy"
+
+
+@needs_lpg
+def test_default_planner_is_lpg_where_tamer_cannot_read_a_type_hierarchy():
+    problem = load_problem(HIERARCHY / "domain.pddl", HIERARCHY / "problem.pddl")
+    name, because = default_planner(problem)
+    assert name == "lpg"
+    assert "tamer" in because and "type hierarchies (truck - vehicle)" in because
+    plan = make_planner(name).plan(problem)
+    assert plan is not None and [s.action for s in plan.steps] == ["(drive t1 home depot)"]
+    with pytest.raises(PlannerError, match="does not support type hierarchies"):   # the choice is right
+        make_planner("tamer").plan(problem)
+
+
+def test_default_planner_stays_tamer_on_flat_types_or_without_lpg(sf3, af3, monkeypatch):
+    from olisipo_pgm import planning
+
+    assert default_planner(sf3) == default_planner(af3) == ("tamer", None)
+    toy = load_problem(DATA / "toy" / "domain.pddl", DATA / "toy" / "problem.pddl")
+    assert default_planner(toy) == ("tamer", None)
+    monkeypatch.setattr(planning, "lpg_binary", lambda: None)
+    problem = load_problem(HIERARCHY / "domain.pddl", HIERARCHY / "problem.pddl")
+    assert default_planner(problem) == ("tamer", None)   # tamer's own message then names the limit
 
 
 # -- the registry ----------------------------------------------------------------------------------

@@ -43,7 +43,7 @@ def run(args: argparse.Namespace) -> int:
                         "appear": len(model.appears), "disappear": len(model.disappears),
                         "initial": len(model.initial), "deterministic": model.is_deterministic()}
     if args.plan or args.planner or args.planner_cmd:
-        planner = planner_from_args(args, spec)
+        planner = planner_from_args(args, spec, problem)
         plan = planner.plan(problem)
         out["plan"] = ({"found": False, "reason": planner.last_failure} if plan is None else
                        {"found": True, "source": plan.source, "steps": len(plan.steps),

@@ -202,8 +202,9 @@ def add_plan_args(p: argparse.ArgumentParser, timeout: bool = True) -> None:
     g = p.add_argument_group("plan source (one of)")
     g = g.add_mutually_exclusive_group()
     g.add_argument("--planner", metavar="NAME",
-                   help=f"a planner by name: {describe_planners()} (default: tamer, lpg for the delivery"
-                        " problems)")
+                   help=f"a planner by name: {describe_planners()} (default: a bundled name's own; for files"
+                        " tamer, or lpg where tamer does not support the problem's features, such as a"
+                        " type hierarchy, and lpg is installed)")
     g.add_argument("--plan", metavar="FILE", help="a plan file in the POPF/OPTIC/LPG format (cannot replan)")
     g.add_argument("--planner-cmd", metavar="CMD",
                    help='an external planner command, e.g. "popf {domain} {problem}" (given absolute'
@@ -294,16 +295,29 @@ def load_model_from_args(args: argparse.Namespace, spec: ProblemSpec, problem, r
     return load_model(resolve_path(path), problem)
 
 
-def planner_from_args(args: argparse.Namespace, spec: ProblemSpec):
-    """The planner the arguments ask for (an engine, a plan file or a command), with its timeout."""
-    from ..planning import make_planner
+def planner_from_args(args: argparse.Namespace, spec: ProblemSpec, problem=None):
+    """The planner the arguments ask for (an engine, a plan file or a command), with its timeout.
 
-    return make_planner(name=getattr(args, "planner", None) or (None if getattr(args, "plan", None)
-                                                                 or getattr(args, "planner_cmd", None)
-                                                                 else spec.planner),
-                        plan_file=getattr(args, "plan", None),
-                        command=getattr(args, "planner_cmd", None),
-                        timeout=getattr(args, "planner_timeout", None))
+    With no plan source named, a bundled name's planner is used; for files, the
+    default depends on ``problem``'s features (:func:`olisipo_pgm.planning.default_planner`):
+    ``lpg`` where tamer does not support them, said in one line on standard
+    error and kept in the planner's ``chosen_because`` (``plan --json`` prints it).
+    """
+    from ..planning import default_planner, make_planner
+
+    name = getattr(args, "planner", None)
+    because = None
+    if name is None and not (getattr(args, "plan", None) or getattr(args, "planner_cmd", None)):
+        name = spec.planner
+        if name is None and problem is not None:
+            name, because = default_planner(problem)
+            if because is not None:
+                print(f"olisipo: planner {name}: {because} (name one with --planner)", file=sys.stderr)
+    planner = make_planner(name=name, plan_file=getattr(args, "plan", None),
+                           command=getattr(args, "planner_cmd", None),
+                           timeout=getattr(args, "planner_timeout", None))
+    planner.chosen_because = because
+    return planner
 
 
 def plan_from_args(args: argparse.Namespace, spec: ProblemSpec, problem, state=None):
@@ -314,7 +328,7 @@ def plan_from_args(args: argparse.Namespace, spec: ProblemSpec, problem, state=N
     (TimedPlan or None, Planner)
         The plan, and the planner (whose ``last_failure`` says why there is no plan).
     """
-    planner = planner_from_args(args, spec)
+    planner = planner_from_args(args, spec, problem)
     return planner.plan(problem, state), planner
 
 

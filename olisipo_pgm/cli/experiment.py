@@ -97,6 +97,8 @@ def configs_from_args(args: argparse.Namespace) -> list:
         model = None if args.model == DETERMINISTIC and not Path(args.model).exists() else resolve_path(args.model)
         if model is not None and not Path(model).is_file():
             raise InputError("no such file: expected a probability file", model)
+        if planner is None and not (args.plan or args.planner_cmd):
+            planner = _default_planner(args, args.domain, args.problem)
         out.append(file_config(args.domain, args.problem, model, planner=planner, plan_file=args.plan,
                                planner_cmd=args.planner_cmd))
     elif args.model:
@@ -107,6 +109,21 @@ def configs_from_args(args: argparse.Namespace) -> list:
     if not out:
         raise InputError("expected bundled names (sf3/p1, 'af3/*') or --domain FILE --problem FILE --model FILE")
     return out
+
+
+def _default_planner(args: argparse.Namespace, domain: str, problem: str) -> str:
+    """The planner of files given with no plan source: chosen on the problem's features, said on stderr.
+
+    The reason is kept in ``args.planner_choice`` for the report's settings.
+    """
+    from ..pddl import load_problem
+    from ..planning import default_planner
+
+    name, because = default_planner(load_problem(domain, problem))
+    if because is not None:
+        print(f"olisipo: planner {name}: {because} (name one with --planner)", file=sys.stderr)
+        args.planner_choice = {"planner": name, "because": because}
+    return name
 
 
 def parse_dispatchers(text: str) -> list[str]:
@@ -175,7 +192,10 @@ def _run_and_report(args, configs, dispatchers, budget, options, workers, out, b
     extra = {"settings": {"trials": args.trials, "seed": args.seed, "dispatchers": dispatchers,
                           "max_replans": args.max_replans, "max_happenings": args.max_happenings,
                           "pgen_budget": budget, "workers": workers, "backend": backend,
-                          "problems": [c.name for c in configs]},
+                          "problems": [c.name for c in configs],
+                          "planners": {c.name: c.planner or c.plan_file or c.planner_cmd for c in configs},
+                          **({"planner_choice": args.planner_choice}
+                             if getattr(args, "planner_choice", None) else {})},
              "run": {"trials_run": result.ran, "seconds": round(result.seconds, 3),
                      "timing": result.timing.to_json(),
                      "planner_cache": "plans cached per observed state in each worker process"

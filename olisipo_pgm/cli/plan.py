@@ -47,6 +47,8 @@ def format_plan(plan, problem) -> str:
 def plan_json(spec, plan, problem, planner, seconds: float) -> dict:
     """The ``--json`` object of ``olisipo plan`` (``steps`` None, with a ``reason``, when there is no plan)."""
     out = {"problem": spec.name, "planner": planner.name, "solve_seconds": round(seconds, 6)}
+    if getattr(planner, "chosen_because", None):
+        out["planner_choice"] = planner.chosen_because
     if plan is None:
         return {**out, "steps": None, "makespan": None, "reason": planner.last_failure}
     steps = [{"time": s.time, "action": s.action, "duration": s.duration} for s in time_ordered(plan)]
@@ -56,7 +58,7 @@ def plan_json(spec, plan, problem, planner, seconds: float) -> dict:
 def run(args: argparse.Namespace) -> int:
     spec, problem = load_problem_from_args(args)
     state = None if args.state is None else read_state(args.state, problem)
-    planner = planner_from_args(args, spec)
+    planner = planner_from_args(args, spec, problem)
     t0 = time.perf_counter()
     plan = planner.plan(problem, state)
     seconds = time.perf_counter() - t0

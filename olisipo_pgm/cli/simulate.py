@@ -103,7 +103,7 @@ def _closed_loop(args, spec, problem, model) -> int:
     from ..experiment import run_trial, summarise_outcomes, trial_seed
     from ..planning import CachedPlanner
 
-    inner = planner_from_args(args, spec)
+    inner = planner_from_args(args, spec, problem)
     # A planner that cannot run on the problem at all is the user's input: it raises here, before
     # the first trial.  Inside the trials a failing planner gives no plan for that call, with its
     # reason in the outcome (docs/MODEL.md section 8).

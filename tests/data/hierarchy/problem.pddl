@@ -1,0 +1,5 @@
+(define (problem hierarchy1)
+(:domain hierarchy)
+(:objects t1 - truck home depot - place)
+(:init (at t1 home) (road home depot))
+(:goal (at t1 depot)))
