@@ -23,6 +23,7 @@ Examples
 
 from __future__ import annotations
 
+import functools
 import math
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass, field
@@ -276,6 +277,65 @@ class UniqueKeyLoader(yaml.SafeLoader):
         return node
 
 
+def _check_unique_keys(root) -> None:
+    """Raise :class:`DuplicateKeyError` as :class:`UniqueKeyLoader` would, on a composed tree.
+
+    Mappings are checked in the order the Python composer completes them
+    (children before their parent, left to right), so the first duplicate
+    reported is the same.  Iterative, and each node once (aliases share nodes).
+    """
+    if root is None:
+        return
+    seen_nodes: set[int] = set()
+    stack: list[tuple[Any, bool]] = [(root, False)]
+    while stack:
+        node, done = stack.pop()
+        if done:
+            seen: dict[Any, Any] = {}
+            for knode, _ in node.value:
+                if not isinstance(knode, yaml.ScalarNode):
+                    continue
+                if knode.value in seen:
+                    raise DuplicateKeyError(knode.value, seen[knode.value].start_mark, knode.start_mark)
+                seen[knode.value] = knode
+            continue
+        if id(node) in seen_nodes or isinstance(node, yaml.ScalarNode):
+            continue
+        seen_nodes.add(id(node))
+        if isinstance(node, yaml.MappingNode):
+            stack.append((node, True))
+            children = [n for pair in node.value for n in pair]
+        else:
+            children = list(node.value)
+        stack.extend((c, False) for c in reversed(children))
+
+
+def _compose(text: str):
+    """Compose a YAML document into nodes, refusing duplicate keys.
+
+    With libyaml (PyYAML's C extension) composition takes a tenth of the time
+    of the Python composer (8 s against 0.9 s on a 13,000-line Floortile or
+    ZenoTravel probability file on the shared machine); the keys are then
+    checked by :func:`_check_unique_keys`.  A document libyaml refuses is
+    composed again by the Python loader, so that errors keep its words and places.
+    """
+    loader = getattr(yaml, "CSafeLoader", None)
+    if loader is None:
+        return yaml.compose(text, Loader=UniqueKeyLoader)
+    try:
+        root = yaml.compose(text, Loader=loader)
+    except yaml.YAMLError:
+        return yaml.compose(text, Loader=UniqueKeyLoader)
+    _check_unique_keys(root)
+    return root
+
+
+@functools.lru_cache(maxsize=4096)
+def _scalar_value(text: str) -> Any:
+    """A scalar's text read as YAML (probabilities repeat, so each text is read once)."""
+    return yaml.safe_load(text)
+
+
 def _once(b: _Builder, seen: dict, key: Any, what: str, line: int | None, col: int | None) -> None:
     """Refuse a key already given in the same section (after canonicalisation), naming both places."""
     if key in seen:
@@ -296,7 +356,7 @@ def _mapping(b: _Builder, node, what: str) -> list[tuple[Any, Any]]:
 def _scalar(b: _Builder, node, what: str) -> Any:
     if not isinstance(node, yaml.ScalarNode):
         raise b.error(f"{what}: expected a number, found a {node.id}", *_mark(node))
-    return yaml.safe_load(node.value) if node.value else None
+    return _scalar_value(node.value) if node.value else None
 
 
 def _yaml_problem(exc: yaml.YAMLError) -> str:
@@ -322,7 +382,7 @@ def parse_model_yaml(text: str, problem: GroundProblem, path: str = "<yaml>") ->
     """Read a probability model in the YAML format of docs/MODEL.md section 6."""
     b = _Builder(problem, path)
     try:
-        root = yaml.compose(text, Loader=UniqueKeyLoader)
+        root = _compose(text)
     except DuplicateKeyError as exc:
         raise ModelError(f"duplicate key {exc.key!r}, first on line {exc.first.line + 1} column"
                          f" {exc.first.column + 1}: expected each key once in a mapping", path,

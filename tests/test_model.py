@@ -212,3 +212,38 @@ def test_missing_and_unreadable_files(sf3, tmp_path):
     binary.write_bytes(b"\xff\xfe\x00garbage")
     with pytest.raises(ModelError, match="cannot read the probability file"):
         load_model(binary, sf3)
+
+
+@pytest.mark.parametrize("text", [
+    "a: 1\nb: {x: 1, y: 2, x: 3}\na: 2\n",          # the inner mapping is completed, and refused, first
+    "a: [{k: 1}, {k: 2, k: 3}]\nb: 1\n",
+    "a: &m {p: 1}\nb: *m\nc: {q: 1, q: 2}\n",        # an alias shares its node
+    "a: 1\nb: 2\n",
+    "a: {b: [1, 2, {c: 3}]}\n",
+])
+def test_libyaml_composition_refuses_the_duplicate_the_python_loader_refuses(text):
+    import yaml
+
+    from olisipo_pgm.model import DuplicateKeyError, UniqueKeyLoader, _compose
+
+    def outcome(compose):
+        try:
+            return yaml.serialize(compose(text))
+        except DuplicateKeyError as exc:
+            return (exc.key, exc.first.line, exc.first.column, exc.second.line, exc.second.column)
+
+    assert outcome(_compose) == outcome(lambda t: yaml.compose(t, Loader=UniqueKeyLoader))
+
+
+def test_ipc_probability_files_read_the_same_with_libyaml(monkeypatch):
+    import yaml
+
+    from olisipo_pgm import model as M
+    from olisipo_pgm.pddl import load_problem
+
+    b = bundled("ipc/driverlog/p01")
+    problem = load_problem(*b.pddl_paths())
+    fast = load_model(b.model, problem)
+    monkeypatch.setattr(M, "_compose", lambda t: yaml.compose(t, Loader=M.UniqueKeyLoader))
+    M._scalar_value.cache_clear()
+    assert load_model(b.model, problem) == fast
