@@ -26,3 +26,26 @@ def test_cross_check_quick_finds_no_disagreement(capsys):
     # Every bundled configuration took part.
     for name in [f"sf3/p{k}" for k in range(1, 11)] + [f"af3/p{k}" for k in range(1, 9)]:
         assert f"\n{name} " in out
+
+
+@pytest.mark.skipif(__import__("olisipo_pgm.planning").planning.lpg_binary() is None,
+                    reason="up-lpg (the lpg extra) is not installed")
+def test_domains_quick_row_works_and_a_slow_row_is_stopped(capsys, tmp_path):
+    domains = _load("domains")
+    out = tmp_path / "table.txt"
+    status = domains.main(["--only", "satellite", "--planners", "lpg", "--quick", "--trials", "3",
+                           "--workers", "1", "--out", str(out)])
+    text = out.read_text()
+    assert status == 0 and text == capsys.readouterr().out
+    (row,) = [ln for ln in text.splitlines() if ln.startswith("| ipc/satellite/p01 | lpg |")]
+    cells = [c.strip() for c in row.strip("|").split("|")]
+    assert cells[2] == "worked"
+    assert cells[4].endswith(")") and float(cells[4].split()[0]) <= 1e-9   # fast - exact
+    assert cells[7].startswith("olisipo ") and "/3 [" in cells[7] and " vs esterel " in cells[7]
+    rows = []
+    domains.run_rows([("ipc/satellite/p01", "lpg")], 1, 0.5, 30.0,
+                     lambda n, p: {"timeout": 5.0, "search_budget": 0.1, "pgen_budget": 0.1, "sim_trials": 10,
+                                   "exp_trials": 1000, "exact_limit": 400},
+                     lambda i, job, outcome, seconds: rows.append((job, outcome, seconds)))
+    ((job, (status, detail, _), seconds),) = rows
+    assert status == "timed out" and "still running after 0.5 s" in detail and seconds < 10

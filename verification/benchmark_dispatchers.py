@@ -18,6 +18,8 @@ Usage::
 
     python verification/benchmark_dispatchers.py            # 100 trials per problem and dispatcher
     python verification/benchmark_dispatchers.py --quick    # 20 trials, fewer problems
+    python verification/benchmark_dispatchers.py --delivery-only --trials 20 --pgen-budget 0.1 \
+        --delivery 'w[4-8]_m[35]_g2'                         # the delivery comparison alone, bounded
 
 With a PGen budget in seconds (``--pgen-budget``, needed on the delivery
 problems, where an unbounded PGen call takes seconds) the decisions depend on
@@ -27,6 +29,7 @@ the machine's speed, so these figures are not bit-reproducible.
 from __future__ import annotations
 
 import argparse
+import fnmatch
 import statistics
 import sys
 import tempfile
@@ -113,26 +116,36 @@ def main(argv=None) -> int:
     ap.add_argument("--pgen-budget", type=float, default=0.5,
                     help="seconds per PGen call on the delivery and factory problems (default 0.5; PGen is"
                          " not proven optimal there within seconds, see benchmark_search.py)")
+    ap.add_argument("--delivery-only", action="store_true",
+                    help="only the delivery comparison (no factories, no decision times)")
+    ap.add_argument("--delivery", metavar="PATTERN", default="*",
+                    help="delivery problems whose name (w4_m3_g2) matches this shell pattern (default: all 30)")
+    ap.add_argument("--planner-timeout", type=float, default=20.0,
+                    help="seconds per LPG call (default 20); a call out of time is no plan")
     args = ap.parse_args(argv)
     trials = args.trials or (20 if args.quick else 100)
     rows = []
     work = Path(tempfile.mkdtemp(prefix="olisipo-bench-disp-"))
-    delivery = sorted(n for n in bundled_names() if n.startswith("delivery/"))
+    delivery = sorted(n for n in bundled_names() if n.startswith("delivery/")
+                      and fnmatch.fnmatchcase(n.split("/", 1)[1], args.delivery))
     if args.quick:
         delivery = ["delivery/w4_m3_g2"]
     if args.decisions_only:
         delivery = []
-    lpg = _Tolerant(CachedPlanner(make_planner("lpg")))
+    t_start = time.perf_counter()
+    lpg = _Tolerant(CachedPlanner(make_planner("lpg", timeout=args.planner_timeout)))
     for name in delivery:
         b = bundled(name)
         problem = load_problem(*b.pddl_paths())
         (path,) = write_models(work / name.replace("/", "_"), problem, configs=1, seed=args.seed,
                                ranges=DELIVERY_RANGES, change_static=False)
+        t0 = time.perf_counter()
         rows.append(compare(name, problem, load_model(path, problem), lpg, trials, args.seed, args.pgen_budget))
+        rows[-1]["seconds"] = round(time.perf_counter() - t0, 1)
         print(rows[-1], flush=True)
     tamer = CachedPlanner(make_planner("tamer"))
     factories = [("sf", 4), ("af", 4)] if args.quick else [("sf", 4), ("sf", 5), ("sf", 6), ("af", 4), ("af", 5)]
-    if args.decisions_only:
+    if args.decisions_only or args.delivery_only:
         factories = []
     for kind, m in factories:
         g = write_factory(work / f"{kind}{m}", kind, m, configs=1, seed=args.seed)
@@ -149,6 +162,14 @@ def main(argv=None) -> int:
             n = r["trials"]
             cells = [fmt(r[d], n) for d in DISPATCHERS]
             print(f"| {r['problem']} | " + " | ".join(cells) + f" | {(r['olisipo-plus'] - r['olisipo']) / n:+.3f} |")
+        total = {d: sum(r[d] for r in rows) for d in DISPATCHERS}
+        n = sum(r["trials"] for r in rows)
+        print(f"| all {len(rows)} | " + " | ".join(fmt(total[d], n) for d in DISPATCHERS)
+              + f" | {(total['olisipo-plus'] - total['olisipo']) / n:+.3f} |")
+        print(f"\n{len(rows)} problems in {time.perf_counter() - t_start:.0f} s (PGen budget {args.pgen_budget:g} s,"
+              f" LPG time limit {args.planner_timeout:g} s; {lpg.failures} LPG calls failed and counted as no plan)")
+    if args.delivery_only:
+        return 0
 
     print("\n## Decision time (every call of Dispatcher.next, planner included, cached per state)\n")
     names = ["sf3/p1", "sf3/p6", "af3/p1", "af3/p4", "af3/p8"]

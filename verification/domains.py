@@ -1,27 +1,33 @@
-"""The IPC temporal benchmarks through the whole pipeline: one table row per domain × planner.
+"""The IPC temporal benchmarks through the whole pipeline: one table row per problem × planner.
 
 For every bundled IPC problem (``olisipo_pgm/data/ipc/<domain>/p01``, ``p02``,
 see PROVENANCE.md) and every installed planner (tamer, aries, lpg), each stage
 runs in turn, as a user would run them:
 
-1. **plan**: the planner, with a time limit (``--planner-timeout``), and the
+1. **plan**: the planner, with a time limit (``--timeout``), and the
    validation every plan gets (ours, cross-checked with unified-planning's);
 2. **graph**: the plan graph Π and its relaxation Π^f;
 3. **evaluate**: ``P(A)`` and ``P(A ∩ G)`` of the plan's order, fast
    (:func:`olisipo_pgm.evaluator.evaluate_order`) against exact
    (:func:`olisipo_pgm.exact.evaluate_exact`); they must agree to 1e-9;
-4. **search**: PGen from ``:init`` with a budget;
+4. **search**: PGen from ``:init`` with a budget (``--search-budget``);
 5. **simulate**: the plan's order open-loop in the world; the frequency of
    success must lie within the Wilson interval (z = 3.29) of the model's
    ``P(A ∩ G)``;
-6. **experiment**: Olisipo against Esterel (:func:`olisipo_pgm.experiment.run_experiment`,
-   PGen budgeted through ``dispatcher_options``), 30 trials of each on p01 and 15 on
-   p02 (``--trials``): a trial of a 10 to 30-step plan with LPG replanning takes about
-   a second on the shared 2-core machine, and the whole run must stay within 15 minutes.
+6. **experiment**: Olisipo against Esterel, ``--trials`` trials of each on p01
+   and ``--trials-p02`` on p02, with PGen budgeted (``--pgen-budget``) and the
+   planner time-limited inside the trials.  The trials are those of
+   :func:`olisipo_pgm.experiment.run_experiment` (the same
+   :func:`~olisipo_pgm.experiment.run_trial`, seeds and tolerant cached
+   planner), run on the problem this process already loaded.  Olisipo's trial
+   ``k`` and Esterel's alternate, so that a row stopped by its time limit
+   (``--row-limit``) still compares the two on the same trials, and says so.
 
-Each row runs in a child process with a wall-clock limit (``--row-limit``),
-since tamer does not honour time limits (it plans Floortile p01 in 150 s); a
-row that runs out says which stage it had reached.
+Rows run in child processes, ``--workers`` at a time, each with a wall-clock
+limit, since tamer does not honour time limits (it plans Floortile p01 in
+150 s): the plan stage is stopped ``--timeout`` + 15 s after it began, the
+row after ``--row-limit`` seconds; a row stopped says which stage it had
+reached.  ``--out FILE`` also writes the table to FILE.
 
 A row says ``worked`` with the figures, or the stage that failed and its
 one-line reason (a planner that cannot plan a domain is a reason, not a crash).
@@ -30,35 +36,42 @@ stage raised anything but an :class:`~olisipo_pgm.errors.OlisipoError`.
 
 Usage::
 
-    python verification/domains.py             # every problem; 30 trials per dispatcher on p01
-    python verification/domains.py --quick     # p01 only, 10 trials
-    python verification/domains.py --trials 200 --row-limit 900   # a few hundred trials
+    python verification/domains.py                       # every problem; 200 trials per dispatcher on p01
+    python verification/domains.py --out verification/domains.txt
+    python verification/domains.py --quick               # p01 only, 10 trials
     python verification/domains.py --only matchcellar --planners tamer
 """
 
 from __future__ import annotations
 
 import argparse
-import math
+import multiprocessing as mp
+import os
+import re
 import sys
-import tempfile
 import time
 import traceback
+from multiprocessing.connection import wait
 
 from olisipo_pgm.data import IPC_DOMAINS, bundled, bundled_names
+from olisipo_pgm.dispatch import make_dispatcher
 from olisipo_pgm.errors import OlisipoError
 from olisipo_pgm.evaluator import evaluate_order
 from olisipo_pgm.exact import evaluate_exact
-from olisipo_pgm.experiment import ProblemConfig, run_experiment, wilson_interval
+from olisipo_pgm.experiment import run_trial, trial_seed, wilson_interval
 from olisipo_pgm.model import load_model
 from olisipo_pgm.partial_order import build_plan_graph, relax
 from olisipo_pgm.pddl import load_problem
-from olisipo_pgm.planning import check_timed_happenings, installed_planners, make_planner, up_verdict
+from olisipo_pgm.planning import (CachedPlanner, check_timed_happenings, installed_planners, make_planner,
+                                  up_verdict)
 from olisipo_pgm.search import PGen
 from olisipo_pgm.world import simulate_open_loop
 
 TOL = 1e-9
 Z_CHECK = 3.29   # a 99.9 % interval: a world that disagrees with the model fails, sampling noise rarely does
+Z_PAPER = 1.9599
+COLUMNS = ("plan", "fast − exact", "PGen", "world vs model", "Olisipo vs Esterel, success [95 % Wilson]")
+PLAN_SLACK = 15.0   # seconds the plan stage may run beyond the planner's time limit (loading, validation)
 
 
 _LOADED: dict = {}
@@ -77,165 +90,279 @@ class CheckFailed(Exception):
     """Two computations that must agree did not."""
 
 
-def run_row(name: str, planner: str, *, timeout: float, budget: float, sim_trials: int,
-            exp_trials: int, exact_limit: int, report=None) -> tuple[str, str, list[str]]:
+def _rate(k: int, n: int) -> str:
+    lo, hi = wilson_interval(k, n, Z_PAPER)
+    return f"{k}/{n} [{lo:.3f}, {hi:.3f}]"
+
+
+def run_experiment_stage(name: str, problem, model, planner_name: str, *, trials: int, timeout: float,
+                         budget: float, deadline: float | None = None, seed: int = 0) -> str:
+    """Olisipo's and Esterel's trials ``0 .. trials-1``, alternating, until done or ``deadline``.
+
+    Returns the figure: both success counts with their 95 % Wilson intervals,
+    and how many trials ran when the deadline stopped them.
+    """
+    planner = CachedPlanner(make_planner(planner_name, timeout=timeout).tolerant())
+    wins = {"olisipo": 0, "esterel": 0}
+    ran = 0
+    for k in range(trials):
+        if deadline is not None and time.monotonic() > deadline:
+            break
+        for d in wins:
+            o = run_trial(problem, model,
+                          lambda d=d: make_dispatcher(d, problem, model, planner, budget=budget),
+                          trial_seed(seed, name, k), name=name, trial=k, master_seed=seed)
+            wins[d] += o.success
+        ran += 1
+    if ran == 0:
+        raise OlisipoError("no trial ran before the row's time limit")
+    text = f"olisipo {_rate(wins['olisipo'], ran)} vs esterel {_rate(wins['esterel'], ran)}"
+    return text if ran == trials else f"{text} (time limit: {ran} of {trials} trials)"
+
+
+def run_row(name: str, planner: str, *, timeout: float, search_budget: float, pgen_budget: float,
+            sim_trials: int, exp_trials: int, exact_limit: int, deadline: float | None = None,
+            report=None) -> tuple[str, str, dict[str, str]]:
     """Run every stage on one problem with one planner; return ``(status, detail, figures)``.
 
-    ``report(stage, figures)``, when given, is called as each stage begins.
+    ``report(stage, figures)``, when given, is called as each stage begins;
+    ``deadline`` (``time.monotonic()``) stops the experiment's trials early.
     """
-    figures: list[str] = []
+    figures: dict[str, str] = {}
     stage = "load"
 
-    class _Stages:
-        def __setattr__(self, _, value):
-            nonlocal stage
-            stage = value
-            if report is not None:
-                report(value, list(figures))
+    def at(value: str) -> None:
+        nonlocal stage
+        stage = value
+        if report is not None:
+            report(value, dict(figures))
 
-    at = _Stages()
     try:
-        b = bundled(name)
         problem, model = load(name)
-        at.stage = "plan"
+        at("plan")
         t0 = time.perf_counter()
-        plan = make_planner(planner, timeout=timeout).plan(problem)
+        engine = make_planner(planner, timeout=timeout)
+        plan = engine.plan(problem)
         if plan is None:
-            raise OlisipoError(f"no plan found ({make_planner(planner).name})")
-        figures.append(f"{len(plan.steps)} steps, {time.perf_counter() - t0:.1f} s")
+            raise OlisipoError(f"no plan found ({engine.last_failure or engine.name})")
+        figures["plan"] = f"{len(plan.steps)} steps, {time.perf_counter() - t0:.1f} s"
         ours = check_timed_happenings(plan.happenings(problem), problem)
         theirs = up_verdict(plan, problem)
         if (ours is None) != (theirs is None):
             raise CheckFailed(f"validators disagree: ours {ours}, unified-planning's {theirs}")
-        at.stage = "graph"
-        graph = build_plan_graph(problem, plan)
-        relaxed = relax(graph)
+        at("graph")
+        relaxed = relax(build_plan_graph(problem, plan))
         order = plan.order(problem)
-        at.stage = "evaluate"
+        at("evaluate")
         fast = evaluate_order(problem, model, order)
         if len(order) <= exact_limit:
             exact = evaluate_exact(problem, model, order)
-            if abs(fast.p_success - exact.p_success) > TOL or abs(fast.p_actions - exact.p_actions) > TOL:
+            diff = max(abs(fast.p_success - exact.p_success), abs(fast.p_actions - exact.p_actions))
+            if diff > TOL:
                 raise CheckFailed(f"fast {fast.p_success:.12g} != exact {exact.p_success:.12g}")
-            figures.append(f"P(A∩G)={fast.p_success:.4f} (= exact)")
+            figures["fast − exact"] = f"{diff:.0e} (P(A∩G) {fast.p_success:.4f})"
         else:
-            figures.append(f"P(A∩G)={fast.p_success:.4f} (exact skipped: {len(order)} happenings)")
-        at.stage = "search"
+            figures["fast − exact"] = f"exact skipped: {len(order)} happenings (P(A∩G) {fast.p_success:.4f})"
+        at("search")
         t0 = time.perf_counter()
-        result = PGen(problem, model, relaxed).search(budget=budget)
+        result = PGen(problem, model, relaxed).search(budget=search_budget)
         if not result.found:
             raise OlisipoError("PGen found no order of the plan's happenings")
-        figures.append(f"PGen {result.p_success:.4f}{'' if result.optimal else ' (budget)'}"
-                       f" {time.perf_counter() - t0:.1f} s")
-        at.stage = "simulate"
+        figures["PGen"] = (f"{result.p_success:.4f}{'' if result.optimal else ' (budget)'}"
+                           f" {time.perf_counter() - t0:.1f} s")
+        at("simulate")
         sim = simulate_open_loop(problem, model, order, sim_trials, seed=1)
         lo, hi = wilson_interval(sim.successes, sim.trials, Z_CHECK)
         if not lo - TOL <= fast.p_success <= hi + TOL:
             raise CheckFailed(f"world {sim.successes}/{sim.trials} outside [{lo:.3f}, {hi:.3f}] around the"
                               f" model's {fast.p_success:.4f}")
-        figures.append(f"world {sim.successes}/{sim.trials}")
-        at.stage = "experiment"
-        with tempfile.TemporaryDirectory(prefix="olisipo-domains-") as tmp:
-            cfg = ProblemConfig(name, str(b.domain), str(b.problem), str(b.model), planner,
-                                planner_timeout=timeout)
-            res = run_experiment([cfg], ("olisipo", "esterel"), trials=exp_trials, seed=0, out=tmp,
-                                 overwrite=True, dispatcher_options={"budget": budget})
-        summ = res.summaries[0].dispatchers
-        figures.append(" ".join(f"{d} {summ[d].successes}/{summ[d].trials}" for d in ("olisipo", "esterel")))
+        figures["world vs model"] = f"{sim.successes}/{sim.trials} vs {fast.p_success:.4f}"
+        at("experiment")
+        figures[COLUMNS[-1]] = run_experiment_stage(name, problem, model, planner, trials=exp_trials,
+                                                    timeout=timeout, budget=pgen_budget, deadline=deadline)
         return "worked", "", figures
     except CheckFailed as exc:
         return "CHECK FAILED", f"{stage}: {exc}", figures
     except OlisipoError as exc:
-        return "refused" if stage in ("load", "plan") else "failed", f"{stage}: {_one_line(str(exc))}", figures
+        # the file the message names is the row's own problem: say it short
+        text = str(exc).replace(str(bundled(name).problem), name + ".pddl")
+        return "refused" if stage in ("load", "plan") else "failed", f"{stage}: {_one_line(text)}", figures
     except Exception as exc:  # noqa: BLE001 - a bug: print it, go on with the next row
         traceback.print_exc(file=sys.stderr)
         return "BUG", f"{stage}: {type(exc).__name__}: {_one_line(str(exc))}", figures
 
 
-def run_row_limited(limit: float, name: str, planner: str, **options) -> tuple[str, str, list[str]]:
-    """:func:`run_row` in a child process stopped after ``limit`` seconds (tamer ignores time limits)."""
-    import multiprocessing as mp
+class _Row:
+    """One row running in a forked child, with its deadlines and the last stage it reported."""
 
-    ctx = mp.get_context("fork")
-    recv, send = ctx.Pipe(duplex=False)
+    def __init__(self, index: int, name: str, planner: str, limit: float, plan_limit: float, options: dict):
+        self.index, self.name, self.planner = index, name, planner
+        self.limit, self.plan_limit = limit, plan_limit
+        self.stage, self.figures = "load", {}
+        self.started = time.monotonic()
+        self.stage_started = self.started
+        # the experiment stops its trials a little before the row's limit, so that the row reports them
+        options = {**options, "deadline": self.started + max(0.5 * limit, limit - 30.0)}
+        ctx = mp.get_context("fork")
+        self.recv, send = ctx.Pipe(duplex=False)
 
-    def child():
-        try:
-            out = run_row(name, planner, report=lambda st, figs: send.send(("at", st, figs)), **options)
-            send.send(("done", out))
-        finally:
-            send.close()
+        def child():
+            try:
+                out = run_row(name, planner, report=lambda st, figs: send.send(("at", st, figs)), **options)
+                send.send(("done", out))
+            finally:
+                send.close()
 
-    proc = ctx.Process(target=child, daemon=True)
-    proc.start()
-    send.close()
-    deadline = time.monotonic() + limit
-    stage, figures = "load", []
-    while True:
-        left = deadline - time.monotonic()
-        if left <= 0 or not recv.poll(left):
-            proc.terminate()
-            proc.join(5)
-            if proc.is_alive():
-                proc.kill()
-            return "timed out", f"{stage}: still running after {limit:g} s", figures
-        try:
-            msg = recv.recv()
-        except EOFError:
-            proc.join(5)
-            return "BUG", f"{stage}: the row's process died (status {proc.exitcode})", figures
-        if msg[0] == "done":
-            proc.join(5)
-            return msg[1]
-        stage, figures = msg[1], msg[2]
+        self.proc = ctx.Process(target=child, daemon=True)
+        self.proc.start()
+        send.close()
+
+    def deadline(self) -> float:
+        end = self.started + self.limit
+        return min(end, self.stage_started + self.plan_limit) if self.stage == "plan" else end
+
+    def stop(self) -> None:
+        self.proc.terminate()
+        self.proc.join(5)
+        if self.proc.is_alive():
+            self.proc.kill()
+            self.proc.join(5)
+
+    def poll(self) -> tuple[str, str, dict] | None:
+        """Read what the child sent; the row's outcome once it is over, else None."""
+        now = time.monotonic()
+        if now >= self.deadline():
+            self.stop()
+            if self.stage == "plan" and now < self.started + self.limit:
+                return ("timed out", f"plan: {self.planner} still planning after {now - self.stage_started:.0f} s"
+                        f" (it ignores the {self.plan_limit - PLAN_SLACK:g} s time limit)", self.figures)
+            return "timed out", f"{self.stage}: still running after {self.limit:g} s", self.figures
+        while self.recv.poll():
+            try:
+                msg = self.recv.recv()
+            except EOFError:
+                self.proc.join(5)
+                return "BUG", f"{self.stage}: the row's process died (status {self.proc.exitcode})", self.figures
+            if msg[0] == "done":
+                self.proc.join(5)
+                return msg[1]
+            self.stage, self.figures = msg[1], msg[2]
+            self.stage_started = time.monotonic()
+        return None
 
 
-def _one_line(text: str, width: int = 160) -> str:
-    line = " ".join(text.split())
+def run_rows(jobs: list[tuple[str, str]], workers: int, limit: float, plan_limit: float, options_of,
+             emit) -> None:
+    """Run ``jobs`` (problem, planner) ``workers`` at a time; ``emit(index, job, outcome, seconds)`` in order."""
+    pending = list(enumerate(jobs))
+    running: list[_Row] = []
+    done: dict[int, tuple] = {}
+    printed = 0
+    while pending or running:
+        while pending and len(running) < workers:
+            i, (name, planner) = pending.pop(0)
+            running.append(_Row(i, name, planner, limit, plan_limit, options_of(name, planner)))
+        left = max(0.0, min(r.deadline() for r in running) - time.monotonic())
+        wait([r.recv for r in running], timeout=left + 0.05)
+        for r in list(running):
+            out = r.poll()
+            if out is not None:
+                running.remove(r)
+                done[r.index] = (out, time.monotonic() - r.started)
+        while printed in done:
+            emit(printed, jobs[printed], *done.pop(printed))
+            printed += 1
+
+
+def _one_line(text: str, width: int = 220) -> str:
+    line = re.sub(r"\.{4,}", "…", " ".join(text.split()).replace("|", "/"))   # LPG prints rows of dots
     return line if len(line) <= width else line[:width - 1] + "…"
 
 
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    ap.add_argument("--quick", action="store_true", help="p01 of every domain, fewer trials")
+    ap.add_argument("--quick", action="store_true", help="p01 of every domain, 10 trials")
     ap.add_argument("--only", nargs="*", default=None, help="domains to run (default: all bundled)")
     ap.add_argument("--planners", nargs="*", default=None, help="planners (default: every installed one)")
-    ap.add_argument("--timeout", type=float, default=None, help="planner time limit per call, seconds")
+    ap.add_argument("--timeout", type=float, default=None,
+                    help="planner time limit per call, replans included, seconds (default 20)")
     ap.add_argument("--trials", type=int, default=None,
-                    help="experiment trials per dispatcher on p01 (a quarter, at least 20, on p02)")
-    ap.add_argument("--row-limit", type=float, default=None, help="wall-clock limit of one row, seconds")
+                    help="experiment trials per dispatcher on p01 (default 200; 10 with --quick)")
+    ap.add_argument("--trials-p02", type=int, default=None,
+                    help="experiment trials per dispatcher on p02 (default: a quarter of --trials, at least 10)")
+    ap.add_argument("--pgen-budget", type=float, default=0.25,
+                    help="seconds per PGen call inside the trials (default 0.25)")
+    ap.add_argument("--search-budget", type=float, default=1.0,
+                    help="seconds of the search stage's PGen call (default 1)")
+    ap.add_argument("--row-limit", type=float, default=None,
+                    help="wall-clock limit of one row, seconds (default 150; 90 with --quick)")
+    ap.add_argument("--workers", type=int, default=2, help="rows run at the same time (default 2)")
+    ap.add_argument("--out", metavar="FILE", help="also write the table to FILE")
     args = ap.parse_args(argv)
-    timeout = args.timeout or (20.0 if args.quick else 30.0)
-    exp_trials = args.trials or (10 if args.quick else 30)
-    row_limit = args.row_limit or 90.0
+    timeout = args.timeout or 20.0
+    exp_trials = args.trials or (10 if args.quick else 200)
+    p02_trials = args.trials_p02 or max(10, exp_trials // 4)
+    row_limit = args.row_limit or (90.0 if args.quick else 150.0)
     sim_trials = 500 if args.quick else 1000
-    budget = 1.0
     planners = args.planners or [p for p in installed_planners() if p in ("tamer", "aries", "lpg")]
     domains = args.only or list(IPC_DOMAINS)
     names = [n for n in bundled_names() if n.startswith("ipc/") and n.split("/")[1] in domains
              and (not args.quick or n.endswith("/p01"))]
     t_all = time.perf_counter()
-    print(f"| problem | planner | result | figures |\n|---|---|---|---|", flush=True)
-    bad = 0
-    for name in names:
+    for name in names:   # once here: the rows are forked from this process
         try:
             load(name)
         except OlisipoError:
             pass  # each row reports it
-        for planner in planners:
-            t0 = time.perf_counter()
-            trials = exp_trials if name.endswith("/p01") else max(10, exp_trials // 2)
-            status, detail, figures = run_row_limited(row_limit, name, planner, timeout=timeout,
-                                                      budget=budget, sim_trials=sim_trials,
-                                                      exp_trials=trials, exact_limit=400)
-            bad += status in ("CHECK FAILED", "BUG")
-            text = "; ".join(figures)
-            if detail:
-                text = (text + "; " if text else "") + detail
-            print(f"| {name} | {planner} | {status} | {text} ({time.perf_counter() - t0:.0f} s) |", flush=True)
-    print(f"\n{len(names)} problems × {len(planners)} planners in {time.perf_counter() - t_all:.0f} s;"
-          f" {bad} check failures or bugs", flush=True)
+    t_load = time.perf_counter() - t_all
+    lines: list[str] = []
+
+    def say(line: str) -> None:
+        lines.append(line)
+        print(line, flush=True)
+
+    say(f"Options: planner time limit {timeout:g} s; search stage PGen {args.search_budget:g} s; in trials PGen"
+        f" {args.pgen_budget:g} s; {exp_trials} trials per dispatcher on p01, {p02_trials} on p02; row limit"
+        f" {row_limit:g} s; {args.workers} rows at a time; load average {_load_average()} at the start.\n")
+    say("| problem | planner | result | " + " | ".join(COLUMNS) + " | s |")
+    say("|---" * (len(COLUMNS) + 4) + "|")
+    bad = 0
+    totals = {"worked": 0}
+
+    def options_of(name: str, planner: str) -> dict:
+        return {"timeout": timeout, "search_budget": args.search_budget, "pgen_budget": args.pgen_budget,
+                "sim_trials": sim_trials, "exp_trials": exp_trials if name.endswith("/p01") else p02_trials,
+                "exact_limit": 400}
+
+    def emit(_, job, outcome, seconds) -> None:
+        nonlocal bad
+        name, planner = job
+        status, detail, figures = outcome
+        bad += status in ("CHECK FAILED", "BUG")
+        totals[status] = totals.get(status, 0) + 1
+        cells = [figures.get(c, "") for c in COLUMNS]
+        if detail:   # the reason goes in the first column the row did not reach
+            at = next((i for i, c in enumerate(cells) if not c), len(cells) - 1)
+            cells[at] = (cells[at] + "; " if cells[at] else "") + detail
+        say(f"| {name} | {planner} | {status} | " + " | ".join(cells) + f" | {seconds:.0f} |")
+
+    jobs = [(n, p) for n in names for p in planners]
+    run_rows(jobs, max(1, args.workers), row_limit, timeout + PLAN_SLACK, options_of, emit)
+    say(f"\n{len(names)} problems × {len(planners)} planners = {len(jobs)} rows in"
+        f" {time.perf_counter() - t_all:.0f} s ({t_load:.0f} s loading); "
+        + ", ".join(f"{v} {k}" for k, v in totals.items()) + f"; {bad} check failures or bugs;"
+        f" load average {_load_average()} at the end.")
+    if args.out:
+        with open(args.out, "w", encoding="utf-8") as f:
+            f.write("\n".join(lines) + "\n")
     return 1 if bad else 0
+
+
+def _load_average() -> str:
+    try:
+        return "/".join(f"{x:.1f}" for x in os.getloadavg())
+    except OSError:
+        return "unknown"
 
 
 if __name__ == "__main__":
