@@ -26,8 +26,10 @@ runs in turn, as a user would run them:
 Rows run in child processes, ``--workers`` at a time, each with a wall-clock
 limit, since tamer does not honour time limits (it plans Floortile p01 in
 150 s): the plan stage is stopped ``--timeout`` + 15 s after it began, the
-row after ``--row-limit`` seconds; a row stopped says which stage it had
-reached.  ``--out FILE`` also writes the table to FILE.
+row after ``--row-limit`` seconds or its share of the time the run has left
+(``--total-limit``, 870 s by default: a row refused in a second leaves its
+time to the rows after it); a row stopped says which stage it had reached,
+with the trials it had run.  ``--out FILE`` also writes the table to FILE.
 
 A row says ``worked`` with the figures, or the stage that failed and its
 one-line reason (a planner that cannot plan a domain is a reason, not a crash).
@@ -90,17 +92,24 @@ class CheckFailed(Exception):
     """Two computations that must agree did not."""
 
 
+class OutOfTime(Exception):
+    """The row's time was up before the stage could run."""
+
+
 def _rate(k: int, n: int) -> str:
     lo, hi = wilson_interval(k, n, Z_PAPER)
     return f"{k}/{n} [{lo:.3f}, {hi:.3f}]"
 
 
 def run_experiment_stage(name: str, problem, model, planner_name: str, *, trials: int, timeout: float,
-                         budget: float, deadline: float | None = None, seed: int = 0) -> str:
+                         budget: float, deadline: float | None = None, seed: int = 0,
+                         progress=None) -> str:
     """Olisipo's and Esterel's trials ``0 .. trials-1``, alternating, until done or ``deadline``.
 
     Returns the figure: both success counts with their 95 % Wilson intervals,
-    and how many trials ran when the deadline stopped them.
+    and how many trials ran when the deadline stopped them.  ``progress(text)``,
+    when given, gets the figure so far after every pair of trials (a row killed
+    in a trial keeps it).
     """
     planner = CachedPlanner(make_planner(planner_name, timeout=timeout).tolerant())
     wins = {"olisipo": 0, "esterel": 0}
@@ -114,10 +123,16 @@ def run_experiment_stage(name: str, problem, model, planner_name: str, *, trials
                           trial_seed(seed, name, k), name=name, trial=k, master_seed=seed)
             wins[d] += o.success
         ran += 1
+        if progress is not None:
+            progress(_versus(wins, ran, trials))
     if ran == 0:
-        raise OlisipoError("no trial ran before the row's time limit")
+        raise OutOfTime("no time left for a trial within the row's limit")
+    return _versus(wins, ran, trials, stopped=ran < trials)
+
+
+def _versus(wins: dict, ran: int, trials: int, stopped: bool = False) -> str:
     text = f"olisipo {_rate(wins['olisipo'], ran)} vs esterel {_rate(wins['esterel'], ran)}"
-    return text if ran == trials else f"{text} (time limit: {ran} of {trials} trials)"
+    return f"{text} (time limit: {ran} of {trials} trials)" if stopped else text
 
 
 def run_row(name: str, planner: str, *, timeout: float, search_budget: float, pgen_budget: float,
@@ -145,7 +160,7 @@ def run_row(name: str, planner: str, *, timeout: float, search_budget: float, pg
         plan = engine.plan(problem)
         if plan is None:
             raise OlisipoError(f"no plan found ({engine.last_failure or engine.name})")
-        figures["plan"] = f"{len(plan.steps)} steps, {time.perf_counter() - t0:.1f} s"
+        figures["plan"] = f"{len(plan.steps)} step{'s' * (len(plan.steps) != 1)}, {time.perf_counter() - t0:.1f} s"
         ours = check_timed_happenings(plan.happenings(problem), problem)
         theirs = up_verdict(plan, problem)
         if (ours is None) != (theirs is None):
@@ -178,11 +193,20 @@ def run_row(name: str, planner: str, *, timeout: float, search_budget: float, pg
                               f" model's {fast.p_success:.4f}")
         figures["world vs model"] = f"{sim.successes}/{sim.trials} vs {fast.p_success:.4f}"
         at("experiment")
+
+        def progress(text: str) -> None:
+            figures[COLUMNS[-1]] = text
+            if report is not None:
+                report("experiment", dict(figures))
+
         figures[COLUMNS[-1]] = run_experiment_stage(name, problem, model, planner, trials=exp_trials,
-                                                    timeout=timeout, budget=pgen_budget, deadline=deadline)
+                                                    timeout=timeout, budget=pgen_budget, deadline=deadline,
+                                                    progress=progress)
         return "worked", "", figures
     except CheckFailed as exc:
         return "CHECK FAILED", f"{stage}: {exc}", figures
+    except OutOfTime as exc:
+        return "timed out", f"{stage}: {exc}", figures
     except OlisipoError as exc:
         # the file the message names is the row's own problem: say it short
         text = str(exc).replace(str(bundled(name).problem), name + ".pddl")
@@ -201,8 +225,9 @@ class _Row:
         self.stage, self.figures = "load", {}
         self.started = time.monotonic()
         self.stage_started = self.started
-        # the experiment stops its trials a little before the row's limit, so that the row reports them
-        options = {**options, "deadline": self.started + max(0.5 * limit, limit - 30.0)}
+        # the experiment stops starting trials a little before the row's limit (a pair of trials takes
+        # up to ~10 s on a loaded machine), so that the row ends by itself and reports them
+        options = {**options, "deadline": self.started + limit - max(10.0, 0.15 * limit)}
         ctx = mp.get_context("fork")
         self.recv, send = ctx.Pipe(duplex=False)
 
@@ -236,7 +261,8 @@ class _Row:
             if self.stage == "plan" and now < self.started + self.limit:
                 return ("timed out", f"plan: {self.planner} still planning after {now - self.stage_started:.0f} s"
                         f" (it ignores the {self.plan_limit - PLAN_SLACK:g} s time limit)", self.figures)
-            return "timed out", f"{self.stage}: still running after {self.limit:g} s", self.figures
+            what = " in a trial" if self.stage == "experiment" else ""
+            return "timed out", f"{self.stage}: still running{what} after {self.limit:.0f} s", self.figures
         while self.recv.poll():
             try:
                 msg = self.recv.recv()
@@ -246,14 +272,21 @@ class _Row:
             if msg[0] == "done":
                 self.proc.join(5)
                 return msg[1]
+            if msg[1] != self.stage:
+                self.stage_started = time.monotonic()
             self.stage, self.figures = msg[1], msg[2]
-            self.stage_started = time.monotonic()
         return None
 
 
 def run_rows(jobs: list[tuple[str, str]], workers: int, limit: float, plan_limit: float, options_of,
-             emit) -> None:
-    """Run ``jobs`` (problem, planner) ``workers`` at a time; ``emit(index, job, outcome, seconds)`` in order."""
+             emit, end: float | None = None, floor: float = 30.0) -> None:
+    """Run ``jobs`` (problem, planner) ``workers`` at a time; ``emit(index, job, outcome, seconds)`` in order.
+
+    Each row may run ``limit`` seconds; with ``end`` (``time.monotonic()``) a row
+    gets at most its share of the time left, ``(end - now) * workers / rows left``
+    (but ``floor`` seconds at least), so that rows that end early (refused)
+    leave their time to the others and the whole run ends near ``end``.
+    """
     pending = list(enumerate(jobs))
     running: list[_Row] = []
     done: dict[int, tuple] = {}
@@ -261,7 +294,12 @@ def run_rows(jobs: list[tuple[str, str]], workers: int, limit: float, plan_limit
     while pending or running:
         while pending and len(running) < workers:
             i, (name, planner) = pending.pop(0)
-            running.append(_Row(i, name, planner, limit, plan_limit, options_of(name, planner)))
+            mine = limit
+            if end is not None:
+                busy = sum(max(0.0, r.started + r.limit - time.monotonic()) for r in running)
+                share = ((end - time.monotonic()) * workers - busy) / (len(pending) + 1)
+                mine = max(floor, min(limit, share))
+            running.append(_Row(i, name, planner, mine, plan_limit, options_of(name, planner)))
         left = max(0.0, min(r.deadline() for r in running) - time.monotonic())
         wait([r.recv for r in running], timeout=left + 0.05)
         for r in list(running):
@@ -295,20 +333,25 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--search-budget", type=float, default=1.0,
                     help="seconds of the search stage's PGen call (default 1)")
     ap.add_argument("--row-limit", type=float, default=None,
-                    help="wall-clock limit of one row, seconds (default 150; 90 with --quick)")
+                    help="wall-clock limit of one row, seconds (default 600; 90 with --quick)")
+    ap.add_argument("--total-limit", type=float, default=None,
+                    help="seconds the whole run may take, loading included: each row gets its share of the"
+                         " time left (default 870, within 15 minutes; none with --quick)")
     ap.add_argument("--workers", type=int, default=2, help="rows run at the same time (default 2)")
     ap.add_argument("--out", metavar="FILE", help="also write the table to FILE")
     args = ap.parse_args(argv)
     timeout = args.timeout or 20.0
     exp_trials = args.trials or (10 if args.quick else 200)
     p02_trials = args.trials_p02 or max(10, exp_trials // 4)
-    row_limit = args.row_limit or (90.0 if args.quick else 150.0)
+    row_limit = args.row_limit or (90.0 if args.quick else 600.0)
+    total_limit = args.total_limit or (None if args.quick else 870.0)
     sim_trials = 500 if args.quick else 1000
     planners = args.planners or [p for p in installed_planners() if p in ("tamer", "aries", "lpg")]
     domains = args.only or list(IPC_DOMAINS)
     names = [n for n in bundled_names() if n.startswith("ipc/") and n.split("/")[1] in domains
              and (not args.quick or n.endswith("/p01"))]
     t_all = time.perf_counter()
+    end = None if total_limit is None else time.monotonic() + total_limit
     for name in names:   # once here: the rows are forked from this process
         try:
             load(name)
@@ -323,7 +366,9 @@ def main(argv: list[str] | None = None) -> int:
 
     say(f"Options: planner time limit {timeout:g} s; search stage PGen {args.search_budget:g} s; in trials PGen"
         f" {args.pgen_budget:g} s; {exp_trials} trials per dispatcher on p01, {p02_trials} on p02; row limit"
-        f" {row_limit:g} s; {args.workers} rows at a time; load average {_load_average()} at the start.\n")
+        f" {row_limit:g} s" + ("" if total_limit is None else f", each row's share of the {total_limit:g} s of"
+                               " the run at most") + f"; {args.workers} rows at a time; load average"
+        f" {_load_average()} at the start.\n")
     say("| problem | planner | result | " + " | ".join(COLUMNS) + " | s |")
     say("|---" * (len(COLUMNS) + 4) + "|")
     bad = 0
@@ -347,7 +392,7 @@ def main(argv: list[str] | None = None) -> int:
         say(f"| {name} | {planner} | {status} | " + " | ".join(cells) + f" | {seconds:.0f} |")
 
     jobs = [(n, p) for n in names for p in planners]
-    run_rows(jobs, max(1, args.workers), row_limit, timeout + PLAN_SLACK, options_of, emit)
+    run_rows(jobs, max(1, args.workers), row_limit, timeout + PLAN_SLACK, options_of, emit, end=end)
     say(f"\n{len(names)} problems × {len(planners)} planners = {len(jobs)} rows in"
         f" {time.perf_counter() - t_all:.0f} s ({t_load:.0f} s loading); "
         + ", ".join(f"{v} {k}" for k, v in totals.items()) + f"; {bad} check failures or bugs;"
