@@ -89,12 +89,15 @@ class _Timed:
             self.times.append(time.perf_counter() - t0)
 
 
-def compare(label: str, problem, model, planner, trials: int, seed: int, budget: float | None) -> dict:
+def compare(label: str, problem, model, planner, trials: int, seed: int, budget: float | None,
+            **options) -> dict:
+    """Successes of every dispatcher in ``trials`` trials; ``options`` go to the dispatchers that take them."""
     row = {"problem": label}
     for d in DISPATCHERS:
         k = 0
         for t in range(trials):
-            o = run_trial(problem, model, lambda: make_dispatcher(d, problem, model, planner, budget=budget),
+            o = run_trial(problem, model,
+                          lambda: make_dispatcher(d, problem, model, planner, budget=budget, **options),
                           trial_seed(seed, label, t))
             k += o.success
         row[d] = k
@@ -122,8 +125,16 @@ def main(argv=None) -> int:
                     help="delivery problems whose name (w4_m3_g2) matches this shell pattern (default: all 30)")
     ap.add_argument("--planner-timeout", type=float, default=20.0,
                     help="seconds per LPG call (default 20); a call out of time is no plan")
+    ap.add_argument("--episode-budget", type=float, default=None,
+                    help="olisipo-plus: seconds a planning episode may spend on alternatives on the delivery"
+                         " problems (default: none, bounded by its goal orders alone; each alternative is an"
+                         " LPG call of ~0.5 s there)")
+    ap.add_argument("--leave-states", type=int, default=None,
+                    help="olisipo-plus: places left by its Monte Carlo runs valued by a new order (default 64)")
     args = ap.parse_args(argv)
     trials = args.trials or (20 if args.quick else 100)
+    plus = {k: v for k, v in (("episode_budget", args.episode_budget), ("leave_states", args.leave_states))
+            if v is not None}
     rows = []
     work = Path(tempfile.mkdtemp(prefix="olisipo-bench-disp-"))
     delivery = sorted(n for n in bundled_names() if n.startswith("delivery/")
@@ -140,7 +151,8 @@ def main(argv=None) -> int:
         (path,) = write_models(work / name.replace("/", "_"), problem, configs=1, seed=args.seed,
                                ranges=DELIVERY_RANGES, change_static=False)
         t0 = time.perf_counter()
-        rows.append(compare(name, problem, load_model(path, problem), lpg, trials, args.seed, args.pgen_budget))
+        rows.append(compare(name, problem, load_model(path, problem), lpg, trials, args.seed, args.pgen_budget,
+                            **plus))
         rows[-1]["seconds"] = round(time.perf_counter() - t0, 1)
         print(rows[-1], flush=True)
     tamer = CachedPlanner(make_planner("tamer"))
@@ -167,7 +179,8 @@ def main(argv=None) -> int:
         print(f"| all {len(rows)} | " + " | ".join(fmt(total[d], n) for d in DISPATCHERS)
               + f" | {(total['olisipo-plus'] - total['olisipo']) / n:+.3f} |")
         print(f"\n{len(rows)} problems in {time.perf_counter() - t_start:.0f} s (PGen budget {args.pgen_budget:g} s,"
-              f" LPG time limit {args.planner_timeout:g} s; {lpg.failures} LPG calls failed and counted as no plan)")
+              f" LPG time limit {args.planner_timeout:g} s, olisipo-plus options {plus or 'the defaults'};"
+              f" {lpg.failures} LPG calls failed (an invalid plan, or a planner error) and counted as no plan)")
     if args.delivery_only:
         return 0
 
