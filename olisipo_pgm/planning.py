@@ -1091,6 +1091,10 @@ def _address_space() -> int:
         return 0
 
 
+#: The exit status of a planner process that ran out of memory before it could answer.
+_EXIT_OUT_OF_MEMORY = 71
+
+
 def _memory_reason(who: str, memory_mib: float | None) -> str:
     """``planner tamer: ran out of memory (limit 2048 MiB)``."""
     limit = "" if memory_mib is None else f" (limit {memory_mib:g} MiB)"
@@ -1221,6 +1225,8 @@ class _PlannerProcess:
                 returncode = self.close(wait=True)
                 if returncode is not None and returncode < 0:
                     return NoPlan(_died_reason(self.who, returncode, self.memory_mib))
+                if returncode == _EXIT_OUT_OF_MEMORY:
+                    return NoPlan(_memory_reason(self.who, self.memory_mib))
                 return NoPlan(f"{self.who}: its process ended (status {returncode}) without an answer")
             (kind, value), retire = pickle.loads(data)
             if retire:
@@ -1289,6 +1295,8 @@ class _PlannerProcess:
                 if limit is not None:
                     _set_address_limit(limit)
                 self._serve(req_r, ans_w, limit)
+            except MemoryError:   # out of memory where no answer could be built or sent
+                code = _EXIT_OUT_OF_MEMORY
             except BaseException:   # noqa: BLE001 - the parent reports the missing answer
                 code = 70
             finally:
