@@ -23,7 +23,10 @@ runs in turn, as a user would run them:
    ``k`` and Esterel's alternate, so that a row stopped by its time limit
    (``--row-limit``) still compares the two on the same trials, and says so.
 
-Rows run in child processes, ``--workers`` at a time, each with a wall-clock
+Every stage but the experiment runs first on every row, then the experiments
+of the rows that worked, so that the time refusals and time-outs leave is
+shared among the experiments.  Rows run in child processes, ``--workers`` at
+a time, each with a wall-clock
 limit, since tamer does not honour time limits (it plans Floortile p01 in
 150 s): the plan stage is stopped ``--timeout`` + 15 s after it began, the
 row after ``--row-limit`` seconds or its share of the time the run has left
@@ -137,11 +140,13 @@ def _versus(wins: dict, ran: int, trials: int, stopped: bool = False) -> str:
 
 def run_row(name: str, planner: str, *, timeout: float, search_budget: float, pgen_budget: float,
             sim_trials: int, exp_trials: int, exact_limit: int, deadline: float | None = None,
-            report=None) -> tuple[str, str, dict[str, str]]:
-    """Run every stage on one problem with one planner; return ``(status, detail, figures)``.
+            report=None, phase: str = "all") -> tuple[str, str, dict[str, str]]:
+    """Run the stages on one problem with one planner; return ``(status, detail, figures)``.
 
-    ``report(stage, figures)``, when given, is called as each stage begins;
-    ``deadline`` (``time.monotonic()``) stops the experiment's trials early.
+    ``phase`` is ``"all"``, ``"checks"`` (every stage but the experiment) or
+    ``"experiment"`` (that stage alone).  ``report(stage, figures)``, when
+    given, is called as each stage begins; ``deadline`` (``time.monotonic()``)
+    stops the experiment's trials early.
     """
     figures: dict[str, str] = {}
     stage = "load"
@@ -152,8 +157,19 @@ def run_row(name: str, planner: str, *, timeout: float, search_budget: float, pg
         if report is not None:
             report(value, dict(figures))
 
+    def progress(text: str) -> None:
+        figures[COLUMNS[-1]] = text
+        if report is not None:
+            report("experiment", dict(figures))
+
     try:
         problem, model = load(name)
+        if phase == "experiment":
+            at("experiment")
+            figures[COLUMNS[-1]] = run_experiment_stage(name, problem, model, planner, trials=exp_trials,
+                                                        timeout=timeout, budget=pgen_budget, deadline=deadline,
+                                                        progress=progress)
+            return "worked", "", figures
         at("plan")
         t0 = time.perf_counter()
         engine = make_planner(planner, timeout=timeout)
@@ -192,13 +208,9 @@ def run_row(name: str, planner: str, *, timeout: float, search_budget: float, pg
             raise CheckFailed(f"world {sim.successes}/{sim.trials} outside [{lo:.3f}, {hi:.3f}] around the"
                               f" model's {fast.p_success:.4f}")
         figures["world vs model"] = f"{sim.successes}/{sim.trials} vs {fast.p_success:.4f}"
+        if phase == "checks":
+            return "worked", "", figures
         at("experiment")
-
-        def progress(text: str) -> None:
-            figures[COLUMNS[-1]] = text
-            if report is not None:
-                report("experiment", dict(figures))
-
         figures[COLUMNS[-1]] = run_experiment_stage(name, problem, model, planner, trials=exp_trials,
                                                     timeout=timeout, budget=pgen_budget, deadline=deadline,
                                                     progress=progress)
@@ -262,7 +274,7 @@ class _Row:
                 return ("timed out", f"plan: {self.planner} still planning after {now - self.stage_started:.0f} s"
                         f" (it ignores the {self.plan_limit - PLAN_SLACK:g} s time limit)", self.figures)
             what = " in a trial" if self.stage == "experiment" else ""
-            return "timed out", f"{self.stage}: still running{what} after {self.limit:.0f} s", self.figures
+            return "timed out", f"{self.stage}: still running{what} after {self.limit:.3g} s", self.figures
         while self.recv.poll():
             try:
                 msg = self.recv.recv()
@@ -391,10 +403,28 @@ def main(argv: list[str] | None = None) -> int:
             cells[at] = (cells[at] + "; " if cells[at] else "") + detail
         say(f"| {name} | {planner} | {status} | " + " | ".join(cells) + f" | {seconds:.0f} |")
 
+    # Two phases: every stage but the experiment on every row (refusals and time-outs are found in
+    # seconds), then the experiments of the rows that worked, each given its share of the time left.
     jobs = [(n, p) for n in names for p in planners]
-    run_rows(jobs, max(1, args.workers), row_limit, timeout + PLAN_SLACK, options_of, emit, end=end)
+    first: dict[int, tuple] = {}
+    run_rows(jobs, max(1, args.workers), row_limit, timeout + PLAN_SLACK,
+             lambda n, p: {**options_of(n, p), "phase": "checks"},
+             lambda i, job, outcome, seconds: first.__setitem__(i, (outcome, seconds)))
+    t_checks = time.perf_counter() - t_all
+    worked = [i for i in range(len(jobs)) if first[i][0][0] == "worked"]
+    second: dict[int, tuple] = {}
+    run_rows([jobs[i] for i in worked], max(1, args.workers), row_limit, timeout + PLAN_SLACK,
+             lambda n, p: {**options_of(n, p), "phase": "experiment"},
+             lambda k, job, outcome, seconds: second.__setitem__(worked[k], (outcome, seconds)), end=end)
+    for i, job in enumerate(jobs):
+        outcome, seconds = first[i]
+        if i in second:
+            (status, detail, figures), more = second[i]
+            outcome, seconds = (status, detail, {**outcome[2], **figures}), seconds + more
+        emit(i, job, outcome, seconds)
     say(f"\n{len(names)} problems × {len(planners)} planners = {len(jobs)} rows in"
-        f" {time.perf_counter() - t_all:.0f} s ({t_load:.0f} s loading); "
+        f" {time.perf_counter() - t_all:.0f} s ({t_load:.0f} s loading, {t_checks - t_load:.0f} s every stage but"
+        f" the experiment, {time.perf_counter() - t_all - t_checks:.0f} s the experiments of {len(worked)} rows); "
         + ", ".join(f"{v} {k}" for k, v in totals.items()) + f"; {bad} check failures or bugs;"
         f" load average {_load_average()} at the end.")
     if args.out:
