@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import gc
 
 from ..errors import InputError
 from .common import (add_json_arg, add_model_arg, add_plan_args, add_problem_args, add_state_arg, emit_json,
@@ -109,8 +110,12 @@ def run(args: argparse.Namespace) -> int:
     if args.exhaustive:
         result = exhaustive_search(problem, model, graph, state, executing)
     else:
-        result = PGen(problem, model, graph).search(state, executing, budget=args.budget,
-                                                    max_nodes=args.max_nodes)
+        pgen = PGen(problem, model, graph)
+        # What is loaded by now (the libraries, the problem, the plan graph) lives until the process
+        # ends: out of the collector's way, a full collection during the search no longer walks it
+        # (0.2-0.3 s measured, enough to overrun a budget of 1 s by 30 %).
+        gc.freeze()
+        result = pgen.search(state, executing, budget=args.budget, max_nodes=args.max_nodes)
     budget_bound = not args.exhaustive and not result.optimal   # only a budget leaves a search unproven
     if args.json:
         emit_json({**result.to_json(), "budget": None if args.exhaustive else args.budget,
