@@ -314,3 +314,32 @@ def test_a_warm_start_changes_no_decision_and_is_counted(name, load_bundled):
             assert ex.pgen_nodes == sum(s.expanded for s in ex.pgen_stats)
         perturbed += warm.pgen_calls > 1
     assert perturbed   # some trials called PGen again after a perturbation
+
+
+def test_a_warm_start_changes_no_order_among_exactly_tied_ones(load_bundled):
+    """Powers of two (many exactly tied orders): the warm executor's Γ are the cold one's.
+
+    The previous Γ enters the next search as floors (strict lower bounds); as hints it would win the
+    ties and change Γ.
+    """
+    from dataclasses import replace
+    from types import MappingProxyType
+
+    from olisipo_pgm.planning import CachedPlanner, make_planner
+
+    problem = load_bundled("sf3")
+    default = ProbabilityModel.default(problem)
+    planner = CachedPlanner(make_planner("tamer"))
+    calls = 0
+    for vals in ((0.5, 0.5, 0.5), (0.25, 0.5, 1.0), (1.0, 0.5, 0.25)):
+        # maintenance may be undone (1/4 per layer): observations that no layer of Γ matches, so PGen runs again
+        undone = {f: 0.25 for f in problem.facts if f.startswith("(machine_is_maintained")}
+        model = replace(default, successes=MappingProxyType(dict(zip(sorted(problem.actions), vals))),
+                        disappears=MappingProxyType(undone))
+        for seed in range(6):
+            warm, _, _ = run_in_world(problem, model, planner, seed, check_replans=False)
+            cold, _, _ = run_in_world(problem, model, planner, seed, check_replans=False, warm_start=False)
+            assert [g.nodes for g in warm.gammas] == [g.nodes for g in cold.gammas]
+            assert [s.decision for s in warm.trace] == [s.decision for s in cold.trace]
+            calls += warm.pgen_calls - 1
+    assert calls   # failures made the executor search again, warm

@@ -523,3 +523,29 @@ def test_cli_search_returns_an_order_on_a_160_happening_factory(tmp_path, capsys
     assert main(args) == 0
     text = capsys.readouterr().out
     assert "Γ from :init: 160 happenings, P(A ∩ G) = 10^-" in text and "log space" in text
+
+
+def test_floors_change_no_result_among_exactly_tied_orders(factory_graphs):
+    """Powers of two and no drift: many orders tie exactly, and the search must still return its own.
+
+    The greedy order often reaches the optimum by another path than the depth-first search's first
+    one; only a strict lower bound (nextafter) lets the search record its own order at that value.
+    """
+    import itertools
+    from dataclasses import replace
+    from types import MappingProxyType
+
+    problem, graph = factory_graphs["sf3"]
+    default = ProbabilityModel.default(problem)
+    acts = sorted(problem.actions)
+    differ = 0
+    for vals in itertools.product((1.0, 0.5, 0.25), repeat=len(acts)):
+        model = replace(default, successes=MappingProxyType(dict(zip(acts, vals))))
+        searcher = PGen(problem, model, graph)
+        plain = searcher.search(hints=(), incumbent=False)
+        lifted = PGen(problem, model, graph).search(hints=(), incumbent=True, incumbent_after=1)
+        floored = searcher.search(hints=(), incumbent=False, incumbent_after=1, floors=[graph.nodes()])
+        assert_same_result(plain, lifted)
+        assert_same_result(plain, floored)
+        differ += tuple(graph.nodes()) != plain.nodes
+    assert differ   # the plan's own order (a floor above) is not always the search's answer

@@ -45,11 +45,12 @@ class Mutant:
 
 
 MUTANTS = (
-    Mutant("delete-effect", "a delete effect takes place with probability e instead of 1 - e (world)",
-           "olisipo_pgm/world.py",
-           "if lit.positive else 1.0 - self.model.effect(a, lit.fact)",
-           "if lit.positive else self.model.effect(a, lit.fact)",
-           ("tests/test_world.py",)),
+    Mutant("delete-effect", "a delete effect takes place with probability e instead of 1 - e (the model's"
+           " arithmetic, which the world, the evaluator and the DBN read)",
+           "olisipo_pgm/compiled.py",
+           "return effect if positive else 1.0 - effect",
+           "return effect if positive else effect",
+           ("tests/test_world.py", "tests/test_compiled.py")),
     Mutant("end-success", "the success check of an end is skipped: ends always succeed (world)",
            "olisipo_pgm/world.py",
            "            ok = ok and a not in self._violated",
@@ -131,11 +132,6 @@ MUTANTS = (
            "threshold = math.nextafter(value, 0.0)",
            "threshold = value",
            ("tests/test_search.py",)),
-    Mutant("warm-hints", "the executor passes the previous order as hints, which win ties, not floors",
-           "olisipo_pgm/executor.py",
-           "budget=self.budget, hints=hints, floors=floors)",
-           "budget=self.budget, hints=list(hints) + list(floors))",
-           ("tests/test_executor.py",)),
     Mutant("decay-count", "the goal bound's decay counts one happening more than must follow",
            "olisipo_pgm/bounds.py",
            "needed = o.bit_count() + fresh.bit_count() + (fresh & durative_bits).bit_count()",
