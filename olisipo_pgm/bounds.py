@@ -46,6 +46,11 @@ from collections.abc import Callable, Mapping, Sequence
 from typing import NamedTuple
 
 from .compiled import CompiledModel, closed_form, drift
+
+#: What the bound is when its product of positive factors underflows to 0: the smallest positive
+#: float, still an upper bound, so that only a literal that can never hold (or a start that never
+#: succeeds) gives a bound of 0 -- PGen's guarded pass tells the two apart (docs/MODEL.md section 9).
+SMALLEST = 5e-324
 from .pddl import Happening, HappeningKind
 
 __all__ = ["GoalBound", "LooseTerm", "Achiever", "FirstAchiever", "ActionNeeds", "Landmarks", "DECAY_SLACK"]
@@ -305,6 +310,8 @@ class GoalBound:
                     if not (has_end and o & first):   # a start of the action is needed, whichever node acts
                         if not counted & first:
                             counted |= first
+                            if succ == 0.0:
+                                return (tuple(tests), None, seen, counted)  # the start never succeeds
                             out *= succ
                         stack.extend(sc)
                         stack.extend(oc)
@@ -388,8 +395,11 @@ class GoalBound:
                             best = e
                 out *= best
                 if out == 0.0:
-                    break
-            return out
+                    # a literal that can never hold is a true 0; positive factors whose product
+                    # underflowed are not, and the smallest positive float still bounds them
+                    return 0.0 if best == 0.0 else SMALLEST
+            # a 0 here is the landmarks' product of positive factors, underflowed (a structural 0 is None)
+            return out if out != 0.0 else SMALLEST
 
         return factor
 
@@ -451,6 +461,8 @@ class GoalBound:
                 if not (any(a.is_end for a in unused) and open_mask & bit):
                     if not counted & bit:
                         counted |= bit
+                        if needs.success == 0.0:
+                            return 0.0
                         out *= needs.success
                     stack.extend(needs.start)
                     stack.extend(needs.overall)
@@ -478,5 +490,5 @@ class GoalBound:
                     best = max(best, e)
             out *= best
             if out == 0.0:
-                break
-        return out
+                return 0.0 if best == 0.0 else SMALLEST
+        return out if out != 0.0 else SMALLEST

@@ -616,9 +616,13 @@ class IncrementalEvaluator:
                 if v is None:
                     return 0.0
                 q = self._q_at(f, n)
-                p *= q if v else 1.0 - q
-            if p >= MIN_NORMAL or p == 0.0:
+                x = q if v else 1.0 - q
+                if x == 0.0:
+                    return 0.0   # a goal literal that cannot hold: a true 0
+                p *= x
+            if p >= MIN_NORMAL:
                 return p
+            # below the smallest float, or 0 from a product of positive factors: the scaled value decides
         p, scale = self.scaled_p_success()
         if self.guard and p > 0.0 and ldexp(p, -scale) < MIN_NORMAL:
             raise Underflow(f"P(A ∩ G) = 10^{log10_of_scaled(p, scale):.3f}")

@@ -118,6 +118,7 @@ _START, _END, _INSTANT = 0, 1, 2
 #: sooner never computes it: it would cost more than it saves).
 LIFT_NODES = 128
 _INF = float("inf")
+_MIN_NORMAL = MIN_NORMAL
 _LN10 = log(10.0)
 
 
@@ -288,6 +289,21 @@ class _Counters:
     def stats(self, seconds: float, first_solution: float | None = None) -> SearchStats:
         return SearchStats(self.expanded, self.pruned_bound, self.pruned_temporal, self.pruned_inapplicable,
                            self.solutions, self.transpositions, seconds, first_solution, self.incumbent)
+
+
+def _log_space_goal_factor(factor):
+    """The goal bound for the search in log space: a factor below the smallest float becomes 1.
+
+    A subnormal factor has lost bits (it may be below the true bound) and
+    :data:`~olisipo_pgm.bounds.SMALLEST` stands for an underflowed product:
+    neither bounds reliably, and 1 always does.  0 (a literal that can never
+    hold) and normal factors are kept.
+    """
+    def log_space_factor(key, remaining: int, layer: int) -> float:
+        x = factor(key, remaining, layer)
+        return x if x >= _MIN_NORMAL or x == 0.0 else 1.0
+
+    return log_space_factor
 
 
 class _Incumbent:
@@ -663,6 +679,8 @@ class PGen:
         try:
             self._try_hints(hints, s0, o0, ev, prefix, solution, inc, deadline)
             goal_factor = self.bound.bind(ev.chain_state()) if goal_bound else None
+            if log_space and goal_factor is not None:
+                goal_factor = _log_space_goal_factor(goal_factor)
             started = True
             self._branch_and_bound(ev, s0, o0, deadline, max_nodes, goal_factor, counts, inc, tt,
                                    frontier, prefix, solution,
@@ -1001,6 +1019,9 @@ class PGen:
                 for k, succ, comp, ns, no, nused, sol, remaining, gkey in kids:
                     if pa_here * succ <= best_p:
                         # P(A) of the child is at most this prefix's times the start's success
+                        if best_p < _MIN_NORMAL and succ > 0.0 and ev.guard:
+                            # no incumbent above the smallest float: the product may have underflowed
+                            raise Underflow("P(A) · success below the smallest float")
                         pruned_bound += 1
                         continue
                     # The STN is checked when a child is descended into (or recorded as a
@@ -1023,8 +1044,13 @@ class PGen:
                         if nused == full:
                             ev_pop()
                             continue  # nothing left to append: only the solution check above mattered
-                        bound = p * goal_factor(gkey, remaining, depth) if goal_factor is not None else p
+                        gf = goal_factor(gkey, remaining, depth) if goal_factor is not None else 1.0
+                        bound = p * gf
                         if bound <= best_p:
+                            if best_p < _MIN_NORMAL and gf > 0.0 and ev.guard:
+                                # a positive bound below the smallest float, or one whose product
+                                # underflowed, with no incumbent above it: plain floats cannot decide
+                                raise Underflow("the goal bound below the smallest float")
                             pruned_bound += 1
                         else:
                             children.append((-p, k, ns, no, sol, bound))   # a _Candidate

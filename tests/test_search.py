@@ -549,3 +549,40 @@ def test_floors_change_no_result_among_exactly_tied_orders(factory_graphs):
         assert_same_result(plain, floored)
         differ += tuple(graph.nodes()) != plain.nodes
     assert differ   # the plan's own order (a floor above) is not always the search's answer
+
+
+def _tiny_chain(tmp_path, successes, effects=0.9, disappears=None):
+    """sf with 3 machines, one plan m1, m2, m3, and every start's success ``successes``."""
+    from olisipo_pgm.pddl import load_problem
+
+    (tmp_path / "d.pddl").write_text(factory_domain("sf"))
+    (tmp_path / "p.pddl").write_text(factory_problem("sf", 3))
+    problem = load_problem(tmp_path / "d.pddl", tmp_path / "p.pddl")
+    working = [f"(machine_is_working m{i})" for i in (1, 2, 3)]
+    model = ProbabilityModel(
+        successes={a: successes for a in problem.actions},
+        effects={(a, f): effects for a, act in problem.actions.items() for f in (lit.fact for lit in act.end_effects)},
+        appears={}, disappears=dict(zip(working, disappears or (0.0, 0.0, 0.0))), init=problem.init, source="<t>")
+    plan = parse_plan_text("0.0: (go_maintain_machine m1) [1.0]\n1.01: (go_maintain_machine m2) [1.0]\n"
+                           "2.02: (go_maintain_machine m3) [1.0]\n", problem, "p.plan")
+    return problem, model, relax(build_plan_graph(problem, plan))
+
+
+@pytest.mark.parametrize("successes, effects, disappears", [
+    (1e-50, 1e-70, None),              # P(A ∩ G)'s plain product is exactly 0 at the solution
+    (1e-150, 0.9, (0.3, 0.01, 0.1)),   # P(A) · success and the goal bound underflow while pruning
+    (1e-200, 0.9, (0.3, 0.01, 0.1)),   # and the goal bound's own product underflows in the log pass
+])
+def test_underflow_in_a_product_the_evaluator_does_not_hold_is_caught(tmp_path, successes, effects, disappears):
+    """Found by review: products outside the evaluator (the solution's goal, the bounds) underflowed to 0.
+
+    Each 0 was taken for a true 0: the search reported no order, or a worse one as proven optimal.
+    """
+    problem, model, graph = _tiny_chain(tmp_path, successes, effects, disappears)
+    best = exhaustive_search(problem, model, graph)
+    assert best.found and best.log10_p_success is not None
+    for hints in (None, ()):
+        got = PGen(problem, model, graph).search(hints=hints)
+        assert got.found and got.optimal
+        assert got.log10_p_success == pytest.approx(best.log10_p_success, abs=1e-9)
+        assert got.log10_p_bound >= best.log10_p_success - 1e-9
