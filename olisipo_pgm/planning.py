@@ -1091,6 +1091,24 @@ def _address_space() -> int:
         return 0
 
 
+def _die_with_parent(parent: int) -> None:
+    """In a planner's child: be killed when the forking thread ends (Linux ``PR_SET_PDEATHSIG``).
+
+    The parent enforces the timeout; a parent killed mid-call (SIGKILL, a worker
+    stopped) would otherwise leave the child planning on, with nobody waiting.
+    Elsewhere a no-op; a parent already gone ends the child at once.
+    """
+    try:
+        import ctypes
+
+        libc = ctypes.CDLL(None, use_errno=True)
+        libc.prctl(1, signal.SIGKILL, 0, 0, 0)   # PR_SET_PDEATHSIG
+    except (OSError, AttributeError):
+        return
+    if os.getppid() != parent:   # it died before the request took effect
+        os._exit(70)
+
+
 #: The exit status of a planner process that ran out of memory before it could answer.
 _EXIT_OUT_OF_MEMORY = 71
 
@@ -1151,9 +1169,11 @@ def _read_message(fd: int, deadline: float | None) -> tuple[bytes | None, bool]:
     buf = bytearray()
     want = _HEADER
     header = True
+    poller = select.poll()   # not select.select, which refuses descriptors numbered 1024 and above
+    poller.register(fd, select.POLLIN)
     while len(buf) < want:
         wait = None if deadline is None else max(0.0, deadline - time.monotonic())
-        if not select.select([fd], [], [], wait)[0]:
+        if not poller.poll(None if wait is None else max(0, math.ceil(wait * 1000))):
             return None, True
         chunk = os.read(fd, min(1 << 20, want - len(buf)))
         if not chunk:
@@ -1279,6 +1299,7 @@ class _PlannerProcess:
                 stream.flush()
         req_r, req_w = os.pipe()
         ans_r, ans_w = os.pipe()
+        parent = os.getpid()
         pid = os.fork()
         if pid == 0:   # the child: serves calls until its requests end, then exits, whatever happens
             code = 0
@@ -1292,6 +1313,7 @@ class _PlannerProcess:
                 gc.freeze()
                 for sig in (signal.SIGINT, signal.SIGTERM):   # not the parent's handlers
                     signal.signal(sig, signal.SIG_DFL)
+                _die_with_parent(parent)
                 if limit is not None:
                     _set_address_limit(limit)
                 self._serve(req_r, ans_w, limit)

@@ -848,3 +848,69 @@ def test_our_validator_agrees_with_unified_planning_on_mutated_plans(load_bundle
         assert (ours is None) == (theirs is None), (m.steps, ours, theirs)
         verdicts.append(ours is None)
     assert verdicts[0] and not all(verdicts), verdicts   # the plan itself is valid, some mutants are not
+
+
+def test_a_planner_process_answers_on_descriptors_above_1024():
+    """Found by review: select.select refused descriptor numbers of 1024 and above (a crash, not a NoPlan)."""
+    import os
+    import resource
+
+    from olisipo_pgm.planning import _PlannerProcess
+
+    soft, hard = resource.getrlimit(resource.RLIMIT_NOFILE)
+    if hard != resource.RLIM_INFINITY and hard < 1200:
+        pytest.skip("cannot open 1100 descriptors here")
+    resource.setrlimit(resource.RLIMIT_NOFILE, (max(soft, 1200) if hard == resource.RLIM_INFINITY
+                                                else max(soft, min(4096, hard)), hard))
+    keep = [os.open(os.devnull, os.O_RDONLY) for _ in range(1100)]
+    p = _PlannerProcess(lambda state: "answer", "planner x", 256)
+    try:
+        assert p.call(None, 10.0) == "answer"
+    finally:
+        p.close(kill=True)
+        for fd in keep:
+            os.close(fd)
+        resource.setrlimit(resource.RLIMIT_NOFILE, (soft, hard))
+
+
+def test_a_planner_process_dies_with_the_process_that_forked_it():
+    """Found by review: a parent killed mid-call left its child planning on (the timeout is the parent's)."""
+    import os
+    import signal
+    import time
+
+    from olisipo_pgm.planning import _PlannerProcess
+
+    r, w = os.pipe()
+    pid = os.fork()
+    if pid == 0:   # the parent of the planner process, killed while its call waits
+        try:
+            os.close(r)
+            p = _PlannerProcess(lambda state: time.sleep(30), "planner x", 256)
+            forked = p._fork
+
+            def fork_and_tell():
+                forked()
+                os.write(w, str(p.pid).encode())
+
+            p._fork = fork_and_tell
+            p.call(None, 25.0)
+        finally:
+            os._exit(0)
+    os.close(w)
+    child = int(os.read(r, 64))
+    os.close(r)
+    os.kill(pid, signal.SIGKILL)
+    os.waitpid(pid, 0)
+    deadline = time.monotonic() + 10
+    def alive():
+        try:
+            with open(f"/proc/{child}/stat") as fh:
+                return fh.read().split()[2] != "Z"
+        except FileNotFoundError:
+            return False
+    while alive() and time.monotonic() < deadline:
+        time.sleep(0.05)
+    if alive():
+        os.kill(child, signal.SIGKILL)
+        pytest.fail("the planner process outlived its parent")
