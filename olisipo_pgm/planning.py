@@ -1143,7 +1143,8 @@ def _reap_children() -> None:
         except ChildProcessError:
             done = pid
         if done:
-            _CHILDREN.remove(pid)
+            with contextlib.suppress(ValueError):   # another thread reaped it first
+                _CHILDREN.remove(pid)
 
 
 def _close_descriptors_except(keep: tuple[int, ...]) -> None:
