@@ -38,12 +38,12 @@ def _case(name, load_bundled):
     return build_pruned_dbn(rp, rm, ro, executing=rx), fast
 
 
-def _round_trip(name, load_bundled, tmp_path, engines=("pgmpy", "agrum")):
+def _round_trip(name, load_bundled, tmp_path, engines=("pgmpy", "agrum"), extensions=EXTENSIONS):
     dbn, fast = _case(name, load_bundled)
     ve = evaluate_dbn(dbn, "ve")
     assert abs(ve.p_actions - fast.p_actions) <= TOL and abs(ve.p_success - fast.p_success) <= TOL
     worst = {}
-    for ext in EXTENSIONS:
+    for ext in extensions:
         path = tmp_path / (name.replace("/", "_") + ext)
         written = dbn.write(path, p_actions=fast.p_actions, p_success=fast.p_success)
         assert all(p.is_file() for p in written.paths)
@@ -66,14 +66,17 @@ def test_round_trip_every_format(name, load_bundled, tmp_path):
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("name", CONFIGS)
-def test_round_trip_every_configuration(name, load_bundled, tmp_path):
+@pytest.mark.parametrize("i, name", list(enumerate(CONFIGS)))
+def test_round_trip_every_configuration(i, name, load_bundled, tmp_path):
+    # every configuration in one of the four formats, in turn, so that each format meets four or
+    # five configurations (sf3/p1 and af3/p1 in every format above): pgmpy's readers parse slowly,
+    # and the whole product (18 x 4 x 2 engines, ~4 minutes) is what the figure measured
     engines = ("pgmpy", "agrum")
     try:
         import pyagrum  # noqa: F401
     except ImportError:
         engines = ("pgmpy",)
-    _round_trip(name, load_bundled, tmp_path, engines)
+    _round_trip(name, load_bundled, tmp_path, engines, (EXTENSIONS[i % 4],))
 
 
 def test_uai_evidence_file_names_the_written_indices(load_bundled, tmp_path):
