@@ -1078,6 +1078,8 @@ def _memory_preexec(memory_mib: float | None) -> Callable[[], None] | None:
     """
     if memory_mib is None:
         return None
+    import resource  # noqa: F401 - imported here, in the parent: the forked child only finds it loaded
+
     limit = int(memory_mib * _MIB)
     return lambda: _set_address_limit(limit)
 
