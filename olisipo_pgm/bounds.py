@@ -12,6 +12,16 @@ bounded fact by fact:
   chain gives at most the best such effect; when every such node belongs to
   one action, that action is needed too: its start's success (unless it is
   open) and its conditions, recursively;
+- the literals a completion must read are the goal's, the end conditions of
+  the open actions (each must end before the goal is read) and the
+  conditions of the actions the landmarks need.  One that may hold now (or
+  drift toward its value) is a *soft requirement*: it is read at a later
+  layer, so its chain gives at most the best of its probability now, after
+  drifting on its own for up to ``remaining`` layers, and right after an
+  unused node's effect on the fact (rule 3: an effect sets the fact whatever
+  it was), with :data:`DECAY_SLACK` on top.  A soft requirement of a goal
+  fact joins that fact's goal term below by the smaller of the two factors,
+  since one fact is counted once;
 - every other goal literal gives at most the best of drifting on its own
   (:func:`olisipo_pgm.compiled.closed_form`) and an effect of an unused node
   (times that start's success when the action touches no other goal fact
@@ -177,6 +187,30 @@ class GoalBound:
                                      self.happenings[k].kind is HappeningKind.END))
             loose.append(LooseTerm(f, v, toward, lam, piv, not shared, tuple(achs)))
         self.loose: tuple[LooseTerm, ...] = tuple(loose)
+        #: the facts of the loose terms (a soft requirement on one joins its term, by the smaller factor)
+        self.goal_mask = sum(1 << t.fact for t in loose)
+        #: ``literal_chain[2 * f + v]``: ``(π, λ)`` of the literal ``f = v`` (π None: it never changes on its own)
+        literal_chain: list[tuple[float | None, float]] = []
+        for f in range(len(problem.facts)):
+            for v in (False, True):
+                a_f, d_f = cm.appear[f], cm.disappear[f]
+                toward, away = (a_f, d_f) if v else (d_f, a_f)
+                s_ = toward + away
+                literal_chain.append((toward / s_ if s_ > 0.0 else None, 1.0 - s_))
+        self.literal_chain: tuple[tuple[float | None, float], ...] = tuple(literal_chain)
+        # ``effects_on[2 * f + v]``: ``(node, table)`` for every node with an effect on ``f``, ``table[j]``
+        # the best of ``P(f = v)`` right after the effect and after up to ``j`` layers of drift
+        effects_on: list[list[tuple[int, tuple[float, ...]]]] = [[] for _ in range(2 * len(problem.facts))]
+        for f, achs in achievers.items():
+            for v in (False, True):
+                piv, lam = literal_chain[2 * f + int(v)]
+                for k, pt, _, _, _ in achs:
+                    pv = pt if v else 1.0 - pt
+                    table = tuple(pv if piv is None or lam < 0.0 else max(pv, closed_form(pv, j, piv, lam))
+                                  for j in range(n_nodes + 1))
+                    effects_on[2 * f + int(v)].append((k, table))
+        self.effects_on: tuple[tuple[tuple[int, tuple[float, ...]], ...], ...] = tuple(
+            tuple(x) for x in effects_on)
         first: list[list[FirstAchiever]] = [[] for _ in range(2 * len(problem.facts))]
         for f, achs in achievers.items():
             for k, pt, a, needs_t, needs_f in achs:
@@ -241,31 +275,55 @@ class GoalBound:
         ev_lam, ev_pi = self.cm.lam, self.cm.pi
         landmark_cache = self._landmark_cache
         durative_bits = self.durative_bits
+        effects_on = self.effects_on
+        literal_chain = self.literal_chain
+        goal_mask = self.goal_mask
+        n_nodes = len(self.happenings)
+
+        def needed_soft(f: int, v: bool, used: int, remaining: int) -> tuple[int, bool, float]:
+            """A needed literal that may hold now: ``(f, v, best unused effect on f for v)``."""
+            ach = 0.0
+            if remaining:
+                last = remaining - 1
+                for k, table in effects_on[2 * f + v]:
+                    if not used >> k & 1 and table[last] > ach:
+                        ach = table[last]
+            return (f, v, ach)
 
         def landmarks(used: int, o: int, s_det: int, layer: int, qs: list[float]) -> tuple:
-            """The landmark loop: ``(tests, out, seen, counted)`` (``out`` None: the bound is 0)."""
+            """The landmark loop: ``(tests, out, seen, counted, soft)`` (``out`` None: the bound is 0)."""
             out = 1.0
             seen = 0
             counted = 0
             tests = []
-            stack = None
+            soft = []
+            soft_seen = 0
+            remaining = n_nodes - used.bit_count()
+            # every open action ends before the goal: its end conditions are needed (at the bottom
+            # of the stack: the goal's landmarks are looked at first)
+            stack = []
+            oo = o
+            while oo:
+                low = oo & -oo
+                needs = action_info.get(low)
+                if needs is not None:
+                    stack.extend(needs[3])
+                oo ^= low
             for (f, v, toward, lam, piv, own, achs), q in zip(loose_terms, qs):
                 if toward == 0.0:
                     zero = (q if v else 1.0 - q) == 0.0
                     tests.append((f, v, zero))
                     if zero:
-                        if stack is None:
-                            stack = []
                         stack.append((f, v))
             while stack:
                 f, v = stack.pop()
-                if seen >> f & 1:
+                if (seen | soft_seen) >> f & 1:
                     continue
-                if (s_det >> f & 1) == v:
+                if (s_det >> f & 1) == v or (appear_of[f] if v else disappear_of[f]) > 0.0:
                     # f = v holds in the deterministic state, so P(f = v) is (all but degenerate
-                    # models) positive: not a landmark.  Treating it as none only loosens the bound.
-                    continue
-                if (appear_of[f] if v else disappear_of[f]) > 0.0:
+                    # models) positive, or it may drift to v: not a landmark, a soft requirement
+                    soft_seen |= 1 << f
+                    soft.append(needed_soft(f, v, used, remaining))
                     continue
                 q = ev_q[f]
                 k = layer - ev_last[f]
@@ -278,6 +336,8 @@ class GoalBound:
                 zero = (q if v else 1.0 - q) == 0.0
                 tests.append((f, v, zero))
                 if not zero:
+                    soft_seen |= 1 << f
+                    soft.append(needed_soft(f, v, used, remaining))
                     continue
                 seen |= 1 << f
                 best = 0.0
@@ -301,7 +361,7 @@ class GoalBound:
                     else:
                         all_end = False
                 if best == 0.0:
-                    return (tuple(tests), None, seen, counted)  # f = v can never hold
+                    return (tuple(tests), None, seen, counted, ())  # f = v can never hold
                 out *= best
                 if not several:
                     succ, sc, oc, ec = action_info[first]
@@ -311,11 +371,13 @@ class GoalBound:
                         if not counted & first:
                             counted |= first
                             if succ == 0.0:
-                                return (tuple(tests), None, seen, counted)  # the start never succeeds
+                                return (tuple(tests), None, seen, counted, ())  # the start never succeeds
                             out *= succ
                         stack.extend(sc)
                         stack.extend(oc)
-            return (tuple(tests), out, seen, counted)   # a Landmarks, as an exact tuple
+            # a soft requirement on a fact a landmark counted later is dropped (each fact once)
+            soft = tuple(x for x in soft if not seen >> x[0] & 1)
+            return (tuple(tests), out, seen, counted, soft)   # a Landmarks, as an exact tuple
 
         def factor(key: tuple[int, int, int], remaining: int, layer: int) -> float:
             used, o, s_det = key
@@ -357,9 +419,37 @@ class GoalBound:
                 if len(landmark_cache) >= 1 << 18:
                     landmark_cache.clear()   # bounded memory; only speed depends on the cache
                 landmark_cache[key] = got
-            _, out, seen, counted = got
+            _, out, seen, counted, soft = got
             if out is None:
                 return 0.0
+            soft_goal = None
+            for f, v, ach in soft:
+                piv, lam_v = literal_chain[2 * f + v]
+                if lam_v < 0.0:
+                    continue  # an oscillating chain: no bound below 1 from it
+                q = ev_q[f]
+                k = layer - ev_last[f]
+                if k > 0 and not (ev_hold_t[f] or ev_hold_f[f]):
+                    lam_f = ev_lam[f]
+                    if lam_f != 1.0:
+                        pi_f = ev_pi[f]
+                        x = pi_f + lam_f ** k * (q - pi_f)      # drift, written out
+                        q = 0.0 if x < 0.0 else (1.0 if x > 1.0 else x)
+                best = q if v else 1.0 - q
+                if piv is not None and remaining:
+                    x = piv + lam_v ** remaining * (best - piv)   # closed_form, written out
+                    if x > best:
+                        best = x
+                if ach > best:
+                    best = ach
+                best *= DECAY_SLACK
+                if best < 1.0:
+                    if goal_mask >> f & 1:
+                        if soft_goal is None:
+                            soft_goal = {}
+                        soft_goal[f] = best
+                    else:
+                        out *= best
             # at least this many happenings follow: an end per open action, a start per counted one
             # and, when that action is durative and not open, its end too
             fresh = counted & ~o
@@ -393,6 +483,10 @@ class GoalBound:
                             e *= succ
                         if e > best:
                             best = e
+                if soft_goal is not None:
+                    sx = soft_goal.get(f)
+                    if sx is not None and sx < best:
+                        best = sx
                 out *= best
                 if out == 0.0:
                     # a literal that can never hold is a true 0; positive factors whose product
@@ -418,8 +512,8 @@ class GoalBound:
         """Return the same bound as :meth:`bind`'s closure, computed readably and without a cache.
 
         ``P(f = T)`` at the evaluator's layer comes from :func:`olisipo_pgm.compiled.drift`;
-        the landmark loop and the loose terms multiply the same factors in the same
-        order, so the result is the same float.
+        the landmark loop, the soft requirements and the loose terms multiply the same factors
+        in the same order, so the result is the same float.
         """
         cm = self.cm
         q_now, last, hold_t, hold_f = ev.chain_state()
@@ -434,18 +528,29 @@ class GoalBound:
             q = p_true(f)
             return q if v else 1.0 - q
 
+        def best_effect(f: int, v: bool) -> float:
+            """The best unused effect on ``f`` for ``v``, drift included (0 when there is none)."""
+            if not remaining:
+                return 0.0
+            return max((table[remaining - 1] for k, table in self.effects_on[2 * f + int(v)]
+                        if not used >> k & 1), default=0.0)
+
         out = 1.0
-        seen = 0        # facts whose factor is counted
+        seen = 0        # facts whose factor is counted (landmarks)
         counted = 0     # actions whose start success is counted
-        # Landmarks: goal literals that cannot drift toward their value and have probability 0 now.
-        stack = [(t.fact, t.value) for t in self.loose if t.toward == 0.0 and p_value(t.fact, t.value) == 0.0]
+        soft: list[tuple[int, bool]] = []   # needed literals that may hold now, one per fact
+        soft_seen = 0
+        # Needed literals: the end conditions of the open actions (each must end), below the goal
+        # literals that cannot drift toward their value and have probability 0 now.
+        stack = [lit for bit in _bits(open_mask) if bit in self.actions for lit in self.actions[bit].end]
+        stack += [(t.fact, t.value) for t in self.loose if t.toward == 0.0 and p_value(t.fact, t.value) == 0.0]
         while stack:
             f, v = stack.pop()
-            if seen >> f & 1 or (state >> f & 1) == v:
+            if (seen | soft_seen) >> f & 1:
                 continue
-            if (cm.appear[f] if v else cm.disappear[f]) > 0.0:
-                continue
-            if p_value(f, v) != 0.0:
+            if (state >> f & 1) == v or (cm.appear[f] if v else cm.disappear[f]) > 0.0 or p_value(f, v) != 0.0:
+                soft_seen |= 1 << f
+                soft.append((f, v))
                 continue
             seen |= 1 << f
             unused = [a for a in self.first[2 * f + v] if not used >> a.node & 1]
@@ -466,6 +571,25 @@ class GoalBound:
                         out *= needs.success
                     stack.extend(needs.start)
                     stack.extend(needs.overall)
+        # Soft requirements: a needed literal is read at a later layer, after drifting on its own
+        # for at most `remaining` layers or after an unused node's effect; each fact once.
+        soft_goal: dict[int, float] = {}
+        for f, v in soft:
+            if seen >> f & 1:
+                continue
+            piv, lam = self.literal_chain[2 * f + int(v)]
+            if lam < 0.0:
+                continue
+            q = p_value(f, v)
+            best = q
+            if piv is not None and remaining:
+                best = max(best, closed_form(q, remaining, piv, lam))
+            best = max(best, best_effect(f, v)) * DECAY_SLACK
+            if best < 1.0:
+                if self.goal_mask >> f & 1:
+                    soft_goal[f] = best
+                else:
+                    out *= best
         # Every other goal literal: drifting for between `needed` and `remaining` layers (the
         # goal is read at the last layer), or an unused node's effect.
         fresh = counted & ~open_mask
@@ -488,7 +612,17 @@ class GoalBound:
                     if t.own and not (a.is_end and open_mask & a.action_bit) and not counted & a.action_bit:
                         e *= a.success
                     best = max(best, e)
+            if t.fact in soft_goal:
+                best = min(best, soft_goal[t.fact])
             out *= best
             if out == 0.0:
                 return 0.0 if best == 0.0 else SMALLEST
         return out if out != 0.0 else SMALLEST
+
+
+def _bits(mask: int):
+    """The set bits of ``mask``, lowest first, each as a mask."""
+    while mask:
+        low = mask & -mask
+        yield low
+        mask ^= low
