@@ -135,3 +135,38 @@ def test_the_landmark_cache_is_reused_and_still_the_reference(load_bundled):
             assert factor((used, o, s), remaining, ev.layer) == searcher.bound.reference(ev, used, o, s, remaining)
             checked += 1
     assert checked > 10 and hits > 0
+
+
+def test_a_needed_condition_that_holds_only_probably_is_counted_soft(tmp_path):
+    """add_p's end makes (p) with probability 0.8; over_p needs (p) over all and makes the goal (s).
+
+    After add_p, (p) holds in the deterministic state, so it is no landmark; before the soft
+    requirements the bound ignored its 0.8 (bound 0.9, over_p's success).  Now the bound is the
+    true optimum 0.9 * 0.8 (to DECAY_SLACK), and it still bounds the order's value.
+    """
+    from pathlib import Path
+
+    from olisipo_pgm.model import load_model
+    from olisipo_pgm.partial_order import build_plan_graph, relax
+    from olisipo_pgm.pddl import load_problem
+    from olisipo_pgm.planning import parse_plan_text
+
+    toy = Path(__file__).parent / "data" / "toy"
+    problem_file = tmp_path / "p.pddl"
+    problem_file.write_text("(define (problem soft) (:domain toy) (:init) (:goal (s)))\n")
+    model_file = tmp_path / "m.yaml"
+    model_file.write_text("actions:\n  add_p: {effects: {p: 0.8}}\n  over_p: {success: 0.9}\n")
+    problem = load_problem(toy / "domain.pddl", problem_file)
+    model = load_model(model_file, problem)
+    plan = parse_plan_text("0.0: (add_p) [1.0]\n1.01: (over_p) [1.0]\n", problem, "soft.plan")
+    graph = relax(build_plan_graph(problem, plan))
+    searcher = PGen(problem, model, graph)
+    order = [searcher._position[n] for n in graph.nodes()]   # add_p's start and end, then over_p's
+    ev = IncrementalEvaluator(problem, model)
+    walk = list(_walk(searcher, ev, order[:2], problem.init, ()))
+    used, o, s, remaining = walk[-1]
+    bound = ev.p_actions * searcher.bound(ev, used, o, s, remaining)
+    assert bound == searcher.bound.reference(ev, used, o, s, remaining)
+    result = searcher.search()
+    assert result.optimal and abs(result.p_success - 0.72) < 1e-12
+    assert result.p_success <= bound <= 0.72 * (1 + 1e-11)
