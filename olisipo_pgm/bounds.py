@@ -436,7 +436,8 @@ class GoalBound:
                         x = pi_f + lam_f ** k * (q - pi_f)      # drift, written out
                         q = 0.0 if x < 0.0 else (1.0 if x > 1.0 else x)
                 best = q if v else 1.0 - q
-                if piv is not None and remaining:
+                if piv is not None and remaining and best < piv:
+                    # drifting raises P(f = v) only from below the fixed point (0 <= λ <= 1)
                     x = piv + lam_v ** remaining * (best - piv)   # closed_form, written out
                     if x > best:
                         best = x
@@ -582,7 +583,7 @@ class GoalBound:
                 continue
             q = p_value(f, v)
             best = q
-            if piv is not None and remaining:
+            if piv is not None and remaining and q < piv:
                 best = max(best, closed_form(q, remaining, piv, lam))
             best = max(best, best_effect(f, v)) * DECAY_SLACK
             if best < 1.0:
