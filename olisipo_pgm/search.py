@@ -39,7 +39,9 @@ Exact improvements over the paper's search:
   whose probability is 0 now and cannot drift up needs an effect of an unused
   node (a *landmark*): its factor is at most the best such effect, and when
   those nodes all belong to one action, that action's start success (unless
-  it is open) and conditions are needed too, recursively.  Any other goal
+  it is open) and conditions are needed too, recursively.  A literal the
+  rest must read that may hold now (a *soft requirement*) gives at most the
+  best of its probability now, drifting, and an unused effect.  Any other goal
   literal gives at most the best of drifting on its own and an effect (times
   the start's success when no other factor counts it).  Each fact and each
   start is counted once, so the product bounds every completion
