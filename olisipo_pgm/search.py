@@ -97,6 +97,7 @@ True
 
 from __future__ import annotations
 
+import gc
 import math
 import time
 from collections.abc import Iterable, Iterator, Sequence
@@ -555,6 +556,8 @@ class PGen:
             Actions executing at the observation.
         budget : float, optional
             Seconds; when spent, the best order so far is returned with ``optimal=False``.
+            While it runs, Python's cyclic garbage collector is paused (and resumed
+            on return, as it was), so that a collection cannot overrun the budget.
         max_nodes : int, optional
             A budget in expanded prefixes, likewise.
         hints : iterable of sequences of int, optional
@@ -601,6 +604,22 @@ class PGen:
         plain pass's.
         """
         t0 = time.perf_counter()
+        # A budget in seconds bounds wall time: the cyclic collector, which can pause for a tenth
+        # of a second on a large heap, waits until the call returns (the search's own garbage is
+        # freed by reference counting; its few cycles are collected afterwards).
+        pause_gc = budget is not None and gc.isenabled()
+        if pause_gc:
+            gc.disable()
+        try:
+            return self._search_passes(state, executing, budget, max_nodes, hints, transpositions, goal_bound,
+                                       incumbent, floors, incumbent_after, t0)
+        finally:
+            if pause_gc:
+                gc.enable()
+
+    def _search_passes(self, state, executing, budget, max_nodes, hints, transpositions, goal_bound,
+                       incumbent, floors, incumbent_after, t0: float) -> SearchResult:
+        """:meth:`search` without the collector's pause: the guarded plain pass, then log space if needed."""
         counts = _Counters()   # shared by both passes: max_nodes and the stats count them together
         hints = None if hints is None else list(hints)   # read by both passes
         floors = None if floors is None else list(floors)

@@ -586,3 +586,29 @@ def test_underflow_in_a_product_the_evaluator_does_not_hold_is_caught(tmp_path, 
         assert got.found and got.optimal
         assert got.log10_p_success == pytest.approx(best.log10_p_success, abs=1e-9)
         assert got.log10_p_bound >= best.log10_p_success - 1e-9
+
+
+def test_a_budgeted_search_pauses_the_cyclic_collector_and_restores_it(factory_graphs):
+    """A collection can pause for a tenth of a second: a budget in seconds keeps it for after the call."""
+    import gc
+
+    problem, graph = factory_graphs["af3"]
+    model = load_model(bundled("af3/p1").model, problem)
+    seen = []
+
+    class Probe(PGen):
+        def _search_passes(self, *args):
+            seen.append(gc.isenabled())
+            return super()._search_passes(*args)
+
+    searcher = Probe(problem, model, graph)
+    assert gc.isenabled()
+    searcher.search(budget=5.0)
+    searcher.search()
+    assert seen == [False, True] and gc.isenabled()
+    gc.disable()
+    try:
+        searcher.search(budget=5.0)
+        assert not gc.isenabled()   # left as the caller had it
+    finally:
+        gc.enable()
