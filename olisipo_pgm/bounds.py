@@ -111,6 +111,89 @@ class ActionNeeds(NamedTuple):
     end: tuple[tuple[int, bool], ...]
 
 
+class Placement(NamedTuple):
+    """A durative action that may make a goal literal true at its end, bounded with its own facts.
+
+    Its own facts are start conditions that no other node reads or sets and
+    that are no goal: in a completion that uses the action, each such fact drifts
+    from now until the start reads it, and is held over all up to the end; the
+    goal literal then drifts from the end's effect until the goal is read.  All
+    of that fits in the layers left, so the action cannot both start early and
+    end late for free (see :func:`group_value`).
+    """
+
+    end: int                #: the end node (the achiever)
+    start: int              #: the start node
+    action_bit: int
+    success: float
+    facts: tuple[tuple[int, bool, float | None, float], ...]   #: ``(fact, value, π, λ)`` of the literal
+    #: ``table[t]``: the best of holding the over-all facts ``j`` layers and the goal drifting ``t - j``
+    table: tuple[float, ...]
+
+
+def group_value(terms: Sequence[tuple[float, Sequence[float]]]) -> float:
+    """The bound of the goal terms whose literal a placed action may make true (see :class:`Placement`).
+
+    Each term is ``(d, p)``: ``d`` bounds its factor without any placed action,
+    ``p[k]`` with one, when ``k`` placed actions are used in all (each has a
+    start and an end, so at least ``2 k`` layers remain and ``p[k]`` falls with
+    ``k``).  For each ``k``, the best is to take ``p[k]`` for the ``k`` terms
+    that gain most and ``d`` elsewhere; the bound is the largest over ``k``.
+    A term with ``d = 0`` must use a placed action.
+    """
+    m = len(terms)
+    out = 0.0
+    for k in range(m + 1):
+        gains = []
+        value = 1.0
+        for i, (d, p) in enumerate(terms):
+            pk = p[k] if k else 0.0
+            if d > 0.0:
+                value *= d
+                if pk > d:
+                    gains.append((pk / d, i))
+            else:
+                gains.append((_INF_GAIN if pk > 0.0 else 0.0, i))
+        forced = sum(1 for d, _ in terms if d <= 0.0)
+        if forced > k:
+            continue
+        gains.sort(reverse=True)
+        for g, i in gains[:k]:
+            d, p = terms[i]
+            value *= p[k] if d <= 0.0 else g
+        if value > out:
+            out = value
+    return out
+
+
+_INF_GAIN = float("inf")
+
+
+def _group_terms(group, needed: int, remaining: int) -> list[tuple[float, list[float]]]:
+    """``(d, p)`` per term of :func:`group_value` from ``(d, soft factor or None, suffixes)``.
+
+    ``p[k]`` is the best placement's factor with the goal read at least ``2 k +
+    needed`` layers from now (0 when that is more than ``remaining``), never
+    above the term's soft requirement.
+    """
+    m = len(group)
+    out = []
+    for d, sx, suffixes in group:
+        p = [0.0] * (m + 1)
+        for k in range(1, m + 1):
+            L = 2 * k + needed
+            x = 0.0
+            if L <= remaining:
+                for suf in suffixes:
+                    if suf[L] > x:
+                        x = suf[L]
+            if sx is not None and sx < x:
+                x = sx
+            p[k] = x
+        out.append((d, p))
+    return out
+
+
 class Landmarks(NamedTuple):
     """The landmark part of the bound for one ``(used, open, state)`` and the tests it depended on."""
 
@@ -211,6 +294,8 @@ class GoalBound:
                     effects_on[2 * f + int(v)].append((k, table))
         self.effects_on: tuple[tuple[tuple[int, tuple[float, ...]], ...], ...] = tuple(
             tuple(x) for x in effects_on)
+        self.placements = self._placements(cm, achievers)
+        self._placement_memo: dict[tuple, tuple[float, ...]] = {}
         first: list[list[FirstAchiever]] = [[] for _ in range(2 * len(problem.facts))]
         for f, achs in achievers.items():
             for k, pt, a, needs_t, needs_f in achs:
@@ -236,6 +321,94 @@ class GoalBound:
                 self.durative_bits |= bit
         # (used, open, state) -> a Landmarks record as an exact tuple (see bind)
         self._landmark_cache: dict[tuple[int, int, int], tuple] = {}
+
+    def _placements(self, cm: CompiledModel, achievers) -> tuple[tuple[Placement, ...], ...]:
+        """Per loose term, the actions whose placement is bounded with their own facts (see :class:`Placement`)."""
+        problem, model = cm.problem, cm.model
+        idx = problem.fact_index
+        n_nodes = len(self.happenings)
+        readers: dict[int, set[str]] = {}
+        nodes_of: dict[str, dict[HappeningKind, int]] = {}
+        for k, h in enumerate(self.happenings):
+            nodes_of.setdefault(h.action, {})[h.kind] = k
+            act = problem.actions[h.action]
+            for lit in (*act.start_conditions, *act.overall_conditions, *act.end_conditions):
+                readers.setdefault(idx[lit.fact], set()).add(h.action)
+        written = set(achievers)
+        goal_facts = {f for f, _ in cm.goal}
+        out = []
+        for term in self.loose:
+            got = []
+            if term.own and term.lam >= 0.0:
+                for ach in term.achievers:
+                    h = self.happenings[ach.node]
+                    act = problem.actions[h.action]
+                    start = nodes_of.get(h.action, {}).get(HappeningKind.START)
+                    if h.kind is not HappeningKind.END or start is None:
+                        continue
+                    overall = {(idx[lit.fact], lit.positive) for lit in act.overall_conditions}
+                    facts = []
+                    for lit in act.start_conditions:
+                        f = idx[lit.fact]
+                        if f in goal_facts or f in written or readers.get(f) != {h.action}:
+                            continue   # another node may read or set it: not the action's own
+                        piv, lam = self.literal_chain[2 * f + int(lit.positive)]
+                        if lam < 0.0:
+                            continue
+                        facts.append((f, lit.positive, piv, lam, (f, lit.positive) in overall))
+                    if not facts:
+                        continue   # nothing decays before the start: waiting costs nothing
+                    # K[t]: the best of holding the over-all facts for j more layers, then the goal
+                    # drifting for t - j layers after the end's effect (rule 3: it sets the fact)
+                    pv = ach.table[0]
+                    stays = [1.0 - (cm.disappear[f] if v else cm.appear[f]) for f, v, _, _, held in facts if held]
+                    hold = [1.0] * (n_nodes + 1)
+                    for j in range(n_nodes + 1):
+                        for s_ in stays:
+                            hold[j] *= s_ ** (j + 1)
+                    after = [pv if term.pi is None else closed_form(pv, g, term.pi, term.lam)
+                             for g in range(n_nodes + 1)]
+                    table = tuple(max(hold[j] * after[t_ - j] for j in range(t_ + 1)) for t_ in range(n_nodes + 1))
+                    got.append(Placement(ach.node, start, ach.action_bit, ach.success,
+                                         tuple((f, v, piv, lam) for f, v, piv, lam, _ in facts), table))
+            out.append(tuple(got))
+        return tuple(out)
+
+    def placement_suffix(self, k: int, place: Placement, qvs: tuple[float, ...], remaining: int) -> tuple[float, ...]:
+        """``out[L]``: the best factor of the placement with the goal read at least ``L`` layers from now.
+
+        ``qvs`` are ``P(f = v)`` now for the placement's facts.  The start reads them
+        after ``s`` layers of drift, holds the over-all ones for ``j`` layers and its
+        end's effect drifts for ``g`` layers, ``s + j + g = L - 2``; ``out[L]`` is the
+        largest over ``L' >= L`` (up to ``remaining``), times the start's success.
+        Memoized (the same floats whoever asks).
+        """
+        key = (k, place.end, qvs, remaining)
+        got = self._placement_memo.get(key)
+        if got is not None:
+            return got
+        n = max(remaining - 1, 0)
+        w = [1.0] * n
+        for (f, v, piv, lam), qv in zip(place.facts, qvs):
+            for s in range(n):
+                w[s] *= qv if piv is None else closed_form(qv, s, piv, lam)
+        table = place.table
+        a = [0.0] * (remaining + 2)
+        for L in range(remaining, 1, -1):
+            best = 0.0
+            for s in range(L - 1):
+                x = w[s] * table[L - 2 - s]
+                if x > best:
+                    best = x
+            x = place.success * best
+            a[L] = x if x > a[L + 1] else a[L + 1]
+        for L in (1, 0):
+            a[L] = a[2]
+        got = tuple(a)
+        if len(self._placement_memo) >= 1 << 16:
+            self._placement_memo.clear()
+        self._placement_memo[key] = got
+        return got
 
     # -- the written-out bound of the hot loop ------------------------------------------------
 
@@ -277,6 +450,8 @@ class GoalBound:
         durative_bits = self.durative_bits
         effects_on = self.effects_on
         literal_chain = self.literal_chain
+        placements = self.placements
+        placement_suffix = self.placement_suffix
         goal_mask = self.goal_mask
         n_nodes = len(self.happenings)
 
@@ -457,11 +632,23 @@ class GoalBound:
             needed = o.bit_count() + fresh.bit_count() + (fresh & durative_bits).bit_count()
             if needed > remaining:
                 needed = remaining
-            for (f, v, toward, lam, piv, own, achs), q in zip(loose_terms, qs):
+            group = None
+            for ti, ((f, v, toward, lam, piv, own, achs), q) in enumerate(zip(loose_terms, qs)):
                 if seen >> f & 1:
                     continue
                 if lam < 0.0:
                     continue  # an oscillating chain: no bound below 1 from it
+                placed = None   # the placements this term may use (their end nodes are left out below)
+                skip = 0
+                if placements[ti] and remaining >= 2:
+                    for pl in placements[ti]:
+                        p_end, p_start, p_bit = pl[0], pl[1], pl[2]
+                        if used >> p_end & 1 or used >> p_start & 1 or (o | counted) & p_bit:
+                            continue
+                        if placed is None:
+                            placed = []
+                        placed.append(pl)
+                        skip |= 1 << p_end
                 qv = q if v else 1.0 - q
                 best = qv
                 if piv is not None and remaining:
@@ -475,7 +662,7 @@ class GoalBound:
                 if best < 1.0:
                     last = remaining - 1 if remaining > 0 else 0
                     for k, table, succ, abit, is_end in achs:
-                        if used >> k & 1:
+                        if (used | skip) >> k & 1:
                             continue
                         e = table[last]
                         # the start's success joins the bound of f only if that action touches no
@@ -484,15 +671,40 @@ class GoalBound:
                             e *= succ
                         if e > best:
                             best = e
+                sx = None
                 if soft_goal is not None:
                     sx = soft_goal.get(f)
                     if sx is not None and sx < best:
                         best = sx
+                if placed is not None:
+                    suffixes = []
+                    for pl in placed:
+                        qvs = []
+                        for pf, pval, _, _ in pl[4]:
+                            pq = ev_q[pf]
+                            k = layer - ev_last[pf]
+                            if k > 0 and not (ev_hold_t[pf] or ev_hold_f[pf]):
+                                lam_f = ev_lam[pf]
+                                if lam_f != 1.0:
+                                    pi_f = ev_pi[pf]
+                                    x = pi_f + lam_f ** k * (pq - pi_f)      # drift, written out
+                                    pq = 0.0 if x < 0.0 else (1.0 if x > 1.0 else x)
+                            qvs.append(pq if pval else 1.0 - pq)
+                        suffixes.append(placement_suffix(ti, pl, tuple(qvs), remaining))
+                    if group is None:
+                        group = []
+                    group.append((best, sx, suffixes))
+                    continue
                 out *= best
                 if out == 0.0:
                     # a literal that can never hold is a true 0; positive factors whose product
                     # underflowed are not, and the smallest positive float still bounds them
                     return 0.0 if best == 0.0 else SMALLEST
+            if group is not None:
+                gv = group_value(_group_terms(group, needed, remaining)) * DECAY_SLACK
+                out *= gv
+                if out == 0.0:
+                    return 0.0 if gv == 0.0 else SMALLEST
             # a 0 here is the landmarks' product of positive factors, underflowed (a structural 0 is None)
             return out if out != 0.0 else SMALLEST
 
@@ -596,9 +808,14 @@ class GoalBound:
         fresh = counted & ~open_mask
         needed = min(bin(open_mask).count("1") + bin(fresh).count("1") + bin(fresh & self.durative_bits).count("1"),
                      remaining)
-        for t in self.loose:
+        group = []
+        for ti, t in enumerate(self.loose):
             if seen >> t.fact & 1 or t.lam < 0.0:
                 continue
+            # placements this term may use: both nodes unused, the action neither open nor counted
+            placed = [pl for pl in self.placements[ti] if remaining >= 2 and not used >> pl.end & 1
+                      and not used >> pl.start & 1 and not (open_mask | counted) & pl.action_bit]
+            skip = {pl.end for pl in placed}
             q = p_value(t.fact, t.value)
             best = q
             if t.pi is not None and remaining:
@@ -607,7 +824,7 @@ class GoalBound:
                 best = max(best, closed_form(q, remaining, t.pi, t.lam))
             if best < 1.0:
                 for a in t.achievers:
-                    if used >> a.node & 1:
+                    if used >> a.node & 1 or a.node in skip:
                         continue
                     e = a.table[max(remaining - 1, 0)]
                     if t.own and not (a.is_end and open_mask & a.action_bit) and not counted & a.action_bit:
@@ -615,9 +832,19 @@ class GoalBound:
                     best = max(best, e)
             if t.fact in soft_goal:
                 best = min(best, soft_goal[t.fact])
+            if placed:
+                suffixes = [self.placement_suffix(ti, pl, tuple(p_value(f, v) for f, v, _, _ in pl.facts), remaining)
+                            for pl in placed]
+                group.append((best, soft_goal.get(t.fact), suffixes))
+                continue
             out *= best
             if out == 0.0:
                 return 0.0 if best == 0.0 else SMALLEST
+        if group:
+            gv = group_value(_group_terms(group, needed, remaining)) * DECAY_SLACK
+            out *= gv
+            if out == 0.0:
+                return 0.0 if gv == 0.0 else SMALLEST
         return out if out != 0.0 else SMALLEST
 
 

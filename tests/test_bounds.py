@@ -9,8 +9,10 @@ return exactly (``==``) what :meth:`GoalBound.reference` computes.
 
 from __future__ import annotations
 
-from hypothesis import given, settings
+from hypothesis import HealthCheck, assume, given, settings
+from hypothesis import strategies as st
 
+from olisipo_pgm.data import bundled
 from olisipo_pgm.evaluator import IncrementalEvaluator
 from olisipo_pgm.model import belief_from_state
 from olisipo_pgm.search import PGen, enumerate_orders
@@ -170,3 +172,70 @@ def test_a_needed_condition_that_holds_only_probably_is_counted_soft(tmp_path):
     result = searcher.search()
     assert result.optimal and abs(result.p_success - 0.72) < 1e-12
     assert result.p_success <= bound <= 0.72 * (1 + 1e-11)
+
+
+def test_placed_actions_tighten_the_root_bound_of_sf3_and_still_bound_the_optimum(load_bundled):
+    """SF3: each go_maintain_machine reads its own machine_is_working (decaying) and makes its goal.
+
+    An action cannot both start early (before its machine decays) and end late (before its goal
+    decays) for free, and three actions need six layers: the placement bound sees it, the bound
+    without placements (the same object with none) does not.  Both must be at least the optimum.
+    """
+    from olisipo_pgm.model import load_model
+    from olisipo_pgm.partial_order import build_plan_graph, relax
+    from olisipo_pgm.planning import make_planner
+
+    problem = load_bundled("sf3")
+    model = load_model(bundled("sf3/p1").model, problem)
+    graph = relax(build_plan_graph(problem, make_planner("tamer").plan(problem)))
+    searcher = PGen(problem, model, graph)
+    assert all(len(p) == 1 for p in searcher.bound.placements)   # one placed action per goal
+    ev = IncrementalEvaluator(problem, model)
+    s, o = searcher._start_masks(problem.init, frozenset())
+    n = len(searcher._nodes)
+    placed = searcher.bound(ev, 0, o, s, n)
+    assert placed == searcher.bound.reference(ev, 0, o, s, n)
+    optimum = searcher.search().p_success
+    searcher.bound.placements = tuple(() for _ in searcher.bound.placements)
+    searcher.bound._landmark_cache.clear()
+    plain = searcher.bound(ev, 0, o, s, n)
+    assert optimum <= placed < plain * (1 - 1e-3), (optimum, placed, plain)
+
+
+@settings(max_examples=40, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
+@given(data=st.data())
+def test_the_placement_bound_holds_on_factory_problems_with_random_models(data, load_bundled):
+    """SF3 and AF3 with every probability drawn (appear and disappear included), from random states.
+
+    Their actions read facts of their own, so the placements apply; at every proper prefix of
+    every solution, P(A) times the bound must be at least that solution's value.
+    """
+    from strategies import models
+
+    name = data.draw(st.sampled_from(["sf3", "af3"]))
+    problem = load_bundled(name)
+    graph = _factory_graph(name, problem)
+    model = data.draw(models(problem))
+    state = frozenset(data.draw(st.lists(st.sampled_from(problem.facts), unique=True)))
+    searcher = PGen(problem, model, graph)
+    assume(any(searcher.bound.placements))   # none where a machine's chain oscillates (λ < 0)
+    for nodes, value in _solutions(problem, model, graph, state, (), limit=150):
+        ev = IncrementalEvaluator(problem, model, belief_from_state(state, problem.facts), ())
+        for used, o, s, remaining in _walk(searcher, ev, nodes, state, ()):
+            if not remaining:
+                break
+            bound = ev.p_actions * searcher.bound(ev, used, o, s, remaining)
+            assert bound >= value * (1 - 1e-12), (nodes, used, bound, value)
+            assert searcher.bound(ev, used, o, s, remaining) == searcher.bound.reference(ev, used, o, s, remaining)
+
+
+_FACTORY_GRAPHS: dict = {}
+
+
+def _factory_graph(name, problem):
+    from olisipo_pgm.partial_order import build_plan_graph, relax
+    from olisipo_pgm.planning import make_planner
+
+    if name not in _FACTORY_GRAPHS:
+        _FACTORY_GRAPHS[name] = relax(build_plan_graph(problem, make_planner("tamer").plan(problem)))
+    return _FACTORY_GRAPHS[name]

@@ -38,7 +38,8 @@ def searchers(load_bundled):
 def test_the_case_that_exposed_the_gap(searchers):
     pgen, full = searchers["sf3/p1"]
     assert full.p_success == pytest.approx(0.1575, abs=5e-5)
-    r = pgen.search(max_nodes=1)
+    # (the greedy incumbent now finds the optimum within one node: the plan's order alone is short)
+    r = pgen.search(max_nodes=1, incumbent=False)
     assert not r.optimal
     assert r.p_success < full.p_success - 0.01          # the budget really stopped it short ...
     assert r.p_bound >= full.p_success - 1e-12           # ... and the bound still covers the optimum
