@@ -22,6 +22,16 @@ bounded fact by fact:
   it was), with :data:`DECAY_SLACK` on top.  A soft requirement of a goal
   fact joins that fact's goal term below by the smaller of the two factors,
   since one fact is counted once;
+- placed actions: a durative action that may make a goal literal true at its
+  end, touches no other goal fact, and whose start reads facts no other node
+  reads or sets (a machine's ``machine_is_working``), is bounded with those
+  facts.  Between now and the goal's layer, its own facts drift until the
+  start reads them, are held over all until the end, and the goal drifts
+  after the end's effect: the action cannot both start early and end late
+  for free (:meth:`GoalBound.placement_suffix`).  And ``k`` such actions
+  need ``2 k`` layers besides the ``needed`` ones, so the more are used, the
+  fewer layers each can save; the goal terms they may serve are bounded
+  together, the best over ``k`` (:func:`group_value`);
 - every other goal literal gives at most the best of drifting on its own
   (:func:`olisipo_pgm.compiled.closed_form`) and an effect of an unused node
   (times that start's success when the action touches no other goal fact
