@@ -48,4 +48,7 @@ def test_domains_quick_row_works_and_a_slow_row_is_stopped(capsys, tmp_path):
                                    "exp_trials": 1000, "exact_limit": 400},
                      lambda i, job, outcome, seconds: rows.append((job, outcome, seconds)))
     ((job, (status, detail, _), seconds),) = rows
-    assert status == "timed out" and "still running after 0.5 s" in detail and seconds < 10
+    # stopped from outside while still running, or by its own check before the experiment (PGen is
+    # fast enough now that the row can reach the experiment within its 0.5 s)
+    assert status == "timed out" and seconds < 10
+    assert "still running after 0.5 s" in detail or "no time left for a trial within the row's limit" in detail
