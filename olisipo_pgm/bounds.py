@@ -465,6 +465,22 @@ class GoalBound:
         goal_mask = self.goal_mask
         n_nodes = len(self.happenings)
 
+        def p_true(f: int, layer: int) -> float:
+            """``P(f = T)`` at ``layer``: :func:`~olisipo_pgm.compiled.drift` of the chain state, written out.
+
+            For the landmark loop (run on a cache miss), the soft requirements and the placed
+            actions; the goal terms and the cache's checks, run on every call, write it out.
+            """
+            q = ev_q[f]
+            k = layer - ev_last[f]
+            if k > 0 and not (ev_hold_t[f] or ev_hold_f[f]):
+                lam_f = ev_lam[f]
+                if lam_f != 1.0:
+                    pi_f = ev_pi[f]
+                    x = pi_f + lam_f ** k * (q - pi_f)
+                    q = 0.0 if x < 0.0 else (1.0 if x > 1.0 else x)
+            return q
+
         def needed_soft(f: int, v: bool, used: int, remaining: int) -> tuple[int, bool, float]:
             """A needed literal that may hold now: ``(f, v, best unused effect on f for v)``."""
             ach = 0.0
@@ -510,14 +526,7 @@ class GoalBound:
                     soft_seen |= 1 << f
                     soft.append(needed_soft(f, v, used, remaining))
                     continue
-                q = ev_q[f]
-                k = layer - ev_last[f]
-                if k > 0 and not (ev_hold_t[f] or ev_hold_f[f]):
-                    lam_f = ev_lam[f]
-                    if lam_f != 1.0:
-                        pi_f = ev_pi[f]
-                        x = pi_f + lam_f ** k * (q - pi_f)      # drift, written out
-                        q = 0.0 if x < 0.0 else (1.0 if x > 1.0 else x)
+                q = p_true(f, layer)
                 zero = (q if v else 1.0 - q) == 0.0
                 tests.append((f, v, zero))
                 if not zero:
@@ -612,14 +621,7 @@ class GoalBound:
                 piv, lam_v = literal_chain[2 * f + v]
                 if lam_v < 0.0:
                     continue  # an oscillating chain: no bound below 1 from it
-                q = ev_q[f]
-                k = layer - ev_last[f]
-                if k > 0 and not (ev_hold_t[f] or ev_hold_f[f]):
-                    lam_f = ev_lam[f]
-                    if lam_f != 1.0:
-                        pi_f = ev_pi[f]
-                        x = pi_f + lam_f ** k * (q - pi_f)      # drift, written out
-                        q = 0.0 if x < 0.0 else (1.0 if x > 1.0 else x)
+                q = p_true(f, layer)
                 best = q if v else 1.0 - q
                 if piv is not None and remaining and best < piv:
                     # drifting raises P(f = v) only from below the fixed point (0 <= λ <= 1)
@@ -691,14 +693,7 @@ class GoalBound:
                     for pl in placed:
                         qvs = []
                         for pf, pval, _, _ in pl[4]:
-                            pq = ev_q[pf]
-                            k = layer - ev_last[pf]
-                            if k > 0 and not (ev_hold_t[pf] or ev_hold_f[pf]):
-                                lam_f = ev_lam[pf]
-                                if lam_f != 1.0:
-                                    pi_f = ev_pi[pf]
-                                    x = pi_f + lam_f ** k * (pq - pi_f)      # drift, written out
-                                    pq = 0.0 if x < 0.0 else (1.0 if x > 1.0 else x)
+                            pq = p_true(pf, layer)
                             qvs.append(pq if pval else 1.0 - pq)
                         suffixes.append(placement_suffix(ti, pl, tuple(qvs), remaining))
                     if group is None:
