@@ -67,13 +67,14 @@ from typing import NamedTuple
 
 from .compiled import CompiledModel, closed_form, drift
 
+from .pddl import Happening, HappeningKind
+
+__all__ = ["GoalBound", "LooseTerm", "Achiever", "FirstAchiever", "ActionNeeds", "Landmarks", "DECAY_SLACK"]
+
 #: What the bound is when its product of positive factors underflows to 0: the smallest positive
 #: float, still an upper bound, so that only a literal that can never hold (or a start that never
 #: succeeds) gives a bound of 0 -- PGen's guarded pass tells the two apart (docs/MODEL.md section 9).
 SMALLEST = 5e-324
-from .pddl import Happening, HappeningKind
-
-__all__ = ["GoalBound", "LooseTerm", "Achiever", "FirstAchiever", "ActionNeeds", "Landmarks", "DECAY_SLACK"]
 
 #: Relative margin on the decay-aware part of the bound: rounding in the evaluator is ~1e-16 per
 #: operation, so the bound stays above every completion's computed value with room to spare.
@@ -152,8 +153,9 @@ def group_value(terms: Sequence[tuple[float, Sequence[float]]]) -> float:
     A term with ``d = 0`` must use a placed action.
     """
     m = len(terms)
+    forced = sum(1 for d, _ in terms if d <= 0.0)
     out = 0.0
-    for k in range(m + 1):
+    for k in range(forced, m + 1):
         gains = []
         value = 1.0
         for i, (d, p) in enumerate(terms):
@@ -164,9 +166,6 @@ def group_value(terms: Sequence[tuple[float, Sequence[float]]]) -> float:
                     gains.append((pk / d, i))
             else:
                 gains.append((_INF_GAIN if pk > 0.0 else 0.0, i))
-        forced = sum(1 for d, _ in terms if d <= 0.0)
-        if forced > k:
-            continue
         gains.sort(reverse=True)
         for g, i in gains[:k]:
             d, p = terms[i]
@@ -261,27 +260,6 @@ class GoalBound:
                 if f in goal_values:
                     touching.setdefault(h.action, set()).add(f)
         shared_actions = {a for a, fs in touching.items() if len(fs) > 1}
-        loose = []
-        for f, v in cm.goal:
-            if v is None:
-                continue  # f and not f: the evaluator gives 0; P(A) bounds it anyway
-            shared = any(a in shared_actions for _, _, a, _, _ in achievers.get(f, ()))
-            a_f, d_f = cm.appear[f], cm.disappear[f]
-            toward, away = (a_f, d_f) if v else (d_f, a_f)
-            s_ = toward + away
-            lam = 1.0 - s_
-            piv = toward / s_ if s_ > 0.0 else None
-            achs = []
-            for k, pt, act, _, _ in achievers.get(f, ()):
-                pv = pt if v else 1.0 - pt
-                table = tuple(pv if piv is None or lam < 0.0 else max(pv, closed_form(pv, j, piv, lam))
-                              for j in range(n_nodes + 1))
-                achs.append(Achiever(k, table, model.success(act), action_bits[act],
-                                     self.happenings[k].kind is HappeningKind.END))
-            loose.append(LooseTerm(f, v, toward, lam, piv, not shared, tuple(achs)))
-        self.loose: tuple[LooseTerm, ...] = tuple(loose)
-        #: the facts of the loose terms (a soft requirement on one joins its term, by the smaller factor)
-        self.goal_mask = sum(1 << t.fact for t in loose)
         #: ``literal_chain[2 * f + v]``: ``(π, λ)`` of the literal ``f = v`` (π None: it never changes on its own)
         literal_chain: list[tuple[float | None, float]] = []
         for f in range(len(problem.facts)):
@@ -304,6 +282,20 @@ class GoalBound:
                     effects_on[2 * f + int(v)].append((k, table))
         self.effects_on: tuple[tuple[tuple[int, tuple[float, ...]], ...], ...] = tuple(
             tuple(x) for x in effects_on)
+        loose = []
+        for f, v in cm.goal:
+            if v is None:
+                continue  # f and not f: the evaluator gives 0; P(A) bounds it anyway
+            shared = any(a in shared_actions for _, _, a, _, _ in achievers.get(f, ()))
+            piv, lam = literal_chain[2 * f + int(v)]
+            toward = cm.appear[f] if v else cm.disappear[f]
+            achs = tuple(Achiever(k, table, model.success(act), action_bits[act],
+                                  self.happenings[k].kind is HappeningKind.END)
+                         for (k, table), (_, _, act, _, _) in zip(effects_on[2 * f + int(v)], achievers.get(f, ())))
+            loose.append(LooseTerm(f, v, toward, lam, piv, not shared, achs))
+        self.loose: tuple[LooseTerm, ...] = tuple(loose)
+        #: the facts of the loose terms (a soft requirement on one joins its term, by the smaller factor)
+        self.goal_mask = sum(1 << t.fact for t in loose)
         self.placements = self._placements(cm, achievers)
         self._placement_memo: dict[tuple, tuple[float, ...]] = {}
         first: list[list[FirstAchiever]] = [[] for _ in range(2 * len(problem.facts))]
@@ -334,7 +326,7 @@ class GoalBound:
 
     def _placements(self, cm: CompiledModel, achievers) -> tuple[tuple[Placement, ...], ...]:
         """Per loose term, the actions whose placement is bounded with their own facts (see :class:`Placement`)."""
-        problem, model = cm.problem, cm.model
+        problem = cm.problem
         idx = problem.fact_index
         n_nodes = len(self.happenings)
         readers: dict[int, set[str]] = {}
@@ -384,7 +376,7 @@ class GoalBound:
             out.append(tuple(got))
         return tuple(out)
 
-    def placement_suffix(self, k: int, place: Placement, qvs: tuple[float, ...], remaining: int) -> tuple[float, ...]:
+    def placement_suffix(self, place: Placement, qvs: tuple[float, ...], remaining: int) -> tuple[float, ...]:
         """``out[L]``: the best factor of the placement with the goal read at least ``L`` layers from now.
 
         ``qvs`` are ``P(f = v)`` now for the placement's facts.  The start reads them
@@ -393,7 +385,7 @@ class GoalBound:
         largest over ``L' >= L`` (up to ``remaining``), times the start's success.
         Memoized (the same floats whoever asks).
         """
-        key = (k, place.end, qvs, remaining)
+        key = (place.end, qvs, remaining)
         got = self._placement_memo.get(key)
         if got is not None:
             return got
@@ -695,7 +687,7 @@ class GoalBound:
                         for pf, pval, _, _ in pl[4]:
                             pq = p_true(pf, layer)
                             qvs.append(pq if pval else 1.0 - pq)
-                        suffixes.append(placement_suffix(ti, pl, tuple(qvs), remaining))
+                        suffixes.append(placement_suffix(pl, tuple(qvs), remaining))
                     if group is None:
                         group = []
                     group.append((best, sx, suffixes))
@@ -838,7 +830,7 @@ class GoalBound:
             if t.fact in soft_goal:
                 best = min(best, soft_goal[t.fact])
             if placed:
-                suffixes = [self.placement_suffix(ti, pl, tuple(p_value(f, v) for f, v, _, _ in pl.facts), remaining)
+                suffixes = [self.placement_suffix(pl, tuple(p_value(f, v) for f, v, _, _ in pl.facts), remaining)
                             for pl in placed]
                 group.append((best, soft_goal.get(t.fact), suffixes))
                 continue
