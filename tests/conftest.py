@@ -43,3 +43,13 @@ def sf3(load_bundled):
 @pytest.fixture(scope="session")
 def af3(load_bundled):
     return load_bundled("af3")
+
+
+def pytest_report_header(config):
+    """Say which tier runs, and the other tier's command."""
+    marks = config.getoption("markexpr", "")
+    if marks == "not slow":
+        return "tier: fast (the slow tier runs with `pytest -m slow`; both with `pytest -m \"\"`)"
+    if marks == "slow":
+        return "tier: slow (the fast tier runs with `pytest`)"
+    return None

@@ -58,7 +58,8 @@ def _round_trip(name, load_bundled, tmp_path, engines=("pgmpy", "agrum"), extens
     return worst
 
 
-@pytest.mark.parametrize("name", ["sf3/p1", "af3/p1"])
+# sf3/p1 in the fast tier; af3/p1 (a network three times larger: pgmpy's readers take 10 s) in the slow one.
+@pytest.mark.parametrize("name", ["sf3/p1", pytest.param("af3/p1", marks=pytest.mark.slow)])
 def test_round_trip_every_format(name, load_bundled, tmp_path):
     pytest.importorskip("pyagrum")
     worst = _round_trip(name, load_bundled, tmp_path)

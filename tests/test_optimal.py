@@ -369,8 +369,13 @@ def test_monte_carlo_af2():
 
 @pytest.mark.slow
 def test_monte_carlo_af3_p1():
+    # The full AF3 world (2,985,984 states, self-moves included) against its exact ceiling.  Horizon
+    # 40, not the experiment's 200: solving AF3 with its policy kept takes ~7 times as long at 200
+    # (3 minutes, where the trials take seconds), and the value barely moves (0.41189 at 40, 0.41202
+    # at 200).  The world and the policy meet the same states either way; the saving pays for 1000
+    # trials instead of 600 (a half-width of 0.05 at z = 3.3).
     p, m = load("af3/p1")
-    check_monte_carlo("af3/p1", p, m, 600)
+    check_monte_carlo("af3/p1", p, m, 1000, max_happenings=40)
 
 
 # ------------------------------------------------------------------------------------------------

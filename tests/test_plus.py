@@ -147,10 +147,12 @@ def test_never_dispatches_an_illegal_happening(name, load_bundled, planner):
 def test_same_seed_same_outcomes_for_any_worker_count(tmp_path):
     configs = [bundled_config("af3/p2")]
     opts = {"rollouts": 64, "leave_states": 4}
-    one = run_experiment(configs, ["olisipo-plus"], trials=40, seed=5, workers=1, out=tmp_path / "a",
+    # 16 trials in chunks of 2: each of the two workers meets observations the other cached (the bug
+    # this catches is a per-process cache whose hits differ from a fresh choice)
+    one = run_experiment(configs, ["olisipo-plus"], trials=16, seed=5, workers=1, out=tmp_path / "a",
                          dispatcher_options=opts)
-    two = run_experiment(configs, ["olisipo-plus"], trials=40, seed=5, workers=2, out=tmp_path / "b",
-                         dispatcher_options=opts)
+    two = run_experiment(configs, ["olisipo-plus"], trials=16, seed=5, workers=2, out=tmp_path / "b",
+                         dispatcher_options=opts, chunk_size=2)
     assert one.outcomes == two.outcomes
 
 

@@ -20,12 +20,20 @@ def test_readme_python_blocks_run(capsys):
     assert namespace["best"].found and 0.0 < namespace["best"].p_success <= 1.0
 
 
-def test_readme_shows_exactly_the_two_commands_ci_runs():
+def test_readme_shows_exactly_the_commands_ci_runs():
     shell = re.findall(r"```sh\n(.*?)```", README, re.S)
     assert shell[0].strip() == 'pip install -e ".[test]" && olisipo demo'
-    assert shell[1].strip() == "pytest"
+    assert shell[1].strip().splitlines() == ["pytest", "pytest -m slow"]   # the fast tier, then the slow one
     ci = (ROOT / ".ci" / "run").read_text()
-    assert 'pip install --quiet -e ".[test]"' in ci and "pytest -q" in ci
+    assert 'pip install --quiet -e ".[test]"' in ci
+    fast, slow = ci.index("pytest -q --durations=20\n"), ci.index("pytest -q --durations=20 -m slow\n")
+    assert fast < slow
+
+
+def test_the_fast_tier_leaves_out_exactly_the_slow_marker(pytestconfig):
+    assert pytestconfig.getini("markers")[0].startswith("slow: the slow tier")
+    opts = pytestconfig.getini("addopts")
+    assert opts[opts.index("-m") + 1] == "not slow"
 
 
 def test_bundled_names_in_the_readme_exist():

@@ -3,8 +3,9 @@
 Each *mutant* is one textual substitution in one module of a temporary copy
 of the repository (``olisipo_pgm/``, ``tests/``, ``verification/`` and
 ``pyproject.toml``).  The tests named for it run against the copy
-(``PYTHONPATH`` pointing there, the slow tests left out); the mutant is
-*killed* when they fail and *survives* when they pass.  A substitution whose
+(``PYTHONPATH`` pointing there; the slow tier is left out, except for a
+mutant planted for a test of the slow tier, which names that test and runs
+it); the mutant is *killed* when they fail and *survives* when they pass.  A substitution whose
 text is no longer in the code (a refactor moved it) is reported as
 ``not applicable`` rather than silently skipped; the unmutated copy is run
 first and must pass, or no table is printed.
@@ -34,7 +35,10 @@ ROOT = Path(__file__).resolve().parents[1]
 
 @dataclass(frozen=True)
 class Mutant:
-    """One planted bug: replace the first ``old`` in ``module`` by ``new``; ``tests`` should catch it."""
+    """One planted bug: replace the first ``old`` in ``module`` by ``new``; ``tests`` should catch it.
+
+    ``slow``: the tests are of the slow tier (named by node id), run whatever their marks.
+    """
 
     name: str
     what: str
@@ -42,6 +46,7 @@ class Mutant:
     old: str
     new: str
     tests: tuple[str, ...]
+    slow: bool = False
 
 
 MUTANTS = (
@@ -56,6 +61,18 @@ MUTANTS = (
            "            ok = ok and a not in self._violated",
            "            ok = True",
            ("tests/test_world.py",)),
+    # The slow tier's tests, made cheaper (issue 20), keep their power: the AF3 Monte Carlo against the
+    # exact ceiling (horizon 40, 1000 trials) still catches the world's dynamics going wrong.
+    Mutant("delete-effect-af3", "as delete-effect, caught by the AF3 Monte Carlo against the ceiling",
+           "olisipo_pgm/compiled.py",
+           "return effect if positive else 1.0 - effect",
+           "return effect if positive else effect",
+           ("tests/test_optimal.py::test_monte_carlo_af3_p1",), slow=True),
+    Mutant("drift-swap-af3", "the world swaps appear and disappear in its spontaneous changes",
+           "olisipo_pgm/world.py",
+           "new = np.where(s, uf >= t.disappear, uf < t.appear)",
+           "new = np.where(s, uf >= t.appear, uf < t.disappear)",
+           ("tests/test_optimal.py::test_monte_carlo_af3_p1",), slow=True),
     Mutant("wilson-z2", "Wilson interval with z where z² belongs",
            "olisipo_pgm/experiment.py", "    z2 = z * z\n", "    z2 = z\n",
            ("tests/test_experiment.py",)),
@@ -165,11 +182,15 @@ def copy_tree(dest: Path) -> None:
             shutil.copy2(ROOT / name, dest / name)
 
 
-def run_tests(copy: Path, tests: tuple[str, ...], timeout: float) -> tuple[str, float, str]:
-    """Run ``tests`` in ``copy``; return ``("pass" | "fail" | "timeout", seconds, last line)``."""
+def run_tests(copy: Path, tests: tuple[str, ...], timeout: float, slow: bool = False) -> tuple[str, float, str]:
+    """Run ``tests`` in ``copy`` (the fast tier of them, or all of them with ``slow``).
+
+    Returns ``("pass" | "fail" | "timeout", seconds, last line)``.
+    """
     env = {**os.environ, "PYTHONPATH": str(copy), "PYTHONDONTWRITEBYTECODE": "1"}
     env.pop("CI", None)
-    argv = [sys.executable, "-m", "pytest", "-q", "-x", "-m", "not slow", "-p", "no:cacheprovider", *tests]
+    argv = [sys.executable, "-m", "pytest", "-q", "-x", "-m", "" if slow else "not slow", "-p", "no:cacheprovider",
+            *tests]
     t0 = time.monotonic()
     try:
         r = subprocess.run(argv, cwd=copy, env=env, capture_output=True, text=True, timeout=timeout)
@@ -199,19 +220,23 @@ def main(argv: list[str] | None = None) -> int:
     with tempfile.TemporaryDirectory(prefix="olisipo-mutants-") as tmp:
         base = Path(tmp) / "base"
         copy_tree(base)
-        files = tuple(sorted({t for m in chosen for t in m.tests}))
-        status, secs, last = run_tests(base, files, args.timeout)
-        print(f"unmutated copy, {len(files)} test files: {status} in {secs:.0f} s ({last})", flush=True)
-        if status != "pass":
-            print("the unmutated copy must pass: no table")
-            return 1
+        for slow in (False, True):
+            files = tuple(sorted({t for m in chosen if m.slow == slow for t in m.tests}))
+            if not files:
+                continue
+            status, secs, last = run_tests(base, files, args.timeout, slow)
+            print(f"unmutated copy, {len(files)} {'slow tests' if slow else 'test files'}: {status} in"
+                  f" {secs:.0f} s ({last})", flush=True)
+            if status != "pass":
+                print("the unmutated copy must pass: no table")
+                return 1
         for m in chosen:
             copy = Path(tmp) / m.name
             copy_tree(copy)
             if not apply(copy, m):
                 rows.append((m, "not applicable", 0.0, "substitution text not found"))
             else:
-                status, secs, last = run_tests(copy, m.tests, args.timeout)
+                status, secs, last = run_tests(copy, m.tests, args.timeout, m.slow)
                 rows.append((m, {"fail": "killed", "pass": "SURVIVED", "timeout": "killed (timeout)"}[status],
                              secs, last))
             shutil.rmtree(copy, ignore_errors=True)
