@@ -37,9 +37,8 @@ Examples
 
 from __future__ import annotations
 
-from collections.abc import Callable, Iterable, Mapping, Sequence
+from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass
-from types import MappingProxyType
 
 import numpy as np
 
@@ -47,9 +46,10 @@ from .dbn import PlanDBN, build_dbn, build_pruned_dbn, prune, release_open_actio
 from .errors import InputError
 from .model import ProbabilityModel
 from .pddl import GroundProblem, Happening
+from .registry import Entry, Registry
 
 __all__ = ["ExactEvaluation", "ExactMethod", "evaluate_dbn", "evaluate_exact", "joint_probability", "METHODS",
-           "exact_method", "available_methods"]
+           "exact_method", "available_methods", "register_method"]
 
 
 @dataclass(frozen=True, slots=True)
@@ -241,43 +241,44 @@ def _import_agrum():
     return pyagrum
 
 
-def _evaluate_ve(dbn: PlanDBN) -> tuple[float, float]:
-    return _joint_ve(dbn, dbn.evidence, dbn.goal)
-
-
-def _evaluate_einsum(dbn: PlanDBN) -> tuple[float, float]:
-    return _joint_einsum(dbn, dbn.evidence), _joint_einsum(dbn, dbn.evidence_success())
-
-
-def _evaluate_agrum(dbn: PlanDBN) -> tuple[float, float]:
-    return _agrum_inference(dbn, dbn.evidence, dbn.goal)
+def _einsum(dbn: PlanDBN, evidence: Mapping[str, int], goal: str | None) -> tuple[float, float | None]:
+    """``P(evidence)`` and, with ``goal``, ``P(evidence, goal = 1)``: two contractions."""
+    p = _joint_einsum(dbn, evidence)
+    return p, (None if goal is None else _joint_einsum(dbn, {**evidence, goal: 1}))
 
 
 @dataclass(frozen=True, slots=True)
-class ExactMethod:
-    """One exact inference method: its name, what it is, what it needs, and its two functions.
+class ExactMethod(Entry):
+    """One exact inference method: its name, what it is, what it needs, and where its function lives.
+
+    The target is a function ``f(network, evidence, goal)`` returning
+    ``(P(evidence), P(evidence, goal = 1))`` (the second None when ``goal`` is
+    None), imported on first use; ``network`` has the ``nodes``, ``parents``,
+    ``tables`` and ``edges`` of a :class:`~olisipo_pgm.dbn.PlanDBN`.
 
     Attributes
     ----------
-    name : str
-    description : str
-        One line, for ``--help`` and the cross-check's table.
     needs : str or None
         The module it imports (an optional extra), or None for the core dependencies.
     extra : str or None
         The pip extra that installs ``needs``.
-    joint : callable
-        ``joint(dbn, evidence) -> P(evidence)``.
-    evaluate : callable
-        ``evaluate(dbn) -> (P(A), P(A ∩ G))``.
     """
 
-    name: str
-    description: str
-    needs: str | None
-    extra: str | None
-    joint: Callable[[PlanDBN, Mapping[str, int]], float]
-    evaluate: Callable[[PlanDBN], tuple[float, float]]
+    needs: str | None = None
+    extra: str | None = None
+
+    @property
+    def description(self) -> str:
+        """One line, for ``--help`` and the cross-check's table (the entry's summary)."""
+        return self.summary
+
+    def joint(self, dbn, evidence: Mapping[str, int]) -> float:
+        """``P(evidence)``."""
+        return self.resolve()(dbn, evidence, None)[0]
+
+    def evaluate(self, dbn) -> tuple[float, float]:
+        """``(P(A), P(A ∩ G))`` of a plan DBN."""
+        return self.resolve()(dbn, dbn.evidence, dbn.goal)
 
     def available(self) -> bool:
         """Return whether what the method needs can be imported."""
@@ -288,15 +289,27 @@ class ExactMethod:
         return importlib.util.find_spec(self.needs) is not None
 
 
-#: The exact methods, by name: the one table the library, the CLI and the cross-check read.
-METHODS: Mapping[str, ExactMethod] = MappingProxyType({m.name: m for m in (
-    ExactMethod("ve", "pgmpy variable elimination (indicator chain, min-fill order)", None, None,
-                lambda dbn, ev: _joint_ve(dbn, ev, None)[0], _evaluate_ve),
-    ExactMethod("einsum", "opt_einsum contraction of the CPD tables sliced at the evidence", "opt_einsum", "test",
-                _joint_einsum, _evaluate_einsum),
-    ExactMethod("agrum", "pyAgrum LazyPropagation (junction tree, C++)", "pyagrum", "agrum",
-                lambda dbn, ev: _agrum_inference(dbn, ev, None)[0], _evaluate_agrum),
-)})
+#: The exact methods, by name: the one table the library, the CLI, the exports and the cross-check read.
+METHODS: Registry[ExactMethod] = Registry("exact method", "olisipo_pgm.exact:METHODS")
+
+
+def register_method(name: str, target: str, summary: str, *, needs: str | None = None,
+                    extra: str | None = None) -> ExactMethod:
+    """Register an exact method (``target``: ``f(network, evidence, goal) -> (P(e), P(e, goal) or None)``).
+
+    Raises
+    ------
+    ValueError
+        If ``name`` is taken by another target.
+    """
+    return METHODS.register(ExactMethod(name, target, summary, needs, extra))
+
+
+register_method("ve", "olisipo_pgm.exact:_joint_ve", "pgmpy variable elimination (indicator chain, min-fill order)")
+register_method("einsum", "olisipo_pgm.exact:_einsum", "opt_einsum contraction of the CPD tables sliced at the"
+                " evidence", needs="opt_einsum", extra="test")
+register_method("agrum", "olisipo_pgm.exact:_agrum_inference", "pyAgrum LazyPropagation (junction tree, C++)",
+                needs="pyagrum", extra="agrum")
 
 
 def exact_method(name: str) -> ExactMethod:

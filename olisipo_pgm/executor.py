@@ -229,9 +229,6 @@ class OlisipoExecutor:
     """
 
     name = "olisipo"
-    #: Options :func:`olisipo_pgm.dispatch.make_dispatcher` passes on.
-    OPTIONS = ("budget", "warm_start")
-
     @classmethod
     def create(cls, problem: GroundProblem, model: ProbabilityModel, planner, *,
                max_replans: int = DEFAULT_MAX_REPLANS, max_happenings: int = DEFAULT_MAX_HAPPENINGS,

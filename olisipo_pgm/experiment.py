@@ -56,8 +56,9 @@ from typing import Any
 
 import numpy as np
 
-from .dispatch import DISPATCHERS, make_dispatcher
+from .dispatch import DISPATCHERS, check_options, make_dispatcher, options_for
 from .errors import ExecutionError, InputError
+from .registry import adopt
 from .model import ProbabilityModel
 from .pddl import GroundProblem
 from .world import World
@@ -419,8 +420,15 @@ def check_config(config: ProblemConfig) -> None:
 
 
 def _run_chunk(config: ProblemConfig, dispatcher: str, trials: Sequence[int], seed: int,
-               max_replans: int, max_happenings: int, options: tuple = ()) -> tuple[list[dict], dict]:
-    """Run a chunk of trials in a worker; return their outcomes (as JSON) and the timing."""
+               max_replans: int, max_happenings: int, options: tuple = (),
+               plugins: tuple = ()) -> tuple[list[dict], dict]:
+    """Run a chunk of trials in a worker; return their outcomes (as JSON) and the timing.
+
+    ``options`` are the dispatcher's own; ``plugins`` the registry entries of the
+    user's own modules that the task needs (:meth:`olisipo_pgm.registry.Registry.plugins`),
+    registered here first: a worker process imports the package, not the user's modules.
+    """
+    adopt(plugins)
     problem, model, planner = _load(config)
     timing = Timing()
     calls0, miss0 = planner.calls, planner.misses
@@ -980,9 +988,10 @@ def run_experiment(configs: Sequence[ProblemConfig], dispatchers: Sequence[str] 
         second for SF3, minutes for AF3; a problem above the size limit gets
         no ceiling, with the reason.
     dispatcher_options : mapping, optional
-        Options for the dispatchers that take them (e.g. ``{"budget": 1.0}``,
-        seconds per PGen call; see :func:`olisipo_pgm.dispatch.make_dispatcher`),
-        recorded in ``settings.json``.
+        Options for the dispatchers that take them: ``{"budget": 1.0}`` for every
+        dispatcher whose factory takes ``budget`` (seconds per PGen call), or
+        ``{"olisipo-plus.rollouts": 64}`` for one (see
+        :func:`olisipo_pgm.dispatch.options_for`); recorded in ``settings.json``.
 
     Raises
     ------
@@ -1003,8 +1012,8 @@ def run_experiment(configs: Sequence[ProblemConfig], dispatchers: Sequence[str] 
     completes to exactly the outcomes of an uninterrupted run.
     """
     for d in dispatchers:
-        if d not in DISPATCHERS:
-            raise InputError(f"unknown dispatcher {d!r}: expected one of {', '.join(DISPATCHERS)}")
+        DISPATCHERS.lookup(d)
+    check_options(dispatchers, dispatcher_options or {})
     if len(set(dispatchers)) != len(dispatchers):
         raise InputError("a dispatcher is named twice: " + ", ".join(dispatchers))
     if backend not in ("loky", "dask"):
@@ -1066,9 +1075,12 @@ def run_experiment(configs: Sequence[ProblemConfig], dispatchers: Sequence[str] 
         writer = _ResultsWriter(path, kept, resume)
         try:
             write_atomic(meta_path, json.dumps(settings) + "\n")
+            own = {d: tuple(sorted(options_for(d, dict(options)).items())) for d in dispatchers}
+            from .planning import PLANNERS
+
+            plugins = DISPATCHERS.plugins(dispatchers) + PLANNERS.plugins(c.planner for c in configs if c.planner)
             for rows, tj in _execute(tasks, seed, max_replans, max_happenings, workers, backend,
-                                     (scheduler, dask_timeout),
-                                     options):
+                                     (scheduler, dask_timeout), own, plugins):
                 added = writer.append(rows)
                 new.extend(added)
                 timing.add(Timing(**{k: tj[k] for k in tj}))
@@ -1139,18 +1151,22 @@ def _connect(client_class, scheduler: str, timeout: float):
                      f" {why}")
 
 
-def _execute(tasks, seed, max_replans, max_happenings, workers, backend, scheduler, options=()) -> Iterator:
-    """Yield ``(rows, timing)`` per chunk as chunks finish; ``scheduler`` is ``(address, connect timeout)``."""
+def _execute(tasks, seed, max_replans, max_happenings, workers, backend, scheduler, options, plugins) -> Iterator:
+    """Yield ``(rows, timing)`` per chunk as chunks finish; ``scheduler`` is ``(address, connect timeout)``.
+
+    ``options`` maps each dispatcher to its options; ``plugins`` go with every task (see :func:`_run_chunk`).
+    """
     scheduler, connect_timeout = scheduler
     if not tasks:
         return
     if workers == 1 and backend == "loky":
         for c, d, ch in tasks:
-            yield _run_chunk(c, d, ch, seed, max_replans, max_happenings, options)
+            yield _run_chunk(c, d, ch, seed, max_replans, max_happenings, options[d], plugins)
         return
     from joblib import Parallel, delayed, parallel_config
 
-    calls = (delayed(_run_chunk)(c, d, ch, seed, max_replans, max_happenings, options) for c, d, ch in tasks)
+    calls = (delayed(_run_chunk)(c, d, ch, seed, max_replans, max_happenings, options[d], plugins)
+             for c, d, ch in tasks)
     if backend == "dask":
         client = None
         try:

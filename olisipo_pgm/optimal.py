@@ -1135,8 +1135,6 @@ class OptimalDispatcher:
     """
 
     name = "optimal"
-    OPTIONS: tuple[str, ...] = ()
-
     @classmethod
     def create(cls, problem: GroundProblem, model: ProbabilityModel, planner: Any = None, *,
                max_replans: int = DEFAULT_MAX_REPLANS,

@@ -86,6 +86,7 @@ from typing import Protocol, runtime_checkable
 
 from .errors import PlanError, PlannerError
 from .pddl import GroundProblem, Happening, canonical_fact
+from .registry import Entry, Registry
 
 __all__ = [
     "PlanStep",
@@ -1773,9 +1774,14 @@ class CachedPlanner:
 # ------------------------------------------------------------------------------------------------
 
 
+def _always() -> bool:
+    """A plan source that is always installed (a plan file, a command)."""
+    return True
+
+
 @dataclass(frozen=True, slots=True)
-class PlannerSpec:
-    """A registry entry: where a plan source's factory lives, and how to tell it is installed.
+class PlannerSpec(Entry):
+    """A plan source's registry entry: where its factory lives, and how to tell it is installed.
 
     The target (``module:attribute``) is imported on first use, as in
     unified-planning's engine factory, so that listing the planners imports
@@ -1785,11 +1791,6 @@ class PlannerSpec:
 
     Attributes
     ----------
-    name : str
-    target : str
-        ``"package.module:callable"``.
-    summary : str
-        One line for help texts and the README.
     argument : str or None
         None for a planner chosen by name; ``"plan_file"`` or ``"command"``
         for a source that needs that argument of :func:`make_planner`.
@@ -1801,18 +1802,14 @@ class PlannerSpec:
         What to install when it cannot.
     """
 
-    name: str
-    target: str
-    summary: str
     argument: str | None = None
     kwargs: tuple[tuple[str, object], ...] = ()
-    installed: Callable[[], bool] = field(default=lambda: True, compare=False)
+    installed: Callable[[], bool] = field(default=_always, compare=False)
     install: str = ""
 
-    def resolve(self) -> Callable[..., Planner]:
-        """Import and return the factory."""
-        module, _, attr = self.target.partition(":")
-        return getattr(importlib.import_module(module), attr)
+    def conflicts(self, other: Entry) -> bool:
+        """Another target, or the same factory with other arguments (``tamer`` and ``aries``)."""
+        return self.target != other.target or self.kwargs != getattr(other, "kwargs", ())
 
     def create(self, *args, timeout: float | None = None,
                memory_mib: float | None = DEFAULT_PLANNER_MEMORY) -> Planner:
@@ -1823,12 +1820,14 @@ class PlannerSpec:
         return self.resolve()(*args, timeout=timeout, memory_mib=memory_mib, **dict(self.kwargs))
 
 
-_REGISTRY: dict[str, PlannerSpec] = {}
+#: Every registered plan source by name (a live, read-only mapping to :class:`PlannerSpec`).
+PLANNERS: Registry[PlannerSpec] = Registry("planner", "olisipo_pgm.planning:PLANNERS", conflict=PlannerError,
+                                           unknown=PlannerError)
 
 
 def register_planner(name: str, target: str, summary: str, *, argument: str | None = None,
                      kwargs: Mapping[str, object] | None = None,
-                     installed: Callable[[], bool] | None = None, install: str = "") -> None:
+                     installed: Callable[[], bool] | None = None, install: str = "") -> PlannerSpec:
     """Register a plan source under ``name`` (``target`` is ``"package.module:callable"``).
 
     Parameters
@@ -1844,7 +1843,8 @@ def register_planner(name: str, target: str, summary: str, *, argument: str | No
     kwargs : mapping, optional
         Extra keyword arguments of the factory.
     installed : callable, optional
-        ``installed() -> bool``; by default always installed.
+        ``installed() -> bool``; by default always installed.  A module-level
+        function (not a lambda) lets the entry travel to the workers of a run.
     install : str
         What to install when it is not.
 
@@ -1853,37 +1853,13 @@ def register_planner(name: str, target: str, summary: str, *, argument: str | No
     PlannerError
         If ``name`` is taken by another target.
     """
-    spec = PlannerSpec(name, target, summary, argument, tuple(sorted((kwargs or {}).items())),
-                       installed or (lambda: True), install)
-    old = _REGISTRY.get(name)
-    if old is not None and (old.target, old.kwargs) != (spec.target, spec.kwargs):
-        raise PlannerError(f"planner name {name!r} is taken by {old.target}")
-    _REGISTRY[name] = spec
-
-
-class _Names(Mapping):
-    """A read-only view of the registry, in registration order."""
-
-    def __getitem__(self, name: str) -> PlannerSpec:
-        return _REGISTRY[name]
-
-    def __iter__(self):
-        return iter(_REGISTRY)
-
-    def __len__(self) -> int:
-        return len(_REGISTRY)
-
-    def __repr__(self) -> str:
-        return f"PLANNERS({', '.join(_REGISTRY)})"
-
-
-#: Every registered plan source by name (a live, read-only mapping to :class:`PlannerSpec`).
-PLANNERS: Mapping[str, PlannerSpec] = _Names()
+    return PLANNERS.register(PlannerSpec(name, target, summary, argument, tuple(sorted((kwargs or {}).items())),
+                                         installed or _always, install))
 
 
 def installed_planners() -> tuple[str, ...]:
     """The registered planners chosen by name (not plan files or commands) that can run here."""
-    return tuple(n for n, s in _REGISTRY.items() if s.argument is None and s.installed())
+    return tuple(n for n, s in PLANNERS.items() if s.argument is None and s.installed())
 
 
 def describe_planners() -> str:
@@ -1892,9 +1868,9 @@ def describe_planners() -> str:
     >>> "tamer" in describe_planners()
     True
     """
-    names = [n for n, s in _REGISTRY.items() if s.argument is None]
+    names = [n for n, s in PLANNERS.items() if s.argument is None]
     have = set(installed_planners())
-    return ", ".join(n if n in have else f"{n} (not installed: {_REGISTRY[n].install})" for n in names)
+    return ", ".join(n if n in have else f"{n} (not installed: {PLANNERS[n].install})" for n in names)
 
 
 def make_planner(name: str | None = None, plan_file: str | Path | None = None,
@@ -1932,11 +1908,11 @@ def make_planner(name: str | None = None, plan_file: str | Path | None = None,
     if len(given) > 1:
         raise PlannerError("expected one plan source: a planner name, a plan file or a planner command")
     if plan_file is not None:
-        return _REGISTRY["file"].create(plan_file, timeout=timeout, memory_mib=memory_mib)
+        return PLANNERS["file"].create(plan_file, timeout=timeout, memory_mib=memory_mib)
     if command is not None:
-        return _REGISTRY["command"].create(command, timeout=timeout, memory_mib=memory_mib)
+        return PLANNERS["command"].create(command, timeout=timeout, memory_mib=memory_mib)
     engine = (name or "tamer").strip().lower()
-    spec = _REGISTRY.get(engine)
+    spec = PLANNERS.get(engine)
     if spec is not None and spec.argument is None:
         return spec.create(timeout=timeout, memory_mib=memory_mib)
     if spec is None and engine not in ("file", "command") and _up_engine_installed(engine):
@@ -1969,17 +1945,28 @@ def default_planner(problem: GroundProblem) -> tuple[str, str | None]:
     return "lpg", f"tamer, the default planner, cannot solve this problem: {limit}"
 
 
+def _tamer_installed() -> bool:
+    return _module_installed("up_tamer")
+
+
+def _aries_installed() -> bool:
+    return _module_installed("up_aries")
+
+
+def _lpg_installed() -> bool:
+    return lpg_binary() is not None
+
+
 # The project's own plan sources, peers in one table.
 register_planner("tamer", "olisipo_pgm.planning:UPPlanner",
                  "unified-planning's Tamer engine (up-tamer, a dependency), run in a child process",
-                 kwargs={"engine": "tamer"}, installed=lambda: _module_installed("up_tamer"),
-                 install="pip install up-tamer")
+                 kwargs={"engine": "tamer"}, installed=_tamer_installed, install="pip install up-tamer")
 register_planner("aries", "olisipo_pgm.planning:UPPlanner",
                  "unified-planning's Aries engine", kwargs={"engine": "aries"},
-                 installed=lambda: _module_installed("up_aries"), install="pip install up-aries")
+                 installed=_aries_installed, install="pip install up-aries")
 register_planner("lpg", "olisipo_pgm.planning:LPGPlanner",
                  "LPG-td 1.4, the binary up-lpg ships, run directly (seed 1)",
-                 installed=lambda: lpg_binary() is not None, install="pip install 'olisipo_pgm[lpg]'")
+                 installed=_lpg_installed, install="pip install 'olisipo_pgm[lpg]'")
 register_planner("file", "olisipo_pgm.planning:PlanFilePlanner",
                  "a plan file in the POPF/OPTIC/LPG format (cannot replan)", argument="plan_file")
 register_planner("command", "olisipo_pgm.planning:CommandPlanner",

@@ -324,8 +324,6 @@ class OlisipoPlusExecutor(OlisipoExecutor):
     """
 
     name = "olisipo-plus"
-    OPTIONS = ("budget", "max_orders", "rollouts", "episode_budget", "leave_states")
-
     @classmethod
     def create(cls, problem: GroundProblem, model: ProbabilityModel, planner, *,
                max_replans: int = DEFAULT_MAX_REPLANS, max_happenings: int = DEFAULT_MAX_HAPPENINGS,

@@ -30,6 +30,7 @@ from pathlib import Path
 from typing import Any
 
 from .data import DATA_DIR
+from .dispatch import ROLES, dispatcher_colour, dispatcher_role
 from .experiment import (ExperimentResult, ProblemSummary, improvement_interval, summarise_outcomes,
                          atomic_path, write_atomic)
 
@@ -88,23 +89,28 @@ TABLE_NOTE = ("Success: k/n = observed rate [95% Wilson interval, z = 1.9599]. I
               " successful trials only, or over the failed trials only, as the column says.")
 
 
-#: Dispatchers compared against the baselines in the improvement columns (Table 1's "ours").
-OURS = ("olisipo", "olisipo-plus")
-#: Column order: baselines first, then the paper's Olisipo, then the refinements and the ceiling's policy.
-_RANK = {"olisipo": 1, "olisipo-plus": 2, "optimal": 3}
+#: The roles (:data:`olisipo_pgm.dispatch.ROLES`) compared against the baselines in the improvement
+#: columns (Table 1's "ours"): the paper's Olisipo and its refinements.
+OURS_ROLES = ("paper", "refined")
 
 
 def _dispatchers(summaries: Sequence[ProblemSummary]) -> list[str]:
+    """The dispatchers of the summaries in column order: by role (baselines first, the ceiling last)."""
     out: list[str] = []
     for s in summaries:
         out.extend(d for d in s.dispatchers if d not in out)
-    return sorted(out, key=lambda d: (_RANK.get(d, 0), out.index(d)))
+    return sorted(out, key=lambda d: (ROLES.index(dispatcher_role(d)), out.index(d)))
 
 
 def _pairs(ds: Sequence[str]) -> list[tuple[str, str]]:
     """The (ours, baseline) pairs of the improvement columns."""
-    base = [d for d in ds if d not in _RANK]
-    return [(o, b) for o in ds if o in OURS for b in base]
+    base = [d for d in ds if dispatcher_role(d) == "baseline"]
+    return [(o, b) for o in ds if dispatcher_role(o) in OURS_ROLES for b in base]
+
+
+def _improvement_prefix(d: str) -> str:
+    """``improvement`` for the paper's Olisipo (Table 1's column), ``improvement_<name>`` for a refinement."""
+    return "improvement" if dispatcher_role(d) == "paper" else f"improvement_{d}"
 
 
 def _has_ceiling(summaries: Sequence[ProblemSummary]) -> bool:
@@ -127,7 +133,7 @@ def table_rows(summaries: Sequence[ProblemSummary]) -> list[dict[str, Any]]:
         for o, b in _pairs(ds):
             if o in s.dispatchers and b in s.dispatchers:
                 lo, hi = improvement_interval(s.dispatchers[o].wilson, s.dispatchers[b].wilson)
-                prefix = "improvement" if o == "olisipo" else f"improvement_{o}"
+                prefix = _improvement_prefix(o)
                 row[f"{prefix}_vs_{b}_low"], row[f"{prefix}_vs_{b}_high"] = lo, hi
         for metric in ("mean_replans_success", "mean_happenings_success", "mean_happenings_failure"):
             for d in ds:
@@ -337,7 +343,6 @@ def comparison_markdown(ours: Sequence[ProblemSummary], paper: Sequence[ProblemS
 # Figures 4-6
 # ------------------------------------------------------------------------------------------------
 
-_COLORS = {"esterel": "#d95f02", "olisipo": "#1b9e77", "sequential": "#7570b3"}
 #: (file stem, summary attribute, what is counted, on which trials).
 _FIGURES = (("fig4_replans_success", "replans_success", "replans", "successful trials"),
             ("fig5_happenings_success", "happenings_success", None, "successful trials"),
@@ -414,7 +419,7 @@ def plot_distributions(summaries: Sequence[ProblemSummary], outdir: str | Path, 
                     peak = max(dist.values())
                     for v, c in dist.items():
                         half = 0.45 * width * c / peak
-                        ax.add_patch(Rectangle((x0 - half, v - 0.4), 2 * half, 0.8, color=_COLORS.get(d, "0.5"),
+                        ax.add_patch(Rectangle((x0 - half, v - 0.4), 2 * half, 0.8, color=dispatcher_colour(d),
                                                alpha=0.8, linewidth=0))
                     mean = sum(v * c for v, c in dist.items()) / total
                     ax.plot([x0 - 0.45 * width, x0 + 0.45 * width], [mean, mean], color="black", lw=1.5)
@@ -428,7 +433,7 @@ def plot_distributions(summaries: Sequence[ProblemSummary], outdir: str | Path, 
             ax.set_xlabel("problem" if by_domain else f"{g} configuration", fontsize=11)
             name = f"domain {g}" if by_domain else g.upper()
             ax.set_title((title + ": " if title else "") + f"{name}, {label}", fontsize=12)
-            handles = [Patch(color=_COLORS.get(d, "0.5"), label=d) for d in ds]
+            handles = [Patch(color=dispatcher_colour(d), label=d) for d in ds]
             handles.append(Line2D([], [], color="black", lw=1.5, label="mean"))
             ax.legend(handles=handles, fontsize=10, loc="upper right")
             ax.tick_params(labelsize=10)

@@ -524,7 +524,7 @@ def test_registry_lists_every_source_and_what_is_installed():
 def test_a_registered_planner_that_is_not_installed(monkeypatch):
     from olisipo_pgm import planning
 
-    monkeypatch.setitem(planning._REGISTRY, "ghost", PlannerSpec(
+    monkeypatch.setitem(planning.PLANNERS._entries, "ghost", PlannerSpec(
         "ghost", "olisipo_pgm.planning:UPPlanner", "a planner nobody has", installed=lambda: False,
         install="pip install ghost"))
     with pytest.raises(PlannerError, match=r"planner ghost is not installed: pip install ghost;"
@@ -536,7 +536,7 @@ def test_a_registered_planner_that_is_not_installed(monkeypatch):
 def test_register_planner_refuses_a_taken_name(monkeypatch):
     from olisipo_pgm import planning
 
-    monkeypatch.setattr(planning, "_REGISTRY", dict(planning._REGISTRY))
+    monkeypatch.setattr(planning.PLANNERS, "_entries", dict(planning.PLANNERS._entries))
     register_planner("mine", "tests.test_planning:_Fixed", "mine")
     register_planner("mine", "tests.test_planning:_Fixed", "mine again")  # same target: fine
     with pytest.raises(PlannerError, match="taken"):

@@ -9,12 +9,25 @@ ROOT = Path(__file__).resolve().parents[1]
 README = (ROOT / "README.md").read_text()
 
 
-def test_readme_python_blocks_run(capsys):
+def test_readme_python_blocks_run(capsys, tmp_path, monkeypatch):
     blocks = re.findall(r"```python\n(.*?)```", README, re.S)
     assert len(blocks) >= 2
     namespace: dict = {}
+    monkeypatch.chdir(tmp_path)
+    monkeypatch.syspath_prepend(str(tmp_path))
+    files = []
     for block in blocks:  # later blocks use the names the earlier ones define
+        first = block.splitlines()[0]
+        if re.fullmatch(r"# [a-z_]+\.py", first):   # a file of the reader's own, as the README names it
+            files.append(tmp_path / first[2:])
+            files[-1].write_text(block)
+            continue
         exec(compile(block, "README.md", "exec"), namespace)
+    assert [f.name for f in files] == ["my_dispatchers.py"]
+    from olisipo_pgm.dispatch import DISPATCHERS
+
+    DISPATCHERS.unregister("patient")
+    assert set(namespace["r"].summaries[0].dispatchers) == {"patient", "esterel"}
     out = capsys.readouterr().out
     assert "success" in out or "failure" in out
     assert namespace["best"].found and 0.0 < namespace["best"].p_success <= 1.0

@@ -248,6 +248,51 @@ def add_json_arg(p: argparse.ArgumentParser) -> None:
     p.add_argument("--json", action="store_true", help="print machine-readable JSON")
 
 
+def add_dispatcher_args(p: argparse.ArgumentParser) -> None:
+    """``--dispatcher-option [D.]OPTION=VALUE`` and ``--plugin MODULE`` (experiment, simulate, demo)."""
+    p.add_argument("--dispatcher-option", action="append", default=[], metavar="[D.]OPTION=VALUE",
+                   help="an option of a dispatcher: a keyword parameter of its factory, e.g."
+                        " olisipo-plus.rollouts=64 or olisipo.budget=none (without 'D.': for every dispatcher"
+                        " that takes it); repeatable; an unknown one is refused, naming the dispatcher's options")
+    p.add_argument("--plugin", action="append", default=[], metavar="MODULE",
+                   help="import MODULE first (a module of yours, found from the current directory or the"
+                        " Python path) so that its register_dispatcher / register_planner lines run;"
+                        " repeatable")
+
+
+def import_plugins(modules) -> None:
+    """Import the ``--plugin`` modules (the current directory first on the path, as ``python -m`` has it).
+
+    Raises
+    ------
+    InputError
+        A module that cannot be imported.
+    """
+    import importlib
+    import os
+    import sys
+
+    if modules and os.getcwd() not in sys.path and "" not in sys.path:
+        sys.path.insert(0, os.getcwd())
+    for name in modules:
+        try:
+            importlib.import_module(name)
+        except ImportError as exc:
+            raise InputError(f"--plugin {name}: cannot import it ({exc})") from None
+
+
+def dispatcher_options_from_args(args: argparse.Namespace) -> dict:
+    """The options of ``--pgen-budget`` and every ``--dispatcher-option``, as the experiment takes them."""
+    from ..dispatch import parse_dispatcher_option
+
+    budget = getattr(args, "pgen_budget", None)
+    options = {} if budget is None else {"budget": budget}
+    for text in getattr(args, "dispatcher_option", None) or ():
+        key, value = parse_dispatcher_option(text)
+        options[key] = value
+    return options
+
+
 def problem_spec(args: argparse.Namespace) -> ProblemSpec:
     """Resolve the positional arguments (two paths or one bundled name)."""
     first = args.pddl

@@ -22,8 +22,9 @@ from pathlib import Path
 
 from ..dispatch import DISPATCHERS
 from ..errors import InputError
-from .common import (DETERMINISTIC, HAPPENINGS, REPLANS, SECONDS, SEED, TRIALS, WORKERS, add_json_arg, add_plan_args,
-                     check_scheduler, domain_names, emit_json, plain_text, resolve_path)
+from .common import (DETERMINISTIC, HAPPENINGS, REPLANS, SECONDS, SEED, TRIALS, WORKERS, add_dispatcher_args,
+                     add_json_arg, add_plan_args, check_scheduler, dispatcher_options_from_args, domain_names,
+                     emit_json, import_plugins, plain_text, resolve_path)
 
 ORDER = 60
 
@@ -48,6 +49,7 @@ def add_run_args(p: argparse.ArgumentParser, trials: int, out: str, workers_help
                    help="also compute each configuration's ceiling, the optimal policy's success"
                         " probability (as olisipo optimum; about 1 s for SF3, minutes for AF3), and print"
                         " every dispatcher's ratio to it")
+    add_dispatcher_args(p)
     p.add_argument("--no-plots", action="store_true", help="do not draw Figures 4-6")
     add_json_arg(p)
 
@@ -152,9 +154,10 @@ def execute(args: argparse.Namespace, configs, resume: bool, overwrite: bool, ba
 
     if args.trials < 1:
         raise InputError(f"--trials: expected a positive number, found {args.trials}")
+    import_plugins(getattr(args, "plugin", None) or ())
     dispatchers = parse_dispatchers(args.dispatchers)
     budget = getattr(args, "pgen_budget", None)
-    options = {} if budget is None else {"budget": budget}
+    options = dispatcher_options_from_args(args)
     workers = args.workers if args.workers is not None else (os.cpu_count() or 1)
     if workers < 1:
         raise InputError(f"--workers: expected a positive number, found {workers}")
@@ -202,7 +205,8 @@ def _run_and_report(args, configs, dispatchers, budget, options, workers, out, b
             bar.close()
     extra = {"settings": {"trials": args.trials, "seed": args.seed, "dispatchers": dispatchers,
                           "max_replans": args.max_replans, "max_happenings": args.max_happenings,
-                          "pgen_budget": budget, "workers": workers, "backend": backend,
+                          "pgen_budget": budget, "dispatcher_options": options, "workers": workers,
+                          "backend": backend,
                           "problems": [c.name for c in configs],
                           "planners": {c.name: c.planner or c.plan_file or c.planner_cmd for c in configs},
                           **({"planner_choice": args.planner_choice}

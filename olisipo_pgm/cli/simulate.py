@@ -14,11 +14,11 @@ from __future__ import annotations
 
 import argparse
 
-from ..dispatch import DISPATCHERS, make_dispatcher
+from ..dispatch import DISPATCHERS, check_options, make_dispatcher, options_for
 from ..errors import InputError
-from .common import (HAPPENINGS, REPLANS, SECONDS, SEED, TRIALS, add_json_arg, add_model_arg, add_plan_args,
-                     add_problem_args, emit_json, load_model_from_args, load_problem_from_args, plain_text,
-                     plan_from_args, planner_from_args)
+from .common import (HAPPENINGS, REPLANS, SECONDS, SEED, TRIALS, add_dispatcher_args, add_json_arg, add_model_arg,
+                     add_plan_args, add_problem_args, dispatcher_options_from_args, emit_json, import_plugins,
+                     load_model_from_args, load_problem_from_args, plain_text, plan_from_args, planner_from_args)
 
 ORDER = 50
 
@@ -32,8 +32,9 @@ def register(sub) -> None:
     mode = p.add_mutually_exclusive_group()
     mode.add_argument("--open-loop", action="store_true",
                       help="dispatch one fixed order, whatever happens (default when --dispatcher is absent)")
-    mode.add_argument("--dispatcher", choices=list(DISPATCHERS), metavar="NAME",
-                      help="run closed-loop trials of this dispatcher: " + ", ".join(DISPATCHERS))
+    mode.add_argument("--dispatcher", metavar="NAME",
+                      help="run closed-loop trials of this dispatcher: " + ", ".join(DISPATCHERS)
+                           + " (or one of a --plugin module)")
     p.add_argument("--order", nargs="+", metavar="H",
                    help="the happenings of the open-loop order, e.g. 'start (a x)' 'end (a x)'"
                         " (default: the plan's time order)")
@@ -50,6 +51,7 @@ def register(sub) -> None:
                         " olisipo-plus); when spent, PGen's best order so far is used (default: none, every"
                         " search proven optimal, as in the paper; with a budget the outcomes depend on the"
                         " machine's speed)")
+    add_dispatcher_args(p)
     add_json_arg(p)
     p.set_defaults(func=run)
 
@@ -91,11 +93,18 @@ def _write_traces(args, worlds) -> None:
 def run(args: argparse.Namespace) -> int:
     if args.trials < 1:
         raise InputError(f"--trials: expected a positive number, found {args.trials}")
+    import_plugins(args.plugin)
+    if args.dispatcher is not None:
+        args.dispatcher = args.dispatcher.strip().lower()
+        DISPATCHERS.lookup(args.dispatcher)
+        check_options([args.dispatcher], dispatcher_options_from_args(args))
     spec, problem = load_problem_from_args(args)
     model = load_model_from_args(args, spec, problem)
     if args.dispatcher is None:
         if args.pgen_budget is not None:
             raise InputError("--pgen-budget is for closed-loop runs (--dispatcher); an open loop runs no PGen")
+        if args.dispatcher_option:
+            raise InputError("--dispatcher-option is for closed-loop runs (--dispatcher)")
         return _open_loop(args, spec, problem, model)
     if args.order:
         raise InputError("--order is for --open-loop runs; a dispatcher makes its own order")
@@ -144,7 +153,8 @@ def _closed_loop(args, spec, problem, model) -> int:
     # reason in the outcome (docs/MODEL.md section 8).
     inner.plan(problem)
     planner = CachedPlanner(inner.tolerant())
-    options = {} if args.pgen_budget is None else {"budget": args.pgen_budget}
+    given = dispatcher_options_from_args(args)
+    options = options_for(args.dispatcher, given)
     outcomes = []
     worlds = [] if args.traces else None
     for k in range(args.trials):
@@ -156,7 +166,8 @@ def _closed_loop(args, spec, problem, model) -> int:
         outcomes.append(o)
     _write_traces(args, worlds)
     s = summarise_outcomes((o.success, o.replans, o.happenings) for o in outcomes)
-    out = {"problem": spec.name, "dispatcher": args.dispatcher, "pgen_budget": args.pgen_budget, **s.to_json(),
+    out = {"problem": spec.name, "dispatcher": args.dispatcher, "pgen_budget": args.pgen_budget,
+           "dispatcher_options": given, **s.to_json(),
            "outcomes": [{"trial": o.trial, "success": o.success, "replans": o.replans,
                          "happenings": o.happenings, "reason": o.reason} for o in outcomes]}
     if args.json:
