@@ -501,7 +501,7 @@ def test_default_planner_stays_tamer_on_flat_types_or_without_lpg(sf3, af3, monk
     assert default_planner(sf3) == default_planner(af3) == ("tamer", None)
     toy = load_problem(DATA / "toy" / "domain.pddl", DATA / "toy" / "problem.pddl")
     assert default_planner(toy) == ("tamer", None)
-    monkeypatch.setattr(planning, "lpg_binary", lambda: None)
+    monkeypatch.setattr(planning.lpg, "lpg_binary", lambda: None)
     problem = load_problem(HIERARCHY / "domain.pddl", HIERARCHY / "problem.pddl")
     assert default_planner(problem) == ("tamer", None)   # tamer's own message then names the limit
 
@@ -560,7 +560,7 @@ def _fake_lpg(tmp_path: Path, monkeypatch, body: str) -> None:
     script = tmp_path / "lpg"
     script.write_text(f"#!{sys.executable}\n" + body)
     script.chmod(0o755)
-    monkeypatch.setattr(planning, "lpg_binary", lambda: str(script))
+    monkeypatch.setattr(planning.lpg, "lpg_binary", lambda: str(script))
 
 
 def test_lpg_no_solution_plan_file_is_no_plan(af3, tmp_path, monkeypatch):
