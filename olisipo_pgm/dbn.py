@@ -70,16 +70,14 @@ from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 from types import MappingProxyType
-from typing import Any
 
 import numpy as np
 
 # Belief, executing-set checks and open-action release live in the compiled-model floor; they are
 # re-exported here, where they used to be defined, so that ``dbn.resolve_belief`` keeps working.
 from .compiled import check_executing, compile_model, release_open_actions, resolve_belief
-from .errors import InputError
 from .model import ProbabilityModel
-from .pddl import GroundProblem, Happening, HappeningKind
+from .pddl import GroundProblem, Happening, HappeningKind, open_sets
 
 __all__ = ["PlanDBN", "Pruning", "release_open_actions", "build_dbn", "build_pruned_dbn", "prune", "prune_barren",
            "prune_conditions", "prune_effects", "RULES", "to_dot", "draw_dbn", "draw_matplotlib",
@@ -257,24 +255,31 @@ def _root(p: float) -> np.ndarray:
 
 
 def _open_intervals(problem: GroundProblem, order: Sequence[Happening], executing: Iterable[str]):
-    """Return (start layer by position of each end, interval (k, last layer, action) of each open span)."""
-    open_since = {a: 0 for a in check_executing(problem, executing)}
+    """Return (start layer by position of each end, interval (k, last layer, action) of each open span).
+
+    Read from :func:`~olisipo_pgm.pddl.open_sets`: a span of ``a`` is a maximal run of layers
+    ``k .. last`` whose open sets hold ``a``.  The spans of actions an end closes come in the order of
+    their ends, then those still open at the last layer, in the order they began (executing ones first,
+    by name).
+    """
+    first = check_executing(problem, executing)
+    opens = open_sets(order, first)
+    n = len(order)
+
+    def began(a: str, j: int) -> int:
+        while j > 0 and a in opens[j - 1]:
+            j -= 1
+        return j
+
     start_layer: dict[int, int | None] = {}
     spans: list[tuple[int, int, str]] = []
     for i, h in enumerate(order, 1):
         if h.kind is HappeningKind.END:
-            if h.action not in open_since:
-                raise InputError(f"{h} at position {i}: {h.action} is not open")
-            k = open_since.pop(h.action)
-            start_layer[i] = k
+            k = start_layer[i] = began(h.action, i - 1)
             spans.append((k, i - 1, h.action))
-        elif h.kind is HappeningKind.START:
-            if h.action in open_since:
-                raise InputError(f"{h} at position {i}: {h.action} is already open")
-            open_since[h.action] = i
-    n = len(order)
-    for a, k in open_since.items():
-        spans.append((k, n, a))
+    left = sorted(((began(a, n), a) for a in opens[n]),
+                  key=lambda ka: (ka[0], first.index(ka[1]) if ka[0] == 0 else 0))
+    spans.extend((k, n, a) for k, a in left)
     return start_layer, spans
 
 

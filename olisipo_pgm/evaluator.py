@@ -87,7 +87,7 @@ from .compiled import (CompiledHappening, ReferenceEvaluator, check_executing, c
                        release_open_actions, resolve_belief)
 from .errors import InputError
 from .model import ProbabilityModel
-from .pddl import GroundProblem, Happening, HappeningKind, Literal
+from .pddl import GroundProblem, Happening, HappeningKind, Literal, open_sets
 
 __all__ = ["IncrementalEvaluator", "LogEvaluator", "LogProb", "LOG_ZERO", "Underflow", "MIN_NORMAL",
            "Evaluation", "ChainState", "evaluate_order", "required_literals", "resolve_belief", "log10_of_scaled"]
@@ -748,22 +748,13 @@ def required_literals(problem: GroundProblem, order: Sequence[Happening],
     order = list(order)
     n = len(order)
     required: list[set[Literal]] = [set() for _ in range(n + 1)]
-    open_since: dict[str, int] = {a: 0 for a in check_executing(problem, executing)}
+    # an action open at layer j (executing, or started and not yet ended) requires its over-all
+    # literals there: its end requires them, and so does an order that leaves it open
+    for j, opened in enumerate(open_sets(order, check_executing(problem, executing))):
+        for a in opened:
+            required[j].update(problem.invariants(a))
     for i, h in enumerate(order, 1):
         required[i - 1].update(problem.conditions(h))
-        if h.kind is HappeningKind.END:
-            k = open_since.pop(h.action, None)
-            if k is None:
-                raise InputError(f"{h}: {h.action} is not open")
-            for j in range(k, i):
-                required[j].update(problem.invariants(h.action))
-        elif h.kind is HappeningKind.START:
-            if h.action in open_since:
-                raise InputError(f"{h}: {h.action} is already open")
-            open_since[h.action] = i
-    for a, k in open_since.items():
-        for j in range(k, n + 1):
-            required[j].update(problem.invariants(a))
     required[n].update(problem.goal)
     out: list[frozenset[Literal]] = [frozenset()] * (n + 1)
     acc = set(required[n])

@@ -62,7 +62,7 @@ from .errors import ExecutionError
 from .evaluator import required_literals
 from .model import ProbabilityModel
 from .partial_order import PlanGraph, build_plan_graph, relax
-from .pddl import GroundProblem, Happening, HappeningKind
+from .pddl import GroundProblem, Happening, HappeningKind, open_sets
 from .search import PGen, SearchResult, SearchStats
 
 __all__ = ["Observation", "Decision", "Dispatcher", "TraceStep", "OlisipoExecutor", "ExecutorBug",
@@ -300,15 +300,7 @@ class OlisipoExecutor:
         self._gamma_nodes = result.nodes
         self._required = tuple(tuple((lit.fact, lit.positive) for lit in r)
                                for r in required_literals(self.problem, order, executing))
-        opens = [frozenset(executing)]
-        cur = set(executing)
-        for h in order:
-            if h.kind is HappeningKind.START:
-                cur.add(h.action)
-            elif h.kind is HappeningKind.END:
-                cur.discard(h.action)
-            opens.append(frozenset(cur))
-        self._opens = tuple(opens)
+        self._opens = open_sets(order, executing)
         self.gammas.append(result)
         self._expect = None
 

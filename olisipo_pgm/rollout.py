@@ -43,7 +43,7 @@ import numpy as np
 from .compiled import compile_model
 from .evaluator import required_literals
 from .model import ProbabilityModel
-from .pddl import GroundProblem, Happening, HappeningKind
+from .pddl import GroundProblem, Happening, HappeningKind, open_sets
 
 __all__ = ["RolloutValue", "pexec_value", "CompiledOrder"]
 
@@ -106,15 +106,8 @@ class CompiledOrder:
             for lit in r:
                 (self.req_pos if lit.positive else self.req_neg)[i, fi[lit.fact]] = 1
         opens = np.zeros((L + 1, m), dtype=bool)
-        cur = set(executing)
-        for a in cur:
-            opens[0, ai[a]] = True
-        for i, h in enumerate(self.order, 1):
-            if h.kind is HappeningKind.START:
-                cur.add(h.action)
-            elif h.kind is HappeningKind.END:
-                cur.discard(h.action)
-            for a in cur:
+        for i, o in enumerate(open_sets(self.order, executing)):
+            for a in o:
                 opens[i, ai[a]] = True
         self.opens = opens
         # the world's parameters, fact by fact, from the compiled floor (docs/MODEL.md sections 2 and 4)

@@ -54,7 +54,7 @@ except ImportError:   # the checks work without Hypothesis; the strategies do no
     st = None
 
 from .model import ProbabilityModel
-from .pddl import Action, GroundProblem, Happening, HappeningKind, Literal
+from .pddl import Action, GroundProblem, Happening, HappeningKind, Literal, open_sets
 
 __all__ = ["Case", "SearchCase", "problems", "models", "beliefs", "orders", "plan_graphs", "cases",
            "search_cases", "probabilities", "check_proposition_2", "check_proposition_3",
@@ -198,11 +198,9 @@ def orders(draw, problem: GroundProblem, executing: tuple[str, ...] = (), max_le
             break
         h = draw(st.sampled_from(sorted(options)))
         out.append(h)
+        open_ = set(open_sets([h], open_)[-1])
         if h.kind is HappeningKind.START:
-            open_.add(h.action)
             started.add(h.action)
-        elif h.kind is HappeningKind.END:
-            open_.discard(h.action)
     if close:
         for a in sorted(open_):
             out.append(Happening(HappeningKind.END, a))

@@ -14,15 +14,18 @@ import numpy as np
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
+from strategies import cases
 
 from olisipo_pgm.data import bundled
 from olisipo_pgm.errors import InputError
-from olisipo_pgm.evaluator import (Evaluation, IncrementalEvaluator, evaluate_order,
-                                   required_literals)
+from olisipo_pgm.evaluator import (
+    Evaluation,
+    IncrementalEvaluator,
+    evaluate_order,
+    required_literals,
+)
 from olisipo_pgm.model import ProbabilityModel, belief_from_state, load_model
-from olisipo_pgm.pddl import Happening, HappeningKind, Literal
-
-from strategies import cases
+from olisipo_pgm.pddl import Happening, HappeningKind, Literal, open_sets
 
 H = Happening.parse
 
@@ -285,12 +288,8 @@ def test_required_literals_are_all_the_suffix_depends_on(case, data):
     fixed = {lit.fact: lit.positive for lit in r[i]}
     if len(fixed) < len(r[i]):
         return   # R_i contradicts itself: layer i can never be compatible
-    open_ = set(case.executing)
-    for h in case.order[:i]:
-        if h.kind is HappeningKind.START:
-            open_.add(h.action)
-        elif h.kind is HappeningKind.END:
-            open_.discard(h.action)
+    opens = open_sets(case.order, case.executing)
+    open_ = opens[i]
     values = []
     for _ in range(2):
         free = {f: data.draw(st.booleans()) for f in problem.facts}
@@ -301,12 +300,7 @@ def test_required_literals_are_all_the_suffix_depends_on(case, data):
     assert values[0].p_actions == pytest.approx(values[1].p_actions, abs=1e-12)
     assert values[0].p_success == pytest.approx(values[1].p_success, abs=1e-12)
     # R_N: the goal and the over-all literals of the actions open at the end.
-    open_end = set(case.executing)
-    for h in case.order:
-        if h.kind is HappeningKind.START:
-            open_end.add(h.action)
-        elif h.kind is HappeningKind.END:
-            open_end.discard(h.action)
+    open_end = opens[-1]
     assert r[-1] == frozenset(problem.goal) | {lit for a in open_end for lit in problem.invariants(a)}
     for j, h in enumerate(case.order):
         assert set(problem.conditions(h)) <= r[j]
@@ -321,10 +315,11 @@ def test_an_action_left_open_puts_no_requirement_on_its_over_all_literals():
     (the search's bound) also asks ``(f)`` to survive the start's layer: 0.5.  Closing the order
     with ``end (a)`` brings the requirement back, and both views agree again.
     """
+    from types import MappingProxyType
+
     from olisipo_pgm.dbn import release_open_actions
     from olisipo_pgm.exact import evaluate_exact
     from olisipo_pgm.pddl import Action, GroundProblem, Literal
-    from types import MappingProxyType
 
     f, g = "(f)", "(g)"
     a = Action("(a)", "a", (), True, (1.0, 1.0), (), (Literal(f),), (), (Literal(g),), ())
@@ -357,8 +352,13 @@ from dataclasses import replace as _replace  # noqa: E402
 from types import MappingProxyType  # noqa: E402
 
 from olisipo_pgm.compiled import ReferenceEvaluator, compile_model  # noqa: E402
-from olisipo_pgm.evaluator import (MIN_NORMAL, LogEvaluator, LogProb, Underflow,  # noqa: E402
-                                   log10_of_scaled)
+from olisipo_pgm.evaluator import (  # noqa: E402
+    MIN_NORMAL,
+    LogEvaluator,
+    LogProb,
+    Underflow,
+    log10_of_scaled,
+)
 
 
 class LogValue:
@@ -442,11 +442,11 @@ def test_scaled_values_are_the_plain_ones_where_those_are_normal_and_the_log_ref
 
 
 def _sf_chain(machines: int):
-    from olisipo_pgm.generator import factory_domain, factory_problem
-    from olisipo_pgm.pddl import load_problem
-
     import tempfile
     from pathlib import Path
+
+    from olisipo_pgm.generator import factory_domain, factory_problem
+    from olisipo_pgm.pddl import load_problem
 
     d = Path(tempfile.mkdtemp(prefix="olisipo-underflow-"))
     (d / "domain.pddl").write_text(factory_domain("sf"))

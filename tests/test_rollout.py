@@ -7,7 +7,7 @@ import pytest
 
 from olisipo_pgm.evaluator import required_literals
 from olisipo_pgm.model import load_model
-from olisipo_pgm.pddl import HappeningKind
+from olisipo_pgm.pddl import HappeningKind, open_sets
 from olisipo_pgm.planning import make_planner
 from olisipo_pgm.rollout import CompiledOrder, pexec_value
 from olisipo_pgm.world import World, simulate_open_loop
@@ -75,14 +75,7 @@ def test_layers_are_pexecs_lattermost_compatible_layer(af3_p4):
     problem, model, order = af3_p4
     c = CompiledOrder(problem, model, order)
     req = required_literals(problem, order)
-    opens = [frozenset()]
-    cur = set()
-    for h in order:
-        if h.kind is HappeningKind.START:
-            cur.add(h.action)
-        elif h.kind is HappeningKind.END:
-            cur.discard(h.action)
-        opens.append(frozenset(cur))
+    opens = open_sets(order)
     rng = np.random.default_rng(5)
     n = len(problem.facts)
     for _ in range(200):

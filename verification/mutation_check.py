@@ -140,7 +140,7 @@ MUTANTS = (
            "        for other in sorted(suspects & set()):",
            ("tests/test_planning.py",)),
     Mutant("contradictory-goal", "a goal with g and (not g) is handed to the planner",
-           "olisipo_pgm/pddl.py",
+           "olisipo_pgm/pddl/vocabulary.py",
            "            if not lit.positive and lit.fact in wanted:",
            "            if not lit.positive and lit.fact in wanted and False:",
            ("tests/test_pddl.py",)),

@@ -29,7 +29,7 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass, field
 
-from .errors import PDDLError, UnsupportedFeatureError
+from ..errors import PDDLError, UnsupportedFeatureError
 
 __all__ = ["Atom", "SList", "parse_sexp", "Rewrite", "rewrite", "find_construct", "check_text_features"]
 
