@@ -49,7 +49,7 @@ from .pddl import GroundProblem, Happening
 from .registry import Entry, Registry
 
 __all__ = ["ExactEvaluation", "ExactMethod", "evaluate_dbn", "evaluate_exact", "joint_probability", "METHODS",
-           "exact_method", "available_methods", "register_method"]
+           "exact_method", "available_methods", "register_method", "import_pyagrum"]
 
 
 @dataclass(frozen=True, slots=True)
@@ -210,7 +210,7 @@ def _to_agrum(dbn: PlanDBN):
 
 def _agrum_inference(dbn: PlanDBN, evidence: Mapping[str, int], goal: str | None) -> tuple[float, float | None]:
     """``P(evidence)`` and, with ``goal``, ``P(evidence, goal = 1)``, by pyAgrum's LazyPropagation."""
-    pyagrum = _import_agrum()
+    pyagrum = import_pyagrum()
     bn = _to_agrum(dbn)
     ie = pyagrum.LazyPropagation(bn)
     try:
@@ -228,7 +228,8 @@ def _agrum_inference(dbn: PlanDBN, evidence: Mapping[str, int], goal: str | None
     return p_a, p_a * float(ie.posterior(goal)[1])
 
 
-def _import_agrum():
+def import_pyagrum():
+    """Import pyAgrum, or raise a one-line :class:`InputError` saying how to install it."""
     import warnings
 
     try:

@@ -68,7 +68,9 @@ from pathlib import Path
 
 import numpy as np
 
+from .dbn import import_pgmpy, to_pgmpy
 from .errors import InputError
+from .exact import evaluate_dbn, exact_method, import_pyagrum
 
 __all__ = ["FORMATS", "STATES", "UAI_LAYOUTS", "ExportedDBN", "export_format", "sanitise_names", "write_dbn",
            "read_evidence", "read_network", "evaluate_files", "import_pyagrum"]
@@ -135,8 +137,6 @@ def sanitise_names(nodes) -> dict[str, str]:
 
 def _named_network(dbn, names: Mapping[str, str]):
     """A pgmpy network of ``dbn`` under ``names``, states ``F``/``T``."""
-    from .dbn import import_pgmpy
-
     import_pgmpy()
     from pgmpy.factors.discrete import TabularCPD
     from pgmpy.models import DiscreteBayesianNetwork
@@ -256,8 +256,6 @@ def write_dbn(dbn, path: str | Path, p_actions: float | None = None,
     if uai_layout not in UAI_LAYOUTS:
         raise InputError(f"unknown UAI layout {uai_layout!r}: expected one of {', '.join(UAI_LAYOUTS)}")
     if p_actions is None or p_success is None:
-        from .exact import evaluate_dbn
-
         r = evaluate_dbn(dbn, "einsum")
         p_actions, p_success = r.p_actions, r.p_success
     names = sanitise_names(dbn.nodes)
@@ -368,8 +366,6 @@ def read_network(path: str | Path, engine: str = "pgmpy"):
             bn.loadBIFXML(str(path))
             return bn
         return pyagrum.loadBN(str(path))
-    from .dbn import import_pgmpy
-
     import_pgmpy()
     from pgmpy.readwrite import BIFReader, NETReader, UAIReader, XMLBIFReader
 
@@ -380,64 +376,53 @@ def read_network(path: str | Path, engine: str = "pgmpy"):
     return model
 
 
-def _p_evidence_pgmpy(model, evidence: Mapping[str, object]) -> float:
-    """``P(evidence)`` with pgmpy's factors: reduce every CPD at the evidence, then sum-product.
+@dataclass(frozen=True, slots=True)
+class _ReadNetwork:
+    """A network read back from a file, in the form the methods of :data:`olisipo_pgm.exact.METHODS` evaluate.
 
-    pgmpy's ``VariableElimination.query`` normalises its answer (a conditional),
-    so the elimination is done here with pgmpy's own factor operations, in a
-    min-fill order.
+    ``tables[n][v, p1, p2, …]`` as in :class:`~olisipo_pgm.dbn.PlanDBN`; states are indices 0 and 1.
     """
-    from pgmpy.factors import factor_product
 
-    from .exact import _min_fill_order
+    nodes: tuple[str, ...]
+    parents: Mapping[str, tuple[str, ...]]
+    tables: Mapping[str, np.ndarray]
 
-    factors = []
-    scalar = 1.0
-    for cpd in model.get_cpds():
-        phi = cpd.to_factor()
-        on = [(v, evidence[v]) for v in phi.variables if v in evidence]
-        if on:
-            phi = phi.reduce(on, inplace=False, show_warnings=False) if len(on) < len(phi.variables) else None
-            if phi is None:
-                scalar *= float(cpd.to_factor().get_value(**{v: s for v, s in on}))
-                continue
-        factors.append(phi)
-    if scalar == 0.0:
-        return 0.0
-    for var in _min_fill_order([f.variables for f in factors], ()):
-        touching = [f for f in factors if var in f.variables]
-        factors = [f for f in factors if var not in f.variables]
-        if not touching:
-            continue
-        phi = factor_product(*touching) if len(touching) > 1 else touching[0]
-        if len(phi.variables) == 1:   # pgmpy does not marginalise a factor down to no variable
-            scalar *= float(np.sum(phi.values))
-        else:
-            factors.append(phi.marginalize([var], inplace=False))
-    for f in factors:
-        scalar *= float(np.sum(f.values))
-    return scalar
+    @property
+    def edges(self) -> tuple[tuple[str, str], ...]:
+        return tuple((p, n) for n in self.nodes for p in self.parents[n])
+
+    @property
+    def network(self):
+        return to_pgmpy(self)
 
 
-def import_pyagrum():
-    """Import pyAgrum, or raise a one-line :class:`InputError` saying how to install it."""
-    import warnings
+def _from_pgmpy(model) -> tuple[_ReadNetwork, dict[str, tuple]]:
+    """The tables of a pgmpy model (topological order), and each node's state names."""
+    import networkx as nx
 
-    try:
-        with warnings.catch_warnings():   # SWIG's "builtin type ... has no __module__" on first import
-            warnings.simplefilter("ignore", DeprecationWarning)
-            import pyagrum
-    except ImportError:
-        raise InputError('pyAgrum is not installed: pip install "olisipo_pgm[agrum]" (or pyagrum>=1.15)') from None
-    return pyagrum
+    nodes = tuple(nx.topological_sort(model))
+    parents, tables, states = {}, {}, {}
+    for n in nodes:
+        cpd = model.get_cpds(n)
+        parents[n] = tuple(cpd.variables[1:])
+        tables[n] = np.asarray(cpd.values, dtype=float)
+        states[n] = tuple(cpd.state_names[n])
+    return _ReadNetwork(nodes, parents, tables), states
 
 
-def _p_evidence_agrum(bn, evidence: Mapping[str, str]) -> float:
-    pyagrum = import_pyagrum()
-    ie = pyagrum.LazyPropagation(bn)
-    ie.setEvidence(dict(evidence))
-    ie.makeInference()
-    return float(ie.evidenceProbability())
+def _from_agrum(bn) -> tuple[_ReadNetwork, dict[str, tuple]]:
+    """The tables of a pyAgrum ``BayesNet`` (topological order), and each node's state labels."""
+    nodes = tuple(bn.variable(i).name() for i in bn.topologicalOrder())
+    parents, tables, states = {}, {}, {}
+    for n in nodes:
+        pot = bn.cpt(n)
+        axes = list(reversed(pot.names))   # toarray's axes: the last of pot.names first
+        ps = tuple(v for v in pot.names if v != n)
+        tables[n] = np.transpose(np.asarray(pot.toarray(), dtype=float), [axes.index(v) for v in (n, *ps)])
+        parents[n] = ps
+        var = bn.variable(n)
+        states[n] = tuple(var.label(k) for k in range(var.domainSize()))
+    return _ReadNetwork(nodes, parents, tables), states
 
 
 def evaluate_files(path: str | Path, engine: str = "pgmpy") -> tuple[float, float]:
@@ -455,11 +440,15 @@ def evaluate_files(path: str | Path, engine: str = "pgmpy") -> tuple[float, floa
         raise InputError(f"unknown engine {engine!r}; expected pgmpy or agrum")
     path = Path(path)
     fmt = export_format(path)
-    model = read_network(path, engine)
+    net, states = (_from_agrum if engine == "agrum" else _from_pgmpy)(read_network(path, engine))
+    method = exact_method("agrum" if engine == "agrum" else "ve")   # the one table of exact methods
     out = []
     for ev in read_evidence(path):
         if fmt == "uai":   # pgmpy names UAI variables var_<i> with states 0, 1; pyAgrum "<i>" and "0", "1"
-            ev = ({v: STATES.index(s) for v, s in ev.items()} if engine == "pgmpy"
-                  else {v.removeprefix("var_"): str(STATES.index(s)) for v, s in ev.items()})
-        out.append(_p_evidence_agrum(model, ev) if engine == "agrum" else _p_evidence_pgmpy(model, ev))
+            if engine == "agrum":
+                ev = {v.removeprefix("var_"): s for v, s in ev.items()}
+            index = {v: STATES.index(s) for v, s in ev.items()}
+        else:
+            index = {v: [str(x) for x in states[v]].index(s) for v, s in ev.items()}
+        out.append(method.joint(net, index))
     return out[0], out[1]

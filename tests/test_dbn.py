@@ -9,8 +9,8 @@ from hypothesis import strategies as st
 
 from olisipo_pgm.data import bundled
 from olisipo_pgm.errors import InputError
-from olisipo_pgm.dbn import (RULES, build_dbn, build_pruned_dbn, draw_dbn, prune, prune_barren,
-                             prune_conditions, prune_effects, to_dot)
+from olisipo_pgm.dbn import RULES, build_dbn, build_pruned_dbn, prune, prune_barren, prune_conditions, prune_effects
+from olisipo_pgm.drawing import draw_dbn, to_dot
 from olisipo_pgm.model import load_model
 from olisipo_pgm.pddl import Happening
 
@@ -179,7 +179,7 @@ def test_dot_and_drawings(sf3p1, overlapping_order, tmp_path):
 
 
 def test_drawings_have_a_legend_of_kinds_and_pruning_colours(sf3p1, overlapping_order, tmp_path):
-    from olisipo_pgm.dbn import draw_matplotlib, pruning_colours, to_dot
+    from olisipo_pgm.drawing import draw_matplotlib, pruning_colours, to_dot
     from olisipo_pgm.errors import InputError
 
     problem, model = sf3p1

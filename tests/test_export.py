@@ -45,7 +45,7 @@ def _round_trip(name, load_bundled, tmp_path, engines=("pgmpy", "agrum"), extens
     worst = {}
     for ext in extensions:
         path = tmp_path / (name.replace("/", "_") + ext)
-        written = dbn.write(path, p_actions=fast.p_actions, p_success=fast.p_success)
+        written = write_dbn(dbn, path, p_actions=fast.p_actions, p_success=fast.p_success)
         assert all(p.is_file() for p in written.paths)
         meta = json.loads(path.with_name(path.name + ".evidence.json").read_text())
         assert meta["expected"] == {"p_actions": fast.p_actions, "p_success": fast.p_success}
@@ -99,9 +99,9 @@ def test_names_are_identifiers_and_distinct():
 def test_bad_extension_and_path(load_bundled, tmp_path):
     dbn, _ = _case("sf3/p1", load_bundled)
     with pytest.raises(InputError, match=r"x\.png: cannot export to '\.png'"):
-        dbn.write(tmp_path / "x.png")
+        write_dbn(dbn, tmp_path / "x.png")
     with pytest.raises(InputError, match="cannot write the exported network"):
-        dbn.write(tmp_path / "missing" / "x.bif")
+        write_dbn(dbn, tmp_path / "missing" / "x.bif")
     assert export_format("A.BIF") == "bif"
     with pytest.raises(InputError, match="no such file"):
         evaluate_files(tmp_path / "absent.bif")
@@ -150,7 +150,7 @@ def test_uai_layouts_write_the_tables_their_way_and_say_so(layout, load_bundled,
     """Standard: the child varies fastest (the UAI format); pgmpy: slowest (pgmpy 1.x's writer)."""
     dbn, fast = _case("sf3/p1", load_bundled)
     path = tmp_path / "n.uai"
-    dbn.write(path, uai_layout=layout)
+    write_dbn(dbn, path, uai_layout=layout)
     meta = json.loads((tmp_path / "n.uai.evidence.json").read_text())
     assert meta["uai_layout"] == layout
     index = meta["uai_index"]
@@ -172,7 +172,7 @@ def test_uai_standard_layout_is_what_pyagrum_reads(load_bundled, tmp_path):
     errs = {}
     for layout in ("standard", "pgmpy"):
         path = tmp_path / f"{layout}.uai"
-        dbn.write(path, uai_layout=layout)
+        write_dbn(dbn, path, uai_layout=layout)
         p_a, p_g = evaluate_files(path, "agrum")
         errs[layout] = max(abs(p_a - fast.p_actions), abs(p_g - fast.p_success))
     assert errs["standard"] <= AGRUM_FLOAT32_TOL
@@ -182,4 +182,4 @@ def test_uai_standard_layout_is_what_pyagrum_reads(load_bundled, tmp_path):
 def test_unknown_uai_layout_is_refused(load_bundled, tmp_path):
     dbn, _ = _case("sf3/p1", load_bundled)
     with pytest.raises(InputError, match="unknown UAI layout"):
-        dbn.write(tmp_path / "n.uai", uai_layout="columns")
+        write_dbn(dbn, tmp_path / "n.uai", uai_layout="columns")

@@ -160,7 +160,7 @@ def run(args: argparse.Namespace) -> int:
         out["exact"] = {"p_actions": r.p_actions, "p_success": r.p_success, "nodes": r.nodes,
                         "edges": r.edges, "method": exact_name, "seconds": round(time.perf_counter() - t0, 6)}
     if args.draw:
-        from ..dbn import draw_dbn
+        from ..drawing import draw_dbn
 
         out["draw"] = {"path": args.draw, "method": draw_dbn(pruned, args.draw)}
     if args.export:
