@@ -1,16 +1,12 @@
-"""The paper's experiment: trials of dispatchers in the perturbed world, metrics M1-M3.
+"""The paper's experiment (the harness): trials of dispatchers in the perturbed world, run in parallel.
 
-A *trial* runs one dispatcher (``olisipo``, ``esterel`` or ``sequential``) in a
+A *trial* runs one dispatcher (``olisipo``, ``esterel`` or any registered one) in a
 fresh :class:`~olisipo_pgm.world.World` until the dispatcher declares success
-or failure (docs/MODEL.md §5).  An *experiment* runs ``N`` trials of every
-dispatcher on every problem configuration and summarises them:
-
-* M1, the success rate with its Wilson score interval (paper Eq. 4, z = 1.9599);
-* M2, replans on successful trials (mean and distribution);
-* M3, happenings dispatched on successful and on failed trials (mean and distribution);
-* the improvement interval of Table 1, ``[lo_O - hi_E, hi_O - lo_E]`` (the
-  difference of the two Wilson intervals, the paper's own formula, which
-  reproduces ``data/results/table1_derived.csv``).
+or failure (docs/MODEL.md §5).  An *experiment* (:func:`run_experiment`) runs
+``N`` trials of every dispatcher on every problem configuration and summarises
+them with :mod:`olisipo_pgm.statistics` (M1-M3, Wilson intervals, Table 1's
+improvement interval); its outcomes live in the results store of
+:mod:`olisipo_pgm.results`.  The names of both are re-exported here.
 
 Reproducibility
 ---------------
@@ -20,37 +16,30 @@ workers or the order trials finish in.  Every dispatcher gets the same stream
 for the same trial (common random numbers): the initial state and, as long as
 two dispatchers dispatch alike, the same outcomes.
 
-Parallel runs and results
--------------------------
+Parallel runs
+-------------
 Trials are grouped into chunks (one task per chunk, so process overhead is
 small) and run through joblib (``loky`` processes by default, or a Dask cluster
 with ``backend="dask"``).  Each worker process loads a problem once and keeps a
 :class:`~olisipo_pgm.planning.CachedPlanner`: the planners are deterministic, so
 a plan depends only on the observed state and is computed once per state and
-worker.  Every finished chunk is appended to a JSON-lines file and fsynced, so
-an interrupt or a failing trial loses nothing already written, and
-:func:`run_experiment` with ``resume=True`` runs only the trials missing from it.
-
-A results folder is locked for a run (:func:`results_lock`: a second run on it
-refuses, naming the holder's pid), its outcomes are keyed by (problem,
-dispatcher, trial) and read back without duplicates (:func:`read_outcomes`),
-and every rewrite in it is atomic (:func:`write_atomic`).
+worker.  The registry entries of dispatchers and planners registered outside
+the package go with every task, so that each worker registers them
+(:func:`olisipo_pgm.registry.adopt`).  Every finished chunk is appended to the
+results file, so an interrupt loses nothing, and :func:`run_experiment` with
+``resume=True`` runs only the trials missing from it.
 """
 
 from __future__ import annotations
 
-import contextlib
-import fcntl
 import json
 import math
 import os
-import tempfile
 import threading
 import time
 import zlib
-from collections import Counter
 from collections.abc import Callable, Iterable, Iterator, Mapping, Sequence
-from dataclasses import asdict, dataclass, field
+from dataclasses import asdict, dataclass
 from pathlib import Path
 from typing import Any
 
@@ -58,9 +47,12 @@ import numpy as np
 
 from .dispatch import DISPATCHERS, check_options, make_dispatcher, options_for
 from .errors import ExecutionError, InputError
-from .registry import adopt
 from .model import ProbabilityModel
 from .pddl import GroundProblem
+from .registry import adopt
+from .results import (LOCK_NAME, TrialOutcome, _outcome_key, _read_settings, _ResultsWriter, atomic_path, read_outcomes,
+                      results_lock, write_atomic)
+from .statistics import (Z_PAPER, DispatcherSummary, improvement_interval, summarise_outcomes, wilson_interval)
 from .world import World
 
 __all__ = [
@@ -70,64 +62,6 @@ __all__ = [
     "bundled_config", "file_config", "chunked", "Ceiling", "compute_ceiling", "check_config",
     "results_lock", "write_atomic", "atomic_path", "LOCK_NAME",
 ]
-
-#: z of the paper's Wilson intervals (Eq. 4).
-Z_PAPER = 1.9599
-
-
-
-# ------------------------------------------------------------------------------------------------
-# Statistics
-# ------------------------------------------------------------------------------------------------
-
-
-def wilson_interval(successes: int, trials: int, z: float = Z_PAPER) -> tuple[float, float]:
-    """Return the Wilson score interval of a binomial proportion (paper Eq. 4).
-
-    Parameters
-    ----------
-    successes, trials : int
-    z : float
-        Normal quantile; the paper uses 1.9599.
-
-    Returns
-    -------
-    (float, float)
-        ``center ± halfwidth`` with ``center = (p + z²/2n) / (1 + z²/n)`` and
-        ``halfwidth = z / (1 + z²/n) * sqrt(p(1-p)/n + z²/4n²)``; ``(nan, nan)`` for no trials.
-
-    Examples
-    --------
-    >>> lo, hi = wilson_interval(250, 2000)       # SF3 p1, Esterel, in the paper
-    >>> round((lo + hi) / 2, 4), round((hi - lo) / 2, 4)
-    (0.1257, 0.0145)
-    """
-    if trials <= 0:
-        return (math.nan, math.nan)
-    n = trials
-    p = successes / n
-    z2 = z * z
-    denom = 1.0 + z2 / n
-    center = (p + z2 / (2 * n)) / denom
-    half = z / denom * math.sqrt(p * (1 - p) / n + z2 / (4 * n * n))
-    # At k = 0 and k = n the bounds are exactly 0 and 1 (centre and half-width cancel); say so
-    # rather than leave the round-off (1e-19, 0.9999999999999998), which a coverage check would miss.
-    lo = 0.0 if successes == 0 else max(0.0, center - half)
-    hi = 1.0 if successes == trials else min(1.0, center + half)
-    return (lo, hi)
-
-
-def improvement_interval(olisipo: tuple[float, float], baseline: tuple[float, float]) -> tuple[float, float]:
-    """Return Table 1's improvement interval: the difference of two Wilson intervals.
-
-    ``[lo_O - hi_E, hi_O - lo_E]``, as the paper computes it.
-
-    >>> lo, hi = improvement_interval(wilson_interval(459, 2000), wilson_interval(250, 2000))
-    >>> round(lo, 4), round(hi, 4)                  # SF3 p1 in Table 1
-    (0.0714, 0.1372)
-    """
-    return (olisipo[0] - baseline[1], olisipo[1] - baseline[0])
-
 
 # ------------------------------------------------------------------------------------------------
 # Problems, seeds, trials
@@ -188,45 +122,6 @@ def trial_seed(seed: int, name: str, trial: int) -> np.random.SeedSequence:
     (True, False)
     """
     return np.random.SeedSequence(int(seed), spawn_key=(zlib.crc32(name.encode()), int(trial)))
-
-
-@dataclass(frozen=True, slots=True)
-class TrialOutcome:
-    """The outcome of one trial (one line of the JSON-lines results file).
-
-    Attributes
-    ----------
-    problem, dispatcher : str
-    trial : int
-        Index of the trial within its problem.
-    success : bool
-        The goal holds and nothing executes when the dispatcher stops (docs/MODEL.md §5).
-    replans : int
-        Planner calls after the first plan (M2).
-    happenings : int
-        Happenings dispatched, failed attempts included (M3).
-    reason : str or None
-        Why a failed trial stopped.
-    seed : int
-        The master seed.
-    """
-
-    problem: str
-    dispatcher: str
-    trial: int
-    success: bool
-    replans: int
-    happenings: int
-    reason: str | None = None
-    seed: int = 0
-
-    def to_json(self) -> dict[str, Any]:
-        return asdict(self)
-
-    @classmethod
-    def from_json(cls, obj: Mapping[str, Any]) -> TrialOutcome:
-        return cls(str(obj["problem"]), str(obj["dispatcher"]), int(obj["trial"]), bool(obj["success"]),
-                   int(obj["replans"]), int(obj["happenings"]), obj.get("reason"), int(obj.get("seed", 0)))
 
 
 @dataclass(slots=True)
@@ -460,53 +355,6 @@ def chunked(items: Sequence[int], size: int) -> list[list[int]]:
 # ------------------------------------------------------------------------------------------------
 
 
-def _mean(xs: Sequence[int]) -> float | None:
-    return float(sum(xs) / len(xs)) if xs else None
-
-
-@dataclass(frozen=True, slots=True)
-class DispatcherSummary:
-    """M1-M3 of one dispatcher on one problem."""
-
-    trials: int
-    successes: int
-    wilson: tuple[float, float]
-    mean_replans_success: float | None
-    mean_happenings_success: float | None
-    mean_happenings_failure: float | None
-    replans_success: Mapping[int, int] = field(default_factory=dict)      # value -> count
-    happenings_success: Mapping[int, int] = field(default_factory=dict)
-    happenings_failure: Mapping[int, int] = field(default_factory=dict)
-
-    @property
-    def rate(self) -> float:
-        return self.successes / self.trials if self.trials else math.nan
-
-    def to_json(self) -> dict[str, Any]:
-        return {"trials": self.trials, "successes": self.successes, "wilson": list(self.wilson),
-                "mean_replans_success": self.mean_replans_success,
-                "mean_happenings_success": self.mean_happenings_success,
-                "mean_happenings_failure": self.mean_happenings_failure,
-                "replans_success": {str(k): v for k, v in sorted(self.replans_success.items())},
-                "happenings_success": {str(k): v for k, v in sorted(self.happenings_success.items())},
-                "happenings_failure": {str(k): v for k, v in sorted(self.happenings_failure.items())}}
-
-
-def summarise_outcomes(rows: Iterable[tuple[bool, int, int]], z: float = Z_PAPER) -> DispatcherSummary:
-    """Summarise ``(success, replans, happenings)`` triples (ours or the paper's raw trials)."""
-    rows = list(rows)
-    succ = [r for r in rows if r[0]]
-    fail = [r for r in rows if not r[0]]
-    return DispatcherSummary(
-        trials=len(rows), successes=len(succ), wilson=wilson_interval(len(succ), len(rows), z),
-        mean_replans_success=_mean([r[1] for r in succ]),
-        mean_happenings_success=_mean([r[2] for r in succ]),
-        mean_happenings_failure=_mean([r[2] for r in fail]),
-        replans_success=dict(Counter(r[1] for r in succ)),
-        happenings_success=dict(Counter(r[2] for r in succ)),
-        happenings_failure=dict(Counter(r[2] for r in fail)))
-
-
 @dataclass(frozen=True, slots=True)
 class ProblemSummary:
     """Every dispatcher's summary on one problem, and the ceiling where it was computed.
@@ -616,312 +464,6 @@ def summarise(outcomes: Iterable[TrialOutcome], problems: Sequence[str] | None =
         out.append(ProblemSummary(n, {d: summarise_outcomes(g.get(d, [])) for d in ds},
                                   None if ceilings is None else ceilings.get(n)))
     return out
-
-
-# ------------------------------------------------------------------------------------------------
-# Results files
-# ------------------------------------------------------------------------------------------------
-
-#: The lock file of a results folder (held with ``fcntl.flock`` for a whole run; holds the pid).
-LOCK_NAME = ".olisipo-lock"
-
-#: Prefix of the temporary files an atomic rewrite makes in the results folder.
-_TMP_PREFIX = ".olisipo-tmp-"
-
-
-def _umask() -> int:
-    mask = os.umask(0o022)
-    os.umask(mask)
-    return mask
-
-
-#: The mode of a file an atomic rewrite makes: what ``open(path, "w")`` would give
-#: (``mkstemp`` makes its files readable by their owner only).
-_FILE_MODE = 0o666 & ~_umask()
-
-# Results folders this process holds the lock of: resolved path -> [fd, depth].
-_HELD: dict[str, list[int]] = {}
-_HELD_LOCK = threading.Lock()
-
-
-def _outcome_key(o: TrialOutcome) -> tuple[str, str, int]:
-    return (o.problem, o.dispatcher, o.trial)
-
-
-def read_outcomes(path: str | Path) -> list[TrialOutcome]:
-    """Read a JSON-lines results file, one outcome per (problem, dispatcher, trial).
-
-    A truncated last line (an interrupted write) is ignored.  A line that
-    repeats an earlier outcome exactly is dropped; two lines that give the
-    same trial different outcomes are an error.
-
-    Parameters
-    ----------
-    path : str or Path
-        The ``trials.jsonl`` file; a missing file holds no outcomes.
-
-    Returns
-    -------
-    list of TrialOutcome
-        In the order of their first line.
-
-    Raises
-    ------
-    InputError
-        On a malformed line other than the last, on conflicting duplicates
-        (naming both line numbers), or when the path cannot be read (a folder).
-    """
-    path = Path(path)
-    out: list[TrialOutcome] = []
-    if not path.exists():
-        return out
-    if path.is_dir():
-        raise InputError("is a folder: expected the results file (JSON lines) there", str(path))
-    try:
-        text = path.read_text()
-    except (OSError, UnicodeDecodeError) as exc:
-        raise InputError(f"cannot read the results file: {getattr(exc, 'strerror', None) or exc}",
-                         str(path)) from None
-    lines = text.splitlines()
-    seen: dict[tuple[str, str, int], tuple[int, TrialOutcome]] = {}
-    for n, line in enumerate(lines, 1):
-        if not line.strip():
-            continue
-        try:
-            o = TrialOutcome.from_json(json.loads(line))
-        except (json.JSONDecodeError, KeyError, TypeError, ValueError, AttributeError) as exc:
-            if n == len(lines):
-                break  # the last line of an interrupted run
-            raise InputError(f"expected one trial outcome (JSON) per line, found {line[:60]!r}: {exc}",
-                             str(path), n) from None
-        key = _outcome_key(o)
-        first = seen.get(key)
-        if first is None:
-            seen[key] = (n, o)
-            out.append(o)
-        elif first[1] != o:
-            raise InputError(f"trial {key[2]} of {key[1]} on {key[0]} has two different outcomes, on lines"
-                             f" {first[0]} and {n}: expected one outcome per (problem, dispatcher, trial)",
-                             str(path), n)
-    return out
-
-
-def _fsync_dir(folder: Path) -> None:
-    """Make a rename in ``folder`` durable (where the platform allows opening a folder)."""
-    try:
-        fd = os.open(folder, os.O_RDONLY)
-    except OSError:
-        return
-    try:
-        os.fsync(fd)
-    except OSError:
-        pass
-    finally:
-        os.close(fd)
-
-
-@contextlib.contextmanager
-def atomic_path(path: str | Path) -> Iterator[Path]:
-    """Yield a temporary path in ``path``'s folder for a writer that wants a file name; rename it over ``path``.
-
-    The temporary name ends with ``path``'s own name (``.olisipo-tmp-XXXX.fig4_sf3.png``), so
-    writers that read the format from the suffix (matplotlib) see the right one.  If the block
-    raises, the temporary file is removed and ``path`` keeps its old content.
-
-    Raises
-    ------
-    InputError
-        If the folder cannot be written.
-    """
-    path = Path(path)
-    try:
-        fd, tmp = tempfile.mkstemp(prefix=_TMP_PREFIX, suffix="." + path.name, dir=path.parent)
-    except OSError as exc:
-        raise InputError(f"cannot write in the folder: {exc.strerror}", str(path.parent)) from None
-    os.close(fd)
-    try:
-        yield Path(tmp)
-        with open(tmp, "rb+") as fh:
-            os.fsync(fh.fileno())
-        os.chmod(tmp, _FILE_MODE)
-        os.replace(tmp, path)
-    except BaseException:
-        with contextlib.suppress(OSError):
-            os.unlink(tmp)
-        raise
-    _fsync_dir(path.parent)
-
-
-def write_atomic(path: str | Path, text: str | bytes) -> None:
-    """Replace ``path`` by ``text`` (or bytes) atomically: a temporary file in the same folder, fsynced, renamed.
-
-    A crash at any point leaves either the old file or the new one, never a
-    mix or an empty file (the temporary file is removed by the next run in
-    that folder, see :func:`results_lock`).
-
-    Raises
-    ------
-    InputError
-        If the folder cannot be written.
-    """
-    path = Path(path)
-    try:
-        fd, tmp = tempfile.mkstemp(prefix=_TMP_PREFIX + path.name + ".", dir=path.parent)
-    except OSError as exc:
-        raise InputError(f"cannot write in the folder: {exc.strerror}", str(path.parent)) from None
-    try:
-        with os.fdopen(fd, "wb" if isinstance(text, bytes) else "w") as fh:
-            fh.write(text)
-            fh.flush()
-            os.fsync(fh.fileno())
-        os.chmod(tmp, _FILE_MODE)
-        os.replace(tmp, path)
-    except BaseException:
-        with contextlib.suppress(OSError):
-            os.unlink(tmp)
-        raise
-    _fsync_dir(path.parent)
-
-
-def _prepare_folder(outdir: Path) -> None:
-    if outdir.exists() and not outdir.is_dir():
-        raise InputError("is a file: expected a results folder (--out DIR)", str(outdir))
-    try:
-        outdir.mkdir(parents=True, exist_ok=True)
-    except OSError as exc:
-        raise InputError(f"cannot create the results folder: {exc.strerror}", str(outdir)) from None
-
-
-@contextlib.contextmanager
-def results_lock(out: str | Path) -> Iterator[Path]:
-    """Hold the exclusive lock of a results folder (created if missing) for the ``with`` block.
-
-    The lock is ``fcntl.flock`` on ``OUT/.olisipo-lock``, which records the
-    holder's pid.  The kernel releases it when its process ends, however it
-    ends, so a lock file left by a dead process is simply taken over.  The
-    same process may nest the lock (the command line holds it around the
-    run and the report).  Temporary files an interrupted rewrite left are
-    removed once the lock is held.
-
-    Yields
-    ------
-    Path
-        The folder.
-
-    Raises
-    ------
-    InputError
-        If ``out`` is a file, cannot be created or written, or another process
-        holds the lock (its pid named).
-    """
-    outdir = Path(out)
-    _prepare_folder(outdir)
-    key = os.path.realpath(outdir)
-    with _HELD_LOCK:
-        held = _HELD.get(key)
-        if held is not None:
-            held[1] += 1
-    if held is not None:
-        try:
-            yield outdir
-        finally:
-            with _HELD_LOCK:
-                held[1] -= 1
-        return
-    lock_path = outdir / LOCK_NAME
-    try:
-        fd = os.open(lock_path, os.O_RDWR | os.O_CREAT, 0o644)
-    except IsADirectoryError:
-        raise InputError("is a folder: expected the results folder's lock file there", str(lock_path)) from None
-    except OSError as exc:
-        raise InputError(f"cannot write in the results folder: {exc.strerror}", str(outdir)) from None
-    try:
-        fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
-    except BlockingIOError:
-        try:
-            pid = os.pread(fd, 64, 0).decode(errors="replace").strip() or "unknown"
-        finally:
-            os.close(fd)
-        raise InputError(f"another run (pid {pid}) is using this results folder: wait for it to end or"
-                         " choose another --out", str(outdir)) from None
-    except OSError as exc:
-        os.close(fd)
-        raise InputError(f"cannot lock the results folder: {exc.strerror}", str(outdir)) from None
-    try:
-        os.ftruncate(fd, 0)
-        os.pwrite(fd, f"{os.getpid()}\n".encode(), 0)
-        with _HELD_LOCK:
-            _HELD[key] = [fd, 1]
-        for stale in outdir.glob(_TMP_PREFIX + "*"):
-            with contextlib.suppress(OSError):
-                stale.unlink()
-        yield outdir
-    finally:
-        with _HELD_LOCK:
-            _HELD.pop(key, None)
-        os.close(fd)   # releases the flock
-
-
-def _read_settings(meta_path: Path) -> dict[str, Any] | None:
-    """The settings a results folder was made with (None without ``settings.json``)."""
-    if not meta_path.exists():
-        return None
-    try:
-        text = meta_path.read_text()
-    except (OSError, UnicodeDecodeError) as exc:
-        raise InputError(f"cannot read the results' settings: {getattr(exc, 'strerror', None) or exc}",
-                         str(meta_path)) from None
-    try:
-        prev = json.loads(text)
-    except json.JSONDecodeError as exc:
-        raise InputError(f"expected the settings of the results as a JSON object, found {exc.msg.lower()}"
-                         " (a damaged file: restore it, or pass --overwrite to start afresh)",
-                         str(meta_path), exc.lineno, exc.colno) from None
-    if not isinstance(prev, dict):
-        raise InputError(f"expected the settings of the results as a JSON object, found"
-                         f" {type(prev).__name__}", str(meta_path))
-    return prev
-
-
-class _ResultsWriter:
-    """Append outcomes to ``trials.jsonl``, one line per key, each batch fsynced."""
-
-    def __init__(self, path: Path, kept: Iterable[TrialOutcome], resume: bool):
-        self.path = path
-        self.written: dict[tuple[str, str, int], TrialOutcome] = {}
-        if resume:
-            kept = list(kept)
-            # Keep the valid outcomes, drop anything else (a truncated last line, duplicates):
-            # a new file, renamed over the old one, so a crash here loses nothing.
-            write_atomic(path, "".join(json.dumps(o.to_json()) + "\n" for o in kept))
-            self.written.update((_outcome_key(o), o) for o in kept)
-        else:
-            write_atomic(path, "")
-        self.fh = open(path, "a")
-
-    def append(self, rows: Iterable[Mapping[str, Any]]) -> list[TrialOutcome]:
-        """Append the rows not written yet; return them as outcomes."""
-        new = []
-        lines = []
-        for r in rows:
-            o = TrialOutcome.from_json(r)
-            old = self.written.get(_outcome_key(o))
-            if old is not None:
-                if old != o:   # the same seed gives the same trial: a difference is a bug
-                    raise RuntimeError(f"trial {_outcome_key(o)} ran twice with different outcomes:"
-                                       f" {old} and {o}")
-                continue
-            self.written[_outcome_key(o)] = o
-            new.append(o)
-            lines.append(json.dumps(o.to_json()) + "\n")
-        if lines:
-            self.fh.write("".join(lines))
-            self.fh.flush()
-            os.fsync(self.fh.fileno())
-        return new
-
-    def close(self) -> None:
-        self.fh.close()
 
 
 @dataclass(frozen=True, slots=True)

@@ -170,7 +170,7 @@ def wilson_interval(k: int, n: int, z: float = Z95) -> tuple[float, float]:
     """
     if n == 0:
         return 0.0, 1.0
-    from .experiment import wilson_interval as _wilson
+    from .statistics import wilson_interval as _wilson
 
     return _wilson(k, n, z)
 
@@ -313,7 +313,7 @@ def simulate_traces(problem: GroundProblem, model: ProbabilityModel, order: Sequ
 
 def write_traces(path: str | Path, records: Iterable[Mapping]) -> Path:
     """Write trace lines as JSON Lines, atomically (a temporary file renamed over ``path``)."""
-    from .experiment import write_atomic
+    from .results import write_atomic
 
     path = Path(path)
     text = "".join(json.dumps({k: v for k, v in rec.items() if k != "_where"}) + "\n" for rec in records)

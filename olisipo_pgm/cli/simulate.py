@@ -132,7 +132,7 @@ def _open_loop(args, spec, problem, model) -> int:
     if args.json:
         emit_json(out)
     else:
-        from ..experiment import wilson_interval
+        from ..statistics import wilson_interval
 
         lo, hi = wilson_interval(r.successes, r.trials, 3.2905)
         print("order:", " ; ".join(out["order"]))

@@ -1,0 +1,370 @@
+"""The results store of an experiment: trial outcomes in a JSON-lines file, in a locked folder.
+
+Every finished chunk of trials is appended to ``OUT/trials.jsonl`` and
+fsynced, so an interrupt or a failing trial loses nothing already written.  A
+results folder is locked for a run (:func:`results_lock`: a second run on it
+refuses, naming the holder's pid), its outcomes are keyed by (problem,
+dispatcher, trial) and read back without duplicates (:func:`read_outcomes`),
+and every rewrite in it is atomic (:func:`write_atomic`).
+"""
+
+from __future__ import annotations
+
+import contextlib
+import fcntl
+import json
+import os
+import tempfile
+import threading
+from collections.abc import Iterable, Iterator, Mapping
+from dataclasses import asdict, dataclass
+from pathlib import Path
+from typing import Any
+
+from .errors import InputError
+
+__all__ = ["TrialOutcome", "LOCK_NAME", "read_outcomes", "atomic_path", "write_atomic", "results_lock"]
+
+
+@dataclass(frozen=True, slots=True)
+class TrialOutcome:
+    """The outcome of one trial (one line of the JSON-lines results file).
+
+    Attributes
+    ----------
+    problem, dispatcher : str
+    trial : int
+        Index of the trial within its problem.
+    success : bool
+        The goal holds and nothing executes when the dispatcher stops (docs/MODEL.md §5).
+    replans : int
+        Planner calls after the first plan (M2).
+    happenings : int
+        Happenings dispatched, failed attempts included (M3).
+    reason : str or None
+        Why a failed trial stopped.
+    seed : int
+        The master seed.
+    """
+
+    problem: str
+    dispatcher: str
+    trial: int
+    success: bool
+    replans: int
+    happenings: int
+    reason: str | None = None
+    seed: int = 0
+
+    def to_json(self) -> dict[str, Any]:
+        return asdict(self)
+
+    @classmethod
+    def from_json(cls, obj: Mapping[str, Any]) -> TrialOutcome:
+        return cls(str(obj["problem"]), str(obj["dispatcher"]), int(obj["trial"]), bool(obj["success"]),
+                   int(obj["replans"]), int(obj["happenings"]), obj.get("reason"), int(obj.get("seed", 0)))
+
+
+
+
+
+#: The lock file of a results folder (held with ``fcntl.flock`` for a whole run; holds the pid).
+LOCK_NAME = ".olisipo-lock"
+
+#: Prefix of the temporary files an atomic rewrite makes in the results folder.
+_TMP_PREFIX = ".olisipo-tmp-"
+
+
+def _umask() -> int:
+    mask = os.umask(0o022)
+    os.umask(mask)
+    return mask
+
+
+#: The mode of a file an atomic rewrite makes: what ``open(path, "w")`` would give
+#: (``mkstemp`` makes its files readable by their owner only).
+_FILE_MODE = 0o666 & ~_umask()
+
+# Results folders this process holds the lock of: resolved path -> [fd, depth].
+_HELD: dict[str, list[int]] = {}
+_HELD_LOCK = threading.Lock()
+
+
+def _outcome_key(o: TrialOutcome) -> tuple[str, str, int]:
+    return (o.problem, o.dispatcher, o.trial)
+
+
+def read_outcomes(path: str | Path) -> list[TrialOutcome]:
+    """Read a JSON-lines results file, one outcome per (problem, dispatcher, trial).
+
+    A truncated last line (an interrupted write) is ignored.  A line that
+    repeats an earlier outcome exactly is dropped; two lines that give the
+    same trial different outcomes are an error.
+
+    Parameters
+    ----------
+    path : str or Path
+        The ``trials.jsonl`` file; a missing file holds no outcomes.
+
+    Returns
+    -------
+    list of TrialOutcome
+        In the order of their first line.
+
+    Raises
+    ------
+    InputError
+        On a malformed line other than the last, on conflicting duplicates
+        (naming both line numbers), or when the path cannot be read (a folder).
+    """
+    path = Path(path)
+    out: list[TrialOutcome] = []
+    if not path.exists():
+        return out
+    if path.is_dir():
+        raise InputError("is a folder: expected the results file (JSON lines) there", str(path))
+    try:
+        text = path.read_text()
+    except (OSError, UnicodeDecodeError) as exc:
+        raise InputError(f"cannot read the results file: {getattr(exc, 'strerror', None) or exc}",
+                         str(path)) from None
+    lines = text.splitlines()
+    seen: dict[tuple[str, str, int], tuple[int, TrialOutcome]] = {}
+    for n, line in enumerate(lines, 1):
+        if not line.strip():
+            continue
+        try:
+            o = TrialOutcome.from_json(json.loads(line))
+        except (json.JSONDecodeError, KeyError, TypeError, ValueError, AttributeError) as exc:
+            if n == len(lines):
+                break  # the last line of an interrupted run
+            raise InputError(f"expected one trial outcome (JSON) per line, found {line[:60]!r}: {exc}",
+                             str(path), n) from None
+        key = _outcome_key(o)
+        first = seen.get(key)
+        if first is None:
+            seen[key] = (n, o)
+            out.append(o)
+        elif first[1] != o:
+            raise InputError(f"trial {key[2]} of {key[1]} on {key[0]} has two different outcomes, on lines"
+                             f" {first[0]} and {n}: expected one outcome per (problem, dispatcher, trial)",
+                             str(path), n)
+    return out
+
+
+def _fsync_dir(folder: Path) -> None:
+    """Make a rename in ``folder`` durable (where the platform allows opening a folder)."""
+    try:
+        fd = os.open(folder, os.O_RDONLY)
+    except OSError:
+        return
+    try:
+        os.fsync(fd)
+    except OSError:
+        pass
+    finally:
+        os.close(fd)
+
+
+@contextlib.contextmanager
+def atomic_path(path: str | Path) -> Iterator[Path]:
+    """Yield a temporary path in ``path``'s folder for a writer that wants a file name; rename it over ``path``.
+
+    The temporary name ends with ``path``'s own name (``.olisipo-tmp-XXXX.fig4_sf3.png``), so
+    writers that read the format from the suffix (matplotlib) see the right one.  If the block
+    raises, the temporary file is removed and ``path`` keeps its old content.
+
+    Raises
+    ------
+    InputError
+        If the folder cannot be written.
+    """
+    path = Path(path)
+    try:
+        fd, tmp = tempfile.mkstemp(prefix=_TMP_PREFIX, suffix="." + path.name, dir=path.parent)
+    except OSError as exc:
+        raise InputError(f"cannot write in the folder: {exc.strerror}", str(path.parent)) from None
+    os.close(fd)
+    try:
+        yield Path(tmp)
+        with open(tmp, "rb+") as fh:
+            os.fsync(fh.fileno())
+        os.chmod(tmp, _FILE_MODE)
+        os.replace(tmp, path)
+    except BaseException:
+        with contextlib.suppress(OSError):
+            os.unlink(tmp)
+        raise
+    _fsync_dir(path.parent)
+
+
+def write_atomic(path: str | Path, text: str | bytes) -> None:
+    """Replace ``path`` by ``text`` (or bytes) atomically: a temporary file in the same folder, fsynced, renamed.
+
+    A crash at any point leaves either the old file or the new one, never a
+    mix or an empty file (the temporary file is removed by the next run in
+    that folder, see :func:`results_lock`).
+
+    Raises
+    ------
+    InputError
+        If the folder cannot be written.
+    """
+    path = Path(path)
+    try:
+        fd, tmp = tempfile.mkstemp(prefix=_TMP_PREFIX + path.name + ".", dir=path.parent)
+    except OSError as exc:
+        raise InputError(f"cannot write in the folder: {exc.strerror}", str(path.parent)) from None
+    try:
+        with os.fdopen(fd, "wb" if isinstance(text, bytes) else "w") as fh:
+            fh.write(text)
+            fh.flush()
+            os.fsync(fh.fileno())
+        os.chmod(tmp, _FILE_MODE)
+        os.replace(tmp, path)
+    except BaseException:
+        with contextlib.suppress(OSError):
+            os.unlink(tmp)
+        raise
+    _fsync_dir(path.parent)
+
+
+def _prepare_folder(outdir: Path) -> None:
+    if outdir.exists() and not outdir.is_dir():
+        raise InputError("is a file: expected a results folder (--out DIR)", str(outdir))
+    try:
+        outdir.mkdir(parents=True, exist_ok=True)
+    except OSError as exc:
+        raise InputError(f"cannot create the results folder: {exc.strerror}", str(outdir)) from None
+
+
+@contextlib.contextmanager
+def results_lock(out: str | Path) -> Iterator[Path]:
+    """Hold the exclusive lock of a results folder (created if missing) for the ``with`` block.
+
+    The lock is ``fcntl.flock`` on ``OUT/.olisipo-lock``, which records the
+    holder's pid.  The kernel releases it when its process ends, however it
+    ends, so a lock file left by a dead process is simply taken over.  The
+    same process may nest the lock (the command line holds it around the
+    run and the report).  Temporary files an interrupted rewrite left are
+    removed once the lock is held.
+
+    Yields
+    ------
+    Path
+        The folder.
+
+    Raises
+    ------
+    InputError
+        If ``out`` is a file, cannot be created or written, or another process
+        holds the lock (its pid named).
+    """
+    outdir = Path(out)
+    _prepare_folder(outdir)
+    key = os.path.realpath(outdir)
+    with _HELD_LOCK:
+        held = _HELD.get(key)
+        if held is not None:
+            held[1] += 1
+    if held is not None:
+        try:
+            yield outdir
+        finally:
+            with _HELD_LOCK:
+                held[1] -= 1
+        return
+    lock_path = outdir / LOCK_NAME
+    try:
+        fd = os.open(lock_path, os.O_RDWR | os.O_CREAT, 0o644)
+    except IsADirectoryError:
+        raise InputError("is a folder: expected the results folder's lock file there", str(lock_path)) from None
+    except OSError as exc:
+        raise InputError(f"cannot write in the results folder: {exc.strerror}", str(outdir)) from None
+    try:
+        fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+    except BlockingIOError:
+        try:
+            pid = os.pread(fd, 64, 0).decode(errors="replace").strip() or "unknown"
+        finally:
+            os.close(fd)
+        raise InputError(f"another run (pid {pid}) is using this results folder: wait for it to end or"
+                         " choose another --out", str(outdir)) from None
+    except OSError as exc:
+        os.close(fd)
+        raise InputError(f"cannot lock the results folder: {exc.strerror}", str(outdir)) from None
+    try:
+        os.ftruncate(fd, 0)
+        os.pwrite(fd, f"{os.getpid()}\n".encode(), 0)
+        with _HELD_LOCK:
+            _HELD[key] = [fd, 1]
+        for stale in outdir.glob(_TMP_PREFIX + "*"):
+            with contextlib.suppress(OSError):
+                stale.unlink()
+        yield outdir
+    finally:
+        with _HELD_LOCK:
+            _HELD.pop(key, None)
+        os.close(fd)   # releases the flock
+
+
+def _read_settings(meta_path: Path) -> dict[str, Any] | None:
+    """The settings a results folder was made with (None without ``settings.json``)."""
+    if not meta_path.exists():
+        return None
+    try:
+        text = meta_path.read_text()
+    except (OSError, UnicodeDecodeError) as exc:
+        raise InputError(f"cannot read the results' settings: {getattr(exc, 'strerror', None) or exc}",
+                         str(meta_path)) from None
+    try:
+        prev = json.loads(text)
+    except json.JSONDecodeError as exc:
+        raise InputError(f"expected the settings of the results as a JSON object, found {exc.msg.lower()}"
+                         " (a damaged file: restore it, or pass --overwrite to start afresh)",
+                         str(meta_path), exc.lineno, exc.colno) from None
+    if not isinstance(prev, dict):
+        raise InputError(f"expected the settings of the results as a JSON object, found"
+                         f" {type(prev).__name__}", str(meta_path))
+    return prev
+
+
+class _ResultsWriter:
+    """Append outcomes to ``trials.jsonl``, one line per key, each batch fsynced."""
+
+    def __init__(self, path: Path, kept: Iterable[TrialOutcome], resume: bool):
+        self.path = path
+        self.written: dict[tuple[str, str, int], TrialOutcome] = {}
+        if resume:
+            kept = list(kept)
+            # Keep the valid outcomes, drop anything else (a truncated last line, duplicates):
+            # a new file, renamed over the old one, so a crash here loses nothing.
+            write_atomic(path, "".join(json.dumps(o.to_json()) + "\n" for o in kept))
+            self.written.update((_outcome_key(o), o) for o in kept)
+        else:
+            write_atomic(path, "")
+        self.fh = open(path, "a")
+
+    def append(self, rows: Iterable[Mapping[str, Any]]) -> list[TrialOutcome]:
+        """Append the rows not written yet; return them as outcomes."""
+        new = []
+        lines = []
+        for r in rows:
+            o = TrialOutcome.from_json(r)
+            old = self.written.get(_outcome_key(o))
+            if old is not None:
+                if old != o:   # the same seed gives the same trial: a difference is a bug
+                    raise RuntimeError(f"trial {_outcome_key(o)} ran twice with different outcomes:"
+                                       f" {old} and {o}")
+                continue
+            self.written[_outcome_key(o)] = o
+            new.append(o)
+            lines.append(json.dumps(o.to_json()) + "\n")
+        if lines:
+            self.fh.write("".join(lines))
+            self.fh.flush()
+            os.fsync(self.fh.fileno())
+        return new
+
+    def close(self) -> None:
+        self.fh.close()
