@@ -41,12 +41,12 @@ Examples
 from __future__ import annotations
 
 import dataclasses
-from collections import OrderedDict
 from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass
 from types import MappingProxyType
 
 from .errors import InputError
+from .identity import IdentityCache
 from .model import ProbabilityModel
 from .pddl import GroundProblem, Happening, HappeningKind, Literal
 
@@ -433,26 +433,16 @@ class CompiledModel:
         return c
 
 
-_COMPILED: OrderedDict[tuple[int, int], CompiledModel] = OrderedDict()
+_COMPILED = IdentityCache(16)
 
 
 def compile_model(problem: GroundProblem, model: ProbabilityModel) -> CompiledModel:
     """Return the (cached) :class:`CompiledModel` of ``problem`` and ``model``.
 
-    The cache holds the last few pairs by identity (both are immutable, and the
-    cache keeps them alive, so an id is never reused while its entry exists):
+    The cache holds the last few pairs by identity (:class:`~olisipo_pgm.identity.IdentityCache`):
     the thousands of evaluators and worlds of an experiment share one.
     """
-    key = (id(problem), id(model))
-    cm = _COMPILED.get(key)
-    if cm is None or cm.problem is not problem or cm.model is not model:
-        cm = CompiledModel(problem, model)
-        _COMPILED[key] = cm
-        while len(_COMPILED) > 16:
-            _COMPILED.popitem(last=False)
-    else:
-        _COMPILED.move_to_end(key)
-    return cm
+    return _COMPILED.get_or_make((problem, model), (), lambda: CompiledModel(problem, model))
 
 
 # ------------------------------------------------------------------------------------------------

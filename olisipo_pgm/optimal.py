@@ -129,7 +129,6 @@ from __future__ import annotations
 
 import math
 import time
-from collections import OrderedDict
 from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass, field
 from types import MappingProxyType
@@ -139,6 +138,7 @@ import numpy as np
 
 from .dispatch import DEFAULT_MAX_HAPPENINGS, DEFAULT_MAX_REPLANS, Decision, Observation
 from .errors import InputError
+from .identity import IdentityCache
 from .model import ProbabilityModel
 from .pddl import GroundProblem, Happening, HappeningKind, Literal
 
@@ -1061,28 +1061,21 @@ def solve_optimum(problem: GroundProblem, model: ProbabilityModel, horizon: int 
                          seconds=time.perf_counter() - t0, policy=policy)
 
 
-_TABLE_CACHE: OrderedDict[tuple[int, int, int], _Tables] = OrderedDict()
+_TABLE_CACHE = IdentityCache(2)
 
 
 def _tables(problem: GroundProblem, model: ProbabilityModel, limit: int) -> _Tables:
     """The tables of ``(problem, model)``, cached by identity (both are immutable)."""
-    key = (id(problem), id(model), limit)
-    t = _TABLE_CACHE.get(key)
-    if t is None or t.problem is not problem or t.model is not model:
-        t = _Tables(problem, model, limit)
-        _TABLE_CACHE[key] = t
-        while len(_TABLE_CACHE) > 2:
-            _TABLE_CACHE.popitem(last=False)
-    return t
+    return _TABLE_CACHE.get_or_make((problem, model), (limit,), lambda: _Tables(problem, model, limit))
 
 
 # ------------------------------------------------------------------------------------------------
 # The dispatcher
 # ------------------------------------------------------------------------------------------------
 
-_OPTIMA: OrderedDict[tuple[int, int, int], tuple[GroundProblem, ProbabilityModel, OptimumResult]] = OrderedDict()
 #: Solved policies kept per process (an experiment builds a fresh dispatcher per trial).
 CACHED_OPTIMA = 4
+_OPTIMA = IdentityCache(CACHED_OPTIMA)
 
 
 def cached_optimum(problem: GroundProblem, model: ProbabilityModel, horizon: int) -> OptimumResult:
@@ -1091,16 +1084,8 @@ def cached_optimum(problem: GroundProblem, model: ProbabilityModel, horizon: int
     The cache holds the last :data:`CACHED_OPTIMA` triples, keyed by the
     identity of the problem and the model (both immutable).
     """
-    key = (id(problem), id(model), int(horizon))
-    hit = _OPTIMA.get(key)
-    if hit is not None and hit[0] is problem and hit[1] is model:
-        _OPTIMA.move_to_end(key)
-        return hit[2]
-    r = solve_optimum(problem, model, horizon, give_up=True)
-    _OPTIMA[key] = (problem, model, r)
-    while len(_OPTIMA) > CACHED_OPTIMA:
-        _OPTIMA.popitem(last=False)
-    return r
+    return _OPTIMA.get_or_make((problem, model), (int(horizon),),
+                               lambda: solve_optimum(problem, model, horizon, give_up=True))
 
 
 class OptimalDispatcher:

@@ -70,7 +70,6 @@ import itertools
 import math
 import threading
 import time
-from collections import OrderedDict
 from collections.abc import Sequence
 from dataclasses import dataclass
 
@@ -78,6 +77,7 @@ from .compiled import compile_model
 from .dispatch import DEFAULT_MAX_HAPPENINGS, DEFAULT_MAX_REPLANS, Observation
 from .errors import OlisipoError
 from .evaluator import MIN_NORMAL, evaluate_order
+from .identity import IdentityCache
 from .executor import OlisipoExecutor
 from .model import ProbabilityModel, belief_from_state
 from .partial_order import build_plan_graph, relax
@@ -115,34 +115,7 @@ RACE_FACTOR = 8
 # Goal orders and staged plans
 # ------------------------------------------------------------------------------------------------
 
-class _IdentityCache:
-    """An LRU cache of values computed from immutable objects (problems, models, planners).
-
-    The key holds the objects' ids; each entry keeps the objects themselves,
-    so that an id is never reused while its entry exists, and a hit is checked
-    to be the very same objects.
-    """
-
-    def __init__(self, size: int):
-        self.size = size
-        self._d: OrderedDict[tuple, tuple[tuple, object]] = OrderedDict()
-
-    def get(self, refs: tuple, key: tuple):
-        """The value stored for ``(refs, key)``, or None."""
-        k = (tuple(map(id, refs)), key)
-        hit = self._d.get(k)
-        if hit is None or not all(x is y for x, y in zip(hit[0], refs)):
-            return None
-        self._d.move_to_end(k)
-        return hit[1]
-
-    def put(self, refs: tuple, key: tuple, value) -> None:
-        self._d[(tuple(map(id, refs)), key)] = (refs, value)
-        while len(self._d) > self.size:
-            self._d.popitem(last=False)
-
-
-_GOAL_PROBLEMS = _IdentityCache(256)
+_GOAL_PROBLEMS = IdentityCache(256)
 
 
 def goal_problem(problem: GroundProblem, goal: Sequence[Literal]) -> GroundProblem:
@@ -271,12 +244,12 @@ class _Prepared:
 
 
 _CACHE_SIZE = 512
-_PREPARED = _IdentityCache(_CACHE_SIZE)
+_PREPARED = IdentityCache(_CACHE_SIZE)
 #: Held around every use of the shared PGens (an STN and caches of their own) and every change of
 #: the caches below: trials of one process may run in threads (the dask backend does).
 _LOCK = threading.RLock()
-_CHOICES = _IdentityCache(4 * _CACHE_SIZE)
-_LEAVES = _IdentityCache(64 * _CACHE_SIZE)
+_CHOICES = IdentityCache(4 * _CACHE_SIZE)
+_LEAVES = IdentityCache(64 * _CACHE_SIZE)
 
 
 def _prepared(problem: GroundProblem, model: ProbabilityModel, plan: TimedPlan) -> _Prepared:

@@ -31,7 +31,6 @@ Examples
 
 from __future__ import annotations
 
-from collections import OrderedDict
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 
@@ -40,6 +39,7 @@ import numpy as np
 from .compiled import compile_model
 from .dispatch import Observation
 from .errors import ExecutionError, InputError
+from .identity import IdentityCache
 from .model import ProbabilityModel
 from .pddl import GroundProblem, Happening, HappeningKind
 
@@ -149,25 +149,17 @@ class WorldTables:
         return frozenset(self.facts[s].tolist())
 
 
-_TABLES: OrderedDict[tuple[int, int], WorldTables] = OrderedDict()
+_TABLES = IdentityCache(16)
 
 
 def world_tables(problem: GroundProblem, model: ProbabilityModel) -> WorldTables:
     """Return the (cached) :class:`WorldTables` of ``problem`` and ``model``.
 
-    The cache holds the last few pairs, keyed by identity (both are immutable),
-    so that the thousands of worlds of an experiment compile each happening once.
+    The cache holds the last few pairs, keyed by identity (both are immutable;
+    :class:`~olisipo_pgm.identity.IdentityCache`), so that the thousands of
+    worlds of an experiment compile each happening once.
     """
-    key = (id(problem), id(model))
-    t = _TABLES.get(key)
-    if t is None or t.problem is not problem or t.model is not model:
-        t = WorldTables(problem, model)
-        _TABLES[key] = t
-        while len(_TABLES) > 16:
-            _TABLES.popitem(last=False)
-    else:
-        _TABLES.move_to_end(key)
-    return t
+    return _TABLES.get_or_make((problem, model), (), lambda: WorldTables(problem, model))
 
 
 class World:

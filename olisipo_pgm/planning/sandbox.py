@@ -266,8 +266,9 @@ class _PlannerProcess:
                 os.close(fd)
         self.requests = self.answers = -1
 
-    def __del__(self):
-        with contextlib.suppress(Exception):
+    def __del__(self, _suppress=contextlib.suppress):
+        # contextlib is bound here: at interpreter exit the module's globals may be gone already
+        with _suppress(Exception):
             self.close()
 
     def _fork(self) -> None:

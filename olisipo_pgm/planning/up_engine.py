@@ -71,8 +71,9 @@ class UPPlanner(Planner):
             self._processes.pop(oldest)[1].close()
         return hit[1]
 
-    def __del__(self):
-        with contextlib.suppress(Exception):
+    def __del__(self, _suppress=contextlib.suppress):
+        # contextlib is bound here: at interpreter exit the module's globals may be gone already
+        with _suppress(Exception):
             self.close()
 
     def close(self) -> None:
