@@ -80,7 +80,8 @@ from .model import ProbabilityModel
 from .pddl import GroundProblem, Happening, HappeningKind, open_sets
 
 __all__ = ["PlanDBN", "Pruning", "release_open_actions", "build_dbn", "build_pruned_dbn", "prune", "prune_barren",
-           "prune_conditions", "prune_effects", "RULES", "import_pgmpy", "to_pgmpy", "resolve_belief", "check_executing", "fact_node",
+           "prune_conditions", "prune_effects", "RULES", "import_pgmpy", "to_pgmpy", "resolve_belief",
+           "check_executing", "fact_node",
            "happening_node", "overall_node", "goal_node"]
 
 FACT, HAPPENING, OVERALL, GOAL = "fact", "happening", "overall", "goal"

@@ -146,7 +146,8 @@ class FittedModel:
         how = (f"Beta({self.prior[0]:g}, {self.prior[1]:g}) posterior means" if self.prior
                else "maximum likelihood")
         head = [f"# fitted by olisipo fit from {self.trials} trials ({self.lines} happenings): {how},"
-                f" one parameter per {'action schema and predicate' if self.share == 'schema' else 'ground action and fact'}",
+                " one parameter per "
+                + ("action schema and predicate" if self.share == "schema" else "ground action and fact"),
                 f"# {sum(p.informed for p in self.parameters)} parameters informed; not informed (docs/MODEL.md"
                 " defaults):"]
         head += [f"#   {p.kind} {p.key}" for p in self.uninformed]

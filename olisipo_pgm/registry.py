@@ -53,10 +53,10 @@ def check_target(target: str) -> tuple[str, str]:
 
     >>> check_target("olisipo_pgm.baselines:EsterelDispatcher")
     ('olisipo_pgm.baselines', 'EsterelDispatcher')
-    >>> check_target("__main__:Mine")
+    >>> check_target("__main__:Mine")   # doctest: +ELLIPSIS
     Traceback (most recent call last):
     ...
-    ValueError: target '__main__:Mine' is in the main script: define it in a module of its own (workers import the target by its module's name)
+    ValueError: target '__main__:Mine' is in the main script: define it in a module of its own ...
     """
     module, sep, attr = str(target).partition(":")
     if not sep or not module or not attr or ":" in attr:

@@ -35,7 +35,8 @@ from .experiment import ExperimentResult, ProblemSummary
 from .results import atomic_path, write_atomic
 from .statistics import improvement_interval, summarise_outcomes
 
-__all__ = ["DIFFERENCES", "TABLE_NOTE", "MEAN_COLUMNS", "table_rows", "table_markdown", "write_table_csv", "paper_summaries",
+__all__ = ["DIFFERENCES", "TABLE_NOTE", "MEAN_COLUMNS", "table_rows", "table_markdown", "write_table_csv",
+           "paper_summaries",
            "comparison_markdown", "comparison_rows", "plot_distributions", "write_report", "read_paper_trials"]
 
 RESULTS_DIR = DATA_DIR / "results"

@@ -24,7 +24,7 @@ from olisipo_pgm.compiled import (ReferenceEvaluator, chain_parameters, check_ex
 from olisipo_pgm.errors import InputError
 from olisipo_pgm.evaluator import IncrementalEvaluator
 from olisipo_pgm.model import ProbabilityModel
-from olisipo_pgm.pddl import Action, GroundProblem, Happening, HappeningKind, Literal
+from olisipo_pgm.pddl import Action, GroundProblem, Happening, Literal
 from olisipo_pgm.world import world_tables
 
 from strategies import cases, probabilities

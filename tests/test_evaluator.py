@@ -215,7 +215,8 @@ def test_executing_action_holds_from_layer_zero(sf3p1):
     assert ev.p_actions == pytest.approx(0.5)
     ev.push(H("start (go_maintain_machine m2)"))
     assert ev.p_actions == pytest.approx(0.5 * 0.98 * 0.75 * 0.94)
-    assert ev.push(H("end (go_maintain_machine m1)")) == pytest.approx(0.5 * 0.98 * 0.75 * 0.94 ** 2)  # m1 released at S2
+    # m1 released at S2
+    assert ev.push(H("end (go_maintain_machine m1)")) == pytest.approx(0.5 * 0.98 * 0.75 * 0.94 ** 2)
     with pytest.raises(InputError, match="not open"):
         ev.push(H("end (go_maintain_machine m1)"))
     with pytest.raises(InputError, match="already open"):

@@ -210,7 +210,8 @@ def test_simulate_writes_the_traces_fit_reads(load_bundled, tmp_path, capsys):
             and all(r["succeeded"] for r in recs if r["trial"] == t)]
     assert len(full) == got["all_succeeded"]
     # the same traces as the library's, and the same draws as without --traces
-    assert [{k: v for k, v in r.items() if k != "_where"} for r in recs] == simulate_traces(problem, truth, order, 60, 4)
+    same = simulate_traces(problem, truth, order, 60, 4)
+    assert [{k: v for k, v in r.items() if k != "_where"} for r in recs] == same
     assert main(["simulate", "sf3/p1", "--trials", "60", "--seed", "4", "--json"]) == 0
     assert json.loads(capsys.readouterr().out)["successes"] == got["successes"]
 

@@ -270,7 +270,6 @@ def test_unsupported_features_are_named(tmp_path, pre, eff, feature):
     assert e.value.path == str(d) and e.value.line in (9, 10)
     # the place is the construct itself: its line and column
     text = d.read_text().splitlines()[e.value.line - 1]
-    head = feature.split(" (")[0].split()[-1].strip("()")
     assert e.value.col is not None and text[e.value.col - 1] == "(", (text, e.value.col)
     assert "\n" not in str(e.value)
 
@@ -474,7 +473,8 @@ def test_an_object_declared_with_two_types_is_refused_with_its_place(tmp_path):
 def test_duration_in_an_effect_is_numeric_change_with_its_place(tmp_path):
     # Rovers Time: (increase (energy ?x) (* ?duration (recharge-rate ?x))) gave "Undefined name found:
     # duration" against the problem file
-    dom = DUR.replace("(at end (at ?v ?b))))", "(at end (at ?v ?b))\n   (at end (increase (speed ?v) (* ?duration 2)))))")
+    dom = DUR.replace("(at end (at ?v ?b))))",
+                      "(at end (at ?v ?b))\n   (at end (increase (speed ?v) (* ?duration 2)))))")
     d, p = _write(tmp_path, dom, DUR_PROBLEM)
     with pytest.raises(UnsupportedFeatureError, match=r"numeric change \(increase\) with \?duration") as e:
         load_problem(d, p)

@@ -18,7 +18,6 @@ from pathlib import Path
 
 import pytest
 
-from olisipo_pgm import experiment as E
 from olisipo_pgm.cli import main
 from olisipo_pgm.errors import InputError
 from olisipo_pgm.experiment import (LOCK_NAME, TrialOutcome, bundled_config, read_outcomes, results_lock,

@@ -426,7 +426,6 @@ def test_cli_search_text_and_errors(capsys, tmp_path):
 from dataclasses import replace as _replace  # noqa: E402
 from types import MappingProxyType  # noqa: E402
 
-from olisipo_pgm.evaluator import MIN_NORMAL  # noqa: E402
 from olisipo_pgm.generator import ModelRanges, factory_domain, factory_problem, write_factory  # noqa: E402
 
 

@@ -8,7 +8,8 @@ from pathlib import Path
 
 from ..errors import InputError
 from .common import (add_json_arg, add_model_arg, add_plan_args, add_problem_args, add_state_arg,
-                     MIN_NORMAL, check_draw_path, emit_json, format_probability, load_model_from_args, load_problem_from_args,
+                     MIN_NORMAL, check_draw_path, emit_json, format_probability, load_model_from_args,
+                     load_problem_from_args,
                      no_plan_message, plan_from_args, probability_json, read_state)
 
 ORDER = 30

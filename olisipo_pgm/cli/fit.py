@@ -61,8 +61,9 @@ def run(args: argparse.Namespace) -> int:
     if args.json:
         emit_json({**fit.to_json(), "out": str(out)})
         return 0
-    print(f"{fit.trials} trials, {fit.lines} happenings of {spec.name}:"
-          f" {'maximum likelihood, Wilson 95% intervals' if prior is None else f'Beta{prior} posterior, 95% credible intervals'}")
+    how = ("maximum likelihood, Wilson 95% intervals" if prior is None
+           else f"Beta{prior} posterior, 95% credible intervals")
+    print(f"{fit.trials} trials, {fit.lines} happenings of {spec.name}: {how}")
     print(f"{'parameter':<10} {'of':<52} {'k/n':>11} {'estimate':>9} {'95% interval':>19}")
     for p in fit.parameters:
         if p.informed:

@@ -188,10 +188,10 @@ def read_text_file(path: str, what: str, expected: str, error: type[InputError] 
     >>> import tempfile, os
     >>> with tempfile.NamedTemporaryFile("wb", suffix=".pddl", delete=False) as fh:
     ...     _ = fh.write(b"ok\n; caf\xe9")
-    >>> read_text_file(fh.name, "the domain", "a PDDL file")
+    >>> read_text_file(fh.name, "the domain", "a PDDL file")   # doctest: +ELLIPSIS
     Traceback (most recent call last):
     ...
-    olisipo_pgm.errors.InputError: ...:2:6: cannot read the domain: expected UTF-8 text, found byte 0xe9 (a binary file, or another encoding such as latin-1?)
+    olisipo_pgm.errors.InputError: ...:2:6: cannot read the domain: expected UTF-8 text, found byte 0xe9 ...
     >>> os.unlink(fh.name)
     """
     try:

@@ -270,7 +270,7 @@ class GroundProblem:
         return h
 
     def fact(self, text: str) -> str:
-        """Return the canonical fact for ``text``, raising :class:`~olisipo_pgm.errors.InputError` if the problem lacks it."""
+        """Return the canonical fact for ``text`` (an :class:`~olisipo_pgm.errors.InputError` if there is none)."""
         f = parse_fact(text)
         if f not in self.fact_index:
             raise InputError(f"unknown fact {f}")

@@ -76,13 +76,14 @@ True
 
 from __future__ import annotations
 
-from .plans import DURATION_TOLERANCE, PlanStep, PlannedHappening, TimedPlan, sort_simultaneous_steps
+from .plans import DURATION_TOLERANCE as DURATION_TOLERANCE
+from .plans import PlanStep, PlannedHappening, TimedPlan, sort_simultaneous_steps
 from .text import parse_plan_text, read_plan_file
 from .validation import UP_VALIDATION_MAX_STEPS, check_timed_happenings, up_verdict, validate_plan
 from .state import problem_from_state
 from .base import (CachedPlanner, DEFAULT_PLANNER_MEMORY, DEFAULT_PLANNER_TIMEOUT, NoPlan, PlanRequest,
                    Planner, SupportsPlan, TolerantPlanner)
-from .sandbox import _PlannerProcess
+from .sandbox import _PlannerProcess as _PlannerProcess   # the tests drive a planner process
 from .up_engine import UPPlanner
 from .lpg import LPGPlanner, lpg_binary
 from .plan_file import PlanFilePlanner

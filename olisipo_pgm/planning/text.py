@@ -58,10 +58,10 @@ def parse_plan_text(text: str, problem: GroundProblem, source: str = "<plan>",
     >>> p = load_problem(*bundled("sf3").pddl_paths())
     >>> parse_plan_text("0.000: (GO_MAINTAIN_MACHINE M1) [1.000] ; first", p).steps
     (PlanStep(time=0.0, action='(go_maintain_machine m1)', duration=1.0, line=1),)
-    >>> parse_plan_text("0.0 (go_maintain_machine m1)", p, "x.plan")
+    >>> parse_plan_text("0.0 (go_maintain_machine m1)", p, "x.plan")   # doctest: +ELLIPSIS
     Traceback (most recent call last):
     ...
-    olisipo_pgm.errors.PlanError: x.plan:1:1: malformed plan line: expected 't: (action args) [duration]', found '0.0 (go_maintain_machine m1)'
+    olisipo_pgm.errors.PlanError: x.plan:1:1: malformed plan line: expected 't: (action args) [duration]', found ...
     """
     blocks: list[list[PlanStep]] = [[]]
     for lineno, raw in enumerate(text.splitlines(), 1):
