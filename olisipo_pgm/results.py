@@ -210,23 +210,9 @@ def write_atomic(path: str | Path, text: str | bytes) -> None:
     InputError
         If the folder cannot be written.
     """
-    path = Path(path)
-    try:
-        fd, tmp = tempfile.mkstemp(prefix=_TMP_PREFIX + path.name + ".", dir=path.parent)
-    except OSError as exc:
-        raise InputError(f"cannot write in the folder: {exc.strerror}", str(path.parent)) from None
-    try:
-        with os.fdopen(fd, "wb" if isinstance(text, bytes) else "w") as fh:
-            fh.write(text)
-            fh.flush()
-            os.fsync(fh.fileno())
-        os.chmod(tmp, _FILE_MODE)
-        os.replace(tmp, path)
-    except BaseException:
-        with contextlib.suppress(OSError):
-            os.unlink(tmp)
-        raise
-    _fsync_dir(path.parent)
+    with atomic_path(path) as tmp, os.fdopen(os.open(tmp, os.O_WRONLY | os.O_TRUNC),
+                                             "wb" if isinstance(text, bytes) else "w") as fh:
+        fh.write(text)
 
 
 def _prepare_folder(outdir: Path) -> None:
