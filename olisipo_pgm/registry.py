@@ -32,9 +32,11 @@ olisipo_pgm.errors.InputError: unknown colour 'blue': expected one of text
 from __future__ import annotations
 
 import importlib
+import sys
 import threading
 from collections.abc import Iterable, Iterator, Mapping
 from dataclasses import dataclass
+from pathlib import Path
 from typing import Any, Generic, TypeVar
 
 from .errors import InputError
@@ -123,11 +125,27 @@ class Plugin:
     """A plug-in entry and the registry it belongs to, as sent with an experiment's tasks.
 
     ``home`` is the registry's own target (``"olisipo_pgm.dispatch:DISPATCHERS"``),
-    so that a worker imports the registry's module before registering the entry.
+    so that a worker imports the registry's module before registering the entry;
+    ``root`` is the folder the target's module was imported from here (None if
+    it was not imported), which a worker adds to its ``sys.path`` when missing: a
+    pool's workers keep the path they started with.
     """
 
     home: str
     entry: Entry
+    root: str | None = None
+
+
+def _import_root(module: str) -> str | None:
+    """The ``sys.path`` folder from which ``module`` (``a.b.c``) was imported in this process, or None."""
+    mod = sys.modules.get(module)
+    path = getattr(mod, "__file__", None)
+    if not path:
+        return None
+    p = Path(path).resolve().parent
+    for _ in range(module.count(".") + (Path(path).name == "__init__.py")):
+        p = p.parent
+    return str(p)
 
 
 class Registry(Mapping[str, E], Generic[E]):
@@ -194,16 +212,28 @@ class Registry(Mapping[str, E], Generic[E]):
         for n in dict.fromkeys(names):
             entry = self._entries.get(n)
             if entry is not None and entry.plugin:
-                out.append(Plugin(self.home, entry))
+                out.append(Plugin(self.home, entry, _import_root(entry.target.partition(":")[0])))
         return tuple(out)
 
     def adopt(self, entry: E) -> None:
-        """Register ``entry`` unless it is registered already (in a worker, from a :class:`Plugin`)."""
-        if entry.name not in self._entries:
-            self.register(entry)
-        elif self._entries[entry.name].conflicts(entry):
-            raise self._conflict(f"{self.kind} name {entry.name!r} is taken by"
-                                 f" {self._entries[entry.name].target} in this process")
+        """Register ``entry`` in a worker, from a :class:`Plugin` of a task.
+
+        The task's entry is what the parent's registry holds now, so it replaces
+        a plug-in of the same name that this worker adopted for an earlier run
+        (a pool's workers outlive runs); a built-in entry is never replaced.
+
+        Raises
+        ------
+        ValueError (or the registry's ``conflict`` class)
+            If ``entry`` names a built-in entry's name with another target.
+        """
+        with self._lock:
+            old = self._entries.get(entry.name)
+            if old is not None and old.conflicts(entry) and not old.plugin:
+                raise self._conflict(f"{self.kind} name {entry.name!r} is taken by {old.target} in this process")
+            if old is None or old.conflicts(entry):
+                check_target(entry.target)
+                self._entries[entry.name] = entry
 
     def __getitem__(self, name: str) -> E:
         return self._entries[name]
@@ -224,5 +254,7 @@ class Registry(Mapping[str, E], Generic[E]):
 def adopt(plugins: Iterable[Plugin]) -> None:
     """Register every plug-in in the registry it belongs to (what a worker does before its trials)."""
     for p in plugins:
+        if p.root is not None and p.root not in sys.path and Path(p.root).is_dir():
+            sys.path.append(p.root)
         resolve_target(p.home).adopt(p.entry)
 

@@ -95,23 +95,43 @@ def test_a_registry_lists_without_importing_and_sends_only_plug_ins():
     r.register(Entry("own", "olisipo_pgm.optimal:OptimalDispatcher", "the package's own"))
     r.register(Entry("theirs", "not_a_module_anyone_has:Thing", "a plug-in, never imported here"))
     assert list(r) == ["own", "theirs"] and repr(r) == "THINGS(own, theirs)"
-    assert r.plugins(["own", "theirs", "absent"]) == (Plugin("my_package.things:THINGS", r["theirs"]),)
+    assert r.plugins(["own", "theirs", "absent"]) == (Plugin("my_package.things:THINGS", r["theirs"], None),)
     with pytest.raises(ModuleNotFoundError):
         r["theirs"].resolve()
     assert check_target("a.b:C.d") == ("a.b", "C.d")
 
 
-def test_adopt_registers_a_plug_in_in_its_home_registry_once():
+def test_adopt_registers_a_plug_in_in_its_home_registry():
     entry = DISPATCHERS["esterel"].__class__("adopted", "some_user_module:Thing", "from a task")
     try:
         adopt([Plugin(DISPATCHERS.home, entry)])
         adopt([Plugin(DISPATCHERS.home, entry)])          # a second task of the same worker
         assert DISPATCHERS["adopted"] == entry
+        # a later run's plug-in of the same name (the pool's workers outlive runs) replaces it
         other = entry.__class__("adopted", "another_module:Thing", "a different one")
-        with pytest.raises(ValueError, match="taken by some_user_module:Thing in this process"):
-            adopt([Plugin(DISPATCHERS.home, other)])
+        adopt([Plugin(DISPATCHERS.home, other)])
+        assert DISPATCHERS["adopted"] == other
+        # a built-in name is never taken over
+        with pytest.raises(ValueError, match="'esterel' is taken by olisipo_pgm.baselines:EsterelDispatcher"):
+            adopt([Plugin(DISPATCHERS.home, entry.__class__("esterel", "another_module:Thing", "x"))])
     finally:
         DISPATCHERS.unregister("adopted")
+
+
+def test_two_runs_with_different_plug_ins_of_one_name_in_a_reused_pool(plugin, tmp_path, monkeypatch):
+    # the README's example after this module's: the same name, another module, the same loky workers
+    configs = [bundled_config("sf3/p1")]
+    first = run_experiment(configs, ["patient"], trials=2, seed=1, workers=2, out=tmp_path / "a", chunk_size=1)
+    DISPATCHERS.unregister("patient")
+    (tmp_path / "other_patient.py").write_text(textwrap.dedent(PLUGIN).replace("{module}", "other_patient")
+                                               .replace("min(max_replans, patience)", "0"))
+    __import__("other_patient")
+    try:
+        second = run_experiment(configs, ["patient"], trials=2, seed=1, workers=2, out=tmp_path / "b",
+                                chunk_size=1)
+    finally:
+        sys.modules.pop("other_patient", None)
+    assert all(o.replans == 0 for o in second.outcomes) and len(first.outcomes) == 2
 
 
 # -- options: read from create's signature -----------------------------------------------------------
@@ -128,7 +148,9 @@ def test_options_are_the_factories_keyword_parameters():
     assert DISPATCHERS["olisipo"].options()["warm_start"] == DispatcherOption("warm_start", bool, True, False)
 
 
-def test_a_plug_in_s_options_come_from_its_signature_too(plugin):
+def test_a_plug_in_s_options_come_from_its_signature_too(plugin, tmp_path):
+    (sent,) = DISPATCHERS.plugins(["patient", "esterel"])
+    assert sent.root == str(tmp_path.resolve())      # where a reused worker finds the module
     spec = DISPATCHERS["patient"]
     assert spec.plugin and spec.role == "baseline" and spec.colour == "#e7298a"
     assert dict(spec.options()) == {"patience": DispatcherOption("patience", int, 3, False)}

@@ -242,6 +242,7 @@ def clean_run(tmp_path_factory):
     return kr, lines, seconds
 
 
+@pytest.mark.slow   # kill and resume: the slow tier (issue 20)
 def test_a_kill_inside_the_resume_rewrite_then_resume_gives_the_uninterrupted_result(tmp_path, clean_run):
     kr, clean, seconds = clean_run
     cmp, lost_by_kill, what = kr.kill_point(tmp_path, 5, random.Random(1), clean, seconds, in_rewrite=True)
@@ -249,6 +250,7 @@ def test_a_kill_inside_the_resume_rewrite_then_resume_gives_the_uninterrupted_re
     assert cmp == (0, 0, 0) and lost_by_kill == 0
 
 
+@pytest.mark.slow   # kill and resume: the slow tier (issue 20)
 def test_a_kill_mid_run_then_resume_gives_the_uninterrupted_result(tmp_path, clean_run):
     kr, clean, seconds = clean_run
     out = tmp_path / "out"
