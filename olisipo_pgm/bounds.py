@@ -63,13 +63,14 @@ Two implementations, tested bit for bit against each other:
 from __future__ import annotations
 
 from collections.abc import Callable, Mapping, Sequence
-from typing import NamedTuple
+from typing import NamedTuple, Protocol
 
 from .compiled import CompiledModel, closed_form, drift
 
 from .pddl import Happening, HappeningKind
 
-__all__ = ["GoalBound", "LooseTerm", "Achiever", "FirstAchiever", "ActionNeeds", "Landmarks", "DECAY_SLACK"]
+__all__ = ["Bound", "BoundFactor", "GoalBound", "LooseTerm", "Achiever", "FirstAchiever", "ActionNeeds", "Landmarks",
+           "DECAY_SLACK"]
 
 #: What the bound is when its product of positive factors underflows to 0: the smallest positive
 #: float, still an upper bound, so that only a literal that can never hold (or a start that never
@@ -79,6 +80,37 @@ SMALLEST = 5e-324
 #: Relative margin on the decay-aware part of the bound: rounding in the evaluator is ~1e-16 per
 #: operation, so the bound stays above every completion's computed value with room to spare.
 DECAY_SLACK = 1.0 + 1e-12
+
+
+#: ``factor((used, open, state), remaining, layer) -> float``: what any completion of the prefix held by
+#: the bound evaluator can still multiply its ``P(A)`` by (see :class:`Bound`).
+BoundFactor = Callable[[tuple[int, int, int], int, int], float]
+
+
+class Bound(Protocol):
+    """What PGen needs of a bound (:class:`olisipo_pgm.search.PGen` takes a factory of them).
+
+    A bound is built once per (problem, model, plan graph) by a factory called as
+    ``factory(cm, happenings, action_bits)`` -- the compiled model, the happening
+    of each node index and the bit of each action in PGen's open-set masks -- and
+    asked per prefix through the closure :meth:`bind` returns.  Its one duty:
+    for every prefix, ``P(A) · factor(...)`` is at least ``P(A ∩ G)`` of every
+    completion of that prefix (tested against enumeration, ``tests/test_bounds.py``).
+    A bound of 1 is always correct (PGen then prunes with ``P(A)`` alone, the
+    paper's rule); the tighter the bound, the less PGen expands.
+    """
+
+    def bind(self, chains) -> BoundFactor:
+        """Return ``factor((used, open, state), remaining, layer)`` reading ``chains`` live.
+
+        ``chains`` is the :class:`~olisipo_pgm.evaluator.ChainState` of the
+        evaluator that holds the prefix: the closure reads it at every call, so
+        it follows the evaluator's pushes and pops.  ``used``, ``open`` and
+        ``state`` are the prefix's used nodes, open actions and deterministic
+        state as bit masks, ``remaining`` the number of unused nodes and
+        ``layer`` the evaluator's last layer.
+        """
+        ...
 
 
 class Achiever(NamedTuple):

@@ -100,21 +100,23 @@ from __future__ import annotations
 import gc
 import math
 import time
-from collections.abc import Iterable, Iterator, Sequence
-from dataclasses import dataclass, field
+from collections.abc import Callable, Iterable, Iterator
+from dataclasses import dataclass, field, replace
 from math import exp, log
 from typing import NamedTuple
 
-from .bounds import GoalBound
+from .bounds import Bound, GoalBound
 from .compiled import CompiledHappening, compile_model
 from .errors import InputError
+from .incumbents import improve_incumbent
 from .evaluator import (LOG_ZERO, MIN_NORMAL, IncrementalEvaluator, LogEvaluator, Underflow, evaluate_order,
                         log10_of_scaled)
 from .model import ProbabilityModel, belief_from_state
 from .partial_order import IncrementalSTN, PlanGraph, is_consistent
 from .pddl import GroundProblem, Happening, HappeningKind
 
-__all__ = ["SearchStats", "SearchResult", "PGen", "pgen", "enumerate_orders", "exhaustive_search"]
+__all__ = ["SearchStats", "SearchResult", "SearchOptions", "PGen", "pgen", "enumerate_orders",
+           "exhaustive_search"]
 
 _START, _END, _INSTANT = 0, 1, 2
 #: Expanded prefixes after which the greedy/floor incumbent is computed (a search that finishes
@@ -317,7 +319,7 @@ class _Incumbent:
     ``p`` is what the search prunes against (``bound <= p``); it is the value
     ``ps`` of the recorded solution ``nodes``, or just below a strict lower
     bound ``L`` from an order the search has not recorded (see
-    :meth:`PGen._raise_floor`): then ``p = nextafter(L, 0)`` and ``ps < L``.
+    :func:`_raise_floor`): then ``p = nextafter(L, 0)`` and ``ps < L``.
     """
 
     __slots__ = ("p", "ps", "pa", "nodes")
@@ -341,6 +343,62 @@ class _Transpositions:
         self.tries = 0
 
 
+@dataclass(frozen=True, slots=True)
+class SearchOptions:
+    """How one PGen call searches (every field has the default :meth:`PGen.search` uses).
+
+    Attributes
+    ----------
+    budget : float or None
+        Seconds; when spent, the best order so far is returned with ``optimal=False``.
+        While it runs, Python's cyclic garbage collector is paused (and resumed on
+        return, as it was), so that a collection cannot overrun the budget.
+    max_nodes : int or None
+        A budget in expanded prefixes, likewise (deterministic: the same answer on
+        any machine).
+    hints : tuple of tuples of int, or None
+        Node orders tried first as incumbents (kept only when valid; they win ties).
+        None means the plan's own order, ``graph.nodes()``.
+    floors : tuple of tuples of int, or None
+        Node orders whose value, when valid, is used as a strict lower bound only,
+        so that, unlike ``hints``, they never change the result of a completed
+        search (the executor passes the suffixes of the previous Γ: a warm start).
+    transpositions : bool
+        Whether to merge prefixes the future cannot tell apart (exact; off only to
+        measure it).
+    goal_bound : bool
+        Whether to prune with the bound on top of ``P(A)`` (exact; off only to
+        measure it, or to run the paper's bound alone).
+    incumbent : bool
+        Whether to build a greedy, locally improved order and prune against its
+        value (:mod:`olisipo_pgm.incumbents`).  A completed search returns the
+        same result either way; with a spent budget, that order is returned when
+        the search recorded nothing better.
+    incumbent_after : int
+        The incumbent and the floors are computed once the branch and bound has
+        expanded this many prefixes (or a fifth of ``budget`` or ``max_nodes``)
+        without finishing; 1 computes them at the root.
+    """
+
+    budget: float | None = None
+    max_nodes: int | None = None
+    hints: tuple[tuple[int, ...], ...] | None = None
+    floors: tuple[tuple[int, ...], ...] | None = None
+    transpositions: bool = True
+    goal_bound: bool = True
+    incumbent: bool = True
+    incumbent_after: int = LIFT_NODES
+
+    def __post_init__(self) -> None:
+        for name in ("hints", "floors"):
+            orders = getattr(self, name)
+            if orders is not None and not isinstance(orders, tuple):
+                object.__setattr__(self, name, tuple(tuple(order) for order in orders))
+            elif orders is not None:
+                object.__setattr__(self, name, tuple(order if isinstance(order, tuple) else tuple(order)
+                                                     for order in orders))
+
+
 class PGen:
     """Branch and bound over one Π^f, precomputed once and searched from many observations.
 
@@ -350,56 +408,78 @@ class PGen:
     model : ProbabilityModel
     graph : PlanGraph
         Π^f (a non-relaxed Π works too; its causal edges then constrain the orders).
+    bound : callable, optional
+        A bound factory ``bound(cm, happenings, action_bits) -> Bound``
+        (:class:`olisipo_pgm.bounds.Bound`: an object whose ``bind(chains)``
+        returns ``factor((used, open, state), remaining, layer)``), as pyperplan
+        passes a heuristic into its search.  The default is
+        :class:`olisipo_pgm.bounds.GoalBound`.
 
     Notes
     -----
     The happenings' conditions, effects and over-all conditions come from the
     compiled model (:func:`olisipo_pgm.compiled.compile_model`) as integer bit
     masks, so that the applicability test of a happening is a few integer
-    operations; the goal bound is a :class:`olisipo_pgm.bounds.GoalBound`.  Two
-    caches, kept across searches, make the hot loop cheaper without changing
-    any decision: the applicable children of a (state, open actions, used
-    nodes) triple, and the bound's landmark part per such triple together with
-    the ``P(f = v) == 0`` tests it depended on (re-run on every reuse; on a
-    mismatch it is recomputed).  Many orders of the same happenings reach the
-    same triple, so on the robot-delivery problems nearly every call is
-    answered from them.
+    operations.  Two caches, kept across searches, make the hot loop cheaper
+    without changing any decision: the applicable children of a (state, open
+    actions, used nodes) triple, and the bound's own (for
+    :class:`~olisipo_pgm.bounds.GoalBound`, its landmark part per such triple
+    together with the ``P(f = v) == 0`` tests it depended on, re-run on every
+    reuse).  Many orders of the same happenings reach the same triple, so on
+    the robot-delivery problems nearly every call is answered from them.
+
+    A ``PGen`` reuses one STN: do not call :meth:`search` re-entrantly (or from
+    two threads at once).
     """
 
-    def __init__(self, problem: GroundProblem, model: ProbabilityModel, graph: PlanGraph):
+    def __init__(self, problem: GroundProblem, model: ProbabilityModel, graph: PlanGraph,
+                 bound: Callable[..., Bound] | None = None):
         self.problem = problem
         self.model = model
         self.graph = graph
         self.cm = cm = compile_model(problem, model)
-        self._node_ids: tuple[int, ...] = tuple(graph.nodes())
-        self._haps: tuple[Happening, ...] = tuple(graph.happening(n) for n in self._node_ids)
-        self._act_bit: dict[str, int] = {}
-        for h in self._haps:
+        self.node_ids: tuple[int, ...] = tuple(graph.nodes())
+        self.happenings: tuple[Happening, ...] = tuple(graph.happening(n) for n in self.node_ids)
+        self.action_bits: dict[str, int] = {}
+        for h in self.happenings:
             self._bit_of(h.action)
         nodes = []
-        for k, h in enumerate(self._haps):
+        for k, h in enumerate(self.happenings):
             c = cm.happening(h)
             kind = _START if h.kind is HappeningKind.START else _END if h.kind is HappeningKind.END else _INSTANT
-            nodes.append(_Node(k, kind, self._act_bit[h.action], c.cond_pos, c.cond_neg, ~c.delete, c.add,
+            nodes.append(_Node(k, kind, self.action_bits[h.action], c.cond_pos, c.cond_neg, ~c.delete, c.add,
                                c.success, c))
-        self._nodes: tuple[_Node, ...] = tuple(nodes)
-        self._node_tuples = tuple(tuple(n) for n in nodes)   # for the hot loops (see _branch_and_bound)
+        #: the node records, by node index (the position of the node in ``graph.nodes()``)
+        self.nodes: tuple[_Node, ...] = tuple(nodes)
+        self._node_tuples = tuple(tuple(n) for n in nodes)   # for the hot loops (see _Search.branch_and_bound)
         self._inv_cache: dict[int, tuple[int, int]] = {0: (0, 0)}
         self._couple = self._coupling()
-        self._position = {n: k for k, n in enumerate(self._node_ids)}
-        self._stn = IncrementalSTN(graph)
+        #: node of Π^f -> node index
+        self.position = {n: k for k, n in enumerate(self.node_ids)}
+        self.stn = IncrementalSTN(graph)
         self._stn_aside: IncrementalSTN | None = None   # the incumbent's, built when first needed
-        self.bound = GoalBound(cm, self._haps, self._act_bit)
+        self.bound = (GoalBound if bound is None else bound)(cm, self.happenings, self.action_bits)
         # applicable children per (state, open, used): static data, so kept across searches
         self._children_cache: dict[tuple[int, int, int], tuple[_Child, ...]] = {}
+
+    # the names the tests and older callers use
+    @property
+    def _nodes(self) -> tuple[_Node, ...]:
+        return self.nodes
+
+    def _step(self, k: int, s: int, o: int) -> tuple[int, int] | None:
+        return self.step(k, s, o)
+
+    def _applicable_children(self, s: int, o: int, used: int) -> tuple[_Child, ...]:
+        return self.children(s, o, used)
 
     # -- precomputation -----------------------------------------------------------------------
 
     def _bit_of(self, action: str) -> int:
-        bit = self._act_bit.get(action)
+        bit = self.action_bits.get(action)
         if bit is None:
-            bit = 1 << len(self._act_bit)
-            self._act_bit[action] = bit
+            bit = 1 << len(self.action_bits)
+            self.action_bits[action] = bit
         return bit
 
     def _invariants(self, open_mask: int) -> tuple[int, int]:
@@ -407,7 +487,7 @@ class PGen:
         got = self._inv_cache.get(open_mask)
         if got is None:
             p = n = 0
-            for name, bit in self._act_bit.items():
+            for name, bit in self.action_bits.items():
                 if open_mask & bit:
                     ip, ineg = self.cm.invariant_masks(name)
                     p |= ip
@@ -424,8 +504,8 @@ class PGen:
         ``v -> u`` whose bounds admit ``t(u) - t(v) <= 0`` (otherwise ``v`` can never
         follow ``u``, whatever the prefix's order).  The relation is kept symmetric.
         """
-        pos = {n: k for k, n in enumerate(self._node_ids)}
-        couple = [0] * len(self._node_ids)
+        pos = {n: k for k, n in enumerate(self.node_ids)}
+        couple = [0] * len(self.node_ids)
         for a, b, data in self.graph.graph.edges(data=True):
             if a not in pos or b not in pos:
                 continue
@@ -458,9 +538,9 @@ class PGen:
             o |= self._bit_of(a)
         return s, o
 
-    def _step(self, k: int, s: int, o: int) -> tuple[int, int] | None:
+    def step(self, k: int, s: int, o: int) -> tuple[int, int] | None:
         """Deterministic successor (state, open) of node ``k``, or None when not applicable."""
-        _, kd, a, c, cn, keep, ad, _, _ = self._nodes[k]
+        _, kd, a, c, cn, keep, ad, _, _ = self.nodes[k]
         if kd == _START:
             if o & a:
                 return None
@@ -480,10 +560,10 @@ class PGen:
                 return None
         return ns, no
 
-    def _applicable_children(self, s: int, o: int, used: int) -> tuple[_Child, ...]:
+    def children(self, s: int, o: int, used: int) -> tuple[_Child, ...]:
         """The applicable children of a prefix in node order, computed once per (state, open, used).
 
-        The applicability test is :meth:`_step`, written out (this runs once per triple, but
+        The applicability test is :meth:`step`, written out (this runs once per triple, but
         on a cold cache for nearly every expansion).
         """
         key = (s, o, used)
@@ -492,7 +572,7 @@ class PGen:
             return got
         inv_cache, invariants = self._inv_cache, self._invariants
         gpos, gneg = self.cm.goal_pos, self.cm.goal_neg
-        n_nodes = len(self._nodes)
+        n_nodes = len(self.nodes)
         kids = []
         for k, kd, a, c, cn, keep, ad, succ, comp in self._node_tuples:
             if used >> k & 1:
@@ -515,7 +595,7 @@ class PGen:
                 if ns & ip != ip or ns & ineg:
                     continue
             nused = used | (1 << k)
-            # a _Child, as an exact tuple (see _branch_and_bound)
+            # a _Child, as an exact tuple (see _Search.branch_and_bound)
             kids.append((k, succ, comp, ns, no, nused, ns & gpos == gpos and not ns & gneg and not no,
                          n_nodes - nused.bit_count(), (nused, no, ns)))
         got = tuple(kids)
@@ -524,7 +604,7 @@ class PGen:
         self._children_cache[key] = got
         return got
 
-    def _order_independent(self, used: int) -> bool:
+    def order_independent(self, used: int) -> bool:
         """Whether the rest's temporal feasibility is independent of the prefix's order (transpositions)."""
         couple = self._couple
         u = used
@@ -535,13 +615,16 @@ class PGen:
             u ^= low
         return True
 
+    def aside_stn(self) -> IncrementalSTN:
+        """A second STN of Π^f, for the incumbent computed while the search's STN holds a prefix."""
+        if self._stn_aside is None:
+            self._stn_aside = IncrementalSTN(self.graph)
+        return self._stn_aside
+
     # -- the search ---------------------------------------------------------------------------
 
-    def search(self, state: Iterable[str] | None = None, executing: Iterable[str] = (), *,
-               budget: float | None = None, max_nodes: int | None = None,
-               hints: Iterable[Sequence[int]] | None = None, transpositions: bool = True,
-               goal_bound: bool = True, incumbent: bool = True,
-               floors: Iterable[Sequence[int]] | None = None, incumbent_after: int = LIFT_NODES) -> SearchResult:
+    def search(self, state: Iterable[str] | None = None, executing: Iterable[str] = (),
+               options: SearchOptions | None = None, **overrides) -> SearchResult:
         """Return the best order of Π^f's happenings from ``state`` with ``executing`` open.
 
         Parameters
@@ -554,34 +637,11 @@ class PGen:
             deterministic semantics start from ``:init`` either way.
         executing : iterable of str
             Actions executing at the observation.
-        budget : float, optional
-            Seconds; when spent, the best order so far is returned with ``optimal=False``.
-            While it runs, Python's cyclic garbage collector is paused (and resumed
-            on return, as it was), so that a collection cannot overrun the budget.
-        max_nodes : int, optional
-            A budget in expanded prefixes, likewise.
-        hints : iterable of sequences of int, optional
-            Node orders tried first as incumbents (kept only when valid).  The
-            default is the plan's own order, ``graph.nodes()``.
-        transpositions : bool
-            Whether to detect transpositions (exact; off only to measure them).
-        goal_bound : bool
-            Whether to prune with the goal bound on top of ``P(A)`` (exact; off
-            only to measure it, or to run the paper's bound alone).
-        incumbent : bool
-            Whether to build a greedy, locally improved order first and prune
-            against its value (:meth:`_improve_incumbent`).  A completed search
-            returns the same result either way; with a spent budget, the
-            greedy order is returned when the search recorded nothing better.
-        floors : iterable of sequences of int, optional
-            Node orders whose value, when valid, is used like the greedy
-            incumbent's: as a strict lower bound only, so that, unlike
-            ``hints``, they never change the result of a completed search
-            (the executor passes the suffixes of the previous Γ: a warm start).
-        incumbent_after : int
-            The incumbent and the floors are computed once the branch and bound
-            has expanded this many prefixes (or a fifth of ``budget`` or
-            ``max_nodes``) without finishing; 1 computes them at the root.
+        options : SearchOptions, optional
+            How to search (the defaults of :class:`SearchOptions` otherwise).
+        **overrides
+            Fields of :class:`SearchOptions` to set for this call
+            (``budget=2``, ``max_nodes=10_000``, ``hints=...``).
 
         Returns
         -------
@@ -591,6 +651,8 @@ class PGen:
         ------
         InputError
             If the state names an unknown fact or ``executing`` an unknown action.
+        TypeError
+            If an override is not a field of :class:`SearchOptions`.
 
         Notes
         -----
@@ -603,203 +665,130 @@ class PGen:
         (docs/MODEL.md section 9).  Otherwise every number and decision is the
         plain pass's.
         """
+        opts = options if options is not None else SearchOptions()
+        if overrides:
+            opts = replace(opts, **overrides)
         t0 = time.perf_counter()
         # A budget in seconds bounds wall time: the cyclic collector, which can pause for a tenth
         # of a second on a large heap, waits until the call returns (the search's own garbage is
         # freed by reference counting; its few cycles are collected afterwards).
-        pause_gc = budget is not None and gc.isenabled()
+        pause_gc = opts.budget is not None and gc.isenabled()
         if pause_gc:
             gc.disable()
         try:
-            return self._search_passes(state, executing, budget, max_nodes, hints, transpositions, goal_bound,
-                                       incumbent, floors, incumbent_after, t0)
+            return self._passes(state, executing, opts, t0)
         finally:
             if pause_gc:
                 gc.enable()
 
-    def _search_passes(self, state, executing, budget, max_nodes, hints, transpositions, goal_bound,
-                       incumbent, floors, incumbent_after, t0: float) -> SearchResult:
+    def _passes(self, state, executing, opts: SearchOptions, t0: float) -> SearchResult:
         """:meth:`search` without the collector's pause: the guarded plain pass, then log space if needed."""
         counts = _Counters()   # shared by both passes: max_nodes and the stats count them together
-        hints = None if hints is None else list(hints)   # read by both passes
-        floors = None if floors is None else list(floors)
-        options = (incumbent, floors, incumbent_after)
         try:
-            return self._search(state, executing, budget, max_nodes, hints, transpositions, goal_bound,
-                                t0, counts, False, *options)
+            return _Search(self, state, executing, opts, t0, counts, log_space=False).run()
         except Underflow:
-            while len(self._stn):   # the pass stopped wherever the value fell
-                self._stn.pop()
-        return self._search(state, executing, budget, max_nodes, hints, transpositions, goal_bound,
-                            t0, counts, True, *options)
+            while len(self.stn):   # the pass stopped wherever the value fell
+                self.stn.pop()
+        return _Search(self, state, executing, opts, t0, counts, log_space=True).run()
 
-    def _search(self, state, executing, budget, max_nodes, hints, transpositions, goal_bound, t0: float,
-                counts: _Counters, log_space: bool, incumbent: bool = True, floors=None,
-                incumbent_after: int = LIFT_NODES) -> SearchResult:
-        """One pass of :meth:`search`: plain floats, guarded (:class:`Underflow`), or log space."""
-        problem = self.problem
+
+class _Search:
+    """The state of one pass of one :meth:`PGen.search` call: plain floats (guarded) or log space.
+
+    Holds the evaluator, the incumbent, the counts, the transposition table, the
+    frontier a spent budget leaves and the current prefix; :meth:`run` returns
+    the pass's :class:`SearchResult`.  The pass uses its PGen's STN, which it
+    leaves empty.
+    """
+
+    __slots__ = ("pgen", "opts", "t0", "counts", "log_space", "belief", "executing", "s0", "o0", "ev", "stn",
+                 "inc", "tt", "frontier", "prefix", "first_solution", "deadline", "lifted")
+
+    def __init__(self, pgen: PGen, state, executing, opts: SearchOptions, t0: float, counts: _Counters,
+                 log_space: bool):
+        self.pgen = pgen
+        self.opts = opts
+        self.t0 = t0
+        self.counts = counts
+        self.log_space = log_space
+        problem = pgen.problem
         if state is None:
-            state_set, belief = problem.init, None
+            state_set, self.belief = problem.init, None
         else:
             state_set = frozenset(state)
-            belief = belief_from_state(state_set, problem.facts)
-        ex = frozenset(executing)
-        s0, o0 = self._start_masks(state_set, ex)
+            self.belief = belief_from_state(state_set, problem.facts)
+        self.executing = ex = frozenset(executing)
+        self.s0, self.o0 = pgen._start_masks(state_set, ex)
         if log_space:
-            ev = LogEvaluator(problem, self.model, belief=belief, executing=ex)
+            self.ev = LogEvaluator(problem, pgen.model, belief=self.belief, executing=ex)
         else:
-            ev = IncrementalEvaluator(problem, self.model, belief=belief, executing=ex, guard=True)
-        stn = self._stn   # built once per graph; every search leaves it empty
-        inc = _Incumbent(LOG_ZERO if log_space else 0.0)
-        tt = _Transpositions(bool(transpositions))
-        frontier: list[float] = []   # bounds of the subtrees a spent budget left unexplored
-        prefix: list[int] = []
-        first: list[float | None] = [None]   # seconds to the first solution
-        deadline = None if budget is None else t0 + float(budget)
+            self.ev = IncrementalEvaluator(problem, pgen.model, belief=self.belief, executing=ex, guard=True)
+        self.stn = pgen.stn   # built once per graph; every search leaves it empty
+        self.inc = _Incumbent(LOG_ZERO if log_space else 0.0)
+        self.tt = _Transpositions(bool(opts.transpositions))
+        self.frontier: list[float] = []   # bounds of the subtrees a spent budget left unexplored
+        self.prefix: list[int] = []
+        self.first_solution: float | None = None   # seconds to the first solution
+        self.deadline = None if opts.budget is None else t0 + float(opts.budget)
+        self.lifted: tuple[float, float, tuple[int, ...]] | None = None   # the incumbent, once computed
 
-        def solution(pa: float) -> None:
-            """Evaluate the prefix as a solution (its P(A) is ``pa``) and keep it if it is the best."""
-            counts.solutions += 1
-            ps = ev.p_success()
-            if ps > inc.p:
-                inc.p, inc.ps, inc.pa, inc.nodes = ps, ps, pa, tuple(prefix)
-                if not log_space and ps >= MIN_NORMAL:
-                    ev.guard = False   # what falls below the smallest float now falls below the incumbent
-                if first[0] is None:
-                    first[0] = time.perf_counter() - t0
+    def solution(self, pa: float) -> None:
+        """Evaluate the prefix as a solution (its P(A) is ``pa``) and keep it if it is the best."""
+        self.counts.solutions += 1
+        ev, inc = self.ev, self.inc
+        ps = ev.p_success()
+        if ps > inc.p:
+            inc.p, inc.ps, inc.pa, inc.nodes = ps, ps, pa, tuple(self.prefix)
+            if not self.log_space and ps >= MIN_NORMAL:
+                ev.guard = False   # what falls below the smallest float now falls below the incumbent
+            if self.first_solution is None:
+                self.first_solution = time.perf_counter() - self.t0
 
-        gpos, gneg = self.cm.goal_pos, self.cm.goal_neg
-        # The empty order: the goal already holds with nothing open.
-        if s0 & gpos == gpos and not s0 & gneg and not o0:
-            solution(ev.p_actions)
-        optimal = True
-        lifted: list = [None]   # the incumbent (P(A ∩ G), P(A), nodes) once computed
-        started = False   # whether the branch and bound runs (it records the root's bound if cut there)
+    def lift(self) -> None:
+        """Compute the greedy/floor incumbent aside and prune against it from now on (see _raise_floor).
 
-        def lift() -> None:
-            """Compute the greedy/floor incumbent aside and prune against it from now on (see _raise_floor).
-
-            Called by the branch and bound once it has expanded ``LIFT_NODES`` prefixes or spent a
-            fifth of its budget without finishing: searches that finish quickly (every search of the
-            paper's configurations) pay nothing for it.  It runs on its own evaluator and STN, since
-            the search's are in the middle of a prefix.
-            """
-            aside = IncrementalEvaluator(problem, self.model, belief=belief, executing=ex)
-            factor = self.bound.bind(aside.chain_state()) if goal_bound else None
-            got = self._improve_incumbent(aside, s0, o0, factor, inc, deadline, incumbent,
-                                          () if floors is None else floors, stn=self._aside_stn())
-            if got is not None:
-                lifted[0] = got
-                counts.incumbent = got[0]
-                if first[0] is None:
-                    first[0] = time.perf_counter() - t0
-                self._raise_floor(inc, got[0])
-                if got[0] >= MIN_NORMAL:
-                    ev.guard = False   # as after a solution: what falls below it is pruned anyway
-
-        try:
-            self._try_hints(hints, s0, o0, ev, prefix, solution, inc, deadline)
-            goal_factor = self.bound.bind(ev.chain_state()) if goal_bound else None
-            if log_space and goal_factor is not None:
-                goal_factor = _log_space_goal_factor(goal_factor)
-            started = True
-            self._branch_and_bound(ev, s0, o0, deadline, max_nodes, goal_factor, counts, inc, tt,
-                                   frontier, prefix, solution,
-                                   # the floors are plain floats: none in log space (pruning only)
-                                   lift if (incumbent or floors) and not log_space else None, t0,
-                                   incumbent_after)
-        except _Budget:
-            optimal = False
-            if not started:   # cut among the hints: the root is unexplored, bounded by its P(A)
-                frontier.append(ev.p_actions)
-        finally:
-            while len(stn):
-                stn.pop()
-        stats = counts.stats(time.perf_counter() - t0, first[0])
-        if log_space:   # no floors in log space (see lift): the incumbent is the recorded solution
-            p_bound = inc.p if optimal else max([inc.p, *frontier])
-            return self._log_space_result(inc.nodes, optimal, stats, p_bound, belief, ex)
-        node_ids, haps = self._node_ids, self._haps
-        floor = lifted[0]
-        if floor is not None and floor[0] > inc.ps:
-            # Only when the budget ended the search before it recorded an order as good as the
-            # incumbent: a completed search records one at least as good (see _raise_floor; the
-            # tests check that the results with and without the incumbent are the same).
-            best_p, best_pa, best_nodes = floor
-        else:
-            best_p, best_pa, best_nodes = inc.ps, inc.pa, inc.nodes
-        p_bound = best_p if optimal else max([best_p, *frontier])
-        if best_nodes is None:
-            return SearchResult((), (), 0.0, 0.0, optimal, stats, p_bound)
-        return SearchResult(tuple(haps[k] for k in best_nodes), tuple(node_ids[k] for k in best_nodes),
-                            best_p, best_pa, optimal, stats, p_bound)
-
-    @staticmethod
-    def _raise_floor(inc: _Incumbent, value: float) -> None:
-        """Prune against ``value``, an order's ``P(A ∩ G)``, without recording that order.
-
-        Why the result of a completed search does not change (so that the
-        committed reproduction stays byte for byte the same).  The depth-first
-        search returns the first order, in its own order of visit, among those
-        of maximal value ``V*`` (the hints aside, which are recorded before and
-        keep winning ties): it records a solution only when it is strictly
-        better (``ps > inc.p``), and prunes a prefix only when its bound is at
-        most ``inc.p``.  Setting ``inc.p = nextafter(L, 0)``, the largest float
-        below ``L``, makes ``bound <= inc.p`` the same test as ``bound < L``
-        and ``ps > inc.p`` the same as ``ps >= L``.  Every prefix of the first
-        maximal order has a bound ``>= V* >= L`` (the bound is exact), so it is
-        never pruned and the order is recorded when it is reached (unless an
-        earlier order of value ``V*`` was recorded, which cannot be: it is the
-        first); what is pruned besides cannot reach ``L`` and holds no order of
-        value ``V*``.  The transposition table stays exact too: a subproblem is
-        skipped when it was explored before with a ``P(A)`` at least as large;
-        after that exploration every completion of the earlier copy that is
-        ``>= L`` (or better than the solution recorded then) was recorded, so the
-        later copy, whose values are those of the earlier one scaled by a
-        ``P(A)`` no larger, holds nothing better than what was recorded, nor
-        anything ``>= L`` that was not recorded before it in the order of visit.
-        The only change is what is pruned; the tests compare the results
-        with and without the incumbent (tests/test_search.py).
+        Called by the branch and bound once it has expanded ``incumbent_after`` prefixes or spent
+        a fifth of its budget without finishing: searches that finish quickly (every search of the
+        paper's configurations) pay nothing for it.  It runs on its own evaluator and STN, since
+        the search's are in the middle of a prefix.
         """
-        threshold = math.nextafter(value, 0.0)
-        if threshold > inc.p:
-            inc.p = threshold
+        pgen, opts, inc = self.pgen, self.opts, self.inc
+        aside = IncrementalEvaluator(pgen.problem, pgen.model, belief=self.belief, executing=self.executing)
+        factor = pgen.bound.bind(aside.chain_state()) if opts.goal_bound else None
+        got = improve_incumbent(pgen, aside, pgen.aside_stn(), self.s0, self.o0, factor,
+                                (inc.ps, inc.pa, inc.nodes), self.deadline, opts.incumbent,
+                                () if opts.floors is None else opts.floors)
+        if got is not None:
+            self.lifted = got
+            self.counts.incumbent = got[0]
+            if self.first_solution is None:
+                self.first_solution = time.perf_counter() - self.t0
+            _raise_floor(inc, got[0])
+            if got[0] >= MIN_NORMAL:
+                self.ev.guard = False   # as after a solution: what falls below it is pruned anyway
 
-    def _log_space_result(self, nodes: tuple[int, ...] | None, optimal: bool, stats: SearchStats,
-                          log_bound: float, belief, executing: frozenset[str]) -> SearchResult:
-        """The result of a pass in log space: Γ replayed on the scaled evaluator, values and their log10."""
-        log10_bound = log_bound / _LN10
-        if nodes is None:
-            return SearchResult((), (), 0.0, 0.0, optimal, stats, exp(log_bound), log10_p_bound=log10_bound)
-        ev = IncrementalEvaluator(self.problem, self.model, belief=belief, executing=executing)
-        for k in nodes:
-            ev.push_compiled(self._nodes[k].compiled)
-        log10_ps = log10_of_scaled(*ev.scaled_p_success())
-        p_success = ev.p_success()
-        p_bound, log10_bound = (p_success, log10_ps) if optimal else (exp(log_bound), log10_bound)
-        return SearchResult(tuple(self._haps[k] for k in nodes), tuple(self._node_ids[k] for k in nodes),
-                            p_success, ev.p_actions, optimal, stats, p_bound, log10_p_success=log10_ps,
-                            log10_p_actions=log10_of_scaled(*ev.scaled_p_actions), log10_p_bound=log10_bound)
-
-    def _try_hints(self, hints, s0: int, o0: int, ev: IncrementalEvaluator, prefix: list[int],
-                   solution, inc: _Incumbent, deadline: float | None = None) -> None:
+    def try_hints(self) -> None:
         """Incumbents from cheap orders (the plan's own order by default), kept when valid.
 
         The first hint is always tried (it costs one pass over the order); raises
         :class:`_Budget` when the deadline passes before a later one.
         """
-        node_ids, haps, stn = self._node_ids, self._haps, self._stn
-        gpos, gneg = self.cm.goal_pos, self.cm.goal_neg
-        pos = self._position
-        for i, hint in enumerate((tuple(node_ids),) if hints is None else hints):
+        pgen = self.pgen
+        node_ids, haps, stn, ev, prefix = pgen.node_ids, pgen.happenings, self.stn, self.ev, self.prefix
+        gpos, gneg = pgen.cm.goal_pos, pgen.cm.goal_neg
+        pos = pgen.position
+        hints = self.opts.hints
+        inc = self.inc
+        deadline = self.deadline
+        for i, hint in enumerate((node_ids,) if hints is None else hints):
             if i and deadline is not None and time.perf_counter() > deadline:
                 raise _Budget
             ks = [pos.get(n) for n in hint]
             if None in ks or len(set(ks)) != len(ks):
                 continue
-            s, o, depth, pa = s0, o0, 0, ev.p_actions
+            s, o, depth, pa = self.s0, self.o0, 0, ev.p_actions
             for k in ks:
-                nxt = self._step(k, s, o)
+                nxt = pgen.step(k, s, o)
                 if nxt is None or not stn.push(node_ids[k]):
                     break
                 pa = ev.push(haps[k])
@@ -810,175 +799,76 @@ class PGen:
                     break
             else:
                 if s & gpos == gpos and not s & gneg and not o:
-                    solution(pa)
+                    self.solution(pa)
             for _ in range(depth):
                 ev.pop()
                 stn.pop()
             prefix.clear()
 
-    def _aside_stn(self) -> IncrementalSTN:
-        """A second STN of Π^f, for the incumbent computed while the search's STN holds a prefix."""
-        if self._stn_aside is None:
-            self._stn_aside = IncrementalSTN(self.graph)
-        return self._stn_aside
-
-    def _improve_incumbent(self, ev: IncrementalEvaluator, s0: int, o0: int, goal_factor,
-                           inc: _Incumbent, deadline: float | None, greedy: bool = True,
-                           floors: Iterable[Sequence[int]] = (), stn: IncrementalSTN | None = None
-                           ) -> tuple[float, float, tuple[int, ...]] | None:
-        """A greedy order, improved by adjacent swaps: ``(P(A ∩ G), P(A), nodes)``, or None.
-
-        ``floors`` (node orders, e.g. the previous Γ's suffixes) compete with
-        the greedy order for the start of the local improvement; None is
-        returned when nothing beats the recorded incumbent ``inc``.
-
-        The greedy order appends, from the root, the applicable and temporally
-        consistent happening whose ``P(A) · goal bound`` is largest (the first in
-        node order on ties), keeping the best solution met on the way, until
-        nothing left can beat it.  The local improvement then swaps adjacent
-        happenings of the best order known (the greedy one or a hint's) while
-        that keeps the order valid (applicable, STN-consistent, a solution)
-        and raises ``P(A ∩ G)`` (first improvement, a few passes).  Both stop
-        at the deadline and return what they have (the branch and bound then
-        raises :class:`_Budget` at its first node).  The evaluator and the STN
-        are left as found.
-        Runs in ``O(n²)`` pushes for ``n`` nodes per pass.
-        """
-        stn = self._stn if stn is None else stn
-        node_ids, compiled = self._node_ids, tuple(node.compiled for node in self._nodes)
-        full = (1 << len(node_ids)) - 1
-        best: tuple[float, float, tuple[int, ...]] | None = None
-        best_ps = inc.ps
-        # -- orders given by the caller
-        pos = self._position
-        for i, order in enumerate(floors):
-            if i and deadline is not None and time.perf_counter() > deadline:
-                break
-            ks = [pos.get(n) for n in order]
-            if None in ks or len(set(ks)) != len(ks):
-                continue
-            got = self._evaluate_rest(ev, ks, s0, o0, best_ps, stn)
-            if got is not None:
-                best_ps, best = got[0], (got[0], got[1], tuple(ks))
-        # -- greedy descent
-        s, o, used = s0, o0, 0
-        path: list[int] = []
+    def run(self) -> SearchResult:
+        """Run the pass: the empty order, the hints, then the branch and bound; return its result."""
+        pgen, opts, ev, inc, counts = self.pgen, self.opts, self.ev, self.inc, self.counts
+        gpos, gneg = pgen.cm.goal_pos, pgen.cm.goal_neg
+        s0, o0 = self.s0, self.o0
+        # The empty order: the goal already holds with nothing open.
+        if s0 & gpos == gpos and not s0 & gneg and not o0:
+            self.solution(ev.p_actions)
+        optimal = True
+        started = False   # whether the branch and bound runs (it records the root's bound if cut there)
         try:
-            while greedy:
-                if deadline is not None and time.perf_counter() > deadline:
-                    break
-                kids = self._children_cache.get((s, o, used)) or self._applicable_children(s, o, used)
-                pa_here = ev.p_actions
-                layer = len(path) + 1
-                pick = None
-                pick_score = best_ps
-                for k, succ, comp, ns, no, nused, sol, remaining, gkey in kids:
-                    if pa_here * succ <= pick_score:
-                        continue
-                    p = ev.push_compiled(comp)
-                    if nused == full or goal_factor is None:
-                        score = p
-                    else:
-                        score = p * goal_factor(gkey, remaining, layer)
-                    ev.pop()
-                    if score > pick_score:
-                        if stn.push(node_ids[k]):
-                            stn.pop()
-                            pick, pick_score = (k, ns, no, nused, sol), score
-                if pick is None:
-                    break
-                k, s, o, used, sol = pick
-                stn.push(node_ids[k])
-                pa = ev.push_compiled(compiled[k])
-                path.append(k)
-                if sol:
-                    ps = ev.p_success()
-                    if ps > best_ps:
-                        best_ps, best = ps, (ps, pa, tuple(path))
+            self.try_hints()
+            goal_factor = pgen.bound.bind(ev.chain_state()) if opts.goal_bound else None
+            if self.log_space and goal_factor is not None:
+                goal_factor = _log_space_goal_factor(goal_factor)
+            started = True
+            # the floors are plain floats: none in log space (pruning only)
+            lift = self.lift if (opts.incumbent or opts.floors) and not self.log_space else None
+            self.branch_and_bound(goal_factor, lift)
+        except _Budget:
+            optimal = False
+            if not started:   # cut among the hints: the root is unexplored, bounded by its P(A)
+                self.frontier.append(ev.p_actions)
         finally:
-            for _ in path:
-                ev.pop()
+            stn = self.stn
+            while len(stn):
                 stn.pop()
-        # -- local improvement by adjacent swaps of the best order known
-        start = best if best is not None else (
-            (inc.ps, inc.pa, inc.nodes) if inc.nodes is not None and inc.ps > 0.0 else None)
-        if start is None:
-            return None
-        improved = self._swap_improve(ev, s0, o0, start, deadline, stn=stn)
-        if best is None and improved[0] <= inc.ps:
-            return None   # the hint itself, unimproved: it is recorded already
-        return improved
+        stats = counts.stats(time.perf_counter() - self.t0, self.first_solution)
+        if self.log_space:   # no floors in log space (see lift): the incumbent is the recorded solution
+            p_bound = inc.p if optimal else max([inc.p, *self.frontier])
+            return self._log_space_result(inc.nodes, optimal, stats, p_bound)
+        floor = self.lifted
+        if floor is not None and floor[0] > inc.ps:
+            # Only when the budget ended the search before it recorded an order as good as the
+            # incumbent: a completed search records one at least as good (see _raise_floor; the
+            # tests check that the results with and without the incumbent are the same).
+            best_p, best_pa, best_nodes = floor
+        else:
+            best_p, best_pa, best_nodes = inc.ps, inc.pa, inc.nodes
+        p_bound = best_p if optimal else max([best_p, *self.frontier])
+        if best_nodes is None:
+            return SearchResult((), (), 0.0, 0.0, optimal, stats, p_bound)
+        node_ids, haps = pgen.node_ids, pgen.happenings
+        return SearchResult(tuple(haps[k] for k in best_nodes), tuple(node_ids[k] for k in best_nodes),
+                            best_p, best_pa, optimal, stats, p_bound)
 
-    def _evaluate_rest(self, ev: IncrementalEvaluator, rest: Sequence[int], s: int, o: int,
-                       above: float, stn: IncrementalSTN) -> tuple[float, float] | None:
-        """Push the nodes ``rest`` after the evaluator's and the STN's prefix (whose state is ``s``, open ``o``).
+    def _log_space_result(self, nodes: tuple[int, ...] | None, optimal: bool, stats: SearchStats,
+                          log_bound: float) -> SearchResult:
+        """The result of a pass in log space: Γ replayed on the scaled evaluator, values and their log10."""
+        pgen = self.pgen
+        log10_bound = log_bound / _LN10
+        if nodes is None:
+            return SearchResult((), (), 0.0, 0.0, optimal, stats, exp(log_bound), log10_p_bound=log10_bound)
+        ev = IncrementalEvaluator(pgen.problem, pgen.model, belief=self.belief, executing=self.executing)
+        for k in nodes:
+            ev.push_compiled(pgen.nodes[k].compiled)
+        log10_ps = log10_of_scaled(*ev.scaled_p_success())
+        p_success = ev.p_success()
+        p_bound, log10_bound = (p_success, log10_ps) if optimal else (exp(log_bound), log10_bound)
+        return SearchResult(tuple(pgen.happenings[k] for k in nodes), tuple(pgen.node_ids[k] for k in nodes),
+                            p_success, ev.p_actions, optimal, stats, p_bound, log10_p_success=log10_ps,
+                            log10_p_actions=log10_of_scaled(*ev.scaled_p_actions), log10_p_bound=log10_bound)
 
-        Returns ``(P(A ∩ G), P(A))`` when the whole is a valid solution worth more
-        than ``above``, else None; the evaluator and the STN are left as found.
-        """
-        node_ids, step = self._node_ids, self._step
-        gpos, gneg = self.cm.goal_pos, self.cm.goal_neg
-        depth = 0
-        try:
-            pa = ev.p_actions
-            for k in rest:
-                nxt = step(k, s, o)
-                if nxt is None or not stn.push(node_ids[k]):
-                    return None
-                pa = ev.push_compiled(self._nodes[k].compiled)
-                depth += 1
-                if pa <= above:
-                    return None   # P(A) bounds P(A ∩ G) and never increases
-                s, o = nxt
-            if s & gpos != gpos or s & gneg or o:
-                return None
-            ps = ev.p_success()
-            return (ps, pa) if ps > above else None
-        finally:
-            for _ in range(depth):
-                ev.pop()
-                stn.pop()
-
-    def _swap_improve(self, ev: IncrementalEvaluator, s0: int, o0: int,
-                      start: tuple[float, float, tuple[int, ...]], deadline: float | None,
-                      passes: int = 3, stn: IncrementalSTN | None = None) -> tuple[float, float, tuple[int, ...]]:
-        """First-improvement adjacent swaps of ``start``'s order (see :meth:`_improve_incumbent`)."""
-        stn = self._stn if stn is None else stn
-        node_ids = self._node_ids
-        compiled = tuple(node.compiled for node in self._nodes)
-        best_ps, best_pa, order = start[0], start[1], list(start[2])
-        step = self._step
-
-        for _ in range(passes):
-            changed = False
-            s, o, depth = s0, o0, 0
-            try:
-                for i in range(len(order) - 1):
-                    if deadline is not None and time.perf_counter() > deadline:
-                        return best_ps, best_pa, tuple(order)
-                    trial = [order[i + 1], order[i], *order[i + 2:]]
-                    got = self._evaluate_rest(ev, trial, s, o, best_ps, stn)
-                    if got is not None:
-                        best_ps, best_pa = got
-                        order[i:] = trial
-                        changed = True
-                    # extend the shared prefix by order[i] (a prefix of a valid order: always valid)
-                    s, o = step(order[i], s, o)
-                    stn.push(node_ids[order[i]])
-                    ev.push_compiled(compiled[order[i]])
-                    depth += 1
-            finally:
-                for _ in range(depth):
-                    ev.pop()
-                    stn.pop()
-            if not changed:
-                break
-        return best_ps, best_pa, tuple(order)
-
-    def _branch_and_bound(self, ev: IncrementalEvaluator, s0: int, o0: int, deadline: float | None,
-                          max_nodes: int | None, goal_factor, counts: _Counters,
-                          inc: _Incumbent, tt: _Transpositions, frontier: list[float], prefix: list[int],
-                          solution, lift=None, t0: float = 0.0, lift_after: int = LIFT_NODES) -> None:
+    def branch_and_bound(self, goal_factor, lift) -> None:
         """The depth-first branch and bound from the root; raises :class:`_Budget` when the budget is spent.
 
         The hot loop.  ``dfs`` is a closure over local bindings of everything it reads
@@ -993,21 +883,25 @@ class PGen:
         locals that a ``finally`` adds to ``counts`` -- so no ``nonlocal`` is needed and the
         decisions are exactly those of reading the shared values every time.
         """
-        stn = self._stn
-        n_nodes = len(self._node_ids)
-        node_ids = self._node_ids
-        compiled = tuple(node.compiled for node in self._nodes)
+        pgen, ev, counts, inc, tt = self.pgen, self.ev, self.counts, self.inc, self.tt
+        frontier, prefix, solution = self.frontier, self.prefix, self.solution
+        deadline = self.deadline
+        stn = self.stn
+        node_ids = pgen.node_ids
+        n_nodes = len(node_ids)
+        compiled = tuple(node.compiled for node in pgen.nodes)
         ev_pushc, ev_pop, ev_key = ev.push_compiled, ev.pop, ev.key
         stn_push, stn_pop = stn.push, stn.pop
-        children_get, applicable_children = self._children_cache.get, self._applicable_children
-        order_independent = self._order_independent
+        children_get, applicable_children = pgen._children_cache.get, pgen.children
+        order_independent = pgen.order_independent
         full = (1 << n_nodes) - 1
+        max_nodes = self.opts.max_nodes
         node_cap = None if max_nodes is None else int(max_nodes)
-        # when to compute the incumbent (lift): after LIFT_NODES expansions or a fifth of the budget
-        lift_nodes = int(lift_after)
+        # when to compute the incumbent (lift): after incumbent_after expansions or a fifth of the budget
+        lift_nodes = int(self.opts.incumbent_after)
         if node_cap is not None:
             lift_nodes = min(lift_nodes, max(1, node_cap // 5))
-        lift_time = None if lift is None or deadline is None else t0 + (deadline - t0) / 5.0
+        lift_time = None if lift is None or deadline is None else self.t0 + (deadline - self.t0) / 5.0
         lift_pending = [lift is not None]
         table, met = tt.table, tt.met
         # only subtrees with this many nodes left are worth the evaluator's key
@@ -1132,13 +1026,45 @@ class PGen:
                 counts.pruned_bound += pruned_bound
                 counts.pruned_temporal += pruned_temporal
 
-        gpos, gneg = self.cm.goal_pos, self.cm.goal_neg
+        gpos, gneg = pgen.cm.goal_pos, pgen.cm.goal_neg
+        s0, o0 = self.s0, self.o0
         dfs(s0, o0, 0, s0 & gpos == gpos and not s0 & gneg and not o0)
+
+
+def _raise_floor(inc: _Incumbent, value: float) -> None:
+    """Prune against ``value``, an order's ``P(A ∩ G)``, without recording that order.
+
+    Why the result of a completed search does not change (so that the
+    committed reproduction stays byte for byte the same).  The depth-first
+    search returns the first order, in its own order of visit, among those
+    of maximal value ``V*`` (the hints aside, which are recorded before and
+    keep winning ties): it records a solution only when it is strictly
+    better (``ps > inc.p``), and prunes a prefix only when its bound is at
+    most ``inc.p``.  Setting ``inc.p = nextafter(L, 0)``, the largest float
+    below ``L``, makes ``bound <= inc.p`` the same test as ``bound < L``
+    and ``ps > inc.p`` the same as ``ps >= L``.  Every prefix of the first
+    maximal order has a bound ``>= V* >= L`` (the bound is exact), so it is
+    never pruned and the order is recorded when it is reached (unless an
+    earlier order of value ``V*`` was recorded, which cannot be: it is the
+    first); what is pruned besides cannot reach ``L`` and holds no order of
+    value ``V*``.  The transposition table stays exact too: a subproblem is
+    skipped when it was explored before with a ``P(A)`` at least as large;
+    after that exploration every completion of the earlier copy that is
+    ``>= L`` (or better than the solution recorded then) was recorded, so the
+    later copy, whose values are those of the earlier one scaled by a
+    ``P(A)`` no larger, holds nothing better than what was recorded, nor
+    anything ``>= L`` that was not recorded before it in the order of visit.
+    The only change is what is pruned; the tests compare the results
+    with and without the incumbent (tests/test_search.py).
+    """
+    threshold = math.nextafter(value, 0.0)
+    if threshold > inc.p:
+        inc.p = threshold
 
 
 def pgen(problem: GroundProblem, model: ProbabilityModel, graph: PlanGraph,
          state: Iterable[str] | None = None, executing: Iterable[str] = (), **options) -> SearchResult:
-    """Run PGen once; ``options`` are those of :meth:`PGen.search`.
+    """Run PGen once; ``options`` are the fields of :class:`SearchOptions` (see :meth:`PGen.search`).
 
     To search one Π^f from many observations, build a :class:`PGen` once.
     """

@@ -163,7 +163,7 @@ def test_a_needed_condition_that_holds_only_probably_is_counted_soft(tmp_path):
     plan = parse_plan_text("0.0: (add_p) [1.0]\n1.01: (over_p) [1.0]\n", problem, "soft.plan")
     graph = relax(build_plan_graph(problem, plan))
     searcher = PGen(problem, model, graph)
-    order = [searcher._position[n] for n in graph.nodes()]   # add_p's start and end, then over_p's
+    order = [searcher.position[n] for n in graph.nodes()]   # add_p's start and end, then over_p's
     ev = IncrementalEvaluator(problem, model)
     walk = list(_walk(searcher, ev, order[:2], problem.init, ()))
     used, o, s, remaining = walk[-1]

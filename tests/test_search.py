@@ -438,10 +438,10 @@ def _log_pass(problem, model, graph, state, executing):
     """PGen's pass in log space, forced (the search engages it only on underflow)."""
     import time
 
-    from olisipo_pgm.search import _Counters
+    from olisipo_pgm.search import SearchOptions, _Counters, _Search
 
-    return PGen(problem, model, graph)._search(state, executing, None, None, None, True, True,
-                                               time.perf_counter(), _Counters(), log_space=True)
+    return _Search(PGen(problem, model, graph), state, executing, SearchOptions(), time.perf_counter(),
+                   _Counters(), log_space=True).run()
 
 
 def test_two_orders_below_the_smallest_float_are_told_apart(tmp_path):
@@ -597,9 +597,9 @@ def test_a_budgeted_search_pauses_the_cyclic_collector_and_restores_it(factory_g
     seen = []
 
     class Probe(PGen):
-        def _search_passes(self, *args):
+        def _passes(self, *args):
             seen.append(gc.isenabled())
-            return super()._search_passes(*args)
+            return super()._passes(*args)
 
     searcher = Probe(problem, model, graph)
     assert gc.isenabled()

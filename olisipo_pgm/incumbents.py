@@ -1,0 +1,193 @@
+"""Incumbent strategies for PGen: good orders found early, used only to prune.
+
+PGen's branch and bound (:mod:`olisipo_pgm.search`) prunes a prefix when its
+bound is at most the value of an order it holds.  The better that order, and
+the sooner it is held, the less the search expands, and the better the answer
+a spent budget returns.  This module finds such orders cheaply:
+
+- :func:`greedy_order`: from the root, append the applicable, temporally
+  consistent happening whose ``P(A) · goal bound`` is largest, keeping the best
+  solution met on the way;
+- :func:`swap_improve`: first-improvement adjacent swaps of an order;
+- :func:`evaluate_rest`: the value of a whole order pushed after a prefix, the
+  primitive both use.
+
+Every function leaves the evaluator and the STN it is given as it found them.
+What they return is used by the search as a *strict lower bound* on the optimum
+(:meth:`olisipo_pgm.search.PGen.search`, docs/MODEL.md section 9.4), never as
+its answer when the search completes, so a completed search returns exactly
+what it returns without them.
+
+The functions read a PGen's precomputed node records (``pgen.nodes``: per node
+its kind, action bit, condition and effect masks, success and compiled form),
+its deterministic step (``pgen.step``) and its cache of applicable children
+(``pgen.children``); they never import the search module.
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Iterable, Sequence
+
+__all__ = ["greedy_order", "improve_incumbent", "swap_improve", "evaluate_rest"]
+
+
+def evaluate_rest(pgen, ev, stn, rest: Sequence[int], s: int, o: int, above: float) -> tuple[float, float] | None:
+    """Push the nodes ``rest`` after the evaluator's and the STN's prefix (whose state is ``s``, open ``o``).
+
+    Returns ``(P(A ∩ G), P(A))`` when the whole is a valid solution worth more
+    than ``above``, else None; the evaluator and the STN are left as found.
+    """
+    node_ids, step, nodes = pgen.node_ids, pgen.step, pgen.nodes
+    gpos, gneg = pgen.cm.goal_pos, pgen.cm.goal_neg
+    depth = 0
+    try:
+        pa = ev.p_actions
+        for k in rest:
+            nxt = step(k, s, o)
+            if nxt is None or not stn.push(node_ids[k]):
+                return None
+            pa = ev.push_compiled(nodes[k].compiled)
+            depth += 1
+            if pa <= above:
+                return None   # P(A) bounds P(A ∩ G) and never increases
+            s, o = nxt
+        if s & gpos != gpos or s & gneg or o:
+            return None
+        ps = ev.p_success()
+        return (ps, pa) if ps > above else None
+    finally:
+        for _ in range(depth):
+            ev.pop()
+            stn.pop()
+
+
+def swap_improve(pgen, ev, stn, s0: int, o0: int, start: tuple[float, float, tuple[int, ...]],
+                 deadline: float | None, passes: int = 3) -> tuple[float, float, tuple[int, ...]]:
+    """First-improvement adjacent swaps of ``start``'s order: ``(P(A ∩ G), P(A), nodes)``.
+
+    Each pass walks the order once; at position ``i`` it tries the order with
+    ``i`` and ``i + 1`` exchanged (the rest kept) and takes it when it is a
+    valid solution of larger value.  Stops after ``passes`` passes, a pass
+    without change, or the deadline.  ``O(n²)`` pushes per pass for ``n`` nodes.
+    """
+    node_ids, step = pgen.node_ids, pgen.step
+    compiled = tuple(node.compiled for node in pgen.nodes)
+    best_ps, best_pa, order = start[0], start[1], list(start[2])
+    for _ in range(passes):
+        changed = False
+        s, o, depth = s0, o0, 0
+        try:
+            for i in range(len(order) - 1):
+                if deadline is not None and time.perf_counter() > deadline:
+                    return best_ps, best_pa, tuple(order)
+                trial = [order[i + 1], order[i], *order[i + 2:]]
+                got = evaluate_rest(pgen, ev, stn, trial, s, o, best_ps)
+                if got is not None:
+                    best_ps, best_pa = got
+                    order[i:] = trial
+                    changed = True
+                # extend the shared prefix by order[i] (a prefix of a valid order: always valid)
+                s, o = step(order[i], s, o)
+                stn.push(node_ids[order[i]])
+                ev.push_compiled(compiled[order[i]])
+                depth += 1
+        finally:
+            for _ in range(depth):
+                ev.pop()
+                stn.pop()
+        if not changed:
+            break
+    return best_ps, best_pa, tuple(order)
+
+
+def greedy_order(pgen, ev, stn, s0: int, o0: int, goal_factor, above: float,
+                 deadline: float | None) -> tuple[float, float, tuple[int, ...]] | None:
+    """The greedy order by ``P(A) · goal bound``: ``(P(A ∩ G), P(A), nodes)`` of its best solution, or None.
+
+    From the root, append the applicable and temporally consistent happening
+    whose ``P(A) · goal bound`` is largest (the first in node order on ties),
+    keeping the best solution met on the way that is worth more than
+    ``above``, until nothing left can beat it or the deadline passes.
+    """
+    node_ids = pgen.node_ids
+    compiled = tuple(node.compiled for node in pgen.nodes)
+    full = (1 << len(node_ids)) - 1
+    children = pgen.children
+    best = None
+    best_ps = above
+    s, o, used = s0, o0, 0
+    path: list[int] = []
+    try:
+        while True:
+            if deadline is not None and time.perf_counter() > deadline:
+                break
+            kids = children(s, o, used)
+            pa_here = ev.p_actions
+            layer = len(path) + 1
+            pick = None
+            pick_score = best_ps
+            for k, succ, comp, ns, no, nused, sol, remaining, gkey in kids:
+                if pa_here * succ <= pick_score:
+                    continue
+                p = ev.push_compiled(comp)
+                if nused == full or goal_factor is None:
+                    score = p
+                else:
+                    score = p * goal_factor(gkey, remaining, layer)
+                ev.pop()
+                if score > pick_score:
+                    if stn.push(node_ids[k]):
+                        stn.pop()
+                        pick, pick_score = (k, ns, no, nused, sol), score
+            if pick is None:
+                break
+            k, s, o, used, sol = pick
+            stn.push(node_ids[k])
+            pa = ev.push_compiled(compiled[k])
+            path.append(k)
+            if sol:
+                ps = ev.p_success()
+                if ps > best_ps:
+                    best_ps, best = ps, (ps, pa, tuple(path))
+    finally:
+        for _ in path:
+            ev.pop()
+            stn.pop()
+    return best
+
+
+def improve_incumbent(pgen, ev, stn, s0: int, o0: int, goal_factor, recorded: tuple[float, float, tuple | None],
+                      deadline: float | None, greedy: bool = True, floors: Iterable[Sequence[int]] = ()
+                      ) -> tuple[float, float, tuple[int, ...]] | None:
+    """The best of the floors and the greedy order, improved by adjacent swaps; None if not above ``recorded``.
+
+    ``recorded`` is ``(P(A ∩ G), P(A), nodes)`` of the solution the search holds
+    (``nodes`` None when it holds none).  ``floors`` (node orders, e.g. the
+    previous Γ's suffixes) compete with the greedy order for the start of the
+    local improvement; with neither better than ``recorded``, the recorded
+    solution itself is improved, and None is returned unless that helps.
+    """
+    pos = pgen.position
+    best = None
+    best_ps = recorded[0]
+    for i, order in enumerate(floors):
+        if i and deadline is not None and time.perf_counter() > deadline:
+            break
+        ks = [pos.get(n) for n in order]
+        if None in ks or len(set(ks)) != len(ks):
+            continue
+        got = evaluate_rest(pgen, ev, stn, ks, s0, o0, best_ps)
+        if got is not None:
+            best_ps, best = got[0], (got[0], got[1], tuple(ks))
+    if greedy:
+        got = greedy_order(pgen, ev, stn, s0, o0, goal_factor, best_ps, deadline)
+        if got is not None:
+            best = got
+    start = best if best is not None else (recorded if recorded[2] is not None and recorded[0] > 0.0 else None)
+    if start is None:
+        return None
+    improved = swap_improve(pgen, ev, stn, s0, o0, start, deadline)
+    if best is None and improved[0] <= recorded[0]:
+        return None   # the recorded solution itself, unimproved
+    return improved
