@@ -409,6 +409,60 @@ class IncrementalSTN:
         self._in_prefix[node] = False
         self._undo(self._logs.pop())
 
+    def projection(self, nodes: Sequence[int]) -> tuple[int | None, ...]:
+        """Return the prefix's tightest constraints between ``nodes``: ``d(x, y)`` for each ordered pair.
+
+        ``d(x, y)`` is the smallest ``w`` with ``t(y) - t(x) <= w`` implied by the
+        prefix's constraints (the edges between prefix nodes and the order's
+        ``t(prev) <= t(next)``), in the STN's integer units, or None when no such
+        bound exists.  The pairs come row by row, ``x`` then ``y`` in the order
+        given, ``x != y``.  Two prefixes with the same projection on the nodes
+        that constrain what may follow them admit the same schedules of
+        whatever follows (the projection of an STN on a subset of its variables
+        is the STN of these shortest paths), which PGen's merging uses.
+
+        Shortest paths by Dijkstra on the weights reduced by the kept potential
+        (a schedule: ``π(v) <= π(u) + w`` on every arc, so reduced weights are
+        non-negative).
+
+        Raises
+        ------
+        InputError
+            If a node is not in the prefix.
+        """
+        inp, pi, out = self._in_prefix, self._pi, self._out
+        prefix = self._prefix
+        for x in nodes:
+            if not (0 <= x < len(inp) and inp[x]):
+                raise InputError(f"node {x} is not in the prefix")
+        succ: dict[int, list[tuple[int, int]]] = {}
+        for i, u in enumerate(prefix):
+            arcs = [(v, w + pi[u] - pi[v]) for v, w in out[u] if inp[v]]
+            if i:
+                prev = prefix[i - 1]
+                arcs.append((prev, pi[u] - pi[prev]))   # t(prev) - t(u) <= 0, reduced
+            succ[u] = arcs
+        got: list[int | None] = []
+        for x in nodes:
+            dist = {x: 0}
+            heap = [(0, x)]
+            done: set[int] = set()
+            while heap:
+                d, u = heapq.heappop(heap)
+                if u in done:
+                    continue
+                done.add(u)
+                for v, w in succ[u]:
+                    nd = d + w
+                    if nd < dist.get(v, nd + 1):
+                        dist[v] = nd
+                        heapq.heappush(heap, (nd, v))
+            for y in nodes:
+                if y != x:
+                    d = dist.get(y)
+                    got.append(None if d is None else d - pi[x] + pi[y])
+        return tuple(got)
+
     def schedule(self) -> dict[int, float]:
         """Return times satisfying every constraint of the prefix (ε taken as 1/K of a unit)."""
         denom, k = self._scale

@@ -106,10 +106,10 @@ from math import exp, log
 from typing import NamedTuple
 
 from .bounds import Bound, GoalBound
-from .compiled import CompiledHappening, compile_model
+from .compiled import CompiledHappening, compile_model, drift
 from .errors import InputError
 from .incumbents import improve_incumbent
-from .evaluator import (LOG_ZERO, MIN_NORMAL, IncrementalEvaluator, LogEvaluator, Underflow, evaluate_order,
+from .evaluator import (KEY_DIGITS, LOG_ZERO, MIN_NORMAL, IncrementalEvaluator, LogEvaluator, Underflow, evaluate_order,
                         log10_of_scaled)
 from .model import ProbabilityModel, belief_from_state
 from .partial_order import IncrementalSTN, PlanGraph, is_consistent
@@ -140,7 +140,9 @@ class SearchStats:
     pruned_temporal : int
         Children rejected by the STN of Π^f.
     pruned_inapplicable : int
-        Prefixes that are not solutions and have no applicable happening.
+        Prefixes that are not solutions and have no applicable happening, and
+        children cut as dead ends (no completion reaches the goal even in the
+        delete relaxation, :meth:`PGen.dead_end`).
     solutions : int
         Solution candidates evaluated (``P(A ∩ G)`` computed), incumbents included.
     transpositions : int
@@ -461,6 +463,7 @@ class PGen:
         self.bound = (GoalBound if bound is None else bound)(cm, self.happenings, self.action_bits)
         # applicable children per (state, open, used): static data, so kept across searches
         self._children_cache: dict[tuple[int, int, int], tuple[_Child, ...]] = {}
+        self._merge_setup()
 
     # the names the tests and older callers use
     @property
@@ -620,6 +623,255 @@ class PGen:
         if self._stn_aside is None:
             self._stn_aside = IncrementalSTN(self.graph)
         return self._stn_aside
+
+    # -- merging prefixes the future cannot tell apart (docs/MODEL.md section 9.5) ------------------
+
+    def _merge_setup(self) -> None:
+        """Per node: the facts it reads (conditions; over-all literals) and sets; its Π^f neighbours."""
+        cm = self.cm
+        reads, sets, adjacent = [], [], [0] * len(self.nodes)
+        for node in self.nodes:
+            c = node.compiled
+            r = 0
+            for f, _ in c.conditions:
+                r |= 1 << f
+            for f, _ in c.invariants:   # a start holds them from its layer, an end has held them
+                r |= 1 << f
+            w = 0
+            for f, _ in c.effects:
+                w |= 1 << f
+            reads.append(r)
+            sets.append(w)
+        pos = {n: k for k, n in enumerate(self.node_ids)}
+        for a, b in self.graph.graph.edges():
+            if a in pos and b in pos:
+                adjacent[pos[a]] |= 1 << pos[b]
+                adjacent[pos[b]] |= 1 << pos[a]
+        self._reads, self._sets, self._adjacent = tuple(reads), tuple(sets), tuple(adjacent)
+        goal_mask = 0
+        for f, _ in cm.goal:
+            goal_mask |= 1 << f
+        self._goal_mask = goal_mask
+        #: per goal fact, ``(fact, value, π, λ)`` (value None: the goal requires both values)
+        self._goal_chain = {f: (v, cm.pi[f], cm.lam[f]) for f, v in cm.goal}
+        self._classes: dict[int, tuple[int, int]] = {}       # used -> (live, folded) fact masks
+        self._dead: dict[tuple[int, int, int], bool] = {}    # (used, open, state) -> a dead end
+        self._fixed_length: dict[tuple[int, int, int], bool] = {}   # (used, open, state) -> every node needed
+        # per action bit, its start and end nodes
+        starts: dict[int, int] = {}
+        ends: dict[int, int] = {}
+        for k, node in enumerate(self.nodes):
+            if node.kind == _START:
+                starts[node.action_bit] = starts.get(node.action_bit, 0) | 1 << k
+            elif node.kind == _END:
+                ends[node.action_bit] = ends.get(node.action_bit, 0) | 1 << k
+        self._starts_of, self._ends_of = starts, ends
+
+    def dead_end(self, used: int, o: int, s: int) -> bool:
+        """Whether no completion of a prefix ending in ``(used, open, state)`` can be a solution.
+
+        The delete relaxation of the deterministic semantics, over the unused
+        nodes: from ``s``, a node may fire once its positive conditions are
+        reached (negative and over-all conditions, and deletes, are ignored) and,
+        for an end, once its action is open or its start has fired; it adds its
+        add effects.  A dead end is a state from which this relaxation reaches
+        neither every positive goal fact nor, for every open action, an end.
+        Every completion is a run of the relaxation, so pruning a dead end is
+        exact.  Cached by ``(used, open, state)``, like the children.
+        """
+        key = (used, o, s)
+        got = self._dead.get(key)
+        if got is not None:
+            return got
+        nodes = self.nodes
+        rest = [k for k in range(len(nodes)) if not used >> k & 1]
+        reached = s
+        fired_starts = o
+        ended = 0
+        changed = True
+        while changed:
+            changed = False
+            left = []
+            for k in rest:
+                node = nodes[k]
+                if reached & node.cond_pos != node.cond_pos:
+                    left.append(k)
+                    continue
+                if node.kind == _END:
+                    if not fired_starts & node.action_bit:
+                        left.append(k)
+                        continue
+                    ended |= node.action_bit
+                elif node.kind == _START:
+                    fired_starts |= node.action_bit
+                if node.add & ~reached:
+                    reached |= node.add
+                changed = True
+            rest = left
+        gpos = self.cm.goal_pos
+        got = reached & gpos != gpos or o & ~ended != 0
+        if len(self._dead) >= 1 << 18:
+            self._dead.clear()
+        self._dead[key] = got
+        return got
+
+    def fact_classes(self, used: int) -> tuple[int, int]:
+        """``(live, folded)``: the facts whose belief now a completion of a prefix using ``used`` depends on.
+
+        Only facts some used node read or set (*touched*) are counted: an
+        untouched fact has the same belief in every prefix of the same length.
+        Of those, *live* facts are read by an unused node (its conditions, or
+        the over-all literals of its action) or are goal facts an unused node
+        may set; *folded* facts are goal facts no unused node reads or sets:
+        they drift to the last layer, so their factor is a function of their
+        belief now and of the number of layers left.  A touched fact in
+        neither is irrelevant: nothing reads it again.
+        """
+        got = self._classes.get(used)
+        if got is None:
+            reads = sets = touched = 0
+            for k in range(len(self.nodes)):
+                if used >> k & 1:
+                    touched |= self._reads[k] | self._sets[k]
+                else:
+                    reads |= self._reads[k]
+                    sets |= self._sets[k]
+            goal = self._goal_mask
+            live = (reads | (goal & sets)) & touched
+            folded = goal & ~reads & ~sets & touched
+            got = (live, folded)
+            if len(self._classes) >= 1 << 18:
+                self._classes.clear()
+            self._classes[used] = got
+        return got
+
+    def fixed_length(self, used: int, o: int, s: int) -> bool:
+        """Whether every completion of a prefix ending in ``(used, open, state)`` uses every unused node.
+
+        A node is needed when it is the only unused achiever of a literal that is
+        false in the deterministic state and needed later (a goal literal, or a
+        condition of a needed node), when it is the only unused end of an open
+        action, or the only unused start (end) of an action whose end (start)
+        is needed and that is not open (is not yet open).  The completions'
+        length is then ``remaining`` exactly, which lets goal facts be folded
+        into a prefix's value.
+        """
+        key = (used, o, s)
+        got = self._fixed_length.get(key)
+        if got is not None:
+            return got
+        full = (1 << len(self.nodes)) - 1
+        rest = full & ~used
+        need = 0
+        todo: list[int] = []
+
+        def needs(k: int) -> None:
+            nonlocal need
+            if not need >> k & 1:
+                need |= 1 << k
+                todo.append(k)
+
+        def one(mask: int) -> int | None:
+            mask &= rest
+            return mask.bit_length() - 1 if mask and mask & (mask - 1) == 0 else None
+
+        literals = [(f, v) for f, v in self.cm.goal if v is not None]
+        oo = o
+        while oo:
+            low = oo & -oo
+            k = one(self._ends_of.get(low, 0))
+            if k is not None:
+                needs(k)
+            oo ^= low
+        while literals or todo:
+            while literals:
+                f, v = literals.pop()
+                if (s >> f & 1) == v:
+                    continue   # holds now (it may be undone and redone: no conclusion)
+                achievers = 0
+                for k in range(len(self.nodes)):
+                    if rest >> k & 1:
+                        node = self.nodes[k]
+                        if (node.add if v else ~node.keep & ~node.add) >> f & 1:
+                            achievers |= 1 << k
+                k = one(achievers)
+                if k is not None:
+                    needs(k)
+            while todo:
+                k = todo.pop()
+                node = self.nodes[k]
+                for f, v in node.compiled.conditions:
+                    literals.append((f, v))
+                if node.kind == _END and not o & node.action_bit:
+                    j = one(self._starts_of.get(node.action_bit, 0))
+                    if j is not None:
+                        needs(j)
+                elif node.kind == _START:
+                    j = one(self._ends_of.get(node.action_bit, 0))
+                    if j is not None:
+                        needs(j)
+        got = need == rest
+        if len(self._fixed_length) >= 1 << 18:
+            self._fixed_length.clear()
+        self._fixed_length[key] = got
+        return got
+
+    def merge_key(self, used: int, o: int, s: int, last: int, ev, stn, p):
+        """The merged state of the prefix held by ``ev`` and ``stn`` and the value it is compared by.
+
+        Returns ``(key, value)``: two prefixes with equal keys have the same
+        completions, and every completion's ``P(A ∩ G)`` is the prefix's
+        ``value`` times the same factor; so a prefix whose value is at most
+        that of an explored prefix with its key cannot hold a better order.
+        The key is the used nodes, the open actions and the deterministic
+        state; the STN's projection on the used nodes that share an edge with
+        an unused one and the last node ``last`` (unless no constraint ties
+        what follows to the prefix's order, :meth:`order_independent`); and the
+        beliefs of the live facts now (rounded to ``KEY_DIGITS`` digits).
+        ``value`` is ``p`` (the prefix's ``P(A)``) times, when every completion
+        has the same length, each folded goal fact's probability of holding
+        at the last layer (else the folded facts join the key).
+        """
+        live, folded = self.fact_classes(used)
+        remaining = len(self.nodes) - used.bit_count()
+        if folded and not self.fixed_length(used, o, s):
+            live |= folded
+            folded = 0
+        q, lastl, hold_t, hold_f = ev.chain_state()
+        pi, lam = self.cm.pi, self.cm.lam
+        layer = ev.layer
+        beliefs = []
+        m = live
+        while m:
+            low = m & -m
+            f = low.bit_length() - 1
+            k = layer - lastl[f]
+            qf = q[f] if k <= 0 or hold_t[f] or hold_f[f] else drift(q[f], k, pi[f], lam[f])
+            beliefs.append(round(qf, KEY_DIGITS))
+            m ^= low
+        value = p
+        m = folded
+        while m:
+            low = m & -m
+            f = low.bit_length() - 1
+            v, pif, lamf = self._goal_chain[f]
+            k = layer - lastl[f]
+            qf = q[f] if hold_t[f] or hold_f[f] else drift(q[f], k + remaining, pif, lamf)
+            if v is None:
+                value = value * 0.0
+            else:
+                value = value * (qf if v else 1.0 - qf)
+            m ^= low
+        if self.order_independent(used):
+            timing = None
+        else:
+            adjacent = self._adjacent
+            rest = ~used
+            frontier = [self.node_ids[k] for k in range(len(self.nodes))
+                        if used >> k & 1 and adjacent[k] & rest and k != last]
+            frontier.append(self.node_ids[last])
+            timing = (tuple(frontier), stn.projection(frontier))
+        return (used, o, s, timing, tuple(beliefs)), value
 
     # -- the search ---------------------------------------------------------------------------
 
@@ -890,10 +1142,11 @@ class _Search:
         node_ids = pgen.node_ids
         n_nodes = len(node_ids)
         compiled = tuple(node.compiled for node in pgen.nodes)
-        ev_pushc, ev_pop, ev_key = ev.push_compiled, ev.pop, ev.key
+        ev_pushc, ev_pop = ev.push_compiled, ev.pop
         stn_push, stn_pop = stn.push, stn.pop
         children_get, applicable_children = pgen._children_cache.get, pgen.children
-        order_independent = pgen.order_independent
+        merge_key = pgen.merge_key
+        dead_end = pgen.dead_end
         full = (1 << n_nodes) - 1
         max_nodes = self.opts.max_nodes
         node_cap = None if max_nodes is None else int(max_nodes)
@@ -922,7 +1175,7 @@ class _Search:
             if lift_pending[0] and (counts.expanded >= lift_nodes or (lift_time is not None and now > lift_time)):
                 lift_pending[0] = False
                 lift()   # raises inc.p; the frames' copies of it are refreshed after each child
-            pruned_bound = pruned_temporal = 0
+            pruned_bound = pruned_temporal = pruned_dead = 0
             try:
                 best_p = inc.p
                 children = []
@@ -959,6 +1212,10 @@ class _Search:
                         if nused == full:
                             ev_pop()
                             continue  # nothing left to append: only the solution check above mattered
+                        if dead_end(nused, no, ns):
+                            ev_pop()
+                            pruned_dead += 1
+                            continue  # no completion reaches the goal, even in the delete relaxation
                         gf = goal_factor(gkey, remaining, depth) if goal_factor is not None else 1.0
                         bound = p * gf
                         if bound <= best_p:
@@ -988,18 +1245,19 @@ class _Search:
                     prefix.append(k)
                     key = None
                     # small subtrees are cheaper to search again than to key (key_depth)
-                    if tt.enabled and n_nodes - nused.bit_count() >= key_depth and order_independent(nused):
-                        # The evaluator's key costs a pass over every fact: build it only when the
-                        # cheap part (used nodes, state, open actions) has been met before, and stop
+                    if tt.enabled and n_nodes - nused.bit_count() >= key_depth:
+                        # The merged state costs a pass over the live facts (and the STN's projection
+                        # when an open action ties the rest to the prefix's order): build it only when
+                        # the cheap part (used nodes, state, open actions) has been met before, and stop
                         # trying when keys hardly ever repeat (skipping a check is always exact).
                         light = (nused, ns, no)
                         if light in met:
                             tt.tries += 1
                             if tt.tries == 4096 and counts.transpositions * 100 < tt.tries:
                                 tt.enabled = False
-                            key = (nused, ns, no, ev_key())
+                            key, value = merge_key(nused, no, ns, k, ev, stn, p)
                             seen = table.get(key)
-                            if seen is not None and p <= seen:
+                            if seen is not None and value <= seen:
                                 counts.transpositions += 1
                                 prefix.pop()
                                 ev_pop()
@@ -1017,14 +1275,15 @@ class _Search:
                     best_p = inc.p
                     if key is not None:
                         seen = table.get(key)
-                        if seen is None or p > seen:
-                            table[key] = p
+                        if seen is None or value > seen:
+                            table[key] = value
                     prefix.pop()
                     ev_pop()
                     stn_pop()
             finally:
                 counts.pruned_bound += pruned_bound
                 counts.pruned_temporal += pruned_temporal
+                counts.pruned_inapplicable += pruned_dead
 
         gpos, gneg = pgen.cm.goal_pos, pgen.cm.goal_neg
         s0, o0 = self.s0, self.o0
