@@ -8,9 +8,14 @@ a spent budget returns.  This module finds such orders cheaply:
 - :func:`greedy_order`: from the root, append the applicable, temporally
   consistent happening whose ``P(A) · goal bound`` is largest, keeping the best
   solution met on the way;
+- :func:`beam_order`: a beam search over prefixes, layer by layer, keeping the
+  ``width`` best by ``P(A) · goal bound`` and one prefix per (used nodes,
+  deterministic state, open actions);
 - :func:`swap_improve`: first-improvement adjacent swaps of an order;
+- :func:`move_improve`: first-improvement moves of a node or a block of up to
+  three nodes to any other place in the order (insertions);
 - :func:`evaluate_rest`: the value of a whole order pushed after a prefix, the
-  primitive both use.
+  primitive the improvements use.
 
 Every function leaves the evaluator and the STN it is given as it found them.
 What they return is used by the search as a *strict lower bound* on the optimum
@@ -26,10 +31,11 @@ its deterministic step (``pgen.step``) and its cache of applicable children
 
 from __future__ import annotations
 
+import heapq
 import time
 from collections.abc import Iterable, Sequence
 
-__all__ = ["greedy_order", "improve_incumbent", "swap_improve", "evaluate_rest"]
+__all__ = ["greedy_order", "beam_order", "improve_incumbent", "swap_improve", "move_improve", "evaluate_rest"]
 
 
 def evaluate_rest(pgen, ev, stn, rest: Sequence[int], s: int, o: int, above: float) -> tuple[float, float] | None:
@@ -155,6 +161,147 @@ def greedy_order(pgen, ev, stn, s0: int, o0: int, goal_factor, above: float,
             ev.pop()
             stn.pop()
     return best
+
+
+def move_improve(pgen, ev, stn, s0: int, o0: int, start: tuple[float, float, tuple[int, ...]],
+                 deadline: float | None, passes: int = 2, block: int = 3) -> tuple[float, float, tuple[int, ...]]:
+    """First-improvement moves of ``start``'s order: ``(P(A ∩ G), P(A), nodes)``.
+
+    A move takes a block of one to ``block`` consecutive nodes and puts it
+    elsewhere, the rest in order: earlier (the block starting at ``j > p`` goes
+    to position ``p``) or later (the block at ``p`` goes after position ``j``).
+    The walk goes over the first position ``p`` a move changes, pushing the
+    shared prefix once per position; a move is taken when the whole order stays
+    a valid solution (applicable, temporally consistent, the goal with nothing
+    open) of larger value, and the walk goes on from ``p``.  Stops after
+    ``passes`` passes, a pass without change, or the deadline.  ``O(n² b)``
+    candidate orders per pass for ``n`` nodes, each evaluated from ``p`` and
+    cut as soon as its ``P(A)`` falls to the incumbent's value.
+    """
+    node_ids, step = pgen.node_ids, pgen.step
+    compiled = tuple(node.compiled for node in pgen.nodes)
+    best_ps, best_pa, order = start[0], start[1], list(start[2])
+    n = len(order)
+    for _ in range(passes):
+        changed = False
+        s, o, depth = s0, o0, 0
+        try:
+            p = 0
+            while p < n - 1:
+                if deadline is not None and time.perf_counter() > deadline:
+                    return best_ps, best_pa, tuple(order)
+                moved = False
+                for b in range(1, block + 1):
+                    # the block at j moves forward to p
+                    for j in range(p + 1, n - b + 1):
+                        trial = order[j:j + b] + order[p:j] + order[j + b:]
+                        got = evaluate_rest(pgen, ev, stn, trial, s, o, best_ps)
+                        if got is not None:
+                            best_ps, best_pa = got
+                            order[p:] = trial
+                            moved = changed = True
+                            break
+                    if moved:
+                        break
+                    # the block at p moves back, after position j
+                    if p + b <= n:
+                        for j in range(p + b, n):
+                            trial = order[p + b:j + 1] + order[p:p + b] + order[j + 1:]
+                            got = evaluate_rest(pgen, ev, stn, trial, s, o, best_ps)
+                            if got is not None:
+                                best_ps, best_pa = got
+                                order[p:] = trial
+                                moved = changed = True
+                                break
+                    if moved:
+                        break
+                if moved:
+                    continue   # try again from the same position
+                # extend the shared prefix by order[p] (a prefix of a valid order: always valid)
+                s, o = step(order[p], s, o)
+                stn.push(node_ids[order[p]])
+                ev.push_compiled(compiled[order[p]])
+                depth += 1
+                p += 1
+        finally:
+            for _ in range(depth):
+                ev.pop()
+                stn.pop()
+        if not changed:
+            break
+    return best_ps, best_pa, tuple(order)
+
+
+def beam_order(pgen, ev, stn, s0: int, o0: int, goal_factor, above: float, deadline: float | None,
+               width: int) -> tuple[float, float, tuple[int, ...]] | None:
+    """A beam search: ``(P(A ∩ G), P(A), nodes)`` of the best solution it meets above ``above``, or None.
+
+    Layer by layer, every prefix of the beam is extended by each applicable,
+    temporally consistent happening; a child is kept when its ``P(A) · goal
+    bound`` is above the best solution met so far and it is no dead end
+    (:meth:`olisipo_pgm.search.PGen.dead_end`), one child per (used nodes,
+    deterministic state, open actions) -- the best by that score -- and the
+    ``width`` best children make the next beam (ties: the first met).  Solutions
+    met on the way are recorded.  The prefixes of one layer are visited in
+    sorted order, so that a shared prefix is pushed once.  A heuristic: what it
+    returns is only used to prune.
+    """
+    node_ids = pgen.node_ids
+    compiled = tuple(node.compiled for node in pgen.nodes)
+    full = (1 << len(node_ids)) - 1
+    children, dead_end = pgen.children, pgen.dead_end
+    best = None
+    best_ps = above
+    beam: list[tuple[tuple[int, ...], int, int, int]] = [((), s0, o0, 0)]
+    cur: list[int] = []   # the prefix pushed on the evaluator and the STN
+    try:
+        while beam:
+            cand: dict[tuple[int, int, int], tuple] = {}
+            for prefix, s, o, used in sorted(beam):
+                if deadline is not None and time.perf_counter() > deadline:
+                    return best
+                c = 0
+                while c < len(cur) and c < len(prefix) and cur[c] == prefix[c]:
+                    c += 1
+                while len(cur) > c:
+                    cur.pop()
+                    ev.pop()
+                    stn.pop()
+                for k in prefix[c:]:
+                    stn.push(node_ids[k])   # it was consistent when the prefix was kept
+                    ev.push_compiled(compiled[k])
+                    cur.append(k)
+                pa_here = ev.p_actions
+                layer = len(prefix) + 1
+                for k, succ, comp, ns, no, nused, sol, remaining, gkey in children(s, o, used):
+                    if pa_here * succ <= best_ps:
+                        continue
+                    p = ev.push_compiled(comp)
+                    if p > best_ps and stn.push(node_ids[k]):
+                        if sol:
+                            ps = ev.p_success()
+                            if ps > best_ps:
+                                best_ps, best = ps, (ps, p, prefix + (k,))
+                        if nused != full and not dead_end(nused, no, ns):
+                            score = p if goal_factor is None else p * goal_factor(gkey, remaining, layer)
+                            if score > best_ps:
+                                light = (nused, ns, no)
+                                old = cand.get(light)
+                                if old is None or score > old[0]:
+                                    cand[light] = (score, prefix + (k,), ns, no, nused)
+                        stn.pop()
+                    ev.pop()
+            beam = [(pre, s, o, u) for score, pre, s, o, u in heapq.nlargest(width, cand.values(), key=_score)
+                    if score > best_ps]
+    finally:
+        for _ in cur:
+            ev.pop()
+            stn.pop()
+    return best
+
+
+def _score(entry: tuple) -> float:
+    return entry[0]
 
 
 def improve_incumbent(pgen, ev, stn, s0: int, o0: int, goal_factor, recorded: tuple[float, float, tuple | None],

@@ -409,32 +409,14 @@ class IncrementalSTN:
         self._in_prefix[node] = False
         self._undo(self._logs.pop())
 
-    def projection(self, nodes: Sequence[int]) -> tuple[int | None, ...]:
-        """Return the prefix's tightest constraints between ``nodes``: ``d(x, y)`` for each ordered pair.
+    def _reduced_arcs(self) -> dict[int, list[tuple[int, int]]]:
+        """The prefix's arcs (edges between prefix nodes and the order's ``t(prev) <= t(next)``), reduced.
 
-        ``d(x, y)`` is the smallest ``w`` with ``t(y) - t(x) <= w`` implied by the
-        prefix's constraints (the edges between prefix nodes and the order's
-        ``t(prev) <= t(next)``), in the STN's integer units, or None when no such
-        bound exists.  The pairs come row by row, ``x`` then ``y`` in the order
-        given, ``x != y``.  Two prefixes with the same projection on the nodes
-        that constrain what may follow them admit the same schedules of
-        whatever follows (the projection of an STN on a subset of its variables
-        is the STN of these shortest paths), which PGen's merging uses.
-
-        Shortest paths by Dijkstra on the weights reduced by the kept potential
-        (a schedule: ``π(v) <= π(u) + w`` on every arc, so reduced weights are
-        non-negative).
-
-        Raises
-        ------
-        InputError
-            If a node is not in the prefix.
+        Weights are reduced by the kept potential (a schedule: ``π(v) <= π(u) + w``
+        on every arc), so they are non-negative and Dijkstra applies.
         """
         inp, pi, out = self._in_prefix, self._pi, self._out
         prefix = self._prefix
-        for x in nodes:
-            if not (0 <= x < len(inp) and inp[x]):
-                raise InputError(f"node {x} is not in the prefix")
         succ: dict[int, list[tuple[int, int]]] = {}
         for i, u in enumerate(prefix):
             arcs = [(v, w + pi[u] - pi[v]) for v, w in out[u] if inp[v]]
@@ -442,26 +424,100 @@ class IncrementalSTN:
                 prev = prefix[i - 1]
                 arcs.append((prev, pi[u] - pi[prev]))   # t(prev) - t(u) <= 0, reduced
             succ[u] = arcs
+        return succ
+
+    def _distances(self, x: int, succ: dict[int, list[tuple[int, int]]]) -> dict[int, int]:
+        """``d(x, y)`` for every prefix node ``y`` that has one: the least ``w`` with ``t(y) - t(x) <= w``."""
+        pi = self._pi
+        dist = {x: 0}
+        heap = [(0, x)]
+        done: set[int] = set()
+        while heap:
+            d, u = heapq.heappop(heap)
+            if u in done:
+                continue
+            done.add(u)
+            for v, w in succ[u]:
+                nd = d + w
+                if nd < dist.get(v, nd + 1):
+                    dist[v] = nd
+                    heapq.heappush(heap, (nd, v))
+        return {y: d - pi[x] + pi[y] for y, d in dist.items()}
+
+    def projection(self, nodes: Sequence[int]) -> tuple[int | None, ...]:
+        """Return the prefix's tightest constraints between ``nodes``: ``d(x, y)`` for each ordered pair.
+
+        ``d(x, y)`` is the smallest ``w`` with ``t(y) - t(x) <= w`` implied by the
+        prefix's constraints (the edges between prefix nodes and the order's
+        ``t(prev) <= t(next)``), in the STN's integer units, or None when no such
+        bound exists.  The pairs come row by row, ``x`` then ``y`` in the order
+        given, ``x != y``.  (The projection of an STN on a subset of its
+        variables is the STN of these shortest paths.)
+
+        Raises
+        ------
+        InputError
+            If a node is not in the prefix.
+        """
+        inp = self._in_prefix
+        for x in nodes:
+            if not (0 <= x < len(inp) and inp[x]):
+                raise InputError(f"node {x} is not in the prefix")
+        succ = self._reduced_arcs()
         got: list[int | None] = []
         for x in nodes:
-            dist = {x: 0}
-            heap = [(0, x)]
-            done: set[int] = set()
-            while heap:
-                d, u = heapq.heappop(heap)
-                if u in done:
-                    continue
-                done.add(u)
-                for v, w in succ[u]:
-                    nd = d + w
-                    if nd < dist.get(v, nd + 1):
-                        dist[v] = nd
-                        heapq.heappush(heap, (nd, v))
-            for y in nodes:
-                if y != x:
-                    d = dist.get(y)
-                    got.append(None if d is None else d - pi[x] + pi[y])
+            dist = self._distances(x, succ)
+            got.extend(dist.get(y) for y in nodes if y != x)
         return tuple(got)
+
+    def future_projection(self, later) -> tuple[tuple[int, ...], tuple[int | None, ...]] | None:
+        """What of the prefix can constrain the nodes that may follow it, or None when nothing can.
+
+        ``later`` holds the graph nodes that may follow the prefix (a container
+        of node ids).  Every node that follows is scheduled at or after the last
+        node ``l`` of the prefix.  A constraint between a prefix node ``u`` and a
+        later node ``v`` is an upper bound on ``t(v)`` (an arc ``u -> v``, or an
+        arc ``v -> u``'s lower bound), which may bind whatever the prefix, or a
+        lower bound ``t(v) >= t(u) - w`` (an arc ``v -> u`` of weight ``w``),
+        which ``t(v) >= t(l)`` implies in every schedule of the prefix unless
+        ``d(l, u) > w``.  The prefix nodes with a constraint that may bind make
+        the *frontier* ``F``; with ``F`` empty, what follows is feasible or not
+        whatever the prefix's schedule (shift it late enough), so None is
+        returned.  Otherwise ``(F + (l,), projection(F + (l,)))``: two prefixes
+        with the same value admit exactly the same schedules of what follows,
+        which PGen uses to merge prefixes (docs/MODEL.md section 9.5).
+        """
+        prefix = self._prefix
+        if not prefix:
+            return None
+        inp, out, inn = self._in_prefix, self._out, self._in
+        last = prefix[-1]
+        succ = self._reduced_arcs()
+        from_last = None
+        frontier = []
+        for u in prefix:
+            if u == last:
+                continue
+            binds = any(not inp[v] and v in later for v, _ in out[u])   # t(v) - t(u) <= w: an upper bound
+            if not binds:
+                for v, w in inn[u]:   # t(u) - t(v) <= w: t(v) >= t(u) - w
+                    if not inp[v] and v in later:
+                        if from_last is None:
+                            from_last = self._distances(last, succ)
+                        d = from_last.get(u)
+                        if d is None or d > w:
+                            binds = True
+                            break
+            if binds:
+                frontier.append(u)
+        if not frontier:
+            return None
+        frontier.append(last)
+        got: list[int | None] = []
+        for x in frontier:
+            dist = from_last if x == last and from_last is not None else self._distances(x, succ)
+            got.extend(dist.get(y) for y in frontier if y != x)
+        return tuple(frontier), tuple(got)
 
     def schedule(self) -> dict[int, float]:
         """Return times satisfying every constraint of the prefix (ε taken as 1/K of a unit)."""

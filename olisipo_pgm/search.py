@@ -108,11 +108,12 @@ from typing import NamedTuple
 from .bounds import Bound, GoalBound
 from .compiled import CompiledHappening, compile_model, drift
 from .errors import InputError
-from .incumbents import improve_incumbent
+from .incumbents import beam_order, improve_incumbent, move_improve, swap_improve
 from .evaluator import (KEY_DIGITS, LOG_ZERO, MIN_NORMAL, IncrementalEvaluator, LogEvaluator, Underflow, evaluate_order,
                         log10_of_scaled)
 from .model import ProbabilityModel, belief_from_state
 from .partial_order import IncrementalSTN, PlanGraph, is_consistent
+from .structure import NodeStructure
 from .pddl import GroundProblem, Happening, HappeningKind
 
 __all__ = ["SearchStats", "SearchResult", "SearchOptions", "PGen", "pgen", "enumerate_orders",
@@ -122,6 +123,11 @@ _START, _END, _INSTANT = 0, 1, 2
 #: Expanded prefixes after which the greedy/floor incumbent is computed (a search that finishes
 #: sooner never computes it: it would cost more than it saves).
 LIFT_NODES = 128
+#: The rounds of incumbents (:meth:`_Search.lift`): round ``r`` runs once the branch and bound has
+#: expanded ``incumbent_after · LIFT_GROWTH ** r`` prefixes, or spent ``LIFT_SCHEDULE[r]`` of a
+#: budget in seconds (a fifth of ``max_nodes`` for round 0), without finishing.
+LIFT_SCHEDULE = (0.2, 0.35, 0.55, 0.75)
+LIFT_GROWTH = 8
 _INF = float("inf")
 _MIN_NORMAL = MIN_NORMAL
 _LN10 = log(10.0)
@@ -401,6 +407,19 @@ class SearchOptions:
                                                      for order in orders))
 
 
+class _Later:
+    """The graph nodes not used by a prefix, as a container (``node in later``) for the STN."""
+
+    __slots__ = ("position", "used")
+
+    def __init__(self, position: dict[int, int], used: int):
+        self.position, self.used = position, used
+
+    def __contains__(self, node: int) -> bool:
+        k = self.position.get(node)
+        return k is not None and not self.used >> k & 1
+
+
 class PGen:
     """Branch and bound over one Π^f, precomputed once and searched from many observations.
 
@@ -627,196 +646,16 @@ class PGen:
     # -- merging prefixes the future cannot tell apart (docs/MODEL.md section 9.5) ------------------
 
     def _merge_setup(self) -> None:
-        """Per node: the facts it reads (conditions; over-all literals) and sets; its Π^f neighbours."""
+        """The node structure the merging and the dead-end test read (:class:`NodeStructure`)."""
         cm = self.cm
-        reads, sets, adjacent = [], [], [0] * len(self.nodes)
-        for node in self.nodes:
-            c = node.compiled
-            r = 0
-            for f, _ in c.conditions:
-                r |= 1 << f
-            for f, _ in c.invariants:   # a start holds them from its layer, an end has held them
-                r |= 1 << f
-            w = 0
-            for f, _ in c.effects:
-                w |= 1 << f
-            reads.append(r)
-            sets.append(w)
-        pos = {n: k for k, n in enumerate(self.node_ids)}
-        for a, b in self.graph.graph.edges():
-            if a in pos and b in pos:
-                adjacent[pos[a]] |= 1 << pos[b]
-                adjacent[pos[b]] |= 1 << pos[a]
-        self._reads, self._sets, self._adjacent = tuple(reads), tuple(sets), tuple(adjacent)
-        goal_mask = 0
-        for f, _ in cm.goal:
-            goal_mask |= 1 << f
-        self._goal_mask = goal_mask
-        #: per goal fact, ``(fact, value, π, λ)`` (value None: the goal requires both values)
+        self.structure = NodeStructure(cm, self.happenings, self.action_bits)
+        self.dead_end = self.structure.dead_end
+        self.fixed_length = self.structure.fixed_length
+        self.fact_classes = self.structure.fact_classes
+        #: per goal fact, ``(value, π, λ)`` (value None: the goal requires both values)
         self._goal_chain = {f: (v, cm.pi[f], cm.lam[f]) for f, v in cm.goal}
-        self._classes: dict[int, tuple[int, int]] = {}       # used -> (live, folded) fact masks
-        self._dead: dict[tuple[int, int, int], bool] = {}    # (used, open, state) -> a dead end
-        self._fixed_length: dict[tuple[int, int, int], bool] = {}   # (used, open, state) -> every node needed
-        # per action bit, its start and end nodes
-        starts: dict[int, int] = {}
-        ends: dict[int, int] = {}
-        for k, node in enumerate(self.nodes):
-            if node.kind == _START:
-                starts[node.action_bit] = starts.get(node.action_bit, 0) | 1 << k
-            elif node.kind == _END:
-                ends[node.action_bit] = ends.get(node.action_bit, 0) | 1 << k
-        self._starts_of, self._ends_of = starts, ends
 
-    def dead_end(self, used: int, o: int, s: int) -> bool:
-        """Whether no completion of a prefix ending in ``(used, open, state)`` can be a solution.
-
-        The delete relaxation of the deterministic semantics, over the unused
-        nodes: from ``s``, a node may fire once its positive conditions are
-        reached (negative and over-all conditions, and deletes, are ignored) and,
-        for an end, once its action is open or its start has fired; it adds its
-        add effects.  A dead end is a state from which this relaxation reaches
-        neither every positive goal fact nor, for every open action, an end.
-        Every completion is a run of the relaxation, so pruning a dead end is
-        exact.  Cached by ``(used, open, state)``, like the children.
-        """
-        key = (used, o, s)
-        got = self._dead.get(key)
-        if got is not None:
-            return got
-        nodes = self.nodes
-        rest = [k for k in range(len(nodes)) if not used >> k & 1]
-        reached = s
-        fired_starts = o
-        ended = 0
-        changed = True
-        while changed:
-            changed = False
-            left = []
-            for k in rest:
-                node = nodes[k]
-                if reached & node.cond_pos != node.cond_pos:
-                    left.append(k)
-                    continue
-                if node.kind == _END:
-                    if not fired_starts & node.action_bit:
-                        left.append(k)
-                        continue
-                    ended |= node.action_bit
-                elif node.kind == _START:
-                    fired_starts |= node.action_bit
-                if node.add & ~reached:
-                    reached |= node.add
-                changed = True
-            rest = left
-        gpos = self.cm.goal_pos
-        got = reached & gpos != gpos or o & ~ended != 0
-        if len(self._dead) >= 1 << 18:
-            self._dead.clear()
-        self._dead[key] = got
-        return got
-
-    def fact_classes(self, used: int) -> tuple[int, int]:
-        """``(live, folded)``: the facts whose belief now a completion of a prefix using ``used`` depends on.
-
-        Only facts some used node read or set (*touched*) are counted: an
-        untouched fact has the same belief in every prefix of the same length.
-        Of those, *live* facts are read by an unused node (its conditions, or
-        the over-all literals of its action) or are goal facts an unused node
-        may set; *folded* facts are goal facts no unused node reads or sets:
-        they drift to the last layer, so their factor is a function of their
-        belief now and of the number of layers left.  A touched fact in
-        neither is irrelevant: nothing reads it again.
-        """
-        got = self._classes.get(used)
-        if got is None:
-            reads = sets = touched = 0
-            for k in range(len(self.nodes)):
-                if used >> k & 1:
-                    touched |= self._reads[k] | self._sets[k]
-                else:
-                    reads |= self._reads[k]
-                    sets |= self._sets[k]
-            goal = self._goal_mask
-            live = (reads | (goal & sets)) & touched
-            folded = goal & ~reads & ~sets & touched
-            got = (live, folded)
-            if len(self._classes) >= 1 << 18:
-                self._classes.clear()
-            self._classes[used] = got
-        return got
-
-    def fixed_length(self, used: int, o: int, s: int) -> bool:
-        """Whether every completion of a prefix ending in ``(used, open, state)`` uses every unused node.
-
-        A node is needed when it is the only unused achiever of a literal that is
-        false in the deterministic state and needed later (a goal literal, or a
-        condition of a needed node), when it is the only unused end of an open
-        action, or the only unused start (end) of an action whose end (start)
-        is needed and that is not open (is not yet open).  The completions'
-        length is then ``remaining`` exactly, which lets goal facts be folded
-        into a prefix's value.
-        """
-        key = (used, o, s)
-        got = self._fixed_length.get(key)
-        if got is not None:
-            return got
-        full = (1 << len(self.nodes)) - 1
-        rest = full & ~used
-        need = 0
-        todo: list[int] = []
-
-        def needs(k: int) -> None:
-            nonlocal need
-            if not need >> k & 1:
-                need |= 1 << k
-                todo.append(k)
-
-        def one(mask: int) -> int | None:
-            mask &= rest
-            return mask.bit_length() - 1 if mask and mask & (mask - 1) == 0 else None
-
-        literals = [(f, v) for f, v in self.cm.goal if v is not None]
-        oo = o
-        while oo:
-            low = oo & -oo
-            k = one(self._ends_of.get(low, 0))
-            if k is not None:
-                needs(k)
-            oo ^= low
-        while literals or todo:
-            while literals:
-                f, v = literals.pop()
-                if (s >> f & 1) == v:
-                    continue   # holds now (it may be undone and redone: no conclusion)
-                achievers = 0
-                for k in range(len(self.nodes)):
-                    if rest >> k & 1:
-                        node = self.nodes[k]
-                        if (node.add if v else ~node.keep & ~node.add) >> f & 1:
-                            achievers |= 1 << k
-                k = one(achievers)
-                if k is not None:
-                    needs(k)
-            while todo:
-                k = todo.pop()
-                node = self.nodes[k]
-                for f, v in node.compiled.conditions:
-                    literals.append((f, v))
-                if node.kind == _END and not o & node.action_bit:
-                    j = one(self._starts_of.get(node.action_bit, 0))
-                    if j is not None:
-                        needs(j)
-                elif node.kind == _START:
-                    j = one(self._ends_of.get(node.action_bit, 0))
-                    if j is not None:
-                        needs(j)
-        got = need == rest
-        if len(self._fixed_length) >= 1 << 18:
-            self._fixed_length.clear()
-        self._fixed_length[key] = got
-        return got
-
-    def merge_key(self, used: int, o: int, s: int, last: int, ev, stn, p):
+    def merge_key(self, used: int, o: int, s: int, ev, stn, p):
         """The merged state of the prefix held by ``ev`` and ``stn`` and the value it is compared by.
 
         Returns ``(key, value)``: two prefixes with equal keys have the same
@@ -865,12 +704,7 @@ class PGen:
         if self.order_independent(used):
             timing = None
         else:
-            adjacent = self._adjacent
-            rest = ~used
-            frontier = [self.node_ids[k] for k in range(len(self.nodes))
-                        if used >> k & 1 and adjacent[k] & rest and k != last]
-            frontier.append(self.node_ids[last])
-            timing = (tuple(frontier), stn.projection(frontier))
+            timing = stn.future_projection(_Later(self.position, used))
         return (used, o, s, timing, tuple(beliefs)), value
 
     # -- the search ---------------------------------------------------------------------------
@@ -996,21 +830,36 @@ class _Search:
             if self.first_solution is None:
                 self.first_solution = time.perf_counter() - self.t0
 
-    def lift(self) -> None:
-        """Compute the greedy/floor incumbent aside and prune against it from now on (see _raise_floor).
+    def lift(self, rnd: int) -> None:
+        """Compute incumbent ``rnd`` aside and prune against it from now on (see :func:`_raise_floor`).
 
-        Called by the branch and bound once it has expanded ``incumbent_after`` prefixes or spent
-        a fifth of its budget without finishing: searches that finish quickly (every search of the
-        paper's configurations) pay nothing for it.  It runs on its own evaluator and STN, since
-        the search's are in the middle of a prefix.
+        Called by the branch and bound at fixed points of a search that has not
+        finished (:data:`LIFT_SCHEDULE`): searches that finish quickly (every
+        search of the paper's configurations) pay nothing for it.  Round 0 is the
+        floors and the greedy order; round ``r >= 1`` a beam search of width
+        ``16 · 4^(r-1)`` (:func:`olisipo_pgm.incumbents.beam_order`).  The best
+        order known is then improved by adjacent swaps and block moves.  It runs
+        on its own evaluator and STN, since the search's are in the middle of a
+        prefix.
         """
         pgen, opts, inc = self.pgen, self.opts, self.inc
         aside = IncrementalEvaluator(pgen.problem, pgen.model, belief=self.belief, executing=self.executing)
         factor = pgen.bound.bind(aside.chain_state()) if opts.goal_bound else None
-        got = improve_incumbent(pgen, aside, pgen.aside_stn(), self.s0, self.o0, factor,
-                                (inc.ps, inc.pa, inc.nodes), self.deadline, opts.incumbent,
-                                () if opts.floors is None else opts.floors)
+        stn = pgen.aside_stn()
+        known = self.lifted if self.lifted is not None and self.lifted[0] > inc.ps else (inc.ps, inc.pa, inc.nodes)
+        if rnd == 0:
+            got = improve_incumbent(pgen, aside, stn, self.s0, self.o0, factor, known, self.deadline,
+                                    opts.incumbent, () if opts.floors is None else opts.floors)
+        else:
+            got = beam_order(pgen, aside, stn, self.s0, self.o0, factor, known[0], self.deadline,
+                             16 * 4 ** (rnd - 1))
+            start = got if got is not None else (known if known[2] is not None and known[0] > 0.0 else None)
+            if start is not None:
+                improved = swap_improve(pgen, aside, stn, self.s0, self.o0, start, self.deadline)
+                got = improved if got is not None or improved[0] > known[0] else None
         if got is not None:
+            got = move_improve(pgen, aside, stn, self.s0, self.o0, got, self.deadline)
+        if got is not None and got[0] > known[0]:
             self.lifted = got
             self.counts.incumbent = got[0]
             if self.first_solution is None:
@@ -1151,14 +1000,16 @@ class _Search:
         max_nodes = self.opts.max_nodes
         node_cap = None if max_nodes is None else int(max_nodes)
         # when to compute the incumbent (lift): after incumbent_after expansions or a fifth of the budget
-        lift_nodes = int(self.opts.incumbent_after)
+        first = int(self.opts.incumbent_after)
         if node_cap is not None:
-            lift_nodes = min(lift_nodes, max(1, node_cap // 5))
-        lift_time = None if lift is None or deadline is None else self.t0 + (deadline - self.t0) / 5.0
-        lift_pending = [lift is not None]
+            first = min(first, max(1, node_cap // 5))
+        rounds = 0 if lift is None else len(LIFT_SCHEDULE)
+        lift_nodes = [first * LIFT_GROWTH ** r for r in range(rounds)]
+        lift_times = [None if deadline is None else self.t0 + (deadline - self.t0) * f for f in LIFT_SCHEDULE]
+        lift_pending = [0]   # the next round
         table, met = tt.table, tt.met
         # only subtrees with this many nodes left are worth the evaluator's key
-        key_depth = max(3, n_nodes // 2)
+        key_depth = max(3, n_nodes // 3)
 
         def dfs(s: int, o: int, used: int, is_solution: bool) -> None:
             counts.expanded += 1
@@ -1172,9 +1023,10 @@ class _Search:
                 if not prefix:
                     frontier.append(ev.p_actions)
                 raise _Budget
-            if lift_pending[0] and (counts.expanded >= lift_nodes or (lift_time is not None and now > lift_time)):
-                lift_pending[0] = False
-                lift()   # raises inc.p; the frames' copies of it are refreshed after each child
+            r = lift_pending[0]
+            if r < rounds and (counts.expanded >= lift_nodes[r] or (deadline is not None and now > lift_times[r])):
+                lift_pending[0] = r + 1
+                lift(r)   # raises inc.p; the frames' copies of it are refreshed after each child
             pruned_bound = pruned_temporal = pruned_dead = 0
             try:
                 best_p = inc.p
@@ -1255,7 +1107,7 @@ class _Search:
                             tt.tries += 1
                             if tt.tries == 4096 and counts.transpositions * 100 < tt.tries:
                                 tt.enabled = False
-                            key, value = merge_key(nused, no, ns, k, ev, stn, p)
+                            key, value = merge_key(nused, no, ns, ev, stn, p)
                             seen = table.get(key)
                             if seen is not None and value <= seen:
                                 counts.transpositions += 1
