@@ -100,7 +100,7 @@ class Bound(Protocol):
     paper's rule); the tighter the bound, the less PGen expands.
     """
 
-    def bind(self, chains) -> BoundFactor:
+    def bind(self, chains, root: tuple[int, int, int] | None = None) -> BoundFactor:
         """Return ``factor((used, open, state), remaining, layer)`` reading ``chains`` live.
 
         ``chains`` is the :class:`~olisipo_pgm.evaluator.ChainState` of the
@@ -108,7 +108,9 @@ class Bound(Protocol):
         it follows the evaluator's pushes and pops.  ``used``, ``open`` and
         ``state`` are the prefix's used nodes, open actions and deterministic
         state as bit masks, ``remaining`` the number of unused nodes and
-        ``layer`` the evaluator's last layer.
+        ``layer`` the evaluator's last layer.  ``root`` is the search's root
+        ``(used, open, state)``, with the evaluator at its layer 0 when ``bind``
+        is called (a bound may ignore it).
         """
         ...
 
@@ -446,7 +448,7 @@ class GoalBound:
 
     # -- the written-out bound of the hot loop ------------------------------------------------
 
-    def bind(self, chains) -> Callable[[tuple[int, int, int], int, int], float]:
+    def bind(self, chains, root: tuple[int, int, int] | None = None) -> Callable[[tuple[int, int, int], int, int], float]:
         """Return ``factor(key, remaining, layer)``, the bound read from one evaluator's chains.
 
         Parameters

@@ -164,17 +164,19 @@ def greedy_order(pgen, ev, stn, s0: int, o0: int, goal_factor, above: float,
 
 
 def move_improve(pgen, ev, stn, s0: int, o0: int, start: tuple[float, float, tuple[int, ...]],
-                 deadline: float | None, passes: int = 2, block: int = 3) -> tuple[float, float, tuple[int, ...]]:
+                 deadline: float | None, passes: int = 2, block: int = 3, reach: int = 12
+                 ) -> tuple[float, float, tuple[int, ...]]:
     """First-improvement moves of ``start``'s order: ``(P(A ∩ G), P(A), nodes)``.
 
     A move takes a block of one to ``block`` consecutive nodes and puts it
     elsewhere, the rest in order: earlier (the block starting at ``j > p`` goes
-    to position ``p``) or later (the block at ``p`` goes after position ``j``).
+    to position ``p``) or later (the block at ``p`` goes after position ``j``),
+    at most ``reach`` positions away.
     The walk goes over the first position ``p`` a move changes, pushing the
     shared prefix once per position; a move is taken when the whole order stays
     a valid solution (applicable, temporally consistent, the goal with nothing
     open) of larger value, and the walk goes on from ``p``.  Stops after
-    ``passes`` passes, a pass without change, or the deadline.  ``O(n² b)``
+    ``passes`` passes, a pass without change, or the deadline.  ``O(n · reach · b)``
     candidate orders per pass for ``n`` nodes, each evaluated from ``p`` and
     cut as soon as its ``P(A)`` falls to the incumbent's value.
     """
@@ -193,7 +195,7 @@ def move_improve(pgen, ev, stn, s0: int, o0: int, start: tuple[float, float, tup
                 moved = False
                 for b in range(1, block + 1):
                     # the block at j moves forward to p
-                    for j in range(p + 1, n - b + 1):
+                    for j in range(p + 1, min(n - b, p + reach) + 1):
                         trial = order[j:j + b] + order[p:j] + order[j + b:]
                         got = evaluate_rest(pgen, ev, stn, trial, s, o, best_ps)
                         if got is not None:
@@ -205,7 +207,7 @@ def move_improve(pgen, ev, stn, s0: int, o0: int, start: tuple[float, float, tup
                         break
                     # the block at p moves back, after position j
                     if p + b <= n:
-                        for j in range(p + b, n):
+                        for j in range(p + b, min(n, p + b + reach)):
                             trial = order[p + b:j + 1] + order[p:p + b] + order[j + 1:]
                             got = evaluate_rest(pgen, ev, stn, trial, s, o, best_ps)
                             if got is not None:

@@ -105,9 +105,10 @@ from dataclasses import dataclass, field, replace
 from math import exp, log
 from typing import NamedTuple
 
-from .bounds import Bound, GoalBound
+from .bounds import Bound
 from .compiled import CompiledHappening, compile_model, drift
 from .errors import InputError
+from .layer_bound import default_bound
 from .incumbents import beam_order, improve_incumbent, move_improve, swap_improve
 from .evaluator import (KEY_DIGITS, LOG_ZERO, MIN_NORMAL, IncrementalEvaluator, LogEvaluator, Underflow, evaluate_order,
                         log10_of_scaled)
@@ -126,8 +127,11 @@ LIFT_NODES = 128
 #: The rounds of incumbents (:meth:`_Search.lift`): round ``r`` runs once the branch and bound has
 #: expanded ``incumbent_after · LIFT_GROWTH ** r`` prefixes, or spent ``LIFT_SCHEDULE[r]`` of a
 #: budget in seconds (a fifth of ``max_nodes`` for round 0), without finishing.
-LIFT_SCHEDULE = (0.2, 0.35, 0.55, 0.75)
+LIFT_SCHEDULE = (0.1, 0.3, 0.5, 0.7)
 LIFT_GROWTH = 8
+#: The share of what is left of a budget in seconds that a round of incumbents may take: the first
+#: (which also prepares the bound) and the later ones.
+LIFT_SHARE = (0.5, 0.25)
 _INF = float("inf")
 _MIN_NORMAL = MIN_NORMAL
 _LN10 = log(10.0)
@@ -246,7 +250,17 @@ class SearchResult:
 
 
 class _Budget(Exception):
-    """Raised inside the search when the budget is spent."""
+    """Raised inside the search when the budget is spent.
+
+    ``fresh`` is true while the exception has only left the frame that raised
+    it (that prefix is wholly unexplored, so its parent's bound for it stands
+    in the frontier); the frames above see it false (the frame below has put
+    the bounds of what it left unexplored in the frontier).
+    """
+
+    def __init__(self) -> None:
+        super().__init__()
+        self.fresh = True
 
 
 class _Node(NamedTuple):
@@ -479,7 +493,7 @@ class PGen:
         self.position = {n: k for k, n in enumerate(self.node_ids)}
         self.stn = IncrementalSTN(graph)
         self._stn_aside: IncrementalSTN | None = None   # the incumbent's, built when first needed
-        self.bound = (GoalBound if bound is None else bound)(cm, self.happenings, self.action_bits)
+        self.bound = (default_bound if bound is None else bound)(cm, self.happenings, self.action_bits)
         # applicable children per (state, open, used): static data, so kept across searches
         self._children_cache: dict[tuple[int, int, int], tuple[_Child, ...]] = {}
         self._merge_setup()
@@ -835,30 +849,44 @@ class _Search:
 
         Called by the branch and bound at fixed points of a search that has not
         finished (:data:`LIFT_SCHEDULE`): searches that finish quickly (every
-        search of the paper's configurations) pay nothing for it.  Round 0 is the
-        floors and the greedy order; round ``r >= 1`` a beam search of width
-        ``16 · 4^(r-1)`` (:func:`olisipo_pgm.incumbents.beam_order`).  The best
-        order known is then improved by adjacent swaps and block moves.  It runs
-        on its own evaluator and STN, since the search's are in the middle of a
-        prefix.
+        search of the paper's configurations) pay nothing for it.  Round 0
+        prepares the bound (``bound.prepare``, if it has one: the layer prices),
+        and tries the floors and the greedy order; every round then runs a beam
+        search of width ``8 · 4^r`` (:func:`olisipo_pgm.incumbents.beam_order`) and
+        improves the best order known by adjacent swaps and block moves.  A round
+        takes at most :data:`LIFT_SHARE` of what is left of a budget in seconds.
+        It runs on its own evaluator and STN, since the search's are in the
+        middle of a prefix.
         """
         pgen, opts, inc = self.pgen, self.opts, self.inc
+        # a round takes at most a quarter of what is left of a budget in seconds
+        now = time.perf_counter()
+        deadline = None if self.deadline is None else min(self.deadline, now + LIFT_SHARE[min(rnd, 1)] * (self.deadline - now))
         aside = IncrementalEvaluator(pgen.problem, pgen.model, belief=self.belief, executing=self.executing)
-        factor = pgen.bound.bind(aside.chain_state()) if opts.goal_bound else None
+        factor = pgen.bound.bind(aside.chain_state(), root=(0, self.o0, self.s0)) if opts.goal_bound else None
         stn = pgen.aside_stn()
         known = self.lifted if self.lifted is not None and self.lifted[0] > inc.ps else (inc.ps, inc.pa, inc.nodes)
+        got = None
         if rnd == 0:
-            got = improve_incumbent(pgen, aside, stn, self.s0, self.o0, factor, known, self.deadline,
+            # the search did not end at once: a bound worth preparing (the layer prices) is prepared now
+            prepare = getattr(pgen.bound, "prepare", None)
+            if opts.goal_bound and prepare is not None:
+                prepare(aside.chain_state(), (0, self.o0, self.s0), deadline)
+            # the floors and the greedy order, improved by swaps (the floors alone without `incumbent`)
+            got = improve_incumbent(pgen, aside, stn, self.s0, self.o0, factor, known, deadline,
                                     opts.incumbent, () if opts.floors is None else opts.floors)
-        else:
-            got = beam_order(pgen, aside, stn, self.s0, self.o0, factor, known[0], self.deadline,
-                             16 * 4 ** (rnd - 1))
-            start = got if got is not None else (known if known[2] is not None and known[0] > 0.0 else None)
-            if start is not None:
-                improved = swap_improve(pgen, aside, stn, self.s0, self.o0, start, self.deadline)
-                got = improved if got is not None or improved[0] > known[0] else None
-        if got is not None:
-            got = move_improve(pgen, aside, stn, self.s0, self.o0, got, self.deadline)
+        if opts.incumbent:
+            best = got if got is not None and got[0] > known[0] else known
+            guide = getattr(pgen.bound, "guide", None)
+            if opts.goal_bound and guide is not None:
+                factor = guide(aside.chain_state(), (0, self.o0, self.s0))
+            found = beam_order(pgen, aside, stn, self.s0, self.o0, factor, best[0], deadline, 8 * 4 ** rnd)
+            if found is not None:
+                best = swap_improve(pgen, aside, stn, self.s0, self.o0, found, deadline)
+            if best[2] is not None and best[0] > 0.0:
+                best = move_improve(pgen, aside, stn, self.s0, self.o0, best, deadline)
+                if best[0] > known[0]:
+                    got = best
         if got is not None and got[0] > known[0]:
             self.lifted = got
             self.counts.incumbent = got[0]
@@ -918,7 +946,7 @@ class _Search:
         started = False   # whether the branch and bound runs (it records the root's bound if cut there)
         try:
             self.try_hints()
-            goal_factor = pgen.bound.bind(ev.chain_state()) if opts.goal_bound else None
+            goal_factor = pgen.bound.bind(ev.chain_state(), root=(0, self.o0, self.s0)) if opts.goal_bound else None
             if self.log_space and goal_factor is not None:
                 goal_factor = _log_space_goal_factor(goal_factor)
             started = True
@@ -1119,10 +1147,25 @@ class _Search:
                             met.add(light)
                     try:
                         dfs(ns, no, nused, sol)
-                    except _Budget:
-                        # what is left unexplored at this level bounds the optimum (anytime gap)
-                        for _, _, _, _, _, left_bound in children[i:]:
+                    except _Budget as spent:
+                        # What is left unexplored at this level bounds the optimum (the anytime gap):
+                        # the children not entered and, if the budget ran out as it entered child i,
+                        # child i.  Their bounds are taken again with the bound as it is now (tighter
+                        # once prepared, see lift), the smaller of the two kept: both are valid.
+                        prefix.pop()
+                        ev_pop()
+                        stn_pop()
+                        for j in range(i if spent.fresh else i + 1, len(children)):
+                            _, kj, nsj, noj, _, left_bound = children[j]
+                            if goal_factor is not None:
+                                nusedj = used | (1 << kj)
+                                fresh = ev_pushc(compiled[kj]) * goal_factor(
+                                    (nusedj, noj, nsj), n_nodes - nusedj.bit_count(), depth)
+                                ev_pop()
+                                if fresh < left_bound:
+                                    left_bound = fresh
                             frontier.append(left_bound)
+                        spent.fresh = False
                         raise
                     best_p = inc.p
                     if key is not None:

@@ -13,6 +13,7 @@ from hypothesis import HealthCheck, assume, given, settings
 from hypothesis import strategies as st
 
 from olisipo_pgm.data import bundled
+from olisipo_pgm.bounds import GoalBound
 from olisipo_pgm.evaluator import IncrementalEvaluator
 from olisipo_pgm.model import belief_from_state
 from olisipo_pgm.search import PGen, enumerate_orders
@@ -49,7 +50,7 @@ def _solutions(problem, model, graph, state, executing, limit=300):
 @given(search_cases())
 def test_the_bound_is_never_below_the_value_of_any_completion(case):
     problem, model, graph, state, executing = case
-    searcher = PGen(problem, model, graph)
+    searcher = PGen(problem, model, graph, bound=GoalBound)
     for nodes, value in _solutions(problem, model, graph, state, executing):
         ev = IncrementalEvaluator(problem, model, belief_from_state(state, problem.facts), executing)
         for used, o, s, remaining in _walk(searcher, ev, nodes, state, executing):
@@ -65,7 +66,7 @@ def test_the_bound_is_never_below_the_value_of_any_completion(case):
 def test_the_written_out_bound_is_the_reference_bit_for_bit(case):
     """Also through the landmark cache: one bound object sees the same (used, open, state) many times."""
     problem, model, graph, state, executing = case
-    searcher = PGen(problem, model, graph)
+    searcher = PGen(problem, model, graph, bound=GoalBound)
     bound = searcher.bound
     hits = 0
     for nodes, _ in _solutions(problem, model, graph, state, executing):
@@ -81,7 +82,7 @@ def test_the_written_out_bound_is_the_reference_bit_for_bit(case):
 def test_push_is_at_most_p_actions_times_success_where_the_search_prunes_before_pushing(case):
     """The search cuts a child when ``P(A) · success <= best`` without pushing it: push never exceeds that."""
     problem, model, graph, state, executing = case
-    searcher = PGen(problem, model, graph)
+    searcher = PGen(problem, model, graph, bound=GoalBound)
     s0, o0 = searcher._start_masks(frozenset(state), frozenset(executing))
     ev = IncrementalEvaluator(problem, model, belief_from_state(state, problem.facts), executing)
 
@@ -100,7 +101,7 @@ def test_push_is_at_most_p_actions_times_success_where_the_search_prunes_before_
 @given(search_cases())
 def test_applicable_children_are_the_written_out_step(case):
     problem, model, graph, state, executing = case
-    searcher = PGen(problem, model, graph)
+    searcher = PGen(problem, model, graph, bound=GoalBound)
     s0, o0 = searcher._start_masks(frozenset(state), frozenset(executing))
     frontier = [(s0, o0, 0)]
     for _ in range(30):
@@ -127,7 +128,7 @@ def test_the_landmark_cache_is_reused_and_still_the_reference(load_bundled):
     model = load_model(bundled("sf3/p1").model, problem)
     plan = parse_plan_text(SF3_PLAN, problem)
     graph = relax(build_plan_graph(problem, plan))
-    searcher = PGen(problem, model, graph)
+    searcher = PGen(problem, model, graph, bound=GoalBound)
     hits = checked = 0
     for nodes, _ in _solutions(problem, model, graph, problem.init, ()):
         ev = IncrementalEvaluator(problem, model, belief_from_state(problem.init, problem.facts))
@@ -162,7 +163,7 @@ def test_a_needed_condition_that_holds_only_probably_is_counted_soft(tmp_path):
     model = load_model(model_file, problem)
     plan = parse_plan_text("0.0: (add_p) [1.0]\n1.01: (over_p) [1.0]\n", problem, "soft.plan")
     graph = relax(build_plan_graph(problem, plan))
-    searcher = PGen(problem, model, graph)
+    searcher = PGen(problem, model, graph, bound=GoalBound)
     order = [searcher.position[n] for n in graph.nodes()]   # add_p's start and end, then over_p's
     ev = IncrementalEvaluator(problem, model)
     walk = list(_walk(searcher, ev, order[:2], problem.init, ()))
@@ -188,7 +189,7 @@ def test_placed_actions_tighten_the_root_bound_of_sf3_and_still_bound_the_optimu
     problem = load_bundled("sf3")
     model = load_model(bundled("sf3/p1").model, problem)
     graph = relax(build_plan_graph(problem, make_planner("tamer").plan(problem)))
-    searcher = PGen(problem, model, graph)
+    searcher = PGen(problem, model, graph, bound=GoalBound)
     assert all(len(p) == 1 for p in searcher.bound.placements)   # one placed action per goal
     ev = IncrementalEvaluator(problem, model)
     s, o = searcher._start_masks(problem.init, frozenset())
@@ -217,7 +218,7 @@ def test_the_placement_bound_holds_on_factory_problems_with_random_models(data, 
     graph = _factory_graph(name, problem)
     model = data.draw(models(problem))
     state = frozenset(data.draw(st.lists(st.sampled_from(problem.facts), unique=True)))
-    searcher = PGen(problem, model, graph)
+    searcher = PGen(problem, model, graph, bound=GoalBound)
     assume(any(searcher.bound.placements))   # none where a machine's chain oscillates (λ < 0)
     for nodes, value in _solutions(problem, model, graph, state, (), limit=150):
         ev = IncrementalEvaluator(problem, model, belief_from_state(state, problem.facts), ())
