@@ -536,29 +536,29 @@ class GoalBound:
                 if needs is not None:
                     stack.extend(needs[3])
                 oo ^= low
-            for (f, v, toward, lam, piv, own, achs), q in zip(loose_terms, qs):
-                if toward == 0.0:
-                    zero = (q if v else 1.0 - q) == 0.0
-                    tests.append((f, v, zero))
-                    if zero:
-                        stack.append((f, v))
+            for ti, ((f, v, toward, lam, piv, own, achs), q) in enumerate(zip(loose_terms, qs)):
+                if placements[ti]:
+                    # a goal a placed action may serve keeps its goal term (it knows the decay before
+                    # and after the action) unless it can never hold without an effect
+                    if toward == 0.0:
+                        zero = (q if v else 1.0 - q) == 0.0
+                        tests.append((f, v, zero))
+                        if zero:
+                            stack.append((f, v))
+                elif (s_det >> f & 1) != v:
+                    stack.append((f, v))
             while stack:
                 f, v = stack.pop()
                 if (seen | soft_seen) >> f & 1:
                     continue
-                if (s_det >> f & 1) == v or (appear_of[f] if v else disappear_of[f]) > 0.0:
-                    # f = v holds in the deterministic state, so P(f = v) is (all but degenerate
-                    # models) positive, or it may drift to v: not a landmark, a soft requirement
+                if (s_det >> f & 1) == v:
+                    # f = v holds in the deterministic state: not a landmark, a soft requirement
                     soft_seen |= 1 << f
                     soft.append(needed_soft(f, v, used, remaining))
                     continue
-                q = p_true(f, layer)
-                zero = (q if v else 1.0 - q) == 0.0
-                tests.append((f, v, zero))
-                if not zero:
-                    soft_seen |= 1 << f
-                    soft.append(needed_soft(f, v, used, remaining))
-                    continue
+                # f = v is false in the deterministic state and read later: an unused node must make
+                # it true first (the state changes only by effects, and a node reads its conditions
+                # there), whatever P(f = v) is now
                 seen |= 1 << f
                 best = 0.0
                 first = 0         # the bit of the one action of the unused first achievers, if only one
@@ -787,12 +787,17 @@ class GoalBound:
         # Needed literals: the end conditions of the open actions (each must end), below the goal
         # literals that cannot drift toward their value and have probability 0 now.
         stack = [lit for bit in _bits(open_mask) if bit in self.actions for lit in self.actions[bit].end]
-        stack += [(t.fact, t.value) for t in self.loose if t.toward == 0.0 and p_value(t.fact, t.value) == 0.0]
+        for ti, t in enumerate(self.loose):
+            if self.placements[ti]:   # a goal a placed action may serve keeps its goal term unless 0 now
+                if t.toward == 0.0 and p_value(t.fact, t.value) == 0.0:
+                    stack.append((t.fact, t.value))
+            elif (state >> t.fact & 1) != t.value:   # false in the deterministic state: a landmark
+                stack.append((t.fact, t.value))
         while stack:
             f, v = stack.pop()
             if (seen | soft_seen) >> f & 1:
                 continue
-            if (state >> f & 1) == v or (cm.appear[f] if v else cm.disappear[f]) > 0.0 or p_value(f, v) != 0.0:
+            if (state >> f & 1) == v:
                 soft_seen |= 1 << f
                 soft.append((f, v))
                 continue
