@@ -63,13 +63,14 @@ Two implementations, tested bit for bit against each other:
 from __future__ import annotations
 
 from collections.abc import Callable, Mapping, Sequence
-from typing import NamedTuple
+from typing import NamedTuple, Protocol
 
 from .compiled import CompiledModel, closed_form, drift
 
 from .pddl import Happening, HappeningKind
 
-__all__ = ["GoalBound", "LooseTerm", "Achiever", "FirstAchiever", "ActionNeeds", "Landmarks", "DECAY_SLACK"]
+__all__ = ["Bound", "BoundFactor", "GoalBound", "LooseTerm", "Achiever", "FirstAchiever", "ActionNeeds", "Landmarks",
+           "DECAY_SLACK"]
 
 #: What the bound is when its product of positive factors underflows to 0: the smallest positive
 #: float, still an upper bound, so that only a literal that can never hold (or a start that never
@@ -79,6 +80,39 @@ SMALLEST = 5e-324
 #: Relative margin on the decay-aware part of the bound: rounding in the evaluator is ~1e-16 per
 #: operation, so the bound stays above every completion's computed value with room to spare.
 DECAY_SLACK = 1.0 + 1e-12
+
+
+#: ``factor((used, open, state), remaining, layer) -> float``: what any completion of the prefix held by
+#: the bound evaluator can still multiply its ``P(A)`` by (see :class:`Bound`).
+BoundFactor = Callable[[tuple[int, int, int], int, int], float]
+
+
+class Bound(Protocol):
+    """What PGen needs of a bound (:class:`olisipo_pgm.search.PGen` takes a factory of them).
+
+    A bound is built once per (problem, model, plan graph) by a factory called as
+    ``factory(cm, happenings, action_bits)`` -- the compiled model, the happening
+    of each node index and the bit of each action in PGen's open-set masks -- and
+    asked per prefix through the closure :meth:`bind` returns.  Its one duty:
+    for every prefix, ``P(A) · factor(...)`` is at least ``P(A ∩ G)`` of every
+    completion of that prefix (tested against enumeration, ``tests/test_bounds.py``).
+    A bound of 1 is always correct (PGen then prunes with ``P(A)`` alone, the
+    paper's rule); the tighter the bound, the less PGen expands.
+    """
+
+    def bind(self, chains, root: tuple[int, int, int] | None = None) -> BoundFactor:
+        """Return ``factor((used, open, state), remaining, layer)`` reading ``chains`` live.
+
+        ``chains`` is the :class:`~olisipo_pgm.evaluator.ChainState` of the
+        evaluator that holds the prefix: the closure reads it at every call, so
+        it follows the evaluator's pushes and pops.  ``used``, ``open`` and
+        ``state`` are the prefix's used nodes, open actions and deterministic
+        state as bit masks, ``remaining`` the number of unused nodes and
+        ``layer`` the evaluator's last layer.  ``root`` is the search's root
+        ``(used, open, state)``, with the evaluator at its layer 0 when ``bind``
+        is called (a bound may ignore it).
+        """
+        ...
 
 
 class Achiever(NamedTuple):
@@ -414,7 +448,7 @@ class GoalBound:
 
     # -- the written-out bound of the hot loop ------------------------------------------------
 
-    def bind(self, chains) -> Callable[[tuple[int, int, int], int, int], float]:
+    def bind(self, chains, root: tuple[int, int, int] | None = None) -> Callable[[tuple[int, int, int], int, int], float]:
         """Return ``factor(key, remaining, layer)``, the bound read from one evaluator's chains.
 
         Parameters
@@ -502,29 +536,29 @@ class GoalBound:
                 if needs is not None:
                     stack.extend(needs[3])
                 oo ^= low
-            for (f, v, toward, lam, piv, own, achs), q in zip(loose_terms, qs):
-                if toward == 0.0:
-                    zero = (q if v else 1.0 - q) == 0.0
-                    tests.append((f, v, zero))
-                    if zero:
-                        stack.append((f, v))
+            for ti, ((f, v, toward, lam, piv, own, achs), q) in enumerate(zip(loose_terms, qs)):
+                if placements[ti]:
+                    # a goal a placed action may serve keeps its goal term (it knows the decay before
+                    # and after the action) unless it can never hold without an effect
+                    if toward == 0.0:
+                        zero = (q if v else 1.0 - q) == 0.0
+                        tests.append((f, v, zero))
+                        if zero:
+                            stack.append((f, v))
+                elif (s_det >> f & 1) != v:
+                    stack.append((f, v))
             while stack:
                 f, v = stack.pop()
                 if (seen | soft_seen) >> f & 1:
                     continue
-                if (s_det >> f & 1) == v or (appear_of[f] if v else disappear_of[f]) > 0.0:
-                    # f = v holds in the deterministic state, so P(f = v) is (all but degenerate
-                    # models) positive, or it may drift to v: not a landmark, a soft requirement
+                if (s_det >> f & 1) == v:
+                    # f = v holds in the deterministic state: not a landmark, a soft requirement
                     soft_seen |= 1 << f
                     soft.append(needed_soft(f, v, used, remaining))
                     continue
-                q = p_true(f, layer)
-                zero = (q if v else 1.0 - q) == 0.0
-                tests.append((f, v, zero))
-                if not zero:
-                    soft_seen |= 1 << f
-                    soft.append(needed_soft(f, v, used, remaining))
-                    continue
+                # f = v is false in the deterministic state and read later: an unused node must make
+                # it true first (the state changes only by effects, and a node reads its conditions
+                # there), whatever P(f = v) is now
                 seen |= 1 << f
                 best = 0.0
                 first = 0         # the bit of the one action of the unused first achievers, if only one
@@ -753,12 +787,17 @@ class GoalBound:
         # Needed literals: the end conditions of the open actions (each must end), below the goal
         # literals that cannot drift toward their value and have probability 0 now.
         stack = [lit for bit in _bits(open_mask) if bit in self.actions for lit in self.actions[bit].end]
-        stack += [(t.fact, t.value) for t in self.loose if t.toward == 0.0 and p_value(t.fact, t.value) == 0.0]
+        for ti, t in enumerate(self.loose):
+            if self.placements[ti]:   # a goal a placed action may serve keeps its goal term unless 0 now
+                if t.toward == 0.0 and p_value(t.fact, t.value) == 0.0:
+                    stack.append((t.fact, t.value))
+            elif (state >> t.fact & 1) != t.value:   # false in the deterministic state: a landmark
+                stack.append((t.fact, t.value))
         while stack:
             f, v = stack.pop()
             if (seen | soft_seen) >> f & 1:
                 continue
-            if (state >> f & 1) == v or (cm.appear[f] if v else cm.disappear[f]) > 0.0 or p_value(f, v) != 0.0:
+            if (state >> f & 1) == v:
                 soft_seen |= 1 << f
                 soft.append((f, v))
                 continue
