@@ -38,8 +38,11 @@ list, the same as README's Layout and docs/INTERFACES.md)::
       export.py          a plan DBN in BIF / XMLBIF / UAI / NET, and read back through METHODS
       drawing.py         a plan DBN drawn in the paper's style (graphviz or matplotlib)
       evaluator.py       the fast incremental evaluator (push/pop), the literal sets R_i
-      bounds.py          PGen's goal/landmark bound as an object of its own
-      search.py          PGen: branch and bound over Π^f (and an exhaustive oracle)
+      structure.py       Π^f's nodes as bit masks: dead ends, needed nodes, live facts, groups
+      bounds.py          PGen's bound protocol and its goal/landmark bound
+      layer_bound.py     the layer-price bound (groups competing for layers) and MinBound
+      incumbents.py      PGen's incumbents: greedy, beam, adjacent swaps, block moves
+      search.py          PGen: branch and bound over Π^f with merging (and an exhaustive oracle)
       dispatch.py        the dispatcher protocol, budgets, DISPATCHERS (roles, colours, options)
       world.py           the perturbed world of docs/MODEL.md section 4
       executor.py        PExec and the Olisipo executor with replanning (hooks for refinements)

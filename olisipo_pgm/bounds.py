@@ -448,7 +448,7 @@ class GoalBound:
 
     # -- the written-out bound of the hot loop ------------------------------------------------
 
-    def bind(self, chains, root: tuple[int, int, int] | None = None) -> Callable[[tuple[int, int, int], int, int], float]:
+    def bind(self, chains, root: tuple[int, int, int] | None = None) -> BoundFactor:
         """Return ``factor(key, remaining, layer)``, the bound read from one evaluator's chains.
 
         Parameters
@@ -479,7 +479,6 @@ class GoalBound:
         loose_terms = tuple((*t[:-1], tuple(tuple(a) for a in t.achievers)) for t in self.loose)
         first_achievers = tuple(tuple(tuple(a) for a in achs) for achs in self.first)
         action_info = {bit: tuple(needs) for bit, needs in self.actions.items()}
-        appear_of, disappear_of = self.cm.appear, self.cm.disappear
         ev_q, ev_last, ev_hold_t, ev_hold_f = chains
         ev_lam, ev_pi = self.cm.lam, self.cm.pi
         landmark_cache = self._landmark_cache

@@ -287,7 +287,8 @@ class LayerPriceBound:
             return None
         return _solve_prices(cols, vals, small, filler, last, left)
 
-    def bind(self, chains, root: tuple[int, int, int] | None = None) -> Callable[[tuple[int, int, int], int, int], float]:
+    def bind(self, chains, root: tuple[int, int, int] | None = None
+             ) -> Callable[[tuple[int, int, int], int, int], float]:
         """Return ``factor((used, open, state), remaining, layer)`` (see :class:`olisipo_pgm.bounds.Bound`).
 
         ``root`` is the search's root ``(used, open, state)``, at the evaluator's

@@ -859,9 +859,11 @@ class _Search:
         middle of a prefix.
         """
         pgen, opts, inc = self.pgen, self.opts, self.inc
-        # a round takes at most a quarter of what is left of a budget in seconds
+        # a round takes at most a share of what is left of a budget in seconds (LIFT_SHARE)
         now = time.perf_counter()
-        deadline = None if self.deadline is None else min(self.deadline, now + LIFT_SHARE[min(rnd, 1)] * (self.deadline - now))
+        deadline = None
+        if self.deadline is not None:
+            deadline = min(self.deadline, now + LIFT_SHARE[min(rnd, 1)] * (self.deadline - now))
         aside = IncrementalEvaluator(pgen.problem, pgen.model, belief=self.belief, executing=self.executing)
         factor = pgen.bound.bind(aside.chain_state(), root=(0, self.o0, self.s0)) if opts.goal_bound else None
         stn = pgen.aside_stn()
