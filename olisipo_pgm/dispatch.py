@@ -39,14 +39,18 @@ from .errors import InputError
 from .registry import Entry, Registry
 
 __all__ = ["Observation", "Decision", "Dispatcher", "DispatcherSpec", "DispatcherOption", "DISPATCHERS",
-           "DEFAULT_MAX_REPLANS", "DEFAULT_MAX_HAPPENINGS", "ROLES", "DEFAULT_COLOUR", "register_dispatcher",
-           "make_dispatcher", "describe_dispatcher", "dispatcher_names", "dispatcher_role", "dispatcher_colour",
-           "parse_dispatcher_option", "options_for", "check_options", "no_plan_reason"]
+           "DEFAULT_MAX_REPLANS", "DEFAULT_MAX_HAPPENINGS", "DEFAULT_PGEN_NODES", "ROLES", "DEFAULT_COLOUR",
+           "register_dispatcher", "make_dispatcher", "describe_dispatcher", "dispatcher_names", "dispatcher_role",
+           "dispatcher_colour", "parse_dispatcher_option", "options_for", "check_options", "no_plan_reason"]
 
 #: Replans a trial may make (docs/MODEL.md section 5); needing one more is a failure.
 DEFAULT_MAX_REPLANS = 10
 #: Happenings a trial may dispatch, failed attempts included (docs/MODEL.md section 5).
 DEFAULT_MAX_HAPPENINGS = 200
+#: The budget in nodes of every PGen call a searching dispatcher makes unless told otherwise
+#: (``max_nodes``; docs/MODEL.md section 9.4): deterministic, so that results do not depend on the
+#: machine's speed.  The paper's searches expand at most a few hundred nodes, far below it.
+DEFAULT_PGEN_NODES = 10_000
 
 
 @dataclass(frozen=True, slots=True)

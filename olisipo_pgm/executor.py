@@ -56,9 +56,9 @@ from collections import Counter
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 
-from .dispatch import (DEFAULT_MAX_HAPPENINGS, DEFAULT_MAX_REPLANS, Decision, Dispatcher, Observation,
-                       no_plan_reason)
-from .errors import ExecutionError
+from .dispatch import (DEFAULT_MAX_HAPPENINGS, DEFAULT_MAX_REPLANS, DEFAULT_PGEN_NODES, Decision, Dispatcher,
+                       Observation, no_plan_reason)
+from .errors import ExecutionError, InputError
 from .evaluator import required_literals
 from .model import ProbabilityModel
 from .partial_order import PlanGraph, build_plan_graph, relax
@@ -198,6 +198,10 @@ class OlisipoExecutor:
         Happenings that may be dispatched (failed attempts included); needing one more is a failure.
     budget : float, optional
         Seconds per PGen call; when spent, PGen returns its best order so far.
+    max_nodes : int, optional
+        Nodes per PGen call (expanded prefixes and the incumbent rounds' work),
+        likewise; :data:`~olisipo_pgm.dispatch.DEFAULT_PGEN_NODES` by default,
+        None for none.  Deterministic, unlike ``budget``.
     warm_start : bool
         Whether a PGen call starts from what the previous ones left (the
         default): the same :class:`~olisipo_pgm.search.PGen` per plan, whose
@@ -232,20 +236,25 @@ class OlisipoExecutor:
     @classmethod
     def create(cls, problem: GroundProblem, model: ProbabilityModel, planner, *,
                max_replans: int = DEFAULT_MAX_REPLANS, max_happenings: int = DEFAULT_MAX_HAPPENINGS,
-               budget: float | None = None, warm_start: bool = True) -> OlisipoExecutor:
+               budget: float | None = None, max_nodes: int | None = DEFAULT_PGEN_NODES,
+               warm_start: bool = True) -> OlisipoExecutor:
         """The registry's factory (:mod:`olisipo_pgm.dispatch`)."""
         return cls(problem, model, planner, max_replans=max_replans, max_happenings=max_happenings,
-                   budget=budget, warm_start=warm_start)
+                   budget=budget, max_nodes=max_nodes, warm_start=warm_start)
 
     def __init__(self, problem: GroundProblem, model: ProbabilityModel, planner,
                  max_replans: int = DEFAULT_MAX_REPLANS, max_happenings: int = DEFAULT_MAX_HAPPENINGS,
-                 budget: float | None = None, warm_start: bool = True):
+                 budget: float | None = None, max_nodes: int | None = DEFAULT_PGEN_NODES,
+                 warm_start: bool = True):
         self.problem = problem
         self.model = model
         self.planner = planner
         self.max_replans = int(max_replans)
         self.max_happenings = int(max_happenings)
         self.budget = budget
+        if max_nodes is not None and (int(max_nodes) != max_nodes or max_nodes < 1):
+            raise InputError(f"max_nodes: expected a positive number of nodes or None, found {max_nodes!r}")
+        self.max_nodes = None if max_nodes is None else int(max_nodes)
         self.warm_start = bool(warm_start)
         self.happenings = 0
         self.replans = 0
@@ -283,10 +292,11 @@ class OlisipoExecutor:
         t0 = time.perf_counter()
         try:
             if self.warm_start:
-                result = self._pgen.search(state, executing, budget=self.budget, hints=hints, floors=floors)
+                result = self._pgen.search(state, executing, budget=self.budget, max_nodes=self.max_nodes,
+                                           hints=hints, floors=floors)
             else:
                 pgen = PGen(self.problem, self.model, self.relaxed_graph)
-                result = pgen.search(state, executing, budget=self.budget, hints=hints)
+                result = pgen.search(state, executing, budget=self.budget, max_nodes=self.max_nodes, hints=hints)
             self.pgen_nodes += result.stats.expanded
             self.pgen_stats.append(result.stats)
             return result

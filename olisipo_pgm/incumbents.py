@@ -35,7 +35,34 @@ import heapq
 import time
 from collections.abc import Iterable, Sequence
 
-__all__ = ["greedy_order", "beam_order", "improve_incumbent", "swap_improve", "move_improve", "evaluate_rest"]
+__all__ = ["Allowance", "greedy_order", "beam_order", "improve_incumbent", "swap_improve", "move_improve",
+           "evaluate_rest"]
+
+
+class Allowance:
+    """Units of work an incumbent strategy may still spend (None: no limit).
+
+    A unit is what costs about one expansion of the branch and bound: a
+    prefix a beam extends, a step of the greedy order, a candidate order a
+    local improvement evaluates.  PGen gives its rounds what is left of a
+    budget in nodes (``max_nodes``), so that the budget bounds the whole
+    search's work, deterministically.
+    """
+
+    __slots__ = ("left", "spent")
+
+    def __init__(self, left: int | None = None):
+        self.left = left
+        self.spent = 0
+
+    def spend(self) -> bool:
+        """Spend a unit; False (and nothing spent) when none is left."""
+        if self.left is not None:
+            if self.left <= 0:
+                return False
+            self.left -= 1
+        self.spent += 1
+        return True
 
 
 def evaluate_rest(pgen, ev, stn, rest: Sequence[int], s: int, o: int, above: float) -> tuple[float, float] | None:
@@ -69,13 +96,15 @@ def evaluate_rest(pgen, ev, stn, rest: Sequence[int], s: int, o: int, above: flo
 
 
 def swap_improve(pgen, ev, stn, s0: int, o0: int, start: tuple[float, float, tuple[int, ...]],
-                 deadline: float | None, passes: int = 3) -> tuple[float, float, tuple[int, ...]]:
+                 deadline: float | None, passes: int = 3, allowance: Allowance | None = None
+                 ) -> tuple[float, float, tuple[int, ...]]:
     """First-improvement adjacent swaps of ``start``'s order: ``(P(A ∩ G), P(A), nodes)``.
 
     Each pass walks the order once; at position ``i`` it tries the order with
     ``i`` and ``i + 1`` exchanged (the rest kept) and takes it when it is a
     valid solution of larger value.  Stops after ``passes`` passes, a pass
-    without change, or the deadline.  ``O(n²)`` pushes per pass for ``n`` nodes.
+    without change, the deadline, or the ``allowance`` (a unit per candidate).
+    ``O(n²)`` pushes per pass for ``n`` nodes.
     """
     node_ids, step = pgen.node_ids, pgen.step
     compiled = tuple(node.compiled for node in pgen.nodes)
@@ -86,6 +115,8 @@ def swap_improve(pgen, ev, stn, s0: int, o0: int, start: tuple[float, float, tup
         try:
             for i in range(len(order) - 1):
                 if deadline is not None and time.perf_counter() > deadline:
+                    return best_ps, best_pa, tuple(order)
+                if allowance is not None and not allowance.spend():
                     return best_ps, best_pa, tuple(order)
                 trial = [order[i + 1], order[i], *order[i + 2:]]
                 got = evaluate_rest(pgen, ev, stn, trial, s, o, best_ps)
@@ -108,7 +139,8 @@ def swap_improve(pgen, ev, stn, s0: int, o0: int, start: tuple[float, float, tup
 
 
 def greedy_order(pgen, ev, stn, s0: int, o0: int, goal_factor, above: float,
-                 deadline: float | None) -> tuple[float, float, tuple[int, ...]] | None:
+                 deadline: float | None, allowance: Allowance | None = None
+                 ) -> tuple[float, float, tuple[int, ...]] | None:
     """The greedy order by ``P(A) · goal bound``: ``(P(A ∩ G), P(A), nodes)`` of its best solution, or None.
 
     From the root, append the applicable and temporally consistent happening
@@ -127,6 +159,8 @@ def greedy_order(pgen, ev, stn, s0: int, o0: int, goal_factor, above: float,
     try:
         while True:
             if deadline is not None and time.perf_counter() > deadline:
+                break
+            if allowance is not None and not allowance.spend():
                 break
             kids = children(s, o, used)
             pa_here = ev.p_actions
@@ -164,8 +198,8 @@ def greedy_order(pgen, ev, stn, s0: int, o0: int, goal_factor, above: float,
 
 
 def move_improve(pgen, ev, stn, s0: int, o0: int, start: tuple[float, float, tuple[int, ...]],
-                 deadline: float | None, passes: int = 2, block: int = 3, reach: int = 12
-                 ) -> tuple[float, float, tuple[int, ...]]:
+                 deadline: float | None, passes: int = 2, block: int = 3, reach: int = 12,
+                 allowance: Allowance | None = None) -> tuple[float, float, tuple[int, ...]]:
     """First-improvement moves of ``start``'s order: ``(P(A ∩ G), P(A), nodes)``.
 
     A move takes a block of one to ``block`` consecutive nodes and puts it
@@ -176,7 +210,8 @@ def move_improve(pgen, ev, stn, s0: int, o0: int, start: tuple[float, float, tup
     shared prefix once per position; a move is taken when the whole order stays
     a valid solution (applicable, temporally consistent, the goal with nothing
     open) of larger value, and the walk goes on from ``p``.  Stops after
-    ``passes`` passes, a pass without change, or the deadline.  ``O(n · reach · b)``
+    ``passes`` passes, a pass without change, the deadline, or the ``allowance``
+    (a unit per candidate).  ``O(n · reach · b)``
     candidate orders per pass for ``n`` nodes, each evaluated from ``p`` and
     cut as soon as its ``P(A)`` falls to the incumbent's value.
     """
@@ -196,6 +231,8 @@ def move_improve(pgen, ev, stn, s0: int, o0: int, start: tuple[float, float, tup
                 for b in range(1, block + 1):
                     # the block at j moves forward to p
                     for j in range(p + 1, min(n - b, p + reach) + 1):
+                        if allowance is not None and not allowance.spend():
+                            return best_ps, best_pa, tuple(order)
                         trial = order[j:j + b] + order[p:j] + order[j + b:]
                         got = evaluate_rest(pgen, ev, stn, trial, s, o, best_ps)
                         if got is not None:
@@ -208,6 +245,8 @@ def move_improve(pgen, ev, stn, s0: int, o0: int, start: tuple[float, float, tup
                     # the block at p moves back, after position j
                     if p + b <= n:
                         for j in range(p + b, min(n, p + b + reach)):
+                            if allowance is not None and not allowance.spend():
+                                return best_ps, best_pa, tuple(order)
                             trial = order[p + b:j + 1] + order[p:p + b] + order[j + 1:]
                             got = evaluate_rest(pgen, ev, stn, trial, s, o, best_ps)
                             if got is not None:
@@ -235,7 +274,7 @@ def move_improve(pgen, ev, stn, s0: int, o0: int, start: tuple[float, float, tup
 
 
 def beam_order(pgen, ev, stn, s0: int, o0: int, goal_factor, above: float, deadline: float | None,
-               width: int) -> tuple[float, float, tuple[int, ...]] | None:
+               width: int, allowance: Allowance | None = None) -> tuple[float, float, tuple[int, ...]] | None:
     """A beam search: ``(P(A ∩ G), P(A), nodes)`` of the best solution it meets above ``above``, or None.
 
     Layer by layer, every prefix of the beam is extended by each applicable,
@@ -245,8 +284,8 @@ def beam_order(pgen, ev, stn, s0: int, o0: int, goal_factor, above: float, deadl
     deterministic state, open actions) -- the best by that score -- and the
     ``width`` best children make the next beam (ties: the first met).  Solutions
     met on the way are recorded.  The prefixes of one layer are visited in
-    sorted order, so that a shared prefix is pushed once.  A heuristic: what it
-    returns is only used to prune.
+    sorted order, so that a shared prefix is pushed once; each costs a unit
+    of the ``allowance``.  A heuristic: what it returns is only used to prune.
     """
     node_ids = pgen.node_ids
     compiled = tuple(node.compiled for node in pgen.nodes)
@@ -261,6 +300,8 @@ def beam_order(pgen, ev, stn, s0: int, o0: int, goal_factor, above: float, deadl
             cand: dict[tuple[int, int, int], tuple] = {}
             for prefix, s, o, used in sorted(beam):
                 if deadline is not None and time.perf_counter() > deadline:
+                    return best
+                if allowance is not None and not allowance.spend():
                     return best
                 c = 0
                 while c < len(cur) and c < len(prefix) and cur[c] == prefix[c]:
@@ -307,8 +348,8 @@ def _score(entry: tuple) -> float:
 
 
 def improve_incumbent(pgen, ev, stn, s0: int, o0: int, goal_factor, recorded: tuple[float, float, tuple | None],
-                      deadline: float | None, greedy: bool = True, floors: Iterable[Sequence[int]] = ()
-                      ) -> tuple[float, float, tuple[int, ...]] | None:
+                      deadline: float | None, greedy: bool = True, floors: Iterable[Sequence[int]] = (),
+                      allowance: Allowance | None = None) -> tuple[float, float, tuple[int, ...]] | None:
     """The best of the floors and the greedy order, improved by adjacent swaps; None if not above ``recorded``.
 
     ``recorded`` is ``(P(A ∩ G), P(A), nodes)`` of the solution the search holds
@@ -330,13 +371,13 @@ def improve_incumbent(pgen, ev, stn, s0: int, o0: int, goal_factor, recorded: tu
         if got is not None:
             best_ps, best = got[0], (got[0], got[1], tuple(ks))
     if greedy:
-        got = greedy_order(pgen, ev, stn, s0, o0, goal_factor, best_ps, deadline)
+        got = greedy_order(pgen, ev, stn, s0, o0, goal_factor, best_ps, deadline, allowance)
         if got is not None:
             best = got
     start = best if best is not None else (recorded if recorded[2] is not None and recorded[0] > 0.0 else None)
     if start is None:
         return None
-    improved = swap_improve(pgen, ev, stn, s0, o0, start, deadline)
+    improved = swap_improve(pgen, ev, stn, s0, o0, start, deadline, allowance=allowance)
     if best is None and improved[0] <= recorded[0]:
         return None   # the recorded solution itself, unimproved
     return improved

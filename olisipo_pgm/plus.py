@@ -74,7 +74,7 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 
 from .compiled import compile_model
-from .dispatch import DEFAULT_MAX_HAPPENINGS, DEFAULT_MAX_REPLANS, Observation
+from .dispatch import DEFAULT_MAX_HAPPENINGS, DEFAULT_MAX_REPLANS, DEFAULT_PGEN_NODES, Observation
 from .errors import OlisipoError
 from .evaluator import MIN_NORMAL, evaluate_order
 from .identity import IdentityCache
@@ -267,9 +267,10 @@ class OlisipoPlusExecutor(OlisipoExecutor):
 
     Parameters
     ----------
-    problem, model, planner, max_replans, max_happenings, budget
-        As :class:`~olisipo_pgm.executor.OlisipoExecutor` (``budget``: seconds
-        per PGen call, also for each candidate plan of an episode).
+    problem, model, planner, max_replans, max_happenings, budget, max_nodes
+        As :class:`~olisipo_pgm.executor.OlisipoExecutor` (``budget``: seconds,
+        ``max_nodes``: nodes per PGen call, also for each candidate plan of an
+        episode).
     max_orders : int
         Every order of the unmet goals is tried when their number's factorial is at most this;
         otherwise one order per goal, that goal first (:func:`goal_orders`; 0 or 1 with at least
@@ -300,21 +301,22 @@ class OlisipoPlusExecutor(OlisipoExecutor):
     @classmethod
     def create(cls, problem: GroundProblem, model: ProbabilityModel, planner, *,
                max_replans: int = DEFAULT_MAX_REPLANS, max_happenings: int = DEFAULT_MAX_HAPPENINGS,
-               budget: float | None = None, max_orders: int = DEFAULT_MAX_ORDERS,
-               rollouts: int = DEFAULT_ROLLOUTS, episode_budget: float | None = None,
+               budget: float | None = None, max_nodes: int | None = DEFAULT_PGEN_NODES,
+               max_orders: int = DEFAULT_MAX_ORDERS, rollouts: int = DEFAULT_ROLLOUTS,
+               episode_budget: float | None = None,
                leave_states: int = DEFAULT_LEAVE_STATES) -> OlisipoPlusExecutor:
         """The registry's factory (:mod:`olisipo_pgm.dispatch`)."""
         return cls(problem, model, planner, max_replans=max_replans, max_happenings=max_happenings,
-                   budget=budget, max_orders=max_orders, rollouts=rollouts, episode_budget=episode_budget,
-                   leave_states=leave_states)
+                   budget=budget, max_nodes=max_nodes, max_orders=max_orders, rollouts=rollouts,
+                   episode_budget=episode_budget, leave_states=leave_states)
 
     def __init__(self, problem: GroundProblem, model: ProbabilityModel, planner,
                  max_replans: int = DEFAULT_MAX_REPLANS, max_happenings: int = DEFAULT_MAX_HAPPENINGS,
-                 budget: float | None = None, max_orders: int = DEFAULT_MAX_ORDERS,
-                 rollouts: int = DEFAULT_ROLLOUTS, episode_budget: float | None = None,
-                 leave_states: int = DEFAULT_LEAVE_STATES):
+                 budget: float | None = None, max_nodes: int | None = DEFAULT_PGEN_NODES,
+                 max_orders: int = DEFAULT_MAX_ORDERS, rollouts: int = DEFAULT_ROLLOUTS,
+                 episode_budget: float | None = None, leave_states: int = DEFAULT_LEAVE_STATES):
         super().__init__(problem, model, planner, max_replans=max_replans, max_happenings=max_happenings,
-                         budget=budget)
+                         budget=budget, max_nodes=max_nodes)
         self.max_orders = int(max_orders)
         self.rollouts = int(rollouts)
         self.episode_budget = None if episode_budget is None else float(episode_budget)
@@ -379,7 +381,7 @@ class OlisipoPlusExecutor(OlisipoExecutor):
         violated = frozenset(self._violated & executing)
         refs = (self.problem, self.model, self.planner)
         key = (state, executing, violated, first, horizon, self.max_orders, self.rollouts, self.budget,
-               self.episode_budget, self.leave_states)
+               self.max_nodes, self.episode_budget, self.leave_states)
         hit = _CHOICES.get(refs, key)
         if hit is not None:
             candidates, chosen, queries, error = hit
@@ -437,7 +439,7 @@ class OlisipoPlusExecutor(OlisipoExecutor):
         cands: list[tuple[TimedPlan, SearchResult, str]] = []
         for plan in plans:
             prep = _prepared(self.problem, self.model, plan)
-            best_order = prep.pgen.search(state, executing, budget=self.budget)
+            best_order = prep.pgen.search(state, executing, budget=self.budget, max_nodes=self.max_nodes)
             cands.append((plan, best_order, "PGen's order"))
             own_order = _own_order(self.problem, self.model, prep, state, executing)
             if own_order is not None and own_order.order != best_order.order:
@@ -487,7 +489,7 @@ class OlisipoPlusExecutor(OlisipoExecutor):
         function of the observation only, computed once per process.
         """
         refs = (self.problem, self.model, self.planner)
-        key = (state, executing, horizon, self.budget)
+        key = (state, executing, horizon, self.budget, self.max_nodes)
         hit = _LEAVES.get(refs, key)
         if hit is not None:
             counter.calls += hit[1]   # the questions this value needed, asked or cached
@@ -498,7 +500,8 @@ class OlisipoPlusExecutor(OlisipoExecutor):
             plan = counter.plan(self.problem, s_out)
             if plan is None:
                 continue
-            r = _prepared(self.problem, self.model, plan).pgen.search(s_out, frozenset(), budget=self.budget)
+            r = _prepared(self.problem, self.model, plan).pgen.search(s_out, frozenset(), budget=self.budget,
+                                                                      max_nodes=self.max_nodes)
             if r.found:
                 value += p_out * pexec_value(self.problem, self.model, r.order, s_out, (), (), horizon=horizon,
                                              runs=LEAVE_RUNS, seed=2).p_success

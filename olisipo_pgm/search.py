@@ -109,7 +109,7 @@ from .bounds import Bound
 from .compiled import CompiledHappening, compile_model, drift
 from .errors import InputError
 from .layer_bound import default_bound
-from .incumbents import beam_order, improve_incumbent, move_improve, swap_improve
+from .incumbents import Allowance, beam_order, improve_incumbent, move_improve, swap_improve
 from .evaluator import (KEY_DIGITS, LOG_ZERO, MIN_NORMAL, IncrementalEvaluator, LogEvaluator, Underflow, evaluate_order,
                         log10_of_scaled)
 from .model import ProbabilityModel, belief_from_state
@@ -163,8 +163,12 @@ class SearchStats:
         Seconds from the start of the call to the first order with a positive
         ``P(A ∩ G)`` (a hint, the greedy incumbent or the search's), None when none was found.
     incumbent : float
-        ``P(A ∩ G)`` of the greedy, locally improved incumbent the search pruned
-        against (0 when it found none or was not run).
+        ``P(A ∩ G)`` of the best incumbent the rounds of incumbents gave the
+        search to prune against (0 when they found none or did not run).
+    incumbent_nodes : int
+        Units of work the rounds of incumbents spent (prefixes a beam extended,
+        greedy steps, candidate orders evaluated): with ``expanded``, what a
+        budget in nodes bounds.
     """
 
     expanded: int = 0
@@ -176,6 +180,7 @@ class SearchStats:
     seconds: float = 0.0
     first_solution: float | None = None
     incumbent: float = 0.0
+    incumbent_nodes: int = 0
 
     def to_json(self) -> dict:
         return {k: getattr(self, k) for k in self.__slots__}
@@ -306,16 +311,17 @@ class _Counters:
     """The running counts of one search (what becomes its :class:`SearchStats`)."""
 
     __slots__ = ("expanded", "pruned_bound", "pruned_temporal", "pruned_inapplicable", "solutions",
-                 "transpositions", "incumbent")
+                 "transpositions", "incumbent", "work")
 
     def __init__(self) -> None:
         self.expanded = self.pruned_bound = self.pruned_temporal = self.pruned_inapplicable = 0
-        self.solutions = self.transpositions = 0
+        self.solutions = self.transpositions = self.work = 0
         self.incumbent = 0.0
 
     def stats(self, seconds: float, first_solution: float | None = None) -> SearchStats:
         return SearchStats(self.expanded, self.pruned_bound, self.pruned_temporal, self.pruned_inapplicable,
-                           self.solutions, self.transpositions, seconds, first_solution, self.incumbent)
+                           self.solutions, self.transpositions, seconds, first_solution, self.incumbent,
+                           self.work)
 
 
 def _log_space_goal_factor(factor):
@@ -848,22 +854,41 @@ class _Search:
         """Compute incumbent ``rnd`` aside and prune against it from now on (see :func:`_raise_floor`).
 
         Called by the branch and bound at fixed points of a search that has not
-        finished (:data:`LIFT_SCHEDULE`): searches that finish quickly (every
-        search of the paper's configurations) pay nothing for it.  Round 0
+        finished (:data:`LIFT_SCHEDULE`): searches that finish quickly (nearly
+        every search of the paper's configurations) pay nothing for it.  Round 0
         prepares the bound (``bound.prepare``, if it has one: the layer prices),
         and tries the floors and the greedy order; every round then runs a beam
         search of width ``8 · 4^r`` (:func:`olisipo_pgm.incumbents.beam_order`) and
         improves the best order known by adjacent swaps and block moves.  A round
-        takes at most :data:`LIFT_SHARE` of what is left of a budget in seconds.
-        It runs on its own evaluator and STN, since the search's are in the
-        middle of a prefix.
+        takes at most :data:`LIFT_SHARE` of what is left of a budget in seconds,
+        and at most what is left of a budget in nodes (its units of work count
+        in ``SearchStats.incumbent_nodes``; round 0 may always take one greedy
+        descent, a unit per node of Π^f, so that a budget in nodes bounds the
+        work by ``max_nodes`` plus the number of nodes).  It runs on its own evaluator and
+        STN, since the search's are in the middle of a prefix.
         """
-        pgen, opts, inc = self.pgen, self.opts, self.inc
+        opts = self.opts
         # a round takes at most a share of what is left of a budget in seconds (LIFT_SHARE)
         now = time.perf_counter()
         deadline = None
         if self.deadline is not None:
             deadline = min(self.deadline, now + LIFT_SHARE[min(rnd, 1)] * (self.deadline - now))
+        # and at most what is left of a budget in nodes -- but round 0 may always take one greedy
+        # descent (a step per node), so that a budgeted search has an answer whenever it finds one
+        cap = opts.max_nodes
+        counts = self.counts
+        left = None if cap is None else max(0, int(cap) - counts.expanded - counts.work)
+        if left is not None and rnd == 0:
+            left = max(left, len(self.pgen.nodes))
+        allowance = Allowance(left)
+        try:
+            self._lift(rnd, deadline, allowance)
+        finally:
+            counts.work += allowance.spent
+
+    def _lift(self, rnd: int, deadline: float | None, allowance: Allowance) -> None:
+        """:meth:`lift`'s round within ``deadline`` and ``allowance``."""
+        pgen, opts, inc = self.pgen, self.opts, self.inc
         aside = IncrementalEvaluator(pgen.problem, pgen.model, belief=self.belief, executing=self.executing)
         factor = pgen.bound.bind(aside.chain_state(), root=(0, self.o0, self.s0)) if opts.goal_bound else None
         stn = pgen.aside_stn()
@@ -876,17 +901,18 @@ class _Search:
                 prepare(aside.chain_state(), (0, self.o0, self.s0), deadline)
             # the floors and the greedy order, improved by swaps (the floors alone without `incumbent`)
             got = improve_incumbent(pgen, aside, stn, self.s0, self.o0, factor, known, deadline,
-                                    opts.incumbent, () if opts.floors is None else opts.floors)
+                                    opts.incumbent, () if opts.floors is None else opts.floors, allowance)
         if opts.incumbent:
             best = got if got is not None and got[0] > known[0] else known
             guide = getattr(pgen.bound, "guide", None)
             if opts.goal_bound and guide is not None:
                 factor = guide(aside.chain_state(), (0, self.o0, self.s0))
-            found = beam_order(pgen, aside, stn, self.s0, self.o0, factor, best[0], deadline, 8 * 4 ** rnd)
+            found = beam_order(pgen, aside, stn, self.s0, self.o0, factor, best[0], deadline, 8 * 4 ** rnd,
+                               allowance)
             if found is not None:
-                best = swap_improve(pgen, aside, stn, self.s0, self.o0, found, deadline)
+                best = swap_improve(pgen, aside, stn, self.s0, self.o0, found, deadline, allowance=allowance)
             if best[2] is not None and best[0] > 0.0:
-                best = move_improve(pgen, aside, stn, self.s0, self.o0, best, deadline)
+                best = move_improve(pgen, aside, stn, self.s0, self.o0, best, deadline, allowance=allowance)
                 if best[0] > known[0]:
                     got = best
         if got is not None and got[0] > known[0]:
@@ -1049,7 +1075,7 @@ class _Search:
                     if not prefix:   # the root itself is unexplored (deeper, the parent records the bound)
                         frontier.append(ev.p_actions)
                     raise _Budget
-            if node_cap is not None and counts.expanded > node_cap:
+            if node_cap is not None and counts.expanded + counts.work > node_cap:
                 if not prefix:
                     frontier.append(ev.p_actions)
                 raise _Budget

@@ -46,6 +46,9 @@ def test_search_says_when_the_budget_bound(capsys):
     (["search", "sf3/p1", "--budget", "never"], "--budget"),
     (["simulate", "sf3/p1", "--dispatcher", "olisipo", "--pgen-budget", "0"], "--pgen-budget"),
     (["simulate", "sf3/p1", "--dispatcher", "olisipo", "--pgen-budget", "inf"], "--pgen-budget"),
+    (["simulate", "sf3/p1", "--dispatcher", "olisipo", "--pgen-budget", "0nodes"], "--pgen-budget"),
+    (["simulate", "sf3/p1", "--dispatcher", "olisipo", "--pgen-budget", "2.5nodes"], "--pgen-budget"),
+    (["experiment", "sf3/p1", "--pgen-budget", "lots"], "--pgen-budget"),
 ])
 def test_bad_budgets_are_refused_in_one_line(capsys, argv, flag):
     with pytest.raises(SystemExit) as e:
@@ -68,7 +71,13 @@ def test_simulate_records_its_pgen_budget(capsys):
     code, out, _ = run(capsys, "simulate", "sf3/p1", "--dispatcher", "olisipo", "--trials", "2",
                        "--pgen-budget", "5", "--json")
     data = json.loads(out)
-    assert data["pgen_budget"] == 5.0 and data["trials"] == 2
-    # a generous budget binds no search on SF3, so the trials are those without a budget
+    assert data["pgen_budget"] == {"nodes": None, "seconds": 5.0} and data["trials"] == 2
+    # a generous budget binds no search on SF3, so the trials are those of the default budget (in nodes)
+    # and of none
     code2, out2, _ = run(capsys, "simulate", "sf3/p1", "--dispatcher", "olisipo", "--trials", "2", "--json")
-    assert json.loads(out2)["outcomes"] == data["outcomes"] and json.loads(out2)["pgen_budget"] is None
+    assert json.loads(out2)["outcomes"] == data["outcomes"]
+    assert json.loads(out2)["pgen_budget"] == {"nodes": 10000, "seconds": None}
+    code3, out3, _ = run(capsys, "simulate", "sf3/p1", "--dispatcher", "olisipo", "--trials", "2",
+                         "--pgen-budget", "none", "--json")
+    assert json.loads(out3)["outcomes"] == data["outcomes"]
+    assert json.loads(out3)["pgen_budget"] == {"nodes": None, "seconds": None}

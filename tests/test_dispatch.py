@@ -9,8 +9,8 @@ import textwrap
 import pytest
 
 from olisipo_pgm.cli import main
-from olisipo_pgm.dispatch import (DISPATCHERS, ROLES, DispatcherOption, check_options, describe_dispatcher,
-                                  dispatcher_colour, dispatcher_role, make_dispatcher, options_for,
+from olisipo_pgm.dispatch import (DEFAULT_PGEN_NODES, DISPATCHERS, ROLES, DispatcherOption, check_options,
+                                  describe_dispatcher, dispatcher_colour, dispatcher_role, make_dispatcher, options_for,
                                   parse_dispatcher_option, register_dispatcher)
 from olisipo_pgm.errors import InputError
 from olisipo_pgm.experiment import bundled_config, run_experiment
@@ -138,13 +138,14 @@ def test_two_runs_with_different_plug_ins_of_one_name_in_a_reused_pool(plugin, t
 
 
 def test_options_are_the_factories_keyword_parameters():
-    assert list(DISPATCHERS["olisipo"].options()) == ["budget", "warm_start"]
-    assert list(DISPATCHERS["olisipo-plus"].options()) == ["budget", "max_orders", "rollouts",
+    assert list(DISPATCHERS["olisipo"].options()) == ["budget", "max_nodes", "warm_start"]
+    assert list(DISPATCHERS["olisipo-plus"].options()) == ["budget", "max_nodes", "max_orders", "rollouts",
                                                             "episode_budget", "leave_states"]
     assert dict(DISPATCHERS["esterel"].options()) == {} == dict(DISPATCHERS["optimal"].options())
     plus = DISPATCHERS["olisipo-plus"].options()
     assert plus["rollouts"] == DispatcherOption("rollouts", int, 512, False)
     assert plus["budget"] == DispatcherOption("budget", float, None, True)
+    assert plus["max_nodes"] == DispatcherOption("max_nodes", int, DEFAULT_PGEN_NODES, True)
     assert DISPATCHERS["olisipo"].options()["warm_start"] == DispatcherOption("warm_start", bool, True, False)
 
 
@@ -175,7 +176,7 @@ def test_parse_a_dispatcher_option(text, key, value):
     ("olisipo.warm_start=maybe", r"expected true or false, found 'maybe'"),
     ("rosplan.budget=1", r"unknown dispatcher 'rosplan'"),
     ("esterel.budget=1", r"esterel takes no option 'budget': expected one of none"),
-    ("olisipo.rollouts=64", r"olisipo takes no option 'rollouts': expected one of budget, warm_start"),
+    ("olisipo.rollouts=64", r"olisipo takes no option 'rollouts': expected one of budget, max_nodes, warm_start"),
     ("speed=2", r"no dispatcher takes an option 'speed'"),
 ])
 def test_a_bad_dispatcher_option_is_one_line(text, message):
@@ -230,7 +231,7 @@ def test_a_bad_dispatcher_option_on_the_command_line_is_one_line(command, tmp_pa
     assert main([*args, "--trials", "1", "--dispatcher-option", "olisipo.rollouts=8"]) == 2
     err = capsys.readouterr().err.strip().splitlines()
     assert err == ["--dispatcher-option olisipo.rollouts=8: olisipo takes no option 'rollouts':"
-                   " expected one of budget, warm_start"]
+                   " expected one of budget, max_nodes, warm_start"]
 
 
 def test_simulate_runs_a_plug_in_with_its_option(plugin, capsys):

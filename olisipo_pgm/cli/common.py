@@ -31,6 +31,7 @@ from pathlib import Path
 from typing import Any
 
 from ..data import Bundled, bundled, is_bundled
+from ..dispatch import DEFAULT_PGEN_NODES
 from ..errors import InputError
 
 __all__ = ["MIN_NORMAL", "format_probability", "probability_json",
@@ -133,6 +134,72 @@ HAPPENINGS = number(int, 1, what="the happening budget")
 SECONDS = number(float, 0, exclusive=True, what="seconds")
 #: ``--planner-memory``: a positive, finite number of MiB.
 MIB = number(float, 0, exclusive=True, what="MiB")
+
+
+@dataclass(frozen=True, slots=True)
+class PGenBudget:
+    """What ``--pgen-budget`` asked for: nodes or seconds per PGen call, or neither (``none``).
+
+    ``to_json()`` is what the results record; ``options()`` the searching
+    dispatchers' options (``max_nodes``, ``budget``).
+    """
+
+    nodes: int | None
+    seconds: float | None
+
+    def options(self) -> dict:
+        return {"max_nodes": self.nodes, "budget": self.seconds}
+
+    def to_json(self) -> dict:
+        return {"nodes": self.nodes, "seconds": self.seconds}
+
+    def __str__(self) -> str:
+        if self.nodes is not None:
+            return f"{self.nodes} nodes per PGen call"
+        if self.seconds is not None:
+            return f"{self.seconds:g} s per PGen call"
+        return "no PGen budget"
+
+
+_PGEN_SECONDS = number(float, 0, exclusive=True, what="seconds")
+_PGEN_NODES = number(int, 1, what="a number of nodes")
+
+
+def pgen_budget(text: str) -> PGenBudget:
+    """Read ``--pgen-budget``: ``10000nodes`` (or ``10000 nodes``), ``2s`` / ``2`` (seconds), or ``none``.
+
+    >>> pgen_budget("5000nodes"), pgen_budget("0.5"), pgen_budget("2 s"), pgen_budget("none")
+    (PGenBudget(nodes=5000, seconds=None), PGenBudget(nodes=None, seconds=0.5), \
+PGenBudget(nodes=None, seconds=2.0), PGenBudget(nodes=None, seconds=None))
+    """
+    body = text.strip().lower()
+    if body == "none":
+        return PGenBudget(None, None)
+    for suffix in ("nodes", "node"):
+        if body.endswith(suffix):
+            return PGenBudget(_PGEN_NODES(body[:-len(suffix)].strip()), None)
+    if body.endswith("s"):
+        body = body[:-1].strip()
+    try:
+        return PGenBudget(None, _PGEN_SECONDS(body))
+    except argparse.ArgumentTypeError:
+        raise argparse.ArgumentTypeError(
+            f"expected a number of nodes (10000nodes), of seconds (2s, or 2) or none, found {text!r}") from None
+
+
+#: ``--pgen-budget``'s default: the searching dispatchers' own default, DEFAULT_PGEN_NODES nodes per call.
+DEFAULT_PGEN_BUDGET = PGenBudget(DEFAULT_PGEN_NODES, None)
+
+
+def add_pgen_budget_arg(p: argparse.ArgumentParser, closed_loop: bool = False) -> None:
+    """``--pgen-budget``, shared by ``experiment``, ``demo`` and ``simulate``."""
+    p.add_argument("--pgen-budget", type=pgen_budget, default=None, metavar="BUDGET",
+                   help=("closed loop: " if closed_loop else "")
+                   + "the budget of every PGen call of the dispatchers that search (olisipo, olisipo-plus):"
+                   f" NODESnodes (default {DEFAULT_PGEN_BUDGET.nodes}nodes: deterministic, the paper's"
+                     " searches need a few hundred), SECONDS (2 or 2s; the outcomes then depend on the"
+                     " machine's speed) or none (every search proven optimal, however long it takes);"
+                     " recorded in the results")
 
 
 def check_draw_path(value: str, option: str = "--draw") -> None:
@@ -286,7 +353,7 @@ def dispatcher_options_from_args(args: argparse.Namespace) -> dict:
     from ..dispatch import parse_dispatcher_option
 
     budget = getattr(args, "pgen_budget", None)
-    options = {} if budget is None else {"budget": budget}
+    options = {} if budget is None else budget.options()
     for text in getattr(args, "dispatcher_option", None) or ():
         key, value = parse_dispatcher_option(text)
         options[key] = value

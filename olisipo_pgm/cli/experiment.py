@@ -22,9 +22,10 @@ from pathlib import Path
 
 from ..dispatch import DISPATCHERS
 from ..errors import InputError
-from .common import (DETERMINISTIC, HAPPENINGS, REPLANS, SECONDS, SEED, TRIALS, WORKERS, add_dispatcher_args,
-                     add_json_arg, add_plan_args, check_scheduler, dispatcher_options_from_args, domain_names,
-                     emit_json, import_plugins, plain_text, resolve_path)
+from .common import (DEFAULT_PGEN_BUDGET, DETERMINISTIC, HAPPENINGS, REPLANS, SECONDS, SEED, TRIALS, WORKERS,
+                     add_dispatcher_args, add_json_arg, add_pgen_budget_arg, add_plan_args, check_scheduler,
+                     dispatcher_options_from_args, domain_names, emit_json, import_plugins, plain_text,
+                     resolve_path)
 
 ORDER = 60
 
@@ -41,10 +42,7 @@ def add_run_args(p: argparse.ArgumentParser, trials: int, out: str, workers_help
     p.add_argument("--max-replans", type=REPLANS, default=10, metavar="N", help="replan budget per trial (default 10)")
     p.add_argument("--max-happenings", type=HAPPENINGS, default=200, metavar="N",
                    help="happening budget per trial (default 200)")
-    p.add_argument("--pgen-budget", type=SECONDS, default=None, metavar="SECONDS",
-                   help="seconds per PGen call for the dispatchers that search (olisipo, olisipo-plus);"
-                        " default none (each search is proven optimal; with a budget the results depend"
-                        " on the machine's speed)")
+    add_pgen_budget_arg(p)
     p.add_argument("--ceiling", action="store_true",
                    help="also compute each configuration's ceiling, the optimal policy's success"
                         " probability (as olisipo optimum; about 1 s for SF3, minutes for AF3), and print"
@@ -156,7 +154,7 @@ def execute(args: argparse.Namespace, configs, resume: bool, overwrite: bool, ba
         raise InputError(f"--trials: expected a positive number, found {args.trials}")
     import_plugins(getattr(args, "plugin", None) or ())
     dispatchers = parse_dispatchers(args.dispatchers)
-    budget = getattr(args, "pgen_budget", None)
+    budget = getattr(args, "pgen_budget", None) or DEFAULT_PGEN_BUDGET
     options = dispatcher_options_from_args(args)
     workers = args.workers if args.workers is not None else (os.cpu_count() or 1)
     if workers < 1:
@@ -205,7 +203,7 @@ def _run_and_report(args, configs, dispatchers, budget, options, workers, out, b
             bar.close()
     extra = {"settings": {"trials": args.trials, "seed": args.seed, "dispatchers": dispatchers,
                           "max_replans": args.max_replans, "max_happenings": args.max_happenings,
-                          "pgen_budget": budget, "dispatcher_options": options, "workers": workers,
+                          "pgen_budget": budget.to_json(), "dispatcher_options": options, "workers": workers,
                           "backend": backend,
                           "problems": [c.name for c in configs],
                           "planners": {c.name: c.planner or c.plan_file or c.planner_cmd for c in configs},

@@ -121,7 +121,8 @@ def run(args: argparse.Namespace) -> int:
         emit_json({**result.to_json(), "budget": None if args.exhaustive else args.budget,
                    "max_nodes": args.max_nodes, "budget_bound": budget_bound})
     else:
-        nodes_spent = args.max_nodes is not None and result.stats.expanded > args.max_nodes
+        nodes_spent = (args.max_nodes is not None
+                       and result.stats.expanded + result.stats.incumbent_nodes > args.max_nodes)
         label = (f"the budget of {args.max_nodes} nodes" if nodes_spent
                  else f"the budget of {args.budget:g} s (--budget)" if args.budget is not None else "the budget")
         print(format_result(result, ":init" if args.state is None else args.state, label))

@@ -16,7 +16,8 @@ import argparse
 
 from ..dispatch import DISPATCHERS, check_options, make_dispatcher, options_for
 from ..errors import InputError
-from .common import (HAPPENINGS, REPLANS, SECONDS, SEED, TRIALS, add_dispatcher_args, add_json_arg, add_model_arg,
+from .common import (DEFAULT_PGEN_BUDGET, HAPPENINGS, REPLANS, SEED, TRIALS, add_dispatcher_args, add_json_arg,
+                     add_model_arg, add_pgen_budget_arg,
                      add_plan_args, add_problem_args, dispatcher_options_from_args, emit_json, import_plugins,
                      load_model_from_args, load_problem_from_args, plain_text, plan_from_args, planner_from_args)
 
@@ -46,11 +47,7 @@ def register(sub) -> None:
                    help="closed loop: happening budget (default 200)")
     p.add_argument("--traces", metavar="FILE",
                    help="write every trial's trace as JSON Lines (the format olisipo fit reads)")
-    p.add_argument("--pgen-budget", type=SECONDS, default=None, metavar="SECONDS",
-                   help="closed loop: seconds per PGen call of the searching dispatchers (olisipo,"
-                        " olisipo-plus); when spent, PGen's best order so far is used (default: none, every"
-                        " search proven optimal, as in the paper; with a budget the outcomes depend on the"
-                        " machine's speed)")
+    add_pgen_budget_arg(p, closed_loop=True)
     add_dispatcher_args(p)
     add_json_arg(p)
     p.set_defaults(func=run)
@@ -166,7 +163,8 @@ def _closed_loop(args, spec, problem, model) -> int:
         outcomes.append(o)
     _write_traces(args, worlds)
     s = summarise_outcomes((o.success, o.replans, o.happenings) for o in outcomes)
-    out = {"problem": spec.name, "dispatcher": args.dispatcher, "pgen_budget": args.pgen_budget,
+    budget = args.pgen_budget or DEFAULT_PGEN_BUDGET
+    out = {"problem": spec.name, "dispatcher": args.dispatcher, "pgen_budget": budget.to_json(),
            "dispatcher_options": given, **s.to_json(),
            "outcomes": [{"trial": o.trial, "success": o.success, "replans": o.replans,
                          "happenings": o.happenings, "reason": o.reason} for o in outcomes]}
@@ -175,7 +173,7 @@ def _closed_loop(args, spec, problem, model) -> int:
     else:
         print(f"{spec.name}, {args.dispatcher}: success {s.successes}/{s.trials} = {s.rate:.4f}"
               f" [95% Wilson {s.wilson[0]:.4f}, {s.wilson[1]:.4f}]"
-              + ("" if args.pgen_budget is None else f"; PGen budget {args.pgen_budget:g} s per call"))
+              + (f"; {budget}" if args.dispatcher in _searching() else ""))
         fmt = lambda v: "-" if v is None else f"{v:.3f}"  # noqa: E731
         print(f"mean replans over successes {fmt(s.mean_replans_success)}, mean happenings over successes"
               f" {fmt(s.mean_happenings_success)}, over failures {fmt(s.mean_happenings_failure)}")
