@@ -100,7 +100,7 @@ from __future__ import annotations
 import gc
 import math
 import time
-from collections.abc import Callable, Iterable, Iterator
+from collections.abc import Callable, Iterable, Iterator, Sequence
 from dataclasses import dataclass, field, replace
 from math import exp, log
 from typing import NamedTuple
@@ -365,7 +365,7 @@ class _Transpositions:
     __slots__ = ("table", "met", "enabled", "tries")
 
     def __init__(self, enabled: bool) -> None:
-        self.table: dict[tuple, float] = {}   # (used, state, open, evaluator key) -> best P(A) explored
+        self.table: dict[tuple, object] = {}   # merge key -> the best value explored, or the timed entries
         self.met: set[tuple] = set()          # (used, state, open) met before: only then is a key built
         self.enabled = enabled
         self.tries = 0
@@ -425,6 +425,15 @@ class SearchOptions:
             elif orders is not None:
                 object.__setattr__(self, name, tuple(order if isinstance(order, tuple) else tuple(order)
                                                      for order in orders))
+
+
+#: Merged states kept per key when their projections of the STN may differ (the highest values stay).
+MERGE_ENTRIES = 16
+_UNSET = object()   # a projection not computed yet
+
+
+def _entry_value(entry: list) -> float:
+    return entry[0]
 
 
 class _Later:
@@ -499,6 +508,7 @@ class PGen:
         self.position = {n: k for k, n in enumerate(self.node_ids)}
         self.stn = IncrementalSTN(graph)
         self._stn_aside: IncrementalSTN | None = None   # the incumbent's, built when first needed
+        self._stn_merge: IncrementalSTN | None = None   # stored merged states' projections
         self.bound = (default_bound if bound is None else bound)(cm, self.happenings, self.action_bits)
         # applicable children per (state, open, used): static data, so kept across searches
         self._children_cache: dict[tuple[int, int, int], tuple[_Child, ...]] = {}
@@ -675,18 +685,20 @@ class PGen:
         #: per goal fact, ``(value, π, λ)`` (value None: the goal requires both values)
         self._goal_chain = {f: (v, cm.pi[f], cm.lam[f]) for f, v in cm.goal}
 
-    def merge_key(self, used: int, o: int, s: int, ev, stn, p):
-        """The merged state of the prefix held by ``ev`` and ``stn`` and the value it is compared by.
+    def merge_key(self, used: int, o: int, s: int, ev, p):
+        """The merged state of the prefix held by ``ev`` and the value it is compared by.
 
-        Returns ``(key, value)``: two prefixes with equal keys have the same
-        completions, and every completion's ``P(A ∩ G)`` is the prefix's
-        ``value`` times the same factor; so a prefix whose value is at most
-        that of an explored prefix with its key cannot hold a better order.
-        The key is the used nodes, the open actions and the deterministic
-        state; the STN's projection on the used nodes that share an edge with
-        an unused one and the last node ``last`` (unless no constraint ties
-        what follows to the prefix's order, :meth:`order_independent`); and the
-        beliefs of the live facts now (rounded to ``KEY_DIGITS`` digits).
+        Returns ``(key, value, timed)``: two prefixes with equal keys -- and,
+        when ``timed``, equal :meth:`projection` -- have the same completions,
+        and every completion's ``P(A ∩ G)`` is the prefix's ``value`` times the
+        same factor; so a prefix whose value is at most that of an explored
+        prefix with its key cannot hold a better order.  The key is the used
+        nodes, the open actions and the deterministic state, and the beliefs of
+        the live facts now (rounded to ``KEY_DIGITS`` digits); ``timed`` says
+        whether a constraint may tie what follows to the prefix's schedule
+        (not :meth:`order_independent`), so that the STN's projection must
+        match too (computed only when a comparison needs it: it costs
+        shortest paths).
         ``value`` is ``p`` (the prefix's ``P(A)``) times, when every completion
         has the same length, each folded goal fact's probability of holding
         at the last layer (else the folded facts join the key).
@@ -721,11 +733,32 @@ class PGen:
             else:
                 value = value * (qf if v else 1.0 - qf)
             m ^= low
-        if self.order_independent(used):
-            timing = None
-        else:
-            timing = stn.future_projection(_Later(self.position, used))
-        return (used, o, s, timing, tuple(beliefs)), value
+        return (used, o, s, tuple(beliefs)), value, not self.order_independent(used)
+
+    def projection(self, used: int, stn: IncrementalSTN | None = None, prefix: Sequence[int] = ()):
+        """The temporal part of a merged state: what of the prefix can constrain the unused nodes.
+
+        :meth:`olisipo_pgm.partial_order.IncrementalSTN.future_projection` of
+        ``stn`` (which holds the prefix) with the nodes not in ``used`` to
+        follow; without ``stn``, of the prefix ``prefix`` (node indices) pushed
+        on an STN of PGen's own, for a merged state stored earlier.
+        """
+        later = _Later(self.position, used)
+        if stn is not None:
+            return stn.future_projection(later)
+        if self._stn_merge is None:
+            self._stn_merge = IncrementalSTN(self.graph)
+        own = self._stn_merge
+        pushed = 0
+        try:
+            for k in prefix:
+                if not own.push(self.node_ids[k]):   # it was consistent when it was stored
+                    raise AssertionError("a stored prefix is no longer consistent")
+                pushed += 1
+            return own.future_projection(later)
+        finally:
+            for _ in range(pushed):
+                own.pop()
 
     # -- the search ---------------------------------------------------------------------------
 
@@ -1050,7 +1083,7 @@ class _Search:
         ev_pushc, ev_pop = ev.push_compiled, ev.pop
         stn_push, stn_pop = stn.push, stn.pop
         children_get, applicable_children = pgen._children_cache.get, pgen.children
-        merge_key = pgen.merge_key
+        merge_key, projection = pgen.merge_key, pgen.projection
         dead_end = pgen.dead_end
         full = (1 << n_nodes) - 1
         max_nodes = self.opts.max_nodes
@@ -1163,14 +1196,30 @@ class _Search:
                             tt.tries += 1
                             if tt.tries == 4096 and counts.transpositions * 100 < tt.tries:
                                 tt.enabled = False
-                            key, value = merge_key(nused, no, ns, ev, stn, p)
+                            key, value, timed = merge_key(nused, no, ns, ev, p)
                             seen = table.get(key)
-                            if seen is not None and value <= seen:
-                                counts.transpositions += 1
-                                prefix.pop()
-                                ev_pop()
-                                stn_pop()
-                                continue
+                            mine = _UNSET
+                            if seen is not None:
+                                skip = False
+                                if not timed:
+                                    skip = value <= seen
+                                else:
+                                    # merged states with this key: (value, prefix, projection or _UNSET)
+                                    for entry in seen:
+                                        if value <= entry[0]:
+                                            if mine is _UNSET:
+                                                mine = projection(nused, stn)
+                                            if entry[2] is _UNSET:
+                                                entry[2] = projection(nused, None, entry[1])
+                                            if entry[2] == mine:
+                                                skip = True
+                                                break
+                                if skip:
+                                    counts.transpositions += 1
+                                    prefix.pop()
+                                    ev_pop()
+                                    stn_pop()
+                                    continue
                         else:
                             met.add(light)
                     try:
@@ -1198,8 +1247,21 @@ class _Search:
                     best_p = inc.p
                     if key is not None:
                         seen = table.get(key)
-                        if seen is None or value > seen:
-                            table[key] = value
+                        if not timed:
+                            if seen is None or value > seen:
+                                table[key] = value
+                        else:
+                            if seen is None:
+                                seen = table[key] = []
+                            for entry in seen:
+                                if mine is not _UNSET and entry[2] == mine:
+                                    if value > entry[0]:
+                                        entry[0] = value
+                                    break
+                            else:
+                                seen.append([value, tuple(prefix), mine])
+                                if len(seen) > MERGE_ENTRIES:   # bounded: dropping one only skips less
+                                    seen.remove(min(seen, key=_entry_value))
                     prefix.pop()
                     ev_pop()
                     stn_pop()
