@@ -282,3 +282,31 @@ def test_equal_future_projections_admit_the_same_futures(case, data):
         return
     for rest in itertools.permutations(later):
         assert is_consistent(graph, [*used, *rest]) == is_consistent(graph, [*other, *rest]), (used, other, rest)
+
+
+_FOLD_DOMAIN = """
+(define (domain fold)
+(:requirements :strips)
+(:predicates (g) (c) (h))
+(:action x :parameters () :precondition (c) :effect (g))
+(:action z :parameters () :precondition () :effect (and (g) (h)))
+)
+"""
+
+
+def test_fact_classes_fold_only_goal_facts_nothing_left_reads_or_sets(tmp_path):
+    """After x: g is a goal fact z may still set (live: its belief now may not be its last word), c is
+    read by nothing left and is no goal (irrelevant); after x and z, g is folded (it only drifts)."""
+    (tmp_path / "d.pddl").write_text(_FOLD_DOMAIN)
+    (tmp_path / "p.pddl").write_text("(define (problem fold) (:domain fold) (:init (c)) (:goal (and (g) (h))))")
+    problem = load_problem(tmp_path / "d.pddl", tmp_path / "p.pddl")
+    from olisipo_pgm.model import ProbabilityModel
+
+    plan = parse_plan_text("0: (x)\n1: (z)\n", problem, "fold.plan")
+    searcher = PGen(problem, ProbabilityModel.default(problem), relax(build_plan_graph(problem, plan)))
+    idx, pos = problem.fact_index, {str(h): k for k, h in enumerate(searcher.happenings)}
+    x, z = 1 << pos["(x)"], 1 << pos["(z)"]
+    live, folded = searcher.fact_classes(x)
+    assert live == 1 << idx["(g)"] and folded == 0
+    live, folded = searcher.fact_classes(x | z)
+    assert live == 0 and folded == (1 << idx["(g)"]) | (1 << idx["(h)"])
