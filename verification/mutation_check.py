@@ -195,7 +195,7 @@ MUTANTS = (
            "                if reached & cond[k] != cond[k]:",
            "                if reached & cond[k] != cond[k] or cond[k] & self.delete[k]:",
            ("tests/test_search_scale.py",)),
-    Mutant("layer-held-base", "a group with a held fact is valued from its facts' last layer, paying stay factors twice",
+    Mutant("layer-held-base", "a group with a held fact is valued from its facts' last layer (stay factors twice)",
            "olisipo_pgm/layer_bound.py",
            "        if held:\n            base = layer\n",
            "",
