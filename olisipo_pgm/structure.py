@@ -73,7 +73,10 @@ class NodeStructure:
             cond.append(c.cond_pos)
             add.append(c.add)
             delete.append(c.delete)
-            conds.append(c.conditions)
+            # what a needed node needs: its conditions and, for a start, its over-all literals, which
+            # PGen checks after its effects (the start's own effects may make them true: then it is
+            # their only achiever, or one of several, and nothing more is concluded)
+            conds.append(c.conditions + (c.invariants if h.kind is HappeningKind.START else ()))
             r = 0
             for f, _ in (*c.conditions, *c.invariants):   # a start holds them from its layer on
                 r |= 1 << f
@@ -162,8 +165,9 @@ class NodeStructure:
 
         A node is needed when it is the only unused achiever of a literal that
         is false in the deterministic state and needed later (a goal literal,
-        or a condition of a needed node: the deterministic state changes only by
-        effects, so some unused node must make it true), when it is the only
+        or a condition of a needed node, or an over-all literal of a needed
+        start: the deterministic state changes only by effects, so some unused
+        node must make it true), when it is the only
         unused end of an open action, or the only unused start (end) of an
         action whose end (start) is needed and that is not open (nothing is
         open at a solution's end).
