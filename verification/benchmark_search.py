@@ -175,7 +175,7 @@ def _planned_rows(names, workdir: Path, seed: int, log, ipc_dir: Path | None) ->
         for d in sorted(p for p in ipc_dir.iterdir() if p.is_dir()):
             for pnum in ("p01", "p02"):
                 prob = d / f"{pnum}.pddl"
-                dom = d / "domain.pddl" if (d / "domain.pddl").exists() else d / f"domain-{pnum}.pddl"
+                dom = d / f"domain-{pnum}.pddl" if (d / f"domain-{pnum}.pddl").exists() else d / "domain.pddl"
                 if not prob.exists() or not dom.exists():
                     continue
                 name = f"unseen/{d.name}/{pnum}"
@@ -488,7 +488,7 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--milp-up-to", type=int, default=None,
                     help="SF sizes up to which the MILP gives the exact optimum (default 8; 0 with --quick)")
     ap.add_argument("--ipc-dir", metavar="DIR", type=Path, default=None,
-                    help="a folder of unseen IPC domains, DIR/<domain>/{domain.pddl or domain-pNN.pddl, p01.pddl,"
+                    help="a folder of unseen IPC domains, DIR/<domain>/{domain-pNN.pddl or domain.pddl, p01.pddl,"
                          " p02.pddl} (e.g. from potassco/pddl-instances)")
     ap.add_argument("--only", choices=["factories", "planned"], default=None, help="one part of the table")
     ap.add_argument("--warm-trials", type=int, default=None, help="trials per delivery problem (default 6)")
