@@ -48,6 +48,7 @@ list, the same as README's Layout and docs/INTERFACES.md)::
       executor.py        PExec and the Olisipo executor with replanning (hooks for refinements)
       rollout.py         the closed-loop value of an order: PExec in the believed world
       plus.py            olisipo-plus: plans for goal orders, chosen closed-loop
+      once.py            olisipo-once: the ablation with PGen only when a plan is made
       baselines.py       the Esterel and sequential dispatchers
       optimal.py         the ceiling: exact value iteration of the world, the optimal dispatcher
       generator.py       SF/AF factory problems with m machines and random probability files

@@ -467,3 +467,6 @@ register_dispatcher("olisipo-plus", "olisipo_pgm.plus:OlisipoPlusExecutor",
 register_dispatcher("optimal", "olisipo_pgm.optimal:OptimalDispatcher",
                     "the ceiling: the optimal closed-loop give-up policy of the world (docs/MODEL.md section 7)",
                     role="ceiling")
+register_dispatcher("olisipo-once", "olisipo_pgm.once:OlisipoOnceExecutor",
+                    "an ablation of Olisipo: PGen only when a plan is made, a replan when Γ no longer fits"
+                    " (olisipo_pgm.once)", role="refined", colour="#66a61e")
