@@ -41,7 +41,8 @@ from .registry import Entry, Registry
 __all__ = ["Observation", "Decision", "Dispatcher", "DispatcherSpec", "DispatcherOption", "DISPATCHERS",
            "DEFAULT_MAX_REPLANS", "DEFAULT_MAX_HAPPENINGS", "DEFAULT_PGEN_NODES", "ROLES", "DEFAULT_COLOUR",
            "register_dispatcher", "make_dispatcher", "describe_dispatcher", "dispatcher_names", "dispatcher_role",
-           "dispatcher_colour", "parse_dispatcher_option", "options_for", "check_options", "no_plan_reason"]
+           "dispatcher_colour", "parse_dispatcher_option", "options_for", "check_options", "no_plan_reason",
+           "ORACLE", "oracle_label", "oracle_base"]
 
 #: Replans a trial may make (docs/MODEL.md section 5); needing one more is a failure.
 DEFAULT_MAX_REPLANS = 10
@@ -304,6 +305,29 @@ def no_plan_reason(planner, reason: str) -> str:
     return reason if not err else f"{reason}: {err}"
 
 
+#: The suffix of an oracle run's label (docs/MODEL.md section 10): ``olisipo@oracle`` is olisipo believing
+#: the world's own model, run beside olisipo believing ``--model`` when the world follows ``--world-model``.
+ORACLE = "@oracle"
+
+
+def oracle_label(name: str) -> str:
+    """The label of ``name``'s oracle run.
+
+    >>> oracle_label("olisipo")
+    'olisipo@oracle'
+    """
+    return name + ORACLE
+
+
+def oracle_base(label: str) -> str | None:
+    """The dispatcher of an oracle run's label, None for any other label.
+
+    >>> oracle_base("olisipo@oracle"), oracle_base("olisipo")
+    ('olisipo', None)
+    """
+    return label[:-len(ORACLE)] if label.endswith(ORACLE) and len(label) > len(ORACLE) else None
+
+
 def dispatcher_names() -> tuple[str, ...]:
     """The registered names, in registration order."""
     return tuple(DISPATCHERS)
@@ -319,16 +343,18 @@ def dispatcher_role(name: str) -> str:
 
     (A results folder may hold trials of a plug-in this process has not imported.)
 
-    >>> dispatcher_role("olisipo-plus"), dispatcher_role("not-registered")
-    ('refined', 'baseline')
+    An oracle run's label (``olisipo@oracle``) has its dispatcher's role.
+
+    >>> dispatcher_role("olisipo-plus"), dispatcher_role("not-registered"), dispatcher_role("olisipo@oracle")
+    ('refined', 'baseline', 'paper')
     """
-    spec = DISPATCHERS.get(name)
+    spec = DISPATCHERS.get(oracle_base(name) or name)
     return "baseline" if spec is None else spec.role
 
 
 def dispatcher_colour(name: str) -> str:
-    """The colour of ``name`` in the figures (grey for a name the registry does not know)."""
-    spec = DISPATCHERS.get(name)
+    """The colour of ``name`` in the figures (grey for a name the registry does not know; an oracle's is its own)."""
+    spec = DISPATCHERS.get(oracle_base(name) or name)
     return DEFAULT_COLOUR if spec is None else spec.colour
 
 

@@ -39,13 +39,14 @@ import threading
 import time
 import zlib
 from collections.abc import Callable, Iterable, Iterator, Mapping, Sequence
+import dataclasses
 from dataclasses import asdict, dataclass
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
-from .dispatch import DISPATCHERS, check_options, make_dispatcher, options_for
+from .dispatch import DISPATCHERS, check_options, make_dispatcher, oracle_base, oracle_label, options_for
 from .errors import ExecutionError, InputError
 from .model import ProbabilityModel
 from .pddl import GroundProblem
@@ -76,6 +77,11 @@ class ProblemConfig:
     fixed plan, ``planner_cmd`` an external command (see :func:`olisipo_pgm.planning.make_planner`);
     ``planner_timeout`` (seconds, None: none) and ``planner_memory`` (MiB, None: none; by default
     :data:`olisipo_pgm.planning.DEFAULT_PLANNER_MEMORY`) limit each call.
+
+    ``model`` is what the dispatchers believe; ``world_model`` the probability file the world
+    follows (docs/MODEL.md section 10), None for the believed one (every run before it).  ``stream``
+    names the trials' random streams (:func:`trial_seed`), None for ``name``: configurations that
+    differ only in their belief share it, so that their trials see the same draws.
     """
 
     name: str
@@ -87,6 +93,8 @@ class ProblemConfig:
     planner_cmd: str | None = None
     planner_timeout: float | None = None
     planner_memory: float | None = 2048   # olisipo_pgm.planning.DEFAULT_PLANNER_MEMORY (not imported here)
+    world_model: str | None = None
+    stream: str | None = None
 
 
 def bundled_config(name: str, planner: str | None = None) -> ProblemConfig:
@@ -298,6 +306,25 @@ def _load(config: ProblemConfig):
         return hit
 
 
+_WORLDS: dict[ProblemConfig, ProbabilityModel] = {}
+
+
+def _load_world(config: ProblemConfig) -> ProbabilityModel:
+    """The model the world of ``config`` follows: its ``world_model``, else the believed one (cached)."""
+    problem, model, _ = _load(config)
+    if config.world_model is None:
+        return model
+    with _WORKER_LOCK:
+        hit = _WORLDS.get(config)
+        if hit is None:
+            from .model import load_model
+
+            hit = _WORLDS[config] = (ProbabilityModel.default(problem) if config.world_model == "deterministic"
+                                     and not Path(config.world_model).exists()
+                                     else load_model(config.world_model, problem))
+        return hit
+
+
 def check_config(config: ProblemConfig) -> None:
     """Load ``config`` and plan it once from ``:init``: any error is the user's input, before a trial.
 
@@ -308,6 +335,7 @@ def check_config(config: ProblemConfig) -> None:
         planner cannot plan the problem (an error, or an invalid plan).
     """
     problem, _, _ = _load(config)
+    _load_world(config)
     from .planning import make_planner
 
     make_planner(name=config.planner, plan_file=config.plan_file, command=config.planner_cmd,
@@ -322,18 +350,26 @@ def _run_chunk(config: ProblemConfig, dispatcher: str, trials: Sequence[int], se
     ``options`` are the dispatcher's own; ``plugins`` the registry entries of the
     user's own modules that the task needs (:meth:`olisipo_pgm.registry.Registry.plugins`),
     registered here first: a worker process imports the package, not the user's modules.
+    The world follows the configuration's world model; the dispatcher believes its model, or,
+    for an oracle label (``olisipo@oracle``), the world's.
     """
     adopt(plugins)
-    problem, model, planner = _load(config)
+    problem, believed, planner = _load(config)
+    world = _load_world(config)
+    base = oracle_base(dispatcher)
+    model = world if base is not None else believed
+    name = base or dispatcher
     timing = Timing()
     calls0, miss0 = planner.calls, planner.misses
     out = []
     for k in trials:
         def make():
-            return make_dispatcher(dispatcher, problem, model, planner, max_replans, max_happenings,
+            return make_dispatcher(name, problem, model, planner, max_replans, max_happenings,
                                    **dict(options))
-        o = run_trial(problem, model, make, trial_seed(seed, config.name, k), name=config.name, trial=k,
-                      master_seed=seed, timing=timing, planner=planner)
+        o = run_trial(problem, world, make, trial_seed(seed, config.stream or config.name, k), name=config.name,
+                      trial=k, master_seed=seed, timing=timing, planner=planner)
+        if base is not None:
+            o = dataclasses.replace(o, dispatcher=dispatcher)
         out.append(o.to_json())
     timing.planner_calls = planner.calls - calls0
     timing.planner_misses = planner.misses - miss0
@@ -438,7 +474,8 @@ def compute_ceiling(config: ProblemConfig, horizon: int) -> Ceiling:
     """
     from .optimal import OptimumTooLargeError, solve_optimum
 
-    problem, model, _ = _load(config)
+    problem, _, _ = _load(config)
+    model = _load_world(config)   # the ceiling is the optimum of the world, whatever the dispatchers believe
     try:
         r = solve_optimum(problem, model, horizon=horizon, give_up=True, keep_policy=False)
     except OptimumTooLargeError as exc:
@@ -495,7 +532,10 @@ def run_experiment(configs: Sequence[ProblemConfig], dispatchers: Sequence[str] 
     ----------
     configs : sequence of ProblemConfig
     dispatchers : sequence of str
-        Names from :data:`DISPATCHERS`.
+        Names from :data:`DISPATCHERS`.  When a configuration's world follows a model of its own
+        (``ProblemConfig.world_model``), every dispatcher also runs as its oracle, believing the
+        world's model, under the label ``NAME@oracle`` (:func:`olisipo_pgm.dispatch.oracle_label`),
+        on the same trial streams; both models go to ``settings.json``.
     trials : int
         Trials per dispatcher per problem.
     seed : int
@@ -574,6 +614,15 @@ def run_experiment(configs: Sequence[ProblemConfig], dispatchers: Sequence[str] 
         options = tuple(sorted((dispatcher_options or {}).items()))
         if options:   # recorded only when given, so that earlier results folders still resume
             settings["dispatcher_options"] = dict(options)
+        # docs/MODEL.md section 10: a world that differs from the belief records both models (and
+        # runs every dispatcher as an oracle too); recorded only then, as the options are.
+        wrong = any(c.world_model is not None for c in configs)
+        if wrong:
+            settings["models"] = {c.name: c.model for c in configs}
+            settings["world_models"] = {c.name: c.world_model for c in configs}
+        if any(c.stream is not None for c in configs):
+            settings["streams"] = {c.name: c.stream or c.name for c in configs}
+        runs = list(dispatchers) + ([oracle_label(d) for d in dispatchers] if wrong else [])
         meta_path = outdir / "settings.json"
         old = read_outcomes(path)
         if old and not (resume or overwrite):
@@ -582,6 +631,7 @@ def run_experiment(configs: Sequence[ProblemConfig], dispatchers: Sequence[str] 
         if old and resume:
             prev = _read_settings(meta_path)
             if prev is not None and ({k: prev.get(k) for k in settings} != settings
+                                     or any(prev.get(k) != settings.get(k) for k in ("world_models", "streams"))
                                      or (prev.get("dispatcher_options") or {})
                                      != (settings.get("dispatcher_options") or {})):
                 raise InputError(f"cannot resume: the results were made with {prev}, this run asks for"
@@ -601,7 +651,9 @@ def run_experiment(configs: Sequence[ProblemConfig], dispatchers: Sequence[str] 
         # Interleave problems and dispatchers so that progress and partial results are even.
         per = []
         for c in configs:
-            for d in dispatchers:
+            for d in runs:
+                if oracle_base(d) is not None and c.world_model is None:
+                    continue
                 todo = [k for k in range(trials) if (c.name, d, k) not in done]
                 per.append([(c, d, ch) for ch in chunked(todo, chunk_size)])
         while any(per):
@@ -617,7 +669,7 @@ def run_experiment(configs: Sequence[ProblemConfig], dispatchers: Sequence[str] 
         writer = _ResultsWriter(path, kept, resume)
         try:
             write_atomic(meta_path, json.dumps(settings) + "\n")
-            own = {d: tuple(sorted(options_for(d, dict(options)).items())) for d in dispatchers}
+            own = {d: tuple(sorted(options_for(oracle_base(d) or d, dict(options)).items())) for d in runs}
             from .planning import PLANNERS
 
             plugins = DISPATCHERS.plugins(dispatchers) + PLANNERS.plugins(c.planner for c in configs if c.planner)
@@ -634,12 +686,12 @@ def run_experiment(configs: Sequence[ProblemConfig], dispatchers: Sequence[str] 
         seconds = time.perf_counter() - t0
         allout = old + new
         allout.sort(key=lambda o: (names.index(o.problem) if o.problem in by_config else len(names),
-                                   list(dispatchers).index(o.dispatcher) if o.dispatcher in dispatchers else 99,
+                                   runs.index(o.dispatcher) if o.dispatcher in runs else 99,
                                    o.trial))
         wanted = [o for o in allout
-                  if o.problem in by_config and o.dispatcher in dispatchers and o.trial < trials]
+                  if o.problem in by_config and o.dispatcher in runs and o.trial < trials]
         ceilings = _ceilings(configs, outdir, max_happenings) if ceiling else None
-    summaries = tuple(summarise(wanted, names, dispatchers, ceilings))
+    summaries = tuple(summarise(wanted, names, runs, ceilings))
     return ExperimentResult(summaries, tuple(wanted), path, ran, seconds, timing)
 
 
@@ -654,7 +706,8 @@ def _ceilings(configs: Sequence[ProblemConfig], outdir: Path, horizon: int) -> d
             known = {}
     out = {}
     for c in configs:
-        key = json.dumps([c.name, c.domain, c.problem, c.model, horizon])
+        key = json.dumps([c.name, c.domain, c.problem, c.model if c.world_model is None else c.world_model,
+                          horizon])
         hit = known.get(key)
         out[c.name] = Ceiling.from_json(hit) if hit is not None else compute_ceiling(c, horizon)
         known[key] = out[c.name].to_json()

@@ -30,7 +30,7 @@ from pathlib import Path
 from typing import Any
 
 from .data import DATA_DIR
-from .dispatch import ROLES, dispatcher_colour, dispatcher_role
+from .dispatch import ROLES, dispatcher_colour, dispatcher_role, oracle_base, oracle_label
 from .experiment import ExperimentResult, ProblemSummary
 from .results import atomic_path, write_atomic
 from .statistics import improvement_interval, summarise_outcomes
@@ -90,6 +90,10 @@ TABLE_NOTE = ("Success: k/n = observed rate [95% Wilson interval, z = 1.9599]. I
               " dispatcher's observed rate over it. Replans and happenings: means over the"
               " successful trials only, or over the failed trials only, as the column says.")
 
+#: Added to :data:`TABLE_NOTE` when the table has oracle runs (a world that differs from the belief).
+LOSS_NOTE = (" NAME@oracle: the dispatcher believing the world's own model, on the same trial streams. Loss:"
+             " the oracle's rate minus the dispatcher's, with the interval [lo_oracle - hi_D, hi_oracle - lo_D].")
+
 
 #: The roles (:data:`olisipo_pgm.dispatch.ROLES`) compared against the baselines in the improvement
 #: columns (Table 1's "ours"): the paper's Olisipo and its refinements.
@@ -105,9 +109,14 @@ def _dispatchers(summaries: Sequence[ProblemSummary]) -> list[str]:
 
 
 def _pairs(ds: Sequence[str]) -> list[tuple[str, str]]:
-    """The (ours, baseline) pairs of the improvement columns."""
-    base = [d for d in ds if dispatcher_role(d) == "baseline"]
-    return [(o, b) for o in ds if dispatcher_role(o) in OURS_ROLES for b in base]
+    """The (ours, baseline) pairs of the improvement columns (oracle runs are in none)."""
+    base = [d for d in ds if dispatcher_role(d) == "baseline" and oracle_base(d) is None]
+    return [(o, b) for o in ds if dispatcher_role(o) in OURS_ROLES and oracle_base(o) is None for b in base]
+
+
+def _losses(ds: Sequence[str]) -> list[tuple[str, str]]:
+    """The (oracle, dispatcher) pairs of the loss columns: what the wrong belief costs (docs/MODEL.md §10)."""
+    return [(oracle_label(d), d) for d in ds if oracle_label(d) in ds]
 
 
 def _improvement_prefix(d: str) -> str:
@@ -137,6 +146,11 @@ def table_rows(summaries: Sequence[ProblemSummary]) -> list[dict[str, Any]]:
                 lo, hi = improvement_interval(s.dispatchers[o].wilson, s.dispatchers[b].wilson)
                 prefix = _improvement_prefix(o)
                 row[f"{prefix}_vs_{b}_low"], row[f"{prefix}_vs_{b}_high"] = lo, hi
+        for o, d in _losses(ds):
+            if o in s.dispatchers and d in s.dispatchers:
+                row[f"{d}_loss"] = s.dispatchers[o].rate - s.dispatchers[d].rate
+                row[f"{d}_loss_low"], row[f"{d}_loss_high"] = improvement_interval(s.dispatchers[o].wilson,
+                                                                                   s.dispatchers[d].wilson)
         for metric in ("mean_replans_success", "mean_happenings_success", "mean_happenings_failure"):
             for d in ds:
                 if d in s.dispatchers:
@@ -193,6 +207,8 @@ def table_markdown(summaries: Sequence[ProblemSummary], title: str | None = None
     ceiling = _has_ceiling(summaries)
     head = ["problem"] + [f"{d} success k/n = rate [Wilson]" for d in ds]
     head += [f"improvement {o} vs {b}" for o, b in pairs]
+    losses = _losses(ds)
+    head += [f"loss of {d} (oracle − believed)" for _, d in losses]
     if ceiling:
         head += ["ceiling p_optimal_give_up"] + [f"{d} / ceiling" for d in ds]
     for _, label in MEAN_COLUMNS:
@@ -209,6 +225,12 @@ def table_markdown(summaries: Sequence[ProblemSummary], title: str | None = None
                 cells.append(f"[{lo:.4f}, {hi:.4f}]")
             else:
                 cells.append("-")
+        for o, d in losses:
+            if o in s.dispatchers and d in s.dispatchers:
+                lo, hi = improvement_interval(s.dispatchers[o].wilson, s.dispatchers[d].wilson)
+                cells.append(f"{s.dispatchers[o].rate - s.dispatchers[d].rate:+.4f} [{lo:.4f}, {hi:.4f}]")
+            else:
+                cells.append("-")
         if ceiling:
             c = getattr(s, "ceiling", None)
             if c is None or c.p_optimal_give_up is None:
@@ -221,7 +243,7 @@ def table_markdown(summaries: Sequence[ProblemSummary], title: str | None = None
             cells += [_fmt(getattr(s.dispatchers[d], metric)) if d in s.dispatchers else "-" for d in ds]
         lines.append("| " + " | ".join(cells) + " |")
     if note:
-        lines += ["", TABLE_NOTE]
+        lines += ["", TABLE_NOTE + (LOSS_NOTE if losses else "")]
     return "\n".join(lines) + "\n"
 
 

@@ -388,6 +388,45 @@ def resolve_path(value: str) -> str:
     return value
 
 
+#: The help of ``--world-model`` (``experiment``, ``simulate``).
+WORLD_MODEL_HELP = ("the probability model the world follows (docs/MODEL.md section 10): a probability file, a"
+                    " bundled configuration such as sf3/p5, or 'deterministic'; the dispatchers keep believing"
+                    " the problem's model (--model or the bundled configuration's). Default: the same model")
+
+
+def add_world_model_arg(p: argparse.ArgumentParser) -> None:
+    """Add ``--world-model`` (docs/MODEL.md section 10)."""
+    p.add_argument("--world-model", metavar="W", help=WORLD_MODEL_HELP)
+
+
+def world_model_path(value: str | None) -> str | None:
+    """The file ``--world-model`` names (a bundled name's model file), or ``deterministic``, or None.
+
+    Raises
+    ------
+    InputError
+        If the value names no file and no bundled configuration.
+    """
+    if value is None:
+        return None
+    if value == DETERMINISTIC and not Path(value).exists():
+        return DETERMINISTIC
+    path = resolve_path(value)
+    if not Path(path).is_file():
+        raise InputError("--world-model: no such file: expected a probability file, a bundled configuration"
+                         " such as sf3/p5 or 'deterministic'", path)
+    return path
+
+
+def load_model_path(path: str | None, problem):
+    """The model of a path from :func:`world_model_path` (None and ``deterministic``: the deterministic one)."""
+    from ..model import ProbabilityModel, load_model
+
+    if path is None or path == DETERMINISTIC:
+        return ProbabilityModel.default(problem)
+    return load_model(path, problem)
+
+
 def load_problem_from_args(args: argparse.Namespace):
     from ..pddl import load_problem
 

@@ -23,7 +23,8 @@ from pathlib import Path
 from ..dispatch import DISPATCHERS
 from ..errors import InputError
 from .common import (DEFAULT_PGEN_BUDGET, DETERMINISTIC, HAPPENINGS, REPLANS, SECONDS, SEED, TRIALS, WORKERS,
-                     add_dispatcher_args, add_json_arg, add_pgen_budget_arg, add_plan_args, check_scheduler,
+                     add_dispatcher_args, add_json_arg, add_pgen_budget_arg, add_plan_args, add_world_model_arg,
+                     check_scheduler, world_model_path,
                      dispatcher_options_from_args, domain_names, emit_json, import_plugins, plain_text,
                      resolve_path)
 
@@ -64,6 +65,7 @@ def register(sub) -> None:
                         " file, a bundled configuration such as sf3/p1, or 'deterministic' (bundled names"
                         " supply their own)")
     add_plan_args(p)
+    add_world_model_arg(p)
     add_run_args(p, 100, "olisipo-results", "parallel worker processes (default: every core)")
     p.add_argument("--backend", choices=["loky", "dask"], default="loky",
                    help="joblib backend: local processes (loky, default) or a Dask cluster")
@@ -114,6 +116,9 @@ def configs_from_args(args: argparse.Namespace) -> list:
         out = [dataclasses.replace(c, planner_memory=memory) for c in out]
     if not out:
         raise InputError("expected bundled names (sf3/p1, 'af3/*') or --domain FILE --problem FILE --model FILE")
+    world = world_model_path(getattr(args, "world_model", None))
+    if world is not None:
+        out = [dataclasses.replace(c, world_model=world) for c in out]
     return out
 
 
@@ -206,6 +211,9 @@ def _run_and_report(args, configs, dispatchers, budget, options, workers, out, b
                           "pgen_budget": budget.to_json(), "dispatcher_options": options, "workers": workers,
                           "backend": backend,
                           "problems": [c.name for c in configs],
+                          **({"models": {c.name: c.model for c in configs},
+                              "world_models": {c.name: c.world_model for c in configs}}
+                             if any(c.world_model is not None for c in configs) else {}),
                           "planners": {c.name: c.planner or c.plan_file or c.planner_cmd for c in configs},
                           **({"planner_choice": args.planner_choice}
                              if getattr(args, "planner_choice", None) else {})},

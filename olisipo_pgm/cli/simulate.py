@@ -17,7 +17,7 @@ import argparse
 from ..dispatch import DISPATCHERS, check_options, make_dispatcher, options_for
 from ..errors import InputError
 from .common import (DEFAULT_PGEN_BUDGET, HAPPENINGS, REPLANS, SEED, TRIALS, add_dispatcher_args, add_json_arg,
-                     add_model_arg, add_pgen_budget_arg,
+                     add_model_arg, add_pgen_budget_arg, add_world_model_arg, load_model_path, world_model_path,
                      add_plan_args, add_problem_args, dispatcher_options_from_args, emit_json, import_plugins,
                      load_model_from_args, load_problem_from_args, plain_text, plan_from_args, planner_from_args)
 
@@ -30,6 +30,7 @@ def register(sub) -> None:
     add_problem_args(p)
     add_plan_args(p)
     add_model_arg(p)
+    add_world_model_arg(p)
     mode = p.add_mutually_exclusive_group()
     mode.add_argument("--open-loop", action="store_true",
                       help="dispatch one fixed order, whatever happens (default when --dispatcher is absent)")
@@ -97,6 +98,8 @@ def run(args: argparse.Namespace) -> int:
         check_options([args.dispatcher], dispatcher_options_from_args(args))
     spec, problem = load_problem_from_args(args)
     model = load_model_from_args(args, spec, problem)
+    args.world_model = world_model_path(args.world_model)
+    args.world = model if args.world_model is None else load_model_path(args.world_model, problem)
     if args.dispatcher is None:
         if args.pgen_budget is not None:
             raise InputError("--pgen-budget is for closed-loop runs (--dispatcher); an open loop runs no PGen")
@@ -121,11 +124,15 @@ def _open_loop(args, spec, problem, model) -> int:
     except ValueError as exc:
         raise InputError(f"invalid order: {exc}") from None
     worlds = [] if args.traces else None
-    r = simulate_open_loop(problem, model, order, args.trials, seed=args.seed, world_out=worlds)
+    r = simulate_open_loop(problem, args.world, order, args.trials, seed=args.seed, world_out=worlds)
     _write_traces(args, worlds)
     out = {"order": [str(h) for h in order], "trials": r.trials, "successes": r.successes,
            "p_success": r.p_success, "p_model": ev.p_success,
            "all_succeeded": r.all_succeeded, "p_actions": r.p_actions, "p_actions_model": ev.p_actions}
+    if args.world_model is not None:   # docs/MODEL.md section 10: the world's own DBN beside the belief's
+        ew = evaluate_order(problem, args.world, order)
+        out.update({"model": model.source, "world_model": args.world_model, "p_world_model": ew.p_success,
+                    "p_actions_world_model": ew.p_actions})
     if args.json:
         emit_json(out)
     else:
@@ -137,6 +144,10 @@ def _open_loop(args, spec, problem, model) -> int:
               f" {hi:.4f}]; the DBN's P(A ∩ G) = {ev.p_success:.4f}")
         print(f"every happening succeeded in {r.all_succeeded}/{r.trials} = {r.p_actions:.4f};"
               f" the DBN's P(A) = {ev.p_actions:.4f}")
+        if args.world_model is not None:
+            print(f"the world follows {args.world_model}: its DBN's P(A ∩ G) = {out['p_world_model']:.4f},"
+                  f" P(A) = {out['p_actions_world_model']:.4f} (the DBN's figures above are the belief's,"
+                  f" {model.source or 'deterministic'})")
     return 0
 
 
@@ -155,7 +166,7 @@ def _closed_loop(args, spec, problem, model) -> int:
     outcomes = []
     worlds = [] if args.traces else None
     for k in range(args.trials):
-        o = run_trial(problem, model,
+        o = run_trial(problem, args.world,
                       lambda: make_dispatcher(args.dispatcher, problem, model, planner, args.max_replans,
                                               args.max_happenings, **options),
                       trial_seed(args.seed, spec.name, k), name=spec.name, trial=k, master_seed=args.seed,
@@ -166,6 +177,7 @@ def _closed_loop(args, spec, problem, model) -> int:
     budget = args.pgen_budget or DEFAULT_PGEN_BUDGET
     out = {"problem": spec.name, "dispatcher": args.dispatcher, "pgen_budget": budget.to_json(),
            "dispatcher_options": given, **s.to_json(),
+           **({"model": model.source, "world_model": args.world_model} if args.world_model is not None else {}),
            "outcomes": [{"trial": o.trial, "success": o.success, "replans": o.replans,
                          "happenings": o.happenings, "reason": o.reason} for o in outcomes]}
     if args.json:
@@ -173,7 +185,9 @@ def _closed_loop(args, spec, problem, model) -> int:
     else:
         print(f"{spec.name}, {args.dispatcher}: success {s.successes}/{s.trials} = {s.rate:.4f}"
               f" [95% Wilson {s.wilson[0]:.4f}, {s.wilson[1]:.4f}]"
-              + (f"; {budget}" if args.dispatcher in _searching() else ""))
+              + (f"; {budget}" if args.dispatcher in _searching() else "")
+              + (f"; the world follows {args.world_model}, the dispatcher believes"
+                 f" {model.source or 'the deterministic model'}" if args.world_model is not None else ""))
         fmt = lambda v: "-" if v is None else f"{v:.3f}"  # noqa: E731
         print(f"mean replans over successes {fmt(s.mean_replans_success)}, mean happenings over successes"
               f" {fmt(s.mean_happenings_success)}, over failures {fmt(s.mean_happenings_failure)}")
