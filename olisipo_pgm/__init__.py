@@ -55,6 +55,7 @@ list, the same as README's Layout and docs/INTERFACES.md)::
       statistics.py      Wilson intervals, Table 1's improvement interval, M1-M3 of outcomes
       results.py         the results store: trial outcomes in JSON lines, a locked folder
       experiment.py      the harness: trials, seeds, joblib / Dask workers, run_experiment
+      misspecify.py      believed models drawn around the world's (--misspecify)
       fit.py             probabilities fitted from execution traces
       report.py          Table 1, Figures 4-6, the side-by-side with the paper
       testing.py         checks for your own domains: Hypothesis strategies, the three-way check

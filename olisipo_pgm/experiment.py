@@ -525,7 +525,7 @@ def run_experiment(configs: Sequence[ProblemConfig], dispatchers: Sequence[str] 
                    chunk_size: int | None = None,
                    progress: Callable[[int], None] | None = None, ceiling: bool = False,
                    dispatcher_options: Mapping[str, Any] | None = None,
-                   dask_timeout: float = 10.0) -> ExperimentResult:
+                   dask_timeout: float = 10.0, oracles: bool | None = None) -> ExperimentResult:
     """Run ``trials`` trials of every dispatcher on every configuration; write and summarise them.
 
     Parameters
@@ -574,6 +574,10 @@ def run_experiment(configs: Sequence[ProblemConfig], dispatchers: Sequence[str] 
         dispatcher whose factory takes ``budget`` (seconds per PGen call), or
         ``{"olisipo-plus.rollouts": 64}`` for one (see
         :func:`olisipo_pgm.dispatch.options_for`); recorded in ``settings.json``.
+    oracles : bool, optional
+        Whether to run every dispatcher as its oracle too on the configurations whose world
+        follows a model of its own (None: yes when one does; False for runs whose oracle is
+        one of their configurations, as ``--misspecify``'s σ = 0).
 
     Raises
     ------
@@ -622,7 +626,8 @@ def run_experiment(configs: Sequence[ProblemConfig], dispatchers: Sequence[str] 
             settings["world_models"] = {c.name: c.world_model for c in configs}
         if any(c.stream is not None for c in configs):
             settings["streams"] = {c.name: c.stream or c.name for c in configs}
-        runs = list(dispatchers) + ([oracle_label(d) for d in dispatchers] if wrong else [])
+        with_oracles = wrong if oracles is None else bool(oracles) and wrong
+        runs = list(dispatchers) + ([oracle_label(d) for d in dispatchers] if with_oracles else [])
         meta_path = outdir / "settings.json"
         old = read_outcomes(path)
         if old and not (resume or overwrite):
@@ -706,8 +711,9 @@ def _ceilings(configs: Sequence[ProblemConfig], outdir: Path, horizon: int) -> d
             known = {}
     out = {}
     for c in configs:
-        key = json.dumps([c.name, c.domain, c.problem, c.model if c.world_model is None else c.world_model,
-                          horizon])
+        # the ceiling depends on the world alone: configurations that differ only in their belief share it
+        key = json.dumps([c.stream or c.name, c.domain, c.problem,
+                          c.model if c.world_model is None else c.world_model, horizon])
         hit = known.get(key)
         out[c.name] = Ceiling.from_json(hit) if hit is not None else compute_ceiling(c, horizon)
         known[key] = out[c.name].to_json()

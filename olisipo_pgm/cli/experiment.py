@@ -66,6 +66,15 @@ def register(sub) -> None:
                         " supply their own)")
     add_plan_args(p)
     add_world_model_arg(p)
+    p.add_argument("--misspecify", metavar="SIGMA[,SIGMA...]",
+                   help="run each configuration believing models drawn around its own (docs/MODEL.md section"
+                        " 10): every parameter's log-odds plus N(0, SIGMA^2), one configuration NAME~σ=SIGMA per"
+                        " SIGMA (and draw); the world follows the configuration's model; the draws are written to"
+                        " OUT/believed/. SIGMA 0 is the oracle")
+    p.add_argument("--misspecify-draws", type=TRIALS, default=1, metavar="K",
+                   help="with --misspecify: believed models drawn per SIGMA (default 1)")
+    p.add_argument("--misspecify-seed", type=SEED, default=0, metavar="S",
+                   help="with --misspecify: the seed of the draws (default 0)")
     add_run_args(p, 100, "olisipo-results", "parallel worker processes (default: every core)")
     p.add_argument("--backend", choices=["loky", "dask"], default="loky",
                    help="joblib backend: local processes (loky, default) or a Dask cluster")
@@ -193,6 +202,7 @@ def _run_and_report(args, configs, dispatchers, budget, options, workers, out, b
                                 max_happenings=args.max_happenings, progress=progress,
                                 ceiling=getattr(args, "ceiling", False),
                                 dispatcher_options=options,
+                                oracles=False if getattr(args, "misspecified", None) else None,
                                 dask_timeout=getattr(args, "dask_timeout", DASK_TIMEOUT))
     except KeyboardInterrupt:
         if bar is not None:
@@ -215,6 +225,7 @@ def _run_and_report(args, configs, dispatchers, budget, options, workers, out, b
                               "world_models": {c.name: c.world_model for c in configs}}
                              if any(c.world_model is not None for c in configs) else {}),
                           "planners": {c.name: c.planner or c.plan_file or c.planner_cmd for c in configs},
+                          **({"misspecify": args.misspecified} if getattr(args, "misspecified", None) else {}),
                           **({"planner_choice": args.planner_choice}
                              if getattr(args, "planner_choice", None) else {})},
              "run": {"trials_run": result.ran, "seconds": round(result.seconds, 3),
@@ -251,4 +262,17 @@ def run(args: argparse.Namespace) -> int:
     if args.scheduler:
         check_scheduler(args.scheduler, args.dask_timeout)
     configs = configs_from_args(args)
+    if args.misspecify is not None:
+        from ..misspecify import misspecified_configs, parse_sigmas
+
+        if args.world_model is not None:
+            raise InputError("--misspecify draws the beliefs around each configuration's own model, which the"
+                             " world follows: it does not go with --world-model")
+        sigmas = parse_sigmas(args.misspecify)
+        drawn = misspecified_configs(configs, sigmas, args.misspecify_draws, args.misspecify_seed,
+                                     Path(args.out) / "believed")
+        configs = [c for c, _, _ in drawn]
+        args.misspecified = {"sigmas": list(sigmas), "draws": args.misspecify_draws, "seed": args.misspecify_seed,
+                             "configurations": {c.name: {"sigma": s, "draw": j, "believed": c.model,
+                                                         "world": c.world_model} for c, s, j in drawn}}
     return execute(args, configs, args.resume, args.overwrite, args.backend, args.scheduler)
