@@ -56,6 +56,7 @@ list, the same as README's Layout and docs/INTERFACES.md)::
       results.py         the results store: trial outcomes in JSON lines, a locked folder
       experiment.py      the harness: trials, seeds, joblib / Dask workers, run_experiment
       misspecify.py      believed models drawn around the world's (--misspecify)
+      learn.py           olisipo-learn: Beta posteriors from every observation, learning chains
       fit.py             probabilities fitted from execution traces
       report.py          Table 1, Figures 4-6, the side-by-side with the paper
       testing.py         checks for your own domains: Hypothesis strategies, the three-way check

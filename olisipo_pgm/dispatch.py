@@ -496,3 +496,6 @@ register_dispatcher("optimal", "olisipo_pgm.optimal:OptimalDispatcher",
 register_dispatcher("olisipo-once", "olisipo_pgm.once:OlisipoOnceExecutor",
                     "an ablation of Olisipo: PGen only when a plan is made, a replan when Γ no longer fits"
                     " (olisipo_pgm.once)", role="refined", colour="#66a61e")
+register_dispatcher("olisipo-learn", "olisipo_pgm.learn:LearningExecutor",
+                    "Olisipo whose model is a Beta posterior updated from every observation (olisipo_pgm.learn)",
+                    role="refined", colour="#e6ab02")

@@ -54,10 +54,12 @@ def plugin(tmp_path, monkeypatch):
 
 
 def test_the_project_s_dispatchers_with_their_roles_and_colours():
-    assert list(DISPATCHERS) == ["olisipo", "esterel", "sequential", "olisipo-plus", "optimal", "olisipo-once"]
+    assert list(DISPATCHERS) == ["olisipo", "esterel", "sequential", "olisipo-plus", "optimal", "olisipo-once",
+                               "olisipo-learn"]
     assert {n: DISPATCHERS[n].role for n in DISPATCHERS} == {
         "olisipo": "paper", "esterel": "baseline", "sequential": "baseline", "olisipo-plus": "refined",
-        "optimal": "ceiling", "olisipo-once": "refined"}
+        "optimal": "ceiling", "olisipo-once": "refined",
+        "olisipo-learn": "refined"}
     assert set(dispatcher_role(n) for n in DISPATCHERS) <= set(ROLES)
     # the figures' colours before the roles came in (report.py's _COLORS): the same figures
     assert [dispatcher_colour(n) for n in ("esterel", "olisipo", "sequential", "olisipo-plus", "x")] == [
