@@ -14,7 +14,7 @@ the world's model itself.
 :func:`misspecified_configs` turns experiment configurations into one per σ
 and draw, each believing a drawn model written to a YAML file (the draws are
 recorded) while the world follows the configuration's own model, on the
-configuration's own trial streams (common random numbers across σ).
+configuration's own trial streams (common random numbers across σ; each draw index its own).
 
 Examples
 --------
@@ -130,7 +130,7 @@ def misspecified_configs(configs: Sequence, sigmas: Sequence[float], draws: int,
 
     Configuration ``c`` at σ and draw ``j`` is named ``c.name~σ=SIGMA#j`` (``#j`` only with more than
     one draw); it believes ``folder/<name>.yaml`` (written here), its world follows ``c``'s model and
-    its trials use ``c``'s streams.  The draw of ``(c, σ, j)`` comes from
+    its trials use ``c``'s streams (those of ``c.name#j`` with more than one draw).  The draw of ``(c, σ, j)`` comes from
     ``SeedSequence(seed, spawn_key=(crc32(c.name), j, crc32(str(σ))))``, whatever else the run holds.
 
     Returns
@@ -156,6 +156,9 @@ def misspecified_configs(configs: Sequence, sigmas: Sequence[float], draws: int,
                 path = folder / f"{_safe(name)}.yaml"
                 path.write_text(f"# believed model of {c.name}, σ = {sigma:g}, draw {j}, seed {seed}\n"
                                 + dump_model_yaml(believed))
+                # draw j of every σ on the same streams (σ changes only the belief); different draws on
+                # independent ones, so that pooling the draws of one σ pools independent trials
+                stream = c.name if draws == 1 else f"{c.name}#{j}"
                 out.append((dataclasses.replace(c, name=name, model=str(path),
-                                                world_model=c.model or "deterministic", stream=c.name), sigma, j))
+                                                world_model=c.model or "deterministic", stream=stream), sigma, j))
     return out

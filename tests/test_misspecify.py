@@ -49,7 +49,8 @@ def test_configs_record_their_draws_and_share_the_world_s_streams(tmp_path):
     drawn = misspecified_configs([c], [0.0, 2.0], 2, 7, tmp_path)
     assert [(x.name, s, j) for x, s, j in drawn] == [("sf3/p1~σ=0#0", 0.0, 0), ("sf3/p1~σ=0#1", 0.0, 1),
                                                      ("sf3/p1~σ=2#0", 2.0, 0), ("sf3/p1~σ=2#1", 2.0, 1)]
-    assert all(x.world_model == c.model and x.stream == "sf3/p1" for x, _, _ in drawn)
+    assert all(x.world_model == c.model and x.stream == f"sf3/p1#{j}" for x, _, j in drawn)
+    assert misspecified_configs([c], [1.0], 1, 7, tmp_path / "one")[0][0].stream == "sf3/p1"
     from olisipo_pgm.pddl import load_problem
 
     p = load_problem(c.domain, c.problem)
