@@ -90,7 +90,7 @@ def _fmt(k: int, n: int, w) -> str:
 
 def _table(rows: list[dict]) -> list[str]:
     out = ["| problem | olisipo success [Wilson] | olisipo-once success [Wilson] | olisipo − once interval |"
-           " trials only olisipo wins / only once wins | McNemar p | mean replans olisipo / once |",
+           " trials only olisipo wins / only once wins | McNemar p | mean replans (all trials) olisipo / once |",
            "|---|---|---|---|---|---|---|"]
     for r in rows:
         n = r["trials"]
@@ -156,15 +156,18 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--ipc", action="store_true", help="also the bundled IPC problems (ipc/*)")
     ap.add_argument("--ipc-trials", type=int, default=2000)
     ap.add_argument("--out", default=str(HERE / "once_vs_olisipo"))
+    ap.add_argument("--report-only", action="store_true", help="rewrite OUT/table.md from OUT/summary.json")
     args = ap.parse_args(argv)
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
     summary_path = out / "summary.json"
     summary = json.loads(summary_path.read_text()) if summary_path.exists() else {}
     parts = []
-    if args.names:
+    if args.report_only:
+        pass
+    elif args.names:
         parts.append(("paper", expand_names(args.names), args.trials))
-    if args.ipc:
+    if args.ipc and not args.report_only:
         parts.append(("ipc", expand_names(["ipc/*"]), args.ipc_trials))
     for label, names, n in parts:
         rows, extra = run(names, n, args.seed, args.workers, out)
