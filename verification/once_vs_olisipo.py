@@ -157,6 +157,9 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--ipc-trials", type=int, default=2000)
     ap.add_argument("--out", default=str(HERE / "once_vs_olisipo"))
     ap.add_argument("--report-only", action="store_true", help="rewrite OUT/table.md from OUT/summary.json")
+    ap.add_argument("--from-trials", metavar="LABEL=FILE",
+                    help="summarise the trials.jsonl of an earlier `olisipo experiment --dispatchers"
+                         " olisipo,olisipo-once` run as part LABEL (paper or ipc) instead of running it")
     args = ap.parse_args(argv)
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
@@ -169,6 +172,23 @@ def main(argv: list[str] | None = None) -> int:
         parts.append(("paper", expand_names(args.names), args.trials))
     if args.ipc and not args.report_only:
         parts.append(("ipc", expand_names(["ipc/*"]), args.ipc_trials))
+    if args.from_trials:
+        label, _, file = args.from_trials.partition("=")
+        rows_in = [json.loads(line) for line in Path(file).read_text().splitlines() if line.strip()]
+        grouped: dict = {}
+        for o in rows_in:
+            grouped.setdefault((o["problem"], o["dispatcher"]), []).append(o)
+        names = list(dict.fromkeys(o["problem"] for o in rows_in))
+        n = max(o["trial"] for o in rows_in) + 1
+        rows = [_row(name, grouped) for name in names]
+        settings = json.loads((Path(file).parent / "settings.json").read_text())
+        summary[label] = {"rows": rows, "pooled": _pooled(rows, f"all {len(rows)} ({label})"), "trials": n,
+                          "seed": settings["seed"], "run": {"from": "an earlier run's trials (`olisipo experiment"
+                                                                    f" --trials {n}`)"},
+                          "olisipo_vs_reproduction": None}
+        with gzip.open(out / f"trials_{label}.jsonl.gz", "wt") as f:
+            for o in rows_in:
+                f.write(json.dumps(o) + "\n")
     for label, names, n in parts:
         rows, extra = run(names, n, args.seed, args.workers, out)
         same = _compare_with_reproduction(extra["outcomes"], n) if label == "paper" else None
@@ -194,8 +214,11 @@ def main(argv: list[str] | None = None) -> int:
                   f" ({s['trials']} trials each, seed {s['seed']})", ""]
         lines += _table(s["rows"] + [s["pooled"]])
         info = s["run"]
-        lines += ["", f"Run: {info['seconds']:.0f} s on {info['workers']} workers, load average"
-                      f" {info['load_before'][0]:.1f} before, {info['load_after'][0]:.1f} after."]
+        if "from" in info:
+            lines += ["", f"Trials from {info['from']}."]
+        else:
+            lines += ["", f"Run: {info['seconds']:.0f} s on {info['workers']} workers, load average"
+                          f" {info['load_before'][0]:.1f} before, {info['load_after'][0]:.1f} after."]
         if s.get("olisipo_vs_reproduction"):
             v = s["olisipo_vs_reproduction"]
             lines.append(f"Olisipo's {v['olisipo_lines']} trials against verification/reproduction: differing"
