@@ -130,8 +130,9 @@ def misspecified_configs(configs: Sequence, sigmas: Sequence[float], draws: int,
 
     Configuration ``c`` at σ and draw ``j`` is named ``c.name~σ=SIGMA#j`` (``#j`` only with more than
     one draw); it believes ``folder/<name>.yaml`` (written here), its world follows ``c``'s model and
-    its trials use ``c``'s streams (those of ``c.name#j`` with more than one draw).  The draw of ``(c, σ, j)`` comes from
-    ``SeedSequence(seed, spawn_key=(crc32(c.name), j, crc32(str(σ))))``, whatever else the run holds.
+    its trials use ``c``'s streams (those of ``c.name#j`` with more than one draw).  The draw of
+    ``(c, σ, j)`` comes from ``SeedSequence(seed, spawn_key=(crc32(c.name), j, crc32(str(σ))))``,
+    whatever else the run holds.
 
     Returns
     -------
