@@ -107,6 +107,7 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--workers", type=int, default=2)
     ap.add_argument("--thompson", action="store_true", help="also the Thompson-draw variant")
     ap.add_argument("--out", default=str(HERE / "learning"))
+    ap.add_argument("--report-only", action="store_true", help="rewrite OUT/learning.md from OUT/summary.json")
     args = ap.parse_args(argv)
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
@@ -114,7 +115,7 @@ def main(argv: list[str] | None = None) -> int:
     summary = json.loads(summary_path.read_text()) if summary_path.exists() else {}
     ceilings = _ceilings()
     modes = ["mean"] + (["thompson"] if args.thompson else []) + ["fixed", "oracle"]
-    for name in expand_names(args.names):
+    for name in [] if args.report_only else expand_names(args.names):
         c = bundled_config(name)
         entry: dict = {"chains": args.chains, "trials": args.trials, "seed": args.seed, "window": args.window,
                        "pseudo_count": DEFAULT_PSEUDO_COUNT, "belief": dict(zip(("success", "effect", "appear",
