@@ -48,12 +48,15 @@ list, the same as README's Layout and docs/INTERFACES.md)::
       executor.py        PExec and the Olisipo executor with replanning (hooks for refinements)
       rollout.py         the closed-loop value of an order: PExec in the believed world
       plus.py            olisipo-plus: plans for goal orders, chosen closed-loop
+      once.py            olisipo-once: the ablation with PGen only when a plan is made
       baselines.py       the Esterel and sequential dispatchers
       optimal.py         the ceiling: exact value iteration of the world, the optimal dispatcher
       generator.py       SF/AF factory problems with m machines and random probability files
       statistics.py      Wilson intervals, Table 1's improvement interval, M1-M3 of outcomes
       results.py         the results store: trial outcomes in JSON lines, a locked folder
       experiment.py      the harness: trials, seeds, joblib / Dask workers, run_experiment
+      misspecify.py      believed models drawn around the world's (--misspecify)
+      learn.py           olisipo-learn: Beta posteriors from every observation, learning chains
       fit.py             probabilities fitted from execution traces
       report.py          Table 1, Figures 4-6, the side-by-side with the paper
       testing.py         checks for your own domains: Hypothesis strategies, the three-way check
