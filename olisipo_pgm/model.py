@@ -191,9 +191,27 @@ class _Builder:
             ok = k in affected
         else:
             ok = any(f == f"({k})" or f.startswith(f"({k} ") for f in affected)
+        if not ok and not ground and hasattr(self.problem.actions, "effect_predicates"):
+            # the schema's instances grounding left out (unreachable) may still affect it
+            ok = (k[1:-1].split(" ", 1)[0] if is_fact else k) in self.problem.actions.effect_predicates(action_key)
         if not ok:
             raise self.error(f"action {action_key} has no effect on {k!r}", line, col)
         return k
+
+    def _actions(self, appears: Mapping[str, float]) -> list:
+        """The actions the model's tables cover: every reachable one, those reachable from a fact the world
+        may make true (``appear``, a layer-0 belief) that grounding left out, and every ground key."""
+        p = self.problem
+        acts = p.actions
+        outside = set()
+        if p.reachable_facts is not None:
+            outside = {f for f in (*appears, *(f for f, v in self.initial.items() if v > 0))
+                       if f not in p.reachable_facts}
+        found = {a.name: a for a in (acts.widen(outside) if outside else acts.values())}
+        for name in self.act_ground:
+            if name not in found:
+                found[name] = acts[name]
+        return [found[n] for n in sorted(found)]
 
     def build(self) -> ProbabilityModel:
         p = self.problem
@@ -208,7 +226,7 @@ class _Builder:
                 disappears[f] = entry["disappear"]
         successes: dict[str, float] = {}
         effects: dict[tuple[str, str], float] = {}
-        for a in p.actions.values():
+        for a in self._actions(appears):
             gen = self.act_general.get(a.schema, {})
             gnd = self.act_ground.get(a.name, {})
             if "success" in gnd or "success" in gen:

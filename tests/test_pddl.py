@@ -415,7 +415,9 @@ def test_either_types_are_read(tmp_path):
     assert "(at plane1 city1)" in prob.facts and "(at person1 city1)" in prob.facts
     assert not any(f.startswith("(at city") for f in prob.facts)
     assert prob.objects["plane1"] == "aircraft"
-    assert sorted(prob.actions) == [f"(board person1 plane1 {c})" for c in ("city0", "city1")]
+    # grounding keeps the reachable instance; the other one is ground when named
+    assert sorted(prob.actions) == ["(board person1 plane1 city0)"]
+    assert prob.actions["(board person1 plane1 city1)"].start_conditions[0].fact == "(at person1 city1)"
 
 
 def test_overlapping_either_types_are_refused_with_their_place(tmp_path):
@@ -523,3 +525,139 @@ def test_a_static_goal_that_holds_in_init_is_accepted_and_unreachable_from_a_sta
     planner = make_planner(command="exit 3 {domain} {problem}")
     assert planner.plan(problem, frozenset({"(p o2)"})) is None
     assert planner.last_failure == why and planner.last_error is None
+
+
+# -- grounding by relaxed reachability (issue 19) ---------------------------------------------------
+
+
+def _both_groundings(name):
+    from olisipo_pgm.pddl.grounding import ground
+    from olisipo_pgm.pddl.reading import _read_up
+
+    paths = bundled(name).pddl_paths()
+    upp, rw = _read_up(*paths)
+    return upp, ground(upp, *paths, rw.names, reachable=False), ground(upp, *paths, rw.names)
+
+
+def _reference_reachable(instances, init):
+    """Relaxed reachability over ground instances, written plainly: the reference of the lifted join."""
+    reached = set(init)
+    kept = set()
+    changed = True
+    while changed:
+        changed = False
+        for a in instances:
+            new = []
+            if all(lit.fact in reached for lit in a.start_conditions if lit.positive):
+                new += [lit.fact for lit in a.start_effects if lit.positive]
+                if all(lit.fact in reached for lit in a.overall_conditions + a.end_conditions if lit.positive):
+                    kept.add(a.name)
+                    new += [lit.fact for lit in a.end_effects if lit.positive]
+            for f in new:
+                if f not in reached:
+                    reached.add(f)
+                    changed = True
+    return kept, reached
+
+
+REACHABILITY_CASES = ["sf3", "af3/p5", "delivery/w4_m3_g2", "skip_door/r2_w3", "ipc/depots/p01", "ipc/driverlog/p01",
+                      "ipc/floortile/p01", "ipc/matchcellar/p02", "ipc/rovers/p01", "ipc/satellite/p02",
+                      "ipc/zenotravel/p01"]
+
+
+@pytest.mark.parametrize("name", REACHABILITY_CASES)
+def test_reachable_grounding_keeps_what_unified_planning_s_unfiltered_grounding_reaches(name):
+    from unified_planning.plans import ActionInstance
+    from unified_planning.shortcuts import CompilationKind, Compiler
+
+    upp, full, pruned = _both_groundings(name)
+    # unified-planning's grounder without its static pruning: every instance over the typed objects
+    with Compiler(name="up_grounder", params={"prune_actions": False}) as grounder:
+        res = grounder.compile(upp, CompilationKind.GROUNDING)
+    up_names = set()
+    for act in res.problem.actions:
+        back = res.map_back_action_instance(ActionInstance(act))
+        up_names.add(canonical_fact(back.action.name, (str(p) for p in back.actual_parameters)))
+    assert set(full.actions) <= up_names
+    # every instance of unified-planning's that is not statically impossible, as the pruned problem grounds it
+    instances = [pruned.actions[n] for n in sorted(up_names) if n in pruned.actions]
+    assert sorted(a.name for a in instances) == sorted(full.actions)
+    kept, reached = _reference_reachable(instances, pruned.init)
+    assert sorted(pruned.actions) == sorted(kept)
+    assert pruned.reachable_facts == frozenset(reached)
+    # the kept instances are the very same actions; the vocabulary of facts does not move
+    assert all(pruned.actions[n] == full.actions[n] for n in pruned.actions)
+    assert pruned.facts == full.facts and pruned.init == full.init and pruned.goal == full.goal
+
+
+@pytest.mark.parametrize("name", ["ipc/depots/p01", "ipc/zenotravel/p01"])
+def test_a_plan_validates_on_the_pruned_and_the_unpruned_grounding(name):
+    from olisipo_pgm.planning import make_planner, validate_plan
+
+    _, full, pruned = _both_groundings(name)
+    assert len(pruned.actions) < len(full.actions)
+    plan = make_planner("lpg", timeout=60).plan(full)
+    assert plan is not None and all(step.action in pruned.actions for step in plan.steps)
+    assert validate_plan(plan, pruned, up_check=False) == plan
+
+
+def test_an_unreachable_instance_is_ground_on_demand_and_in_widened_tables(tmp_path):
+    import pickle
+
+    from olisipo_pgm.model import load_model
+
+    d, p = _write(tmp_path, EITHER, EITHER_PROBLEM)
+    prob = load_problem(d, p)
+    far = "(board person1 plane1 city1)"
+    assert far not in list(prob.actions) and far in prob.actions
+    assert "(board person1 person1 city1)" not in prob.actions   # wrong type: no instance
+    assert "(at person1 city1)" not in prob.reachable_facts
+    # a world that may move the person to city1 makes that instance possible: the tables cover it
+    widened = [a.name for a in prob.actions.widen({"(at person1 city1)", "(at plane1 city1)"})]
+    assert widened == ["(board person1 plane1 city0)", far]
+    m = tmp_path / "m.yaml"
+    m.write_text("actions:\n  board: {success: 0.5}\nfacts:\n  (at person1 city1): {appear: 0.1}\n")
+    assert load_model(m, prob).success(far) == 1.0     # the plane never reaches city1: never applicable
+    m.write_text("actions:\n  board: {success: 0.5}\nfacts:\n  at: {appear: 0.1}\n")
+    model = load_model(m, prob)
+    assert model.success(far) == 0.5 and model.success("(board person1 plane1 city0)") == 0.5
+    # from a state outside the reached facts the goal test judges the widened actions
+    assert prob.unreachable_goal(frozenset({"(at person1 city1)", "(at plane1 city1)"})) is None
+    assert pickle.loads(pickle.dumps(prob.actions))[far] == prob.actions[far]
+
+
+def test_static_facts_and_reachability_prune_peg_solitaire_jumps(tmp_path):
+    domain = """(define (domain peg) (:requirements :typing :durative-actions) (:types loc)
+(:predicates (in-line ?x ?y ?z - loc) (occupied ?l - loc) (free ?l - loc))
+(:durative-action jump :parameters (?from ?over ?to - loc) :duration (= ?duration 1)
+ :condition (and (over all (in-line ?from ?over ?to)) (at start (occupied ?from)) (at start (occupied ?over))
+                 (at start (free ?to)))
+ :effect (and (at start (not (occupied ?from))) (at start (not (occupied ?over))) (at start (not (free ?to)))
+              (at end (free ?from)) (at end (free ?over)) (at end (occupied ?to)))))"""
+    # a row of 25 holes with two pegs at its head, and a row of 5 empty holes no peg can reach
+    row = [f"l{i}" for i in range(25)]
+    empty = [f"m{i}" for i in range(5)]
+    lines = " ".join(f"(in-line {r[i]} {r[i + 1]} {r[i + 2]}) (in-line {r[i + 2]} {r[i + 1]} {r[i]})"
+                     for r in (row, empty) for i in range(len(r) - 2))
+    problem = (f"(define (problem p) (:domain peg) (:objects {' '.join(row + empty)} - loc)\n(:init {lines}"
+               " (occupied l0) (occupied l1) " + " ".join(f"(free {x})" for x in row[2:] + empty)
+               + ")\n(:goal (occupied l2)))")
+    d, p = _write(tmp_path, domain, problem)
+    prob = load_problem(d, p)
+    # 27,000 instances over the objects, 52 in line (static facts), the 46 of the row with pegs (reachability)
+    assert len(prob.actions) == 46
+    assert "(jump l0 l1 l2)" in list(prob.actions) and "(jump m0 m1 m2)" not in list(prob.actions)
+    assert "(jump m0 m1 m2)" in prob.actions      # still a possible instance, ground when named
+    assert len(prob.facts) == 30 ** 3 + 60
+
+
+def test_an_end_waiting_on_another_action_s_start_effect_is_kept(tmp_path):
+    # a's start adds (p); b needs (p) to add (q); a's end waits for (q): a cycle through a's start
+    domain = """(define (domain cyc) (:requirements :durative-actions)
+(:predicates (p) (q) (done) (go))
+(:durative-action a :parameters () :duration (= ?duration 5)
+ :condition (and (at start (go)) (at end (q))) :effect (and (at start (p)) (at end (done))))
+(:durative-action b :parameters () :duration (= ?duration 1)
+ :condition (and (at start (p))) :effect (and (at end (q)))))"""
+    d, p = _write(tmp_path, domain, "(define (problem c) (:domain cyc) (:init (go)) (:goal (done)))")
+    assert sorted(load_problem(d, p).actions) == ["(a)", "(b)"]

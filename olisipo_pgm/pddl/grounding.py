@@ -1,12 +1,17 @@
 """Grounding: a unified-planning problem into the project's :class:`~olisipo_pgm.pddl.GroundProblem`.
 
 The one entry point is :func:`ground`; everything else here is its helper.
+unified-planning's own grounder (``up_grounder``) enumerates every
+combination of objects and prunes on static fluents only, so grounding is
+done here: relaxed reachability over the temporal actions, as planners do
+(peg solitaire p01: 32 of 35,937 instances; pipesworld p01: 128 of 66,096).
 """
 
 from __future__ import annotations
 
 import itertools
 from collections.abc import Mapping
+from dataclasses import dataclass
 from types import MappingProxyType
 
 from ..errors import PDDLError
@@ -26,7 +31,7 @@ class _Grounder:
         self.within: str | None = None   # the action being read, for the places of errors
         self.static_values: dict[tuple[str, tuple[str, ...]], float] = {}
         self._literal_cache: dict[tuple, Literal] = {}
-        for fl, val in up_problem.initial_values.items():
+        for fl, val in up_problem.explicit_initial_values.items():
             if not fl.fluent().type.is_bool_type() and (val.is_int_constant() or val.is_real_constant()):
                 key = (self.user(fl.fluent().name), tuple(str(a).lower() for a in fl.args))
                 self.static_values[key] = float(val.constant_value())
@@ -191,16 +196,16 @@ class _Grounder:
                 acc /= v
         return acc
 
-    def ground(self) -> dict[str, Action]:
+    def templates(self) -> list[_Schema]:
+        """Read every action of the problem into a :class:`_Schema` (conditions and effects as templates)."""
         from unified_planning.model import DurativeAction, InstantaneousAction
 
         p = self.p
-        numeric_changed = set()
-        actions: dict[str, Action] = {}
+        out = []
         for act in p.actions:
             self.within = act.name
-            params = [prm.name for prm in act.parameters]
-            domains = [[o.name.lower() for o in p.objects(prm.type)] for prm in act.parameters]
+            params = tuple(prm.name for prm in act.parameters)
+            domains = tuple(tuple(o.name.lower() for o in p.objects(prm.type)) for prm in act.parameters)
             if isinstance(act, DurativeAction):
                 conds = {"start": [], "overall": [], "end": []}
                 for interval, exprs in act.conditions.items():
@@ -225,9 +230,6 @@ class _Grounder:
                 dur = act.duration
                 lo_t = self.duration_template(dur.lower)
                 hi_t = self.duration_template(dur.upper)
-                for e in itertools.chain(*(act.effects.values())):
-                    if not e.fluent.fluent().type.is_bool_type():
-                        numeric_changed.add(e.fluent.fluent().name)
             elif isinstance(act, InstantaneousAction):
                 conds = {"start": [], "overall": [], "end": []}
                 for e in act.preconditions:
@@ -236,33 +238,339 @@ class _Grounder:
                 lo_t = hi_t = ("c", 0.0)
             else:
                 raise _unsupported(f"action kind {type(act).__name__}", self.paths)
-
-            for combo in itertools.product(*domains):
-                binding = dict(zip(params, combo))
-                name = canonical_fact(act.name, combo)
-                sc = self._lits(conds["start"], binding)
-                oc = self._lits(conds["overall"], binding)
-                ec = self._lits(conds["end"], binding)
-                if sc is None or oc is None or ec is None:
-                    continue  # statically impossible
-                durative = isinstance(act, DurativeAction)
-                lo_d, hi_d = self._duration(lo_t, binding), self._duration(hi_t, binding)
-                if lo_d is None or hi_d is None:
-                    continue  # an undefined duration makes the instance inapplicable, as in PDDL 2.1
-                actions[name] = Action(
-                    name=name,
-                    schema=act.name.lower(),
-                    arguments=tuple(combo),
-                    durative=durative,
-                    duration=(lo_d, hi_d),
-                    start_conditions=sc,
-                    overall_conditions=oc,
-                    end_conditions=ec,
-                    start_effects=self._normalise_effects(self._lits(effs["start"], binding)),
-                    end_effects=self._normalise_effects(self._lits(effs["end"], binding)),
-                )
+            out.append(_Schema(
+                name=act.name, params=params, domains=domains, durative=isinstance(act, DurativeAction),
+                start_conditions=tuple(conds["start"]), overall_conditions=tuple(conds["overall"]),
+                end_conditions=tuple(conds["end"]), start_effects=tuple(effs["start"]),
+                end_effects=tuple(effs["end"]), duration=(lo_t, hi_t)))
         self.within = None
+        return out
+
+    def instance(self, s: _Schema, combo: tuple[str, ...]) -> Action | None:
+        """The ground action of schema ``s`` on the objects ``combo``; None where it is statically impossible."""
+        binding = dict(zip(s.params, combo))
+        sc = self._lits(s.start_conditions, binding)
+        oc = self._lits(s.overall_conditions, binding)
+        ec = self._lits(s.end_conditions, binding)
+        if sc is None or oc is None or ec is None:
+            return None  # statically impossible
+        lo_d, hi_d = self._duration(s.duration[0], binding), self._duration(s.duration[1], binding)
+        if lo_d is None or hi_d is None:
+            return None  # an undefined duration makes the instance inapplicable, as in PDDL 2.1
+        return Action(
+            name=canonical_fact(s.name, combo),
+            schema=s.name.lower(),
+            arguments=tuple(combo),
+            durative=s.durative,
+            duration=(lo_d, hi_d),
+            start_conditions=sc,
+            overall_conditions=oc,
+            end_conditions=ec,
+            start_effects=self._normalise_effects(self._lits(s.start_effects, binding)),
+            end_effects=self._normalise_effects(self._lits(s.end_effects, binding)),
+        )
+
+    def ground_all(self, schemas: list[_Schema]) -> dict[str, Action]:
+        """Every instance over every combination of typed objects (the reference of :func:`reachable_combos`)."""
+        actions: dict[str, Action] = {}
+        for s in schemas:
+            for combo in itertools.product(*s.domains):
+                a = self.instance(s, combo)
+                if a is not None:
+                    actions[a.name] = a
         return actions
+
+    def ground_reachable(self, schemas: list[_Schema], init) -> tuple[dict[str, Action], frozenset[str]]:
+        """The instances relaxed reachability keeps, and the facts it reaches (see :func:`reachable_combos`)."""
+        combos, reached = reachable_combos(schemas, init)
+        actions: dict[str, Action] = {}
+        for s, found in zip(schemas, combos):
+            for combo in found:
+                a = self.instance(s, combo)
+                if a is not None:
+                    actions[a.name] = a
+        return actions, frozenset(canonical_fact(pred, args) for pred, args in reached)
+
+    def detach(self, schemas: list[_Schema], init) -> _Grounder:
+        """Keep what on-demand grounding needs (plain data), drop unified-planning's objects."""
+        self.p = self.env = None
+        self.schemas = {s.name.lower(): s for s in schemas}
+        self.init_atoms = frozenset(init)
+        return self
+
+    def lookup(self, name: str) -> Action | None:
+        """The ground action of a canonical name ``(schema a1 a2)``; None if it names no possible instance."""
+        toks = name[1:-1].split(" ") if name.startswith("(") and name.endswith(")") else []
+        s = self.schemas.get(toks[0]) if toks else None
+        if s is None or len(toks) - 1 != len(s.params):
+            return None
+        combo = tuple(toks[1:])
+        if any(obj not in dom for obj, dom in zip(combo, s.domains)):
+            return None
+        return self.instance(s, combo)
+
+    def widen(self, facts) -> list[Action]:
+        """Every instance reachable from ``:init`` plus ``facts`` (canonical strings)."""
+        from .vocabulary import parse_fact
+
+        extra = set(self.init_atoms)
+        for f in facts:
+            toks = parse_fact(f)[1:-1].split(" ")
+            extra.add((toks[0], tuple(toks[1:])))
+        schemas = list(self.schemas.values())
+        combos, _ = reachable_combos(schemas, extra)
+        out = []
+        for s, found in zip(schemas, combos):
+            for combo in sorted(found):
+                a = self.instance(s, combo)
+                if a is not None:
+                    out.append(a)
+        return out
+
+
+class GroundActions(Mapping):
+    """The ground actions of a problem: the reachable ones, and any other possible instance on demand.
+
+    Iteration (and ``len``) covers the instances relaxed reachability keeps
+    (:func:`reachable_combos`), in sorted order. A lookup by name
+    (``actions[name]``, ``name in actions``, ``get``) also answers for any
+    other instance of a schema over objects of its parameters' types that is
+    not statically impossible, ground on first use: a plan file, a
+    probability file or a state the world perturbed may name one.
+    """
+
+    __slots__ = ("_reached", "_extra", "_builder")
+
+    def __init__(self, reached: Mapping[str, Action], builder: _Grounder | None = None):
+        self._reached = dict(sorted(reached.items()))
+        self._extra: dict[str, Action] = {}
+        self._builder = builder
+
+    def __getitem__(self, name: str) -> Action:
+        a = self._reached.get(name)
+        if a is not None:
+            return a
+        a = self._extra.get(name)
+        if a is None and self._builder is not None and isinstance(name, str):
+            a = self._builder.lookup(name)
+            if a is not None:
+                self._extra[name] = a
+        if a is None:
+            raise KeyError(name)
+        return a
+
+    def __contains__(self, name) -> bool:
+        try:
+            self[name]
+        except KeyError:
+            return False
+        return True
+
+    def __iter__(self):
+        return iter(self._reached)
+
+    def __len__(self) -> int:
+        return len(self._reached)
+
+    def __repr__(self) -> str:
+        return f"GroundActions({len(self._reached)} reachable)"
+
+    def changed(self) -> frozenset[str]:
+        """The predicates some schema's effects change (static predicates are the others)."""
+        if self._builder is None:
+            return frozenset(lit.fact[1:-1].split(" ", 1)[0] for a in self._reached.values()
+                             for lit in (*a.start_effects, *a.end_effects))
+        return frozenset(t[0] for s in self._builder.schemas.values() for t in (*s.start_effects, *s.end_effects))
+
+    def effect_predicates(self, schema: str) -> frozenset[str]:
+        """The predicates the effects of ``schema`` change (over all its instances, ground or not)."""
+        s = self._builder.schemas.get(schema) if self._builder is not None else None
+        if s is None:
+            return frozenset(lit.fact[1:-1].split(" ", 1)[0] for a in self._reached.values() if a.schema == schema
+                             for lit in (*a.start_effects, *a.end_effects))
+        return frozenset(t[0] for t in (*s.start_effects, *s.end_effects))
+
+    def widen(self, facts) -> list[Action]:
+        """The actions reachable from ``:init`` together with ``facts`` (those the world may make true).
+
+        Parameters
+        ----------
+        facts : iterable of str
+            Facts outside the reached ones (see ``GroundProblem.reachable_facts``).
+
+        Returns
+        -------
+        list of Action
+            Sorted by name; the reachable ones and the new ones.
+        """
+        if self._builder is None:
+            return list(self._reached.values())
+        found = {a.name: a for a in self._builder.widen(facts)}
+        for name, a in found.items():
+            if name not in self._reached:
+                self._extra.setdefault(name, a)
+        return [found.get(n) or self._reached[n] for n in sorted(set(found) | set(self._reached))]
+
+
+@dataclass(frozen=True, slots=True)
+class _Schema:
+    """An action schema as templates: literals ``(pred, terms, positive)``, terms ``("p", param)`` / ``("o", obj)``."""
+
+    name: str
+    params: tuple[str, ...]
+    domains: tuple[tuple[str, ...], ...]
+    durative: bool
+    start_conditions: tuple
+    overall_conditions: tuple
+    end_conditions: tuple
+    start_effects: tuple
+    end_effects: tuple
+    duration: tuple
+
+
+def _positive(tpls) -> list:
+    """The positive atom templates of a condition (negative ones and equality are not used to prune)."""
+    return [t for t in tpls if t[2] and t[0] not in ("=", "<false>")]
+
+
+def _bindings(tpls: list, needed: tuple[str, ...], domains: dict[str, frozenset[str]],
+              by_pred: Mapping[str, set]):
+    """Yield every binding of ``needed`` under which every atom template of ``tpls`` is in ``by_pred``.
+
+    A join, written out as a backtracking search: the template with the most
+    bound terms (then the fewest candidate facts) is matched next; a parameter
+    no template binds ranges over its type's objects.
+    """
+    binding: dict[str, str] = {}
+
+    def extend(todo: list):
+        if not todo:
+            free = [x for x in needed if x not in binding]
+            for combo in itertools.product(*(sorted(domains[x]) for x in free)):
+                yield {**binding, **dict(zip(free, combo))}
+            return
+
+        def rank(t):
+            bound = sum(1 for k, v in t[1] if k == "o" or v in binding)
+            free = len({v for k, v in t[1] if k == "p" and v not in binding})
+            return (-bound, -free, len(by_pred.get(t[0], ())))
+
+        t = min(todo, key=rank)
+        rest = [u for u in todo if u is not t]
+        for args in list(by_pred.get(t[0], ())):
+            new = []
+            ok = True
+            for (k, v), obj in zip(t[1], args):
+                if k == "o":
+                    ok = v == obj
+                elif v in binding:
+                    ok = binding[v] == obj
+                elif obj in domains[v]:
+                    binding[v] = obj
+                    new.append(v)
+                else:
+                    ok = False
+                if not ok:
+                    break
+            if ok:
+                yield from extend(rest)
+            for v in new:
+                del binding[v]
+
+    yield from extend(list(tpls))
+
+
+def _equalities_hold(tpls, binding: Mapping[str, str]) -> bool:
+    """Whether the equality templates whose terms ``binding`` decides hold (undecided ones count as holding)."""
+    for t in tpls:
+        if t[0] == "=":
+            vals = [v if k == "o" else binding.get(v) for k, v in t[1]]
+            if None not in vals and (vals[0] == vals[1]) != t[2]:
+                return False
+    return True
+
+
+def reachable_combos(schemas: list[_Schema], init) -> tuple[list[set[tuple[str, ...]]], set]:
+    """Relaxed reachability over temporal actions: the instances that may occur in a plan from ``init``.
+
+    A fact is reached when ``init`` holds it or the happening of a reached
+    instance adds it. The start of an instance is reached when its positive
+    at-start conditions are reached; the instance itself (its end, and so the
+    whole action) when its positive at-start, over-all and at-end conditions
+    are. Start effects are added on reaching the start, since they may be what
+    the end waits for (through another action). Negative conditions are
+    ignored (conservatively satisfiable); equality is decided where its terms
+    are bound; a statically false condition removes the schema. Facts no
+    action adds (static facts) are reached exactly when ``init`` holds them,
+    so the static filter is a special case.
+
+    Every happening of every valid plan from ``init`` -- or from any state
+    whose true facts are all reached -- belongs to a reached instance: by
+    induction on the plan's happenings, every fact true at any time is reached.
+
+    Parameters
+    ----------
+    schemas : list of _Schema
+    init : iterable of (predicate, args)
+        The true facts of the initial state.
+
+    Returns
+    -------
+    combos : list of set of tuple of str
+        For each schema, the object tuples of its reached instances.
+    reached : set of (predicate, args)
+        The reached facts.
+    """
+    reached = set(init)
+    by_pred: dict[str, set] = {}
+    for pred, args in reached:
+        by_pred.setdefault(pred, set()).add(args)
+    started: list[set] = [set() for _ in schemas]
+    combos: list[set] = [set() for _ in schemas]
+    plans = []
+    for s in schemas:
+        every = s.start_conditions + s.overall_conditions + s.end_conditions
+        dead = any(t[0] == "<false>" for t in every)
+        doms = {x: frozenset(d) for x, d in zip(s.params, s.domains)}
+        start_pos = _positive(s.start_conditions)
+        # the start happening's instance: the parameters its conditions and effects use
+        used = {v for t in start_pos + list(s.start_effects) for k, v in t[1] if k == "p"}
+        start_params = tuple(x for x in s.params if x in used)
+        # a start that adds nothing reaches nothing: its instances are enumerated with the whole action
+        adds_at_start = any(t[2] for t in s.start_effects) and s.durative
+        plans.append((dead or not adds_at_start, dead, doms, start_pos, start_params, _positive(every), every))
+
+    def add(atoms, binding, pending):
+        for pred, terms, positive in atoms:
+            if positive:
+                fact = (pred, tuple(v if k == "o" else binding[v] for k, v in terms))
+                if fact not in reached:
+                    pending.append(fact)
+
+    changed = True
+    while changed:
+        changed = False
+        for i, (s, (skip_start, dead, doms, start_pos, start_params, all_pos, every)) in enumerate(
+                zip(schemas, plans)):
+            if dead:
+                continue
+            pending: list = []
+            for b in () if skip_start else _bindings(start_pos, start_params, doms, by_pred):
+                key = tuple(b[x] for x in start_params)
+                if key not in started[i] and _equalities_hold(s.start_conditions, b):
+                    started[i].add(key)
+                    add(s.start_effects, b, pending)
+            for b in _bindings(all_pos, s.params, doms, by_pred):
+                combo = tuple(b[x] for x in s.params)
+                if combo not in combos[i] and _equalities_hold(every, b):
+                    combos[i].add(combo)
+                    add(s.start_effects + s.end_effects, b, pending)
+            for fact in pending:
+                if fact not in reached:
+                    reached.add(fact)
+                    by_pred.setdefault(fact[0], set()).add(fact[1])
+                    changed = True
+    return combos, reached
 
 
 
@@ -273,14 +581,19 @@ def _type_name(t, names: Mapping[str, str] | None = None) -> str:
     return (names or {}).get(low, low)
 
 
-def ground(up_problem, domain: str, problem: str, names: Mapping[str, str] | None = None) -> GroundProblem:
+def ground(up_problem, domain: str, problem: str, names: Mapping[str, str] | None = None,
+           reachable: bool = True) -> GroundProblem:
     """Ground a unified-planning problem read from ``domain`` and ``problem`` into a :class:`GroundProblem`.
 
     The one entry point of grounding (docs/MODEL.md section 1): every typed
-    atom of every predicate is a fact, every action is ground over every
-    combination of objects of its parameters' types (an action whose duration
-    needs a static fluent ``:init`` leaves undefined is not grounded), and the
-    goal's literals are collected.
+    atom of every predicate is a fact; the actions are the instances relaxed
+    reachability keeps from ``:init`` (:func:`reachable_combos`: static facts
+    and the positive conditions of at-start, over-all and at-end, found by a
+    join over the reached facts rather than by enumerating every combination
+    of objects), any other instance being ground when named
+    (:class:`GroundActions`); an action whose duration needs a static fluent
+    ``:init`` leaves undefined is not grounded; and the goal's literals are
+    collected.
 
     Parameters
     ----------
@@ -291,6 +604,9 @@ def ground(up_problem, domain: str, problem: str, names: Mapping[str, str] | Non
     names : mapping, optional
         Internal name -> the user's name, for names the reader renamed
         (:class:`olisipo_pgm.pddl.text.Rewrite`).
+    reachable : bool
+        False grounds every instance over every combination of typed objects
+        (the reference the tests compare with; slow on large problems).
 
     Returns
     -------
@@ -307,7 +623,7 @@ def ground(up_problem, domain: str, problem: str, names: Mapping[str, str] | Non
     names = dict(names or {})
     paths = (domain, problem)
     grounder = _Grounder(upp, paths, names)
-    actions = grounder.ground()
+    schemas = grounder.templates()
     user = grounder.user
 
     predicates: dict[str, tuple[str, ...]] = {}
@@ -321,10 +637,18 @@ def ground(up_problem, domain: str, problem: str, names: Mapping[str, str] | Non
         for combo in itertools.product(*doms):
             facts.append(canonical_fact(user(fl.name), combo))
 
-    init = set()
-    for fl, val in upp.initial_values.items():
+    init_atoms = set()
+    # explicit values only: initial_values would build every ground atom with its default (36,000 in
+    # peg solitaire p01, 7 s); a PDDL :init lists exactly the true facts and the defined functions
+    for fl, val in upp.explicit_initial_values.items():
         if fl.fluent().type.is_bool_type() and val.is_true():
-            init.add(canonical_fact(user(fl.fluent().name), (str(a) for a in fl.args)))
+            init_atoms.add((user(fl.fluent().name), tuple(str(a).lower() for a in fl.args)))
+    init = {canonical_fact(pred, args) for pred, args in init_atoms}
+    if reachable:
+        found, reached = grounder.ground_reachable(schemas, init_atoms)
+        actions = GroundActions(found, grounder.detach(schemas, init_atoms))
+    else:
+        actions, reached = MappingProxyType(dict(sorted(grounder.ground_all(schemas).items()))), None
 
     goal_t: list = []
     for g in upp.goals:
@@ -343,7 +667,7 @@ def ground(up_problem, domain: str, problem: str, names: Mapping[str, str] | Non
         name=upp.name,
         domain_name=domain_name(domain),
         facts=tuple(sorted(facts)),
-        actions=MappingProxyType(dict(sorted(actions.items()))),
+        actions=actions,
         init=frozenset(init),
         goal=goal,
         predicates=MappingProxyType(predicates),
@@ -353,4 +677,5 @@ def ground(up_problem, domain: str, problem: str, names: Mapping[str, str] | Non
         problem_path=problem,
         up_problem=upp,
         up_names=MappingProxyType({u: i for i, u in names.items()}),
+        reachable_facts=reached,
     )

@@ -214,6 +214,10 @@ class GroundProblem:
         ``either`` type), by the user's name; empty when nothing was renamed.
         Every output uses the user's names; only code that builds
         unified-planning expressions needs this.
+    reachable_facts : frozenset of str or None
+        The facts relaxed reachability reaches from ``:init`` (grounding keeps
+        the actions whose positive conditions they hold); None when every
+        instance was ground.
     added_facts, deleted_facts : frozenset of str
         The facts some happening adds, and deletes (computed from ``actions``).
     """
@@ -231,6 +235,7 @@ class GroundProblem:
     problem_path: str
     up_problem: Any = field(compare=False, repr=False)
     up_names: Mapping[str, str] = field(default_factory=lambda: MappingProxyType({}), compare=False, repr=False)
+    reachable_facts: frozenset[str] | None = field(default=None, compare=False, repr=False)
     fact_index: Mapping[str, int] = field(init=False, compare=False, repr=False)
     added_facts: frozenset[str] = field(init=False, compare=False, repr=False)
     deleted_facts: frozenset[str] = field(init=False, compare=False, repr=False)
@@ -335,11 +340,21 @@ class GroundProblem:
                 return f"the goal requires both {lit.fact} and {lit}"
         s = self.init if state is None else state
         where = ":init" if state is None else "the observed state"
+        added, deleted = self.added_facts, self.deleted_facts
+        if self.reachable_facts is not None and not s <= self.reachable_facts:
+            # a fact outside the reached ones may enable actions grounding left out: judge on those too
+            effects = [lit for a in self.actions.widen(s - self.reachable_facts)
+                       for lit in a.start_effects + a.end_effects]
+            added = frozenset(lit.fact for lit in effects if lit.positive)
+            deleted = frozenset(lit.fact for lit in effects if not lit.positive)
         for lit in self.goal:
-            if lit.positive and lit.fact not in s and lit.fact not in self.added_facts:
-                return f"the goal requires {lit.fact}, which no action adds and {where} lacks"
-            if not lit.positive and lit.fact in s and lit.fact not in self.deleted_facts:
-                return f"the goal requires {lit}, which no action deletes and {where} has"
+            which = "no action"
+            if self.reachable_facts is not None and lit.fact[1:-1].split(" ", 1)[0] in self.actions.changed():
+                which = "no action reachable from :init" if state is None else "no action reachable from it"
+            if lit.positive and lit.fact not in s and lit.fact not in added:
+                return f"the goal requires {lit.fact}, which {which} adds and {where} lacks"
+            if not lit.positive and lit.fact in s and lit.fact not in deleted:
+                return f"the goal requires {lit}, which {which} deletes and {where} has"
         return None
 
     def successor(self, state: frozenset[str], h: Happening) -> frozenset[str]:
