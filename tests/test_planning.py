@@ -506,6 +506,25 @@ def test_default_planner_stays_tamer_on_flat_types_or_without_lpg(sf3, af3, monk
     assert default_planner(problem) == ("tamer", None)   # tamer's own message then names the limit
 
 
+def test_a_plan_metric_does_not_block_the_default_planner(tmp_path):
+    # every IPC file says (:metric minimize (total-time)); Olisipo never needs an optimal plan (issue 19)
+    from olisipo_pgm.planning.up_engine import _engine_limit
+
+    toy = DATA / "toy"
+    text = (toy / "problem.pddl").read_text().rstrip()
+    assert text.endswith(")")
+    p = tmp_path / "problem.pddl"
+    p.write_text(text[:-1] + "\n  (:metric minimize (total-time)))\n")
+    problem = load_problem(toy / "domain.pddl", p)
+    assert "MAKESPAN" in problem.up_problem.kind.features
+    assert default_planner(problem) == ("tamer", None)
+    plan = make_planner("tamer").plan(problem)
+    assert plan is not None
+    # what does block an engine is named: a feature unified-planning says the engine lacks
+    problem_h = load_problem(HIERARCHY / "domain.pddl", HIERARCHY / "problem.pddl")
+    assert "type hierarchies (truck - vehicle)" in _engine_limit("tamer", problem_h.up_problem, problem_h)
+
+
 # -- the registry ----------------------------------------------------------------------------------
 
 

@@ -141,10 +141,15 @@ def _engine_limit(engine: str, upp, problem: GroundProblem | None = None) -> str
     engine's limit, not the domain's nor our translation's.
     """
     try:
+        from unified_planning.model import ProblemKind
+        from unified_planning.model.problem_kind import FEATURES
         from unified_planning.shortcuts import get_environment
 
         cls = get_environment().factory.engine(engine)
-        kind = upp.kind
+        # a plan metric ((:metric minimize (total-time)), unified-planning's MAKESPAN) asks for optimal
+        # plans, which Olisipo never needs: it does not block an engine (issue 19)
+        metrics = set(FEATURES.get("QUALITY_METRICS", ()))
+        kind = ProblemKind(set(upp.kind.features) - metrics, upp.kind.version)
         if cls.supports(kind):
             return None
         supported = cls.supported_kind()
@@ -163,4 +168,9 @@ def _engine_limit(engine: str, upp, problem: GroundProblem | None = None) -> str
                 where = f" ({user.get(sub.name.lower(), sub.name)} - {user.get(dad, sub.father.name)})"
         return (f"the engine does not support type hierarchies{where}, a limit of {engine}, not of the"
                 " domain")
+    missing = sorted(set(kind.features) - set(supported.features))
+    if missing:
+        names = ", ".join(f.lower().replace("_", " ") for f in missing)
+        return (f"the engine does not support {names} (unified-planning's features "
+                f"{', '.join(missing)}), a limit of {engine}")
     return "the engine does not support every feature of this problem (unified-planning's check)"
