@@ -75,6 +75,63 @@ def _quiet_pgmpy() -> None:
 
 def _min_fill_order(scopes: Iterable[Sequence[str]], keep: Iterable[str]) -> list[str]:
     """A greedy min-fill elimination order of every variable but ``keep`` (ties: fewest neighbours)."""
+    return _min_fill(scopes, keep)[0]
+
+
+def _ve_scopes(dbn) -> tuple[list[list[str]], list[str]]:
+    """The factor scopes :func:`_joint_ve` eliminates (families and the evidence chain), and its query."""
+    scopes = [[n, *dbn.parents[n]] for n in dbn.nodes]
+    prev = None
+    for k, x in enumerate(sorted(dbn.evidence, key=dbn.nodes.index)):
+        name = f"__evidence_{k}"
+        scopes.append([name, x] if prev is None else [name, prev, x])
+        prev = name
+    if prev is None:
+        prev = "__evidence_0"
+        scopes.append([prev])
+    query = [prev]
+    if dbn.goal is not None:
+        scopes.append(["__evidence_goal", prev, dbn.goal])
+        query.append("__evidence_goal")
+    return scopes, query
+
+
+def ve_largest_factor(dbn) -> int:
+    """Estimate the cost of exact inference: the variables of the largest factor variable elimination builds.
+
+    The factor of eliminating a variable spans it and its neighbours in the
+    moral graph as the greedy min-fill order (the one :func:`_joint_ve` uses)
+    leaves it; every variable is binary, so that factor has ``2 ** k``
+    entries. Computed on the graph alone, without a table.
+
+    Parameters
+    ----------
+    dbn : PlanDBN
+
+    Returns
+    -------
+    int
+        ``k``, the number of variables of the largest factor.
+
+    Examples
+    --------
+    >>> from olisipo_pgm.data import bundled
+    >>> from olisipo_pgm.pddl import load_problem
+    >>> from olisipo_pgm.model import load_model
+    >>> from olisipo_pgm.dbn import build_pruned_dbn
+    >>> b = bundled("sf3/p1")
+    >>> problem = load_problem(*b.pddl_paths())
+    >>> dbn = build_pruned_dbn(problem, load_model(b.model, problem), [problem.happening(h) for h in (
+    ...     "start (go_maintain_machine m1)", "end (go_maintain_machine m1)")])
+    >>> 1 <= ve_largest_factor(dbn) <= len(dbn.nodes)
+    True
+    """
+    scopes, query = _ve_scopes(dbn)
+    return _min_fill(scopes, query)[1]
+
+
+def _min_fill(scopes: Iterable[Sequence[str]], keep: Iterable[str]) -> tuple[list[str], int]:
+    """The greedy min-fill order of :func:`_min_fill_order`, and the variables of its largest factor."""
     adj: dict[str, set[str]] = {}
     for scope in scopes:
         for v in scope:
@@ -93,9 +150,11 @@ def _min_fill_order(scopes: Iterable[Sequence[str]], keep: Iterable[str]) -> lis
         nb = list(adj[v])
         return sum(1 for i, a in enumerate(nb) for b in nb[i + 1:] if b not in adj[a])
 
+    largest = len(keep)   # the factor left over the kept variables
     while remaining:
         best = min(remaining, key=lambda v: (fill(v), len(adj[v]), v))
         nb = list(adj[best])
+        largest = max(largest, len(nb) + 1)
         for i, a in enumerate(nb):
             for b in nb[i + 1:]:
                 adj[a].add(b)
@@ -105,7 +164,7 @@ def _min_fill_order(scopes: Iterable[Sequence[str]], keep: Iterable[str]) -> lis
         del adj[best]
         remaining.discard(best)
         order.append(best)
-    return order
+    return order, largest
 
 
 def _joint_ve(dbn: PlanDBN, evidence: Mapping[str, int], goal: str | None) -> tuple[float, float | None]:

@@ -143,3 +143,18 @@ def test_values_below_the_smallest_float_are_given_by_their_log10(tmp_path, caps
     assert f"P(A ∩ G) = 10^{fast['log10_p_success']:.3f}" in line and "0.000000" not in line
     assert "exact inference underflows" in text
     assert math.isfinite(fast["log10_p_actions"])
+
+
+def test_exact_limit_skips_exact_inference_in_one_line_after_the_fast_line(capsys):
+    assert main(["evaluate", "sf3/p1", "--order", *M1, "--exact-limit", "1"]) == 0
+    lines = capsys.readouterr().out.splitlines()
+    assert lines[-2].startswith("fast   P(A) = ")
+    assert lines[-1].startswith("exact  skipped: its largest factor would span ")
+    assert lines[-1].endswith("above --exact-limit 1")
+    assert main(["evaluate", "sf3/p1", "--order", *M1, "--exact-limit", "1", "--json"]) == 0
+    out = _json(capsys)
+    assert "exact" not in out and out["exact_skipped"]["exact_limit"] == 1
+    width = out["exact_skipped"]["largest_factor"]
+    assert width > 1
+    assert main(["evaluate", "sf3/p1", "--order", *M1, "--exact-limit", str(width), "--json"]) == 0
+    assert _json(capsys)["exact"]["largest_factor"] == width

@@ -244,3 +244,29 @@ def test_agrum_missing_says_so_in_one_line(monkeypatch, sf3p1, capsys):
     assert main(["evaluate", "sf3/p1", "--order", *order, "--method", "agrum"]) == 2
     err = capsys.readouterr().err.strip()
     assert err.count("\n") == 0 and "not installed" in err
+
+
+def _largest_factor_by_products(scopes, order, keep):
+    """Eliminate ``order`` on factors as sets of variables, plainly: the size of the largest product formed."""
+    factors = [frozenset(s) for s in scopes]
+    largest = len(set(keep))
+    for v in order:
+        touching = [f for f in factors if v in f]
+        product = frozenset().union(*touching)
+        largest = max(largest, len(product))
+        factors = [f for f in factors if v not in f] + [product - {v}]
+    return largest
+
+
+@settings(max_examples=40)
+@given(cases(max_length=5))
+def test_the_cost_estimate_is_the_largest_factor_elimination_builds(case):
+    # issue 19: evaluate guards exact inference by this estimate; it must be what the min-fill order builds
+    from olisipo_pgm.dbn import release_open_actions
+    from olisipo_pgm.exact import _min_fill_order, _ve_scopes, ve_largest_factor
+
+    problem, model, order, executing = release_open_actions(case.problem, case.model, case.order, case.executing)
+    dbn = build_pruned_dbn(problem, model, order, case.belief, executing)
+    scopes, query = _ve_scopes(dbn)
+    assert ve_largest_factor(dbn) == _largest_factor_by_products(scopes, _min_fill_order(scopes, query), query)
+    assert ve_largest_factor(dbn) >= max(len(s) for s in scopes)

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import sys
 import time
 from pathlib import Path
 
@@ -42,6 +43,11 @@ def register(sub: argparse._SubParsersAction) -> None:
                    help="the incremental evaluator (fast), exact variable elimination on the pruned DBN"
                         " (exact), both (default), or the fast evaluator beside one exact method by name: "
                         + exact)
+    p.add_argument("--exact-limit", metavar="VARIABLES", type=_exact_limit, default=DEFAULT_EXACT_LIMIT,
+                   help="skip exact inference, saying so in one line, when the largest factor variable"
+                        " elimination would build (estimated on the DBN's graph, min-fill order) spans more"
+                        f" than this many binary variables (default {DEFAULT_EXACT_LIMIT}: 2^"
+                        f"{DEFAULT_EXACT_LIMIT} entries)")
     p.add_argument("--draw", metavar="FILE",
                    help="draw the pruned DBN: FILE.dot (DOT text) or an image such as FILE.png")
     p.add_argument("--export", metavar="FILE",
@@ -50,6 +56,21 @@ def register(sub: argparse._SubParsersAction) -> None:
                         " names) beside it, and FILE.evid for UAI")
     add_json_arg(p)
     p.set_defaults(func=run)
+
+
+#: Exact inference is skipped above a largest factor of this many binary variables (2**24 entries, 128 MB
+#: of float64 for that factor alone).
+DEFAULT_EXACT_LIMIT = 24
+
+
+def _exact_limit(text: str) -> int:
+    try:
+        value = int(text)
+    except ValueError:
+        value = -1
+    if value < 1:
+        raise argparse.ArgumentTypeError(f"expected a whole number of variables of at least 1, found {text!r}")
+    return value
 
 
 def read_order_file(path: str, problem) -> list:
@@ -71,6 +92,16 @@ def read_order_file(path: str, problem) -> list:
             raise InputError(f"expected a happening of problem {problem.name}: {exc}", path, n,
                              raw.find(line) + 1) from None
     return out
+
+
+def _print_line(key: str, out: dict) -> None:
+    """One result line: ``fast   P(A) = ...   P(A ∩ G) = ...`` (the exact one with its network's size)."""
+    r = out[key]
+    extra = (f"   ({r['method']}, pruned DBN: {r['nodes']} nodes, {r['edges']} edges)" if key == "exact" else "")
+    pa, ps = (format_probability(r[k] or 0.0, r.get("log10_" + k), fixed=True) for k in ("p_actions", "p_success"))
+    if key == "exact" and "fast" in out and out["fast"]["p_success"] is None and r["p_success"] < MIN_NORMAL:
+        extra += "   (exact inference underflows to 0 below the smallest float)"
+    print(f"{key:<5}  P(A) = {pa}   P(A ∩ G) = {ps}{extra}")
 
 
 def parse_order(texts: list[str], problem) -> list:
@@ -150,16 +181,36 @@ def run(args: argparse.Namespace) -> int:
         from ..dbn import build_pruned_dbn
 
         pruned = build_pruned_dbn(problem, model, order_m, belief, executing)
+    if not args.json:
+        # the fast line first: exact inference may take long (issue 19)
+        print(f"order of {len(order)} happening{'s' * (len(order) != 1)} for {spec.name}:")
+        for i, h in enumerate(order, 1):
+            print(f"  {i:>3}  {h}")
+        if "fast" in out:
+            _print_line("fast", out)
+        sys.stdout.flush()
     if exact_name is not None:
         from ..dbn import import_pgmpy
-        from ..exact import evaluate_dbn
+        from ..exact import evaluate_dbn, ve_largest_factor
 
-        if exact_name == "ve":
-            import_pgmpy()   # not part of the time reported
-        t0 = time.perf_counter()
-        r = evaluate_dbn(pruned, exact_name, pruned=True)
-        out["exact"] = {"p_actions": r.p_actions, "p_success": r.p_success, "nodes": r.nodes,
-                        "edges": r.edges, "method": exact_name, "seconds": round(time.perf_counter() - t0, 6)}
+        width = ve_largest_factor(pruned)
+        if width > args.exact_limit:
+            out["exact_skipped"] = {"largest_factor": width, "exact_limit": args.exact_limit,
+                                    "method": exact_name}
+        else:
+            if exact_name == "ve":
+                import_pgmpy()   # not part of the time reported
+            t0 = time.perf_counter()
+            r = evaluate_dbn(pruned, exact_name, pruned=True)
+            out["exact"] = {"p_actions": r.p_actions, "p_success": r.p_success, "nodes": r.nodes,
+                            "edges": r.edges, "method": exact_name, "largest_factor": width,
+                            "seconds": round(time.perf_counter() - t0, 6)}
+        if not args.json:
+            if "exact" in out:
+                _print_line("exact", out)
+            else:
+                print(f"exact  skipped: its largest factor would span {width} variables (2^{width} entries),"
+                      f" above --exact-limit {args.exact_limit}")
     if args.draw:
         from ..drawing import draw_dbn
 
@@ -173,19 +224,6 @@ def run(args: argparse.Namespace) -> int:
     if args.json:
         emit_json(out)
         return 0
-    print(f"order of {len(order)} happening{'s' * (len(order) != 1)} for {spec.name}:")
-    for i, h in enumerate(order, 1):
-        print(f"  {i:>3}  {h}")
-    for key in ("fast", "exact"):
-        if key in out:
-            r = out[key]
-            extra = (f"   ({r['method']}, pruned DBN: {r['nodes']} nodes, {r['edges']} edges)"
-                     if key == "exact" else "")
-            pa, ps = (format_probability(r[k] or 0.0, r.get("log10_" + k), fixed=True)
-                      for k in ("p_actions", "p_success"))
-            if key == "exact" and "fast" in out and out["fast"]["p_success"] is None and r["p_success"] < MIN_NORMAL:
-                extra += "   (exact inference underflows to 0 below the smallest float)"
-            print(f"{key:<5}  P(A) = {pa}   P(A ∩ G) = {ps}{extra}")
     if "draw" in out:
         print(f"pruned DBN drawn to {args.draw} ({out['draw']['method']})")
     if "export" in out:
