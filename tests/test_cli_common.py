@@ -122,13 +122,21 @@ def test_check_takes_a_model_optionally(capsys):
 # -- usage and help texts ----------------------------------------------------------------------------
 
 
-@pytest.mark.parametrize("command", COMMANDS)
+#: every registered subcommand, so that a new one's help is checked too (optimum's was raw reST, issue 19)
+ALL_COMMANDS = tuple(build_parser()._subparsers._group_actions[0].choices)
+
+
+@pytest.mark.parametrize("command", ALL_COMMANDS)
 def test_usage_and_help_texts_are_plain(command):
     text = _help(command)
     assert "[DOMAIN PROBLEM ...]" not in text          # one pair, not several
-    assert "``" not in text and not re.search(r":(func|class|mod|meth):", text), text
-    if command not in ("experiment", "demo"):
+    assert "``" not in text and not re.search(r":(func|class|mod|meth|ref|data|attr):", text), text
+    if command not in ("experiment", "demo", "fit"):
         assert "DOMAIN|NAME [PROBLEM]" in text
+
+
+def test_every_command_s_help_is_checked():
+    assert set(COMMANDS) | {"optimum", "fit"} <= set(ALL_COMMANDS)
 
 
 def test_plain_text_drops_rst():

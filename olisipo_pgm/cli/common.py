@@ -50,7 +50,7 @@ MODEL_REQUIRED_HELP = ("the probability model: a probability file (YAML or the o
                        " bundled configuration such as sf3/p1, or 'deterministic'; required unless the"
                        " problem is a bundled configuration such as sf3/p1, which supplies its own")
 
-_BUNDLED_EXAMPLES = "sf3, sf3/p1, af3/p5, delivery/w4_m3_g2, skip_door/r1_w3"
+_BUNDLED_EXAMPLES = "sf3, sf3/p1, af3/p5, delivery/w4_m3_g2, skip_door/r1_w3, ipc/depots/p02"
 
 
 @dataclass(frozen=True, slots=True)

@@ -16,14 +16,14 @@ import argparse
 from ..dispatch import DEFAULT_MAX_HAPPENINGS
 from ..errors import InputError
 from .common import (add_json_arg, add_model_arg, add_problem_args, emit_json, load_model_from_args,
-                     load_problem_from_args, number)
+                     load_problem_from_args, number, plain_text)
 
 ORDER = 45
 
 
 def register(sub) -> None:
     p = sub.add_parser("optimum", help="the ceiling: the optimal policy's success probability (exact)",
-                       description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+                       description=plain_text(__doc__), formatter_class=argparse.RawDescriptionHelpFormatter)
     add_problem_args(p)
     add_model_arg(p)
     p.add_argument("--horizon", type=number(int, 0, what="the number of happenings"),
