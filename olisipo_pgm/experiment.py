@@ -488,6 +488,7 @@ def run_experiment(configs: Sequence[ProblemConfig], dispatchers: Sequence[str] 
                    chunk_size: int | None = None,
                    progress: Callable[[int], None] | None = None, ceiling: bool = False,
                    dispatcher_options: Mapping[str, Any] | None = None,
+                   on_outcomes: Callable[[Sequence[TrialOutcome]], None] | None = None,
                    dask_timeout: float = 10.0) -> ExperimentResult:
     """Run ``trials`` trials of every dispatcher on every configuration; write and summarise them.
 
@@ -523,6 +524,8 @@ def run_experiment(configs: Sequence[ProblemConfig], dispatchers: Sequence[str] 
         loses little and tasks stay large enough for process overhead not to matter).
     progress : callable, optional
         Called with the number of trials each time a chunk finishes.
+    on_outcomes : callable, optional
+        Called with the new outcomes each time a chunk finishes (a progress bar's successes).
     ceiling : bool
         Also compute each configuration's ceiling (the optimal policy's
         ``p_optimal_give_up``, docs/MODEL.md section 7) and attach it to the
@@ -629,6 +632,8 @@ def run_experiment(configs: Sequence[ProblemConfig], dispatchers: Sequence[str] 
                 ran += len(added)
                 if progress is not None:
                     progress(len(rows))
+                if on_outcomes is not None:
+                    on_outcomes(added)
         finally:
             writer.close()
         seconds = time.perf_counter() - t0

@@ -206,3 +206,54 @@ def test_default_output_folders_are_ignored_by_git():
 def test_the_first_line_says_which_format(af3, text, message):
     with pytest.raises(InputError, match=re.escape(message)):
         parse_state_text(text, af3, "s")
+
+
+# -- progress on long work (issue 19) ----------------------------------------------------------------
+
+
+class _Terminal(io.StringIO):
+    def isatty(self):
+        return True
+
+
+def test_progress_bar_counts_trials_and_successes_on_a_terminal_only(monkeypatch):
+    from types import SimpleNamespace
+
+    from olisipo_pgm.cli.common import TrialProgress
+
+    term = _Terminal()
+    monkeypatch.setattr(sys, "stderr", term)
+    bar = TrialProgress(4, "sf3/p1", quiet=False)
+    bar.update(3)
+    bar.outcomes([SimpleNamespace(success=True), SimpleNamespace(success=False), SimpleNamespace(success=True)])
+    bar.update(1)
+    bar.close()
+    text = term.getvalue()
+    assert (bar.done, bar.successes) == (4, 2)
+    assert "sf3/p1" in text and "2 successes" in text and "trial/s" in text
+    for quiet, stream in ((True, _Terminal()), (False, io.StringIO())):   # --quiet, or not a terminal
+        monkeypatch.setattr(sys, "stderr", stream)
+        bar = TrialProgress(4, "x", quiet=quiet)
+        bar.update(4)
+        bar.close()
+        assert stream.getvalue() == "" and bar.done == 4
+
+
+def test_the_progress_bar_changes_no_result(monkeypatch, capsys, tmp_path):
+    argv = ["simulate", "sf3/p1", "--dispatcher", "esterel", "--trials", "12", "--json"]
+    monkeypatch.setattr(sys, "stderr", _Terminal())
+    assert main(argv) == 0
+    shown = capsys.readouterr().out
+    assert main([*argv, "--quiet"]) == 0
+    assert capsys.readouterr().out == shown
+    outs = []
+    for k, quiet in enumerate((False, True)):
+        term = _Terminal()
+        monkeypatch.setattr(sys, "stderr", term)
+        out = tmp_path / str(k)
+        assert main(["experiment", "sf3/p1", "--dispatchers", "esterel", "--trials", "6", "--workers", "1",
+                     "--out", str(out), "--no-plots", "--json"] + (["--quiet"] if quiet else [])) == 0
+        capsys.readouterr()
+        assert ("trial" in term.getvalue()) != quiet
+        outs.append((out / "trials.jsonl").read_text())
+    assert outs[0] == outs[1]

@@ -315,6 +315,49 @@ def add_json_arg(p: argparse.ArgumentParser) -> None:
     p.add_argument("--json", action="store_true", help="print machine-readable JSON")
 
 
+def add_quiet_arg(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--quiet", action="store_true",
+                   help="no progress bar on standard error (there is none either when standard error is not a"
+                        " terminal)")
+
+
+class TrialProgress:
+    """A progress bar of trials on standard error: trials done, successes so far, the rate, the time left.
+
+    Shown only when standard error is a terminal and ``quiet`` is false; a
+    no-op otherwise, so results never depend on it (tqdm, a dependency).
+    """
+
+    def __init__(self, total: int, desc: str, quiet: bool = False):
+        self.successes = 0
+        self.done = 0
+        self.bar = None
+        if quiet or not sys.stderr.isatty():
+            return
+        try:
+            from tqdm import tqdm
+        except ImportError:  # pragma: no cover - tqdm is a dependency; a bar is not worth failing for
+            return
+        self.bar = tqdm(total=total, desc=desc, unit="trial", file=sys.stderr, leave=False, dynamic_ncols=True)
+
+    def update(self, n: int) -> None:
+        """Count ``n`` trials done (their successes unknown)."""
+        self.done += n
+        if self.bar is not None:
+            self.bar.update(n)
+
+    def outcomes(self, outcomes) -> None:
+        """Count the successes of finished trials (objects with a ``success`` field)."""
+        self.successes += sum(1 for o in outcomes if o.success)
+        if self.bar is not None:
+            self.bar.set_postfix_str(f"{self.successes} successes")
+
+    def close(self) -> None:
+        if self.bar is not None:
+            self.bar.close()
+            self.bar = None
+
+
 def add_dispatcher_args(p: argparse.ArgumentParser) -> None:
     """``--dispatcher-option [D.]OPTION=VALUE`` and ``--plugin MODULE`` (experiment, simulate, demo)."""
     p.add_argument("--dispatcher-option", action="append", default=[], metavar="[D.]OPTION=VALUE",

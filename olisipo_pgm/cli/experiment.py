@@ -23,9 +23,9 @@ from pathlib import Path
 from ..dispatch import DISPATCHERS
 from ..errors import InputError
 from .common import (DEFAULT_PGEN_BUDGET, DETERMINISTIC, HAPPENINGS, REPLANS, SECONDS, SEED, TRIALS, WORKERS,
-                     add_dispatcher_args, add_json_arg, add_pgen_budget_arg, add_plan_args, check_scheduler,
-                     dispatcher_options_from_args, domain_names, emit_json, import_plugins, plain_text,
-                     resolve_path)
+                     TrialProgress, add_dispatcher_args, add_json_arg, add_pgen_budget_arg, add_plan_args,
+                     add_quiet_arg, check_scheduler, dispatcher_options_from_args, domain_names, emit_json,
+                     import_plugins, plain_text, resolve_path)
 
 ORDER = 60
 
@@ -50,6 +50,7 @@ def add_run_args(p: argparse.ArgumentParser, trials: int, out: str, workers_help
     add_dispatcher_args(p)
     p.add_argument("--no-plots", action="store_true", help="do not draw Figures 4-6")
     add_json_arg(p)
+    add_quiet_arg(p)
 
 
 def register(sub) -> None:
@@ -161,17 +162,8 @@ def execute(args: argparse.Namespace, configs, resume: bool, overwrite: bool, ba
         raise InputError(f"--workers: expected a positive number, found {workers}")
     out = Path(args.out)
     with results_lock(out):   # the run and its report, so that no other run mixes into the folder
-        bar = None
-        progress = None
-        try:
-            from tqdm import tqdm
-
-            total = len(configs) * len(dispatchers) * args.trials
-            bar = tqdm(total=total, desc=title, unit="trial", file=sys.stderr, disable=None, leave=False)
-            progress = bar.update
-        except ImportError:  # tqdm is a dependency, but a progress bar is not worth failing for
-            pass
-        return _run_and_report(args, configs, dispatchers, budget, options, workers, out, bar, progress,
+        bar = TrialProgress(len(configs) * len(dispatchers) * args.trials, title, getattr(args, "quiet", False))
+        return _run_and_report(args, configs, dispatchers, budget, options, workers, out, bar, bar.update,
                                resume, overwrite, backend, scheduler)
 
 
@@ -185,13 +177,12 @@ def _run_and_report(args, configs, dispatchers, budget, options, workers, out, b
         result = run_experiment(configs, dispatchers, trials=args.trials, seed=args.seed, workers=workers,
                                 backend=backend, scheduler=scheduler, out=out, resume=resume,
                                 overwrite=overwrite, max_replans=args.max_replans,
-                                max_happenings=args.max_happenings, progress=progress,
+                                max_happenings=args.max_happenings, progress=progress, on_outcomes=bar.outcomes,
                                 ceiling=getattr(args, "ceiling", False),
                                 dispatcher_options=options,
                                 dask_timeout=getattr(args, "dask_timeout", DASK_TIMEOUT))
     except KeyboardInterrupt:
-        if bar is not None:
-            bar.close()
+        bar.close()
         from ..experiment import read_outcomes
 
         kept = len(read_outcomes(out / "trials.jsonl"))
@@ -199,8 +190,7 @@ def _run_and_report(args, configs, dispatchers, budget, options, workers, out, b
               " run the same command with --resume to continue", file=sys.stderr)
         return 130
     finally:
-        if bar is not None:
-            bar.close()
+        bar.close()
     extra = {"settings": {"trials": args.trials, "seed": args.seed, "dispatchers": dispatchers,
                           "max_replans": args.max_replans, "max_happenings": args.max_happenings,
                           "pgen_budget": budget.to_json(), "dispatcher_options": options, "workers": workers,

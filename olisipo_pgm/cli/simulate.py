@@ -16,7 +16,8 @@ import argparse
 
 from ..dispatch import DISPATCHERS, check_options, make_dispatcher, options_for
 from ..errors import InputError
-from .common import (DEFAULT_PGEN_BUDGET, HAPPENINGS, REPLANS, SEED, TRIALS, add_dispatcher_args, add_json_arg,
+from .common import (DEFAULT_PGEN_BUDGET, HAPPENINGS, REPLANS, SEED, TRIALS, TrialProgress, add_dispatcher_args,
+                     add_json_arg, add_quiet_arg,
                      add_model_arg, add_pgen_budget_arg,
                      add_plan_args, add_problem_args, dispatcher_options_from_args, emit_json, import_plugins,
                      load_model_from_args, load_problem_from_args, plain_text, plan_from_args, planner_from_args)
@@ -50,6 +51,7 @@ def register(sub) -> None:
     add_pgen_budget_arg(p, closed_loop=True)
     add_dispatcher_args(p)
     add_json_arg(p)
+    add_quiet_arg(p)
     p.set_defaults(func=run)
 
 
@@ -154,6 +156,7 @@ def _closed_loop(args, spec, problem, model) -> int:
     options = options_for(args.dispatcher, given)
     outcomes = []
     worlds = [] if args.traces else None
+    bar = TrialProgress(args.trials, f"{spec.name} {args.dispatcher}", args.quiet)
     for k in range(args.trials):
         o = run_trial(problem, model,
                       lambda: make_dispatcher(args.dispatcher, problem, model, planner, args.max_replans,
@@ -161,6 +164,9 @@ def _closed_loop(args, spec, problem, model) -> int:
                       trial_seed(args.seed, spec.name, k), name=spec.name, trial=k, master_seed=args.seed,
                       keep_trace=worlds is not None, world_out=worlds)
         outcomes.append(o)
+        bar.update(1)
+        bar.outcomes([o])
+    bar.close()
     _write_traces(args, worlds)
     s = summarise_outcomes((o.success, o.replans, o.happenings) for o in outcomes)
     budget = args.pgen_budget or DEFAULT_PGEN_BUDGET
