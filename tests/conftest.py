@@ -16,6 +16,10 @@ settings.register_profile("ci", derandomize=True, deadline=None, print_blob=True
 settings.register_profile("dev", deadline=None, suppress_health_check=[HealthCheck.too_slow])
 settings.load_profile("ci" if os.environ.get("CI") else "dev")
 
+# The ground-problem cache is off in the tests (they monkeypatch the reader, count parses, edit files):
+# tests/test_pddl.py turns it on where it is the subject.  Subprocesses inherit the setting.
+os.environ.setdefault("OLISIPO_CACHE_DIR", "off")
+
 
 @pytest.fixture(scope="session")
 def load_bundled():

@@ -661,3 +661,61 @@ def test_an_end_waiting_on_another_action_s_start_effect_is_kept(tmp_path):
  :condition (and (at start (p))) :effect (and (at end (q)))))"""
     d, p = _write(tmp_path, domain, "(define (problem c) (:domain cyc) (:init (go)) (:goal (done)))")
     assert sorted(load_problem(d, p).actions) == ["(a)", "(b)"]
+
+
+# -- the ground-problem cache (issue 19) ---------------------------------------------------------------
+
+
+def test_a_cached_problem_is_the_same_and_parses_unified_planning_s_problem_when_asked(tmp_path, monkeypatch):
+    from olisipo_pgm.pddl import cache, reading
+
+    folder = tmp_path / "cache"
+    monkeypatch.setenv("OLISIPO_CACHE_DIR", str(folder))
+    d, p = _write(tmp_path, EITHER, EITHER_PROBLEM)
+    first = load_problem(d, p)
+    assert len(list(folder.glob("*.pickle"))) == 1
+    parses = []
+    real = reading._read_up
+    monkeypatch.setattr(reading, "_read_up", lambda *a: parses.append(a) or real(*a))
+    again = load_problem(d, p)
+    assert parses == []                                   # read from the cache: nothing parsed
+    assert again == first
+    assert dict(again.actions) == dict(first.actions) and again.reachable_facts == first.reachable_facts
+    assert again.up_names == first.up_names and again.fact_index == first.fact_index
+    assert "(board person1 plane1 city1)" in again.actions   # on-demand grounding survives the cache
+    upp = again.up_problem                               # parsed now, once
+    assert len(parses) == 1 and upp is again.up_problem and len(parses) == 1
+    assert {a.name for a in upp.actions} == {a.name for a in first.up_problem.actions}
+    # another copy of the same files is the same entry, with its own paths
+    other = tmp_path / "elsewhere"
+    other.mkdir()
+    d2, p2 = _write(other, EITHER, EITHER_PROBLEM)
+    moved = load_problem(d2, p2)
+    assert (moved.domain_path, moved.problem_path) == (str(d2), str(p2)) and len(parses) == 1
+    # an edited file is a new key; an unreadable entry is a miss, and is removed
+    p.write_text(EITHER_PROBLEM.replace("city0 city1", "city0 city1 city2"))
+    assert "(at plane1 city2)" in load_problem(d, p).facts
+    assert len(list(folder.glob("*.pickle"))) == 2
+    for f in folder.glob("*.pickle"):
+        f.write_bytes(b"not a pickle")
+    assert load_problem(d, p).objects["city2"] == "city"
+    assert len(list(folder.glob("*.pickle"))) == 2 and not list(folder.glob("*.part"))
+    assert cache.read_cached(folder, "0" * 64) is None
+
+
+def test_the_cache_is_bounded_and_can_be_turned_off(tmp_path, monkeypatch):
+    from olisipo_pgm.pddl import cache
+
+    monkeypatch.setattr(cache, "MAX_ENTRIES", 2)
+    folder = tmp_path / "cache"
+    monkeypatch.setenv("OLISIPO_CACHE_DIR", str(folder))
+    for k in range(4):
+        sub = tmp_path / str(k)
+        sub.mkdir()
+        load_problem(*_write(sub, EITHER, EITHER_PROBLEM.replace("(problem z1)", f"(problem z{k})")))
+    assert len(list(folder.glob("*.pickle"))) == 2
+    monkeypatch.setenv("OLISIPO_CACHE_DIR", "off")
+    assert cache.cache_dir() is None
+    monkeypatch.delenv("OLISIPO_CACHE_DIR")
+    monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path / "xdg"))
+    assert cache.cache_dir() == tmp_path / "xdg" / "olisipo_pgm" / "ground"

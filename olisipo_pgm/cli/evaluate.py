@@ -177,6 +177,17 @@ def run(args: argparse.Namespace) -> int:
     exact_name = "ve" if args.method in ("exact", "both") else args.method if args.method in METHODS else None
     if exact_name is not None:
         exact_method(exact_name)   # a method whose extra is missing is refused in one line, before any work
+    # the goal node's table spans every goal fact: a lower bound of the largest factor, known before the
+    # network is built (peg solitaire p01's 33 goal facts would need a table of 2^34 entries)
+    goal_family = len({lit.fact for lit in problem.goal}) + 1
+    if (args.draw or args.export) and goal_family > args.exact_limit:
+        raise InputError(f"the pruned DBN's goal node would have a table of 2^{goal_family} entries (one per"
+                         f" value of its {goal_family - 1} goal facts and itself), above --exact-limit"
+                         f" {args.exact_limit}: no network to draw or export")
+    if exact_name is not None and goal_family > args.exact_limit:
+        out["exact_skipped"] = {"largest_factor": goal_family, "exact_limit": args.exact_limit,
+                                "method": exact_name}
+        exact_name = None
     if exact_name is not None or args.draw or args.export:
         from ..dbn import build_pruned_dbn
 
@@ -205,12 +216,12 @@ def run(args: argparse.Namespace) -> int:
             out["exact"] = {"p_actions": r.p_actions, "p_success": r.p_success, "nodes": r.nodes,
                             "edges": r.edges, "method": exact_name, "largest_factor": width,
                             "seconds": round(time.perf_counter() - t0, 6)}
-        if not args.json:
-            if "exact" in out:
-                _print_line("exact", out)
-            else:
-                print(f"exact  skipped: its largest factor would span {width} variables (2^{width} entries),"
-                      f" above --exact-limit {args.exact_limit}")
+    if not args.json and "exact" in out:
+        _print_line("exact", out)
+    elif not args.json and "exact_skipped" in out:
+        width = out["exact_skipped"]["largest_factor"]
+        print(f"exact  skipped: its largest factor would span {width} variables (2^{width} entries),"
+              f" above --exact-limit {args.exact_limit}")
     if args.draw:
         from ..drawing import draw_dbn
 

@@ -3,16 +3,18 @@
 
 from __future__ import annotations
 
+import dataclasses
 from pathlib import Path
 
 from ..errors import PDDLError
+from .cache import cache_dir, cache_key, read_cached, write_cached
 from .grounding import ground
 from .reading import _check_domain_name, _goal_place, _read_up, _unsupported
-from .vocabulary import GroundProblem
+from .vocabulary import DeferredUPProblem, GroundProblem
 
 
 def load_problem(domain: str | Path, problem: str | Path) -> GroundProblem:
-    """Read a PDDL 2.1 domain and problem and ground them.
+    """Read a PDDL 2.1 domain and problem and ground them (or read them from the cache, :mod:`.cache`).
 
     Parameters
     ----------
@@ -32,6 +34,17 @@ def load_problem(domain: str | Path, problem: str | Path) -> GroundProblem:
     """
     domain, problem = str(domain), str(problem)
     paths = (domain, problem)
+    folder, key = cache_dir(), None
+    if folder is not None:
+        try:
+            key = cache_key(Path(domain).read_bytes(), Path(problem).read_bytes())
+        except OSError:
+            key = None   # a missing file is reported below, with its place
+        else:
+            kept = read_cached(folder, key)
+            if isinstance(kept, GroundProblem):
+                return dataclasses.replace(kept, domain_path=domain, problem_path=problem,
+                                           up_problem=DeferredUPProblem(domain, problem))
     upp, rw = _read_up(domain, problem)
     names = rw.names
     _check_domain_name(domain, problem)
@@ -48,4 +61,7 @@ def load_problem(domain: str | Path, problem: str | Path) -> GroundProblem:
     why = ground_problem.unreachable_goal()
     if why is not None:
         raise PDDLError(f"{why}: no plan can reach it", problem, *_goal_place(problem))
+    if key is not None:
+        write_cached(folder, key, dataclasses.replace(ground_problem,
+                                                      up_problem=DeferredUPProblem(domain, problem)))
     return ground_problem

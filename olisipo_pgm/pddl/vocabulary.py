@@ -240,6 +240,13 @@ class GroundProblem:
     added_facts: frozenset[str] = field(init=False, compare=False, repr=False)
     deleted_facts: frozenset[str] = field(init=False, compare=False, repr=False)
 
+    def __reduce__(self):
+        # the read-only mappings travel as dicts (a MappingProxyType cannot be pickled)
+        return (_restore_problem, (self.name, self.domain_name, self.facts, self.actions, self.init, self.goal,
+                                   dict(self.predicates), dict(self.schemas), dict(self.objects), self.domain_path,
+                                   self.problem_path, _UP_SLOT.__get__(self, GroundProblem), dict(self.up_names),
+                                   self.reachable_facts))
+
     def __post_init__(self) -> None:
         object.__setattr__(self, "fact_index",
                            MappingProxyType({f: i for i, f in enumerate(self.facts)}))
@@ -467,3 +474,53 @@ def open_sets(order: Iterable[Happening], executing: Iterable[str] = ()) -> tupl
         out.append(cur)
     return tuple(out)
 
+
+
+def _restore_problem(name, domain_name, facts, actions, init, goal, predicates, schemas, objects, domain_path,
+                     problem_path, up_problem, up_names, reachable_facts) -> GroundProblem:
+    return GroundProblem(name=name, domain_name=domain_name, facts=facts, actions=actions, init=init, goal=goal,
+                         predicates=MappingProxyType(predicates), schemas=MappingProxyType(schemas),
+                         objects=MappingProxyType(objects), domain_path=domain_path, problem_path=problem_path,
+                         up_problem=up_problem, up_names=MappingProxyType(up_names), reachable_facts=reachable_facts)
+
+
+class DeferredUPProblem:
+    """unified-planning's parse of a problem's files, made when first asked for.
+
+    A problem read from the ground-problem cache (:mod:`olisipo_pgm.pddl.cache`)
+    holds one in ``up_problem`` until a planner or a validator reads it: a
+    command that needs no planner never imports unified-planning's engines nor
+    parses the files.
+    """
+
+    __slots__ = ("domain", "problem")
+
+    def __init__(self, domain: str, problem: str):
+        self.domain, self.problem = domain, problem
+
+    def load(self):
+        from .reading import _read_up
+
+        return _read_up(self.domain, self.problem)[0]
+
+
+_UP_SLOT = GroundProblem.__dict__["up_problem"]
+
+
+class _UPProblemSlot:
+    """``GroundProblem.up_problem``: the slot, with a :class:`DeferredUPProblem` parsed on first read."""
+
+    def __get__(self, obj, owner=None):
+        if obj is None:
+            return self
+        value = _UP_SLOT.__get__(obj, owner)
+        if isinstance(value, DeferredUPProblem):
+            value = value.load()
+            _UP_SLOT.__set__(obj, value)
+        return value
+
+    def __set__(self, obj, value) -> None:
+        _UP_SLOT.__set__(obj, value)
+
+
+GroundProblem.up_problem = _UPProblemSlot()
