@@ -91,6 +91,68 @@ TABLE_NOTE = ("Success: k/n = observed rate [95% Wilson interval, z = 1.9599]. I
               " successful trials only, or over the failed trials only, as the column says.")
 
 
+def table_note(improvement: bool = True, ceiling: bool = True) -> str:
+    """The line under a table, explaining only the columns it has (:data:`TABLE_NOTE` has them all).
+
+    >>> "Ceiling" in table_note(ceiling=False)
+    False
+    """
+    parts = ["Success: k/n = observed rate [95% Wilson interval, z = 1.9599]."]
+    if improvement:
+        parts.append("Improvement: the paper's interval [lo_O - hi_E, hi_O - lo_E].")
+    if ceiling:
+        parts.append("Ceiling: the optimal policy's success probability when it gives up in dead ends"
+                     " (docs/MODEL.md section 7), and each dispatcher's observed rate over it.")
+    parts.append("Replans and happenings: means over the successful trials only, or over the failed trials"
+                 " only, as the column says.")
+    return " ".join(parts)
+
+
+def table_text(summaries: Sequence[ProblemSummary], width: int = 100) -> str:
+    """Table 1 for a terminal of ``width`` columns: success rates and improvements only, plain text.
+
+    The wide table (intervals, ceiling, means) is :func:`table_markdown`'s, in ``table.md``. Lines
+    wider than ``width`` become one block per problem, a line per dispatcher.
+
+    >>> from olisipo_pgm.experiment import summarise, TrialOutcome
+    >>> outs = [TrialOutcome("p", d, k, k % 2 == 0, 0, 6) for d in ("esterel", "olisipo") for k in range(4)]
+    >>> print(table_text(summarise(outs)))
+    problem  esterel                    olisipo                    olisipo vs esterel
+    p        2/4 = 0.5000 [0.15, 0.85]  2/4 = 0.5000 [0.15, 0.85]  [-0.6999, 0.6999]
+    >>> print(table_text(summarise(outs), width=40))
+    p
+      esterel: 2/4 = 0.5000 [0.15, 0.85]
+      olisipo: 2/4 = 0.5000 [0.15, 0.85]
+      olisipo vs esterel: [-0.6999, 0.6999]
+    """
+    ds = _dispatchers(summaries)
+    pairs = _pairs(ds)
+    rows = []
+    for s in summaries:
+        cells = [s.name]
+        for d in ds:
+            x = s.dispatchers.get(d)
+            cells.append("-" if x is None or not x.trials else f"{x.successes}/{x.trials} ="
+                         f" {x.successes / x.trials:.4f} [{x.wilson[0]:.2f}, {x.wilson[1]:.2f}]")
+        for o, b in pairs:
+            if o in s.dispatchers and b in s.dispatchers:
+                lo, hi = improvement_interval(s.dispatchers[o].wilson, s.dispatchers[b].wilson)
+                cells.append(f"[{lo:.4f}, {hi:.4f}]")
+            else:
+                cells.append("-")
+        rows.append(cells)
+    head = ["problem", *ds, *(f"{o} vs {b}" for o, b in pairs)]
+    widths = [max(len(r[i]) for r in [head, *rows]) for i in range(len(head))]
+    lines = ["  ".join(c.ljust(w) for c, w in zip(r, widths)).rstrip() for r in [head, *rows]]
+    if max(len(line) for line in lines) <= width:
+        return "\n".join(lines)
+    out = []
+    for cells in rows:
+        out.append(cells[0])
+        out += [f"  {h}: {c}" for h, c in zip(head[1:], cells[1:])]
+    return "\n".join(out)
+
+
 #: The roles (:data:`olisipo_pgm.dispatch.ROLES`) compared against the baselines in the improvement
 #: columns (Table 1's "ours"): the paper's Olisipo and its refinements.
 OURS_ROLES = ("paper", "refined")
@@ -221,7 +283,7 @@ def table_markdown(summaries: Sequence[ProblemSummary], title: str | None = None
             cells += [_fmt(getattr(s.dispatchers[d], metric)) if d in s.dispatchers else "-" for d in ds]
         lines.append("| " + " | ".join(cells) + " |")
     if note:
-        lines += ["", TABLE_NOTE]
+        lines += ["", table_note(bool(pairs), ceiling)]
     return "\n".join(lines) + "\n"
 
 

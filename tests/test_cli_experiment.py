@@ -35,7 +35,11 @@ def test_experiment_from_files_and_text_output(tmp_path, capsys):
                  "--trials", "3", "--workers", "1", "--dispatchers", "olisipo,esterel", "--out", str(tmp_path)])
     out = capsys.readouterr().out
     assert code == 0
-    assert "| problem/p3 |" in out and "figures (3)" in out and "trials.jsonl" in out
+    assert "figures (3)" in out and "trials.jsonl" in out
+    # a narrow table on the terminal; the wide Markdown one in table.md (issue 19)
+    assert any(line.startswith("problem/p3  ") for line in out.splitlines())
+    assert "| problem/p3 |" not in out and "| problem/p3 |" in (tmp_path / "table.md").read_text()
+    assert max(len(line) for line in out.splitlines() if "problem/p3" in line) <= 100
 
 
 @pytest.mark.skipif(__import__("olisipo_pgm.planning").planning.lpg_binary() is None,

@@ -11,7 +11,7 @@ import pytest
 from olisipo_pgm.experiment import TrialOutcome, summarise
 from olisipo_pgm.report import (DIFFERENCES, TABLE_NOTE, comparison_markdown, comparison_rows, paper_summaries,
                                 plot_distributions, read_paper_trials, table_markdown, table_rows,
-                                write_report, write_table_csv)
+                                table_note, write_report, write_table_csv)
 
 
 def fake(name="sf3/p1"):
@@ -111,7 +111,9 @@ def test_tables_show_the_observed_rate_not_the_wilson_centre():
     # 100/100 used to print as 0.9815 ± 0.0185, the interval's centre and half-width
     assert md.count("100/100 = 1.0000 [0.9630, 1.0000]") == 2 and "0.9815" not in md
     assert "mean replans over successes olisipo" in md and "mean happenings over failures esterel" in md
-    assert TABLE_NOTE in md and "over the successful trials only" in TABLE_NOTE
+    assert "over the successful trials only" in TABLE_NOTE
+    # footnotes only for the columns shown: no ceiling column, no word on it (issue 19)
+    assert md.rstrip().endswith(table_note(True, False)) and "Ceiling" not in md and "Ceiling" in TABLE_NOTE
 
 
 def _capture_figures(monkeypatch):

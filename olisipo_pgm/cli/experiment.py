@@ -210,7 +210,14 @@ def _run_and_report(args, configs, dispatchers, budget, options, workers, out, b
                                                                         "comparison")},
                    "figures": [str(p) for p in rep["figures"]], "seconds": round(result.seconds, 3)})
         return 0
-    print(rep["table"])
+    # a narrow table for the terminal; the wide one (intervals, ceiling, means) is in table.md (issue 19)
+    import shutil
+
+    from ..report import table_text
+
+    print(table_text(result.summaries, shutil.get_terminal_size((100, 24)).columns))
+    print(f"(success k/n = rate [95% Wilson]; improvement: the paper's interval; the full table with the"
+          f" means is {rep['table_md']})\n")
     if rep["comparison_text"]:
         print("Side by side with the paper (its raw trials, bundled):\n")
         print(rep["comparison_text"])
