@@ -16,6 +16,7 @@ list, the same as README's Layout and docs/INTERFACES.md)::
         text.py          the source text: positions, features, rewrites
         reading.py       unified-planning's parse and the places of its errors
         grounding.py     ground(up_problem, domain, problem, names) -> GroundProblem
+        cache.py         the ground problems read before, kept by the files' contents
         loading.py       load_problem: read, ground, refuse an unreachable goal
       model.py           the probability model and its YAML / original-text loaders
       data/              bundled domains, problems, probability files, the paper's raw trials

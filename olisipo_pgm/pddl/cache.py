@@ -7,7 +7,7 @@ bytes and the versions of olisipo_pgm, unified-planning and Python: an edited
 file, or an upgrade, is a new key, so nothing stale is read. Only problems that
 loaded without error are kept. unified-planning's parse is redone, in the
 process that needs it (a planner, a validator), from the files themselves
-(:class:`~olisipo_pgm.pddl.vocabulary.DeferredUPProblem`).
+(:class:`~olisipo_pgm.pddl.loading.ParseLater`).
 
 The folder is ``$OLISIPO_CACHE_DIR``, by default ``$XDG_CACHE_HOME/olisipo_pgm/ground``
 (``~/.cache/olisipo_pgm/ground``); ``OLISIPO_CACHE_DIR=off`` (or empty) turns

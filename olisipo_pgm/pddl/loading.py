@@ -13,6 +13,19 @@ from .reading import _check_domain_name, _goal_place, _read_up, _unsupported
 from .vocabulary import DeferredUPProblem, GroundProblem
 
 
+class ParseLater(DeferredUPProblem):
+    """unified-planning's parse of ``domain`` and ``problem``, made when ``up_problem`` is first read."""
+
+    __slots__ = ("domain", "problem")
+
+    def __init__(self, domain: str, problem: str):
+        self.domain, self.problem = domain, problem
+
+    def load(self):
+        return _read_up(self.domain, self.problem)[0]
+
+
+
 def load_problem(domain: str | Path, problem: str | Path) -> GroundProblem:
     """Read a PDDL 2.1 domain and problem and ground them (or read them from the cache, :mod:`.cache`).
 
@@ -44,7 +57,7 @@ def load_problem(domain: str | Path, problem: str | Path) -> GroundProblem:
             kept = read_cached(folder, key)
             if isinstance(kept, GroundProblem):
                 return dataclasses.replace(kept, domain_path=domain, problem_path=problem,
-                                           up_problem=DeferredUPProblem(domain, problem))
+                                           up_problem=ParseLater(domain, problem))
     upp, rw = _read_up(domain, problem)
     names = rw.names
     _check_domain_name(domain, problem)
@@ -63,5 +76,5 @@ def load_problem(domain: str | Path, problem: str | Path) -> GroundProblem:
         raise PDDLError(f"{why}: no plan can reach it", problem, *_goal_place(problem))
     if key is not None:
         write_cached(folder, key, dataclasses.replace(ground_problem,
-                                                      up_problem=DeferredUPProblem(domain, problem)))
+                                                      up_problem=ParseLater(domain, problem)))
     return ground_problem

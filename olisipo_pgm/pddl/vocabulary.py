@@ -485,23 +485,18 @@ def _restore_problem(name, domain_name, facts, actions, init, goal, predicates, 
 
 
 class DeferredUPProblem:
-    """unified-planning's parse of a problem's files, made when first asked for.
+    """A stand-in for ``GroundProblem.up_problem`` that makes unified-planning's problem when first read.
 
     A problem read from the ground-problem cache (:mod:`olisipo_pgm.pddl.cache`)
-    holds one in ``up_problem`` until a planner or a validator reads it: a
-    command that needs no planner never imports unified-planning's engines nor
-    parses the files.
+    holds one until a planner or a validator reads ``up_problem``: a command
+    that needs no planner never imports unified-planning's engines nor parses
+    the files. Subclasses say how (:class:`olisipo_pgm.pddl.loading.ParseLater`).
     """
 
-    __slots__ = ("domain", "problem")
-
-    def __init__(self, domain: str, problem: str):
-        self.domain, self.problem = domain, problem
+    __slots__ = ()
 
     def load(self):
-        from .reading import _read_up
-
-        return _read_up(self.domain, self.problem)[0]
+        raise NotImplementedError
 
 
 _UP_SLOT = GroundProblem.__dict__["up_problem"]
