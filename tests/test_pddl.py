@@ -667,7 +667,7 @@ def test_an_end_waiting_on_another_action_s_start_effect_is_kept(tmp_path):
 
 
 def test_a_cached_problem_is_the_same_and_parses_unified_planning_s_problem_when_asked(tmp_path, monkeypatch):
-    from olisipo_pgm.pddl import cache, reading
+    from olisipo_pgm.pddl import cache, loading
 
     folder = tmp_path / "cache"
     monkeypatch.setenv("OLISIPO_CACHE_DIR", str(folder))
@@ -675,8 +675,8 @@ def test_a_cached_problem_is_the_same_and_parses_unified_planning_s_problem_when
     first = load_problem(d, p)
     assert len(list(folder.glob("*.pickle"))) == 1
     parses = []
-    real = reading._read_up
-    monkeypatch.setattr(reading, "_read_up", lambda *a: parses.append(a) or real(*a))
+    real = loading._read_up
+    monkeypatch.setattr(loading, "_read_up", lambda *a: parses.append(a) or real(*a))
     again = load_problem(d, p)
     assert parses == []                                   # read from the cache: nothing parsed
     assert again == first
