@@ -122,13 +122,21 @@ def test_check_takes_a_model_optionally(capsys):
 # -- usage and help texts ----------------------------------------------------------------------------
 
 
-@pytest.mark.parametrize("command", COMMANDS)
+#: every registered subcommand, so that a new one's help is checked too (optimum's was raw reST, issue 19)
+ALL_COMMANDS = tuple(build_parser()._subparsers._group_actions[0].choices)
+
+
+@pytest.mark.parametrize("command", ALL_COMMANDS)
 def test_usage_and_help_texts_are_plain(command):
     text = _help(command)
     assert "[DOMAIN PROBLEM ...]" not in text          # one pair, not several
-    assert "``" not in text and not re.search(r":(func|class|mod|meth):", text), text
-    if command not in ("experiment", "demo"):
+    assert "``" not in text and not re.search(r":(func|class|mod|meth|ref|data|attr):", text), text
+    if command not in ("experiment", "demo", "fit"):
         assert "DOMAIN|NAME [PROBLEM]" in text
+
+
+def test_every_command_s_help_is_checked():
+    assert set(COMMANDS) | {"optimum", "fit"} <= set(ALL_COMMANDS)
 
 
 def test_plain_text_drops_rst():
@@ -198,3 +206,54 @@ def test_default_output_folders_are_ignored_by_git():
 def test_the_first_line_says_which_format(af3, text, message):
     with pytest.raises(InputError, match=re.escape(message)):
         parse_state_text(text, af3, "s")
+
+
+# -- progress on long work (issue 19) ----------------------------------------------------------------
+
+
+class _Terminal(io.StringIO):
+    def isatty(self):
+        return True
+
+
+def test_progress_bar_counts_trials_and_successes_on_a_terminal_only(monkeypatch):
+    from types import SimpleNamespace
+
+    from olisipo_pgm.cli.common import TrialProgress
+
+    term = _Terminal()
+    monkeypatch.setattr(sys, "stderr", term)
+    bar = TrialProgress(4, "sf3/p1", quiet=False)
+    bar.update(3)
+    bar.outcomes([SimpleNamespace(success=True), SimpleNamespace(success=False), SimpleNamespace(success=True)])
+    bar.update(1)
+    bar.close()
+    text = term.getvalue()
+    assert (bar.done, bar.successes) == (4, 2)
+    assert "sf3/p1" in text and "2 successes" in text and "trial/s" in text
+    for quiet, stream in ((True, _Terminal()), (False, io.StringIO())):   # --quiet, or not a terminal
+        monkeypatch.setattr(sys, "stderr", stream)
+        bar = TrialProgress(4, "x", quiet=quiet)
+        bar.update(4)
+        bar.close()
+        assert stream.getvalue() == "" and bar.done == 4
+
+
+def test_the_progress_bar_changes_no_result(monkeypatch, capsys, tmp_path):
+    argv = ["simulate", "sf3/p1", "--dispatcher", "esterel", "--trials", "12", "--json"]
+    monkeypatch.setattr(sys, "stderr", _Terminal())
+    assert main(argv) == 0
+    shown = capsys.readouterr().out
+    assert main([*argv, "--quiet"]) == 0
+    assert capsys.readouterr().out == shown
+    outs = []
+    for k, quiet in enumerate((False, True)):
+        term = _Terminal()
+        monkeypatch.setattr(sys, "stderr", term)
+        out = tmp_path / str(k)
+        assert main(["experiment", "sf3/p1", "--dispatchers", "esterel", "--trials", "6", "--workers", "1",
+                     "--out", str(out), "--no-plots", "--json"] + (["--quiet"] if quiet else [])) == 0
+        capsys.readouterr()
+        assert ("trial" in term.getvalue()) != quiet
+        outs.append((out / "trials.jsonl").read_text())
+    assert outs[0] == outs[1]

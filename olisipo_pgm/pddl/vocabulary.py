@@ -214,6 +214,10 @@ class GroundProblem:
         ``either`` type), by the user's name; empty when nothing was renamed.
         Every output uses the user's names; only code that builds
         unified-planning expressions needs this.
+    reachable_facts : frozenset of str or None
+        The facts relaxed reachability reaches from ``:init`` (grounding keeps
+        the actions whose positive conditions they hold); None when every
+        instance was ground.
     added_facts, deleted_facts : frozenset of str
         The facts some happening adds, and deletes (computed from ``actions``).
     """
@@ -231,9 +235,17 @@ class GroundProblem:
     problem_path: str
     up_problem: Any = field(compare=False, repr=False)
     up_names: Mapping[str, str] = field(default_factory=lambda: MappingProxyType({}), compare=False, repr=False)
+    reachable_facts: frozenset[str] | None = field(default=None, compare=False, repr=False)
     fact_index: Mapping[str, int] = field(init=False, compare=False, repr=False)
     added_facts: frozenset[str] = field(init=False, compare=False, repr=False)
     deleted_facts: frozenset[str] = field(init=False, compare=False, repr=False)
+
+    def __reduce__(self):
+        # the read-only mappings travel as dicts (a MappingProxyType cannot be pickled)
+        return (_restore_problem, (self.name, self.domain_name, self.facts, self.actions, self.init, self.goal,
+                                   dict(self.predicates), dict(self.schemas), dict(self.objects), self.domain_path,
+                                   self.problem_path, _UP_SLOT.__get__(self, GroundProblem), dict(self.up_names),
+                                   self.reachable_facts))
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "fact_index",
@@ -335,11 +347,21 @@ class GroundProblem:
                 return f"the goal requires both {lit.fact} and {lit}"
         s = self.init if state is None else state
         where = ":init" if state is None else "the observed state"
+        added, deleted = self.added_facts, self.deleted_facts
+        if self.reachable_facts is not None and not s <= self.reachable_facts:
+            # a fact outside the reached ones may enable actions grounding left out: judge on those too
+            effects = [lit for a in self.actions.widen(s - self.reachable_facts)
+                       for lit in a.start_effects + a.end_effects]
+            added = frozenset(lit.fact for lit in effects if lit.positive)
+            deleted = frozenset(lit.fact for lit in effects if not lit.positive)
         for lit in self.goal:
-            if lit.positive and lit.fact not in s and lit.fact not in self.added_facts:
-                return f"the goal requires {lit.fact}, which no action adds and {where} lacks"
-            if not lit.positive and lit.fact in s and lit.fact not in self.deleted_facts:
-                return f"the goal requires {lit}, which no action deletes and {where} has"
+            which = "no action"
+            if self.reachable_facts is not None and lit.fact[1:-1].split(" ", 1)[0] in self.actions.changed():
+                which = "no action reachable from :init" if state is None else "no action reachable from it"
+            if lit.positive and lit.fact not in s and lit.fact not in added:
+                return f"the goal requires {lit.fact}, which {which} adds and {where} lacks"
+            if not lit.positive and lit.fact in s and lit.fact not in deleted:
+                return f"the goal requires {lit}, which {which} deletes and {where} has"
         return None
 
     def successor(self, state: frozenset[str], h: Happening) -> frozenset[str]:
@@ -452,3 +474,48 @@ def open_sets(order: Iterable[Happening], executing: Iterable[str] = ()) -> tupl
         out.append(cur)
     return tuple(out)
 
+
+
+def _restore_problem(name, domain_name, facts, actions, init, goal, predicates, schemas, objects, domain_path,
+                     problem_path, up_problem, up_names, reachable_facts) -> GroundProblem:
+    return GroundProblem(name=name, domain_name=domain_name, facts=facts, actions=actions, init=init, goal=goal,
+                         predicates=MappingProxyType(predicates), schemas=MappingProxyType(schemas),
+                         objects=MappingProxyType(objects), domain_path=domain_path, problem_path=problem_path,
+                         up_problem=up_problem, up_names=MappingProxyType(up_names), reachable_facts=reachable_facts)
+
+
+class DeferredUPProblem:
+    """A stand-in for ``GroundProblem.up_problem`` that makes unified-planning's problem when first read.
+
+    A problem read from the ground-problem cache (:mod:`olisipo_pgm.pddl.cache`)
+    holds one until a planner or a validator reads ``up_problem``: a command
+    that needs no planner never imports unified-planning's engines nor parses
+    the files. Subclasses say how (:class:`olisipo_pgm.pddl.loading.ParseLater`).
+    """
+
+    __slots__ = ()
+
+    def load(self):
+        raise NotImplementedError
+
+
+_UP_SLOT = GroundProblem.__dict__["up_problem"]
+
+
+class _UPProblemSlot:
+    """``GroundProblem.up_problem``: the slot, with a :class:`DeferredUPProblem` parsed on first read."""
+
+    def __get__(self, obj, owner=None):
+        if obj is None:
+            return self
+        value = _UP_SLOT.__get__(obj, owner)
+        if isinstance(value, DeferredUPProblem):
+            value = value.load()
+            _UP_SLOT.__set__(obj, value)
+        return value
+
+    def __set__(self, obj, value) -> None:
+        _UP_SLOT.__set__(obj, value)
+
+
+GroundProblem.up_problem = _UPProblemSlot()
