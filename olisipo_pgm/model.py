@@ -120,6 +120,25 @@ __all__.append("belief_from_state")
 # ------------------------------------------------------------------------------------------------
 
 
+def world_actions(problem: GroundProblem, model: ProbabilityModel) -> list:
+    r"""The ground actions the world of ``model`` can ever enable, sorted by name.
+
+    Grounding keeps the actions relaxed reachability reaches from ``:init``
+    (:mod:`olisipo_pgm.pddl.grounding`). The world can also make true a fact
+    that reachability did not reach: one that ``appear``\ s, or one with a
+    positive layer-0 belief. The actions reachable from those facts too are
+    added here, so that whatever iterates over "every action" (the exact
+    ceiling, olisipo-plus's rollouts) sees each one the world may enable.
+    Without such facts this is ``list(problem.actions.values())``.
+    """
+    acts = problem.actions
+    reached = problem.reachable_facts
+    if reached is None:
+        return list(acts.values())
+    outside = {f for f in (*model.appears, *(f for f, v in model.initial.items() if v > 0)) if f not in reached}
+    return acts.widen(outside) if outside else list(acts.values())
+
+
 class _Builder:
     """Accumulate entries, with ground entries overriding predicate / schema ones field by field."""
 

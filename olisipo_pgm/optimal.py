@@ -139,7 +139,7 @@ import numpy as np
 from .dispatch import DEFAULT_MAX_HAPPENINGS, DEFAULT_MAX_REPLANS, Decision, Observation
 from .errors import InputError
 from .identity import IdentityCache
-from .model import ProbabilityModel
+from .model import ProbabilityModel, world_actions
 from .pddl import GroundProblem, Happening, HappeningKind, Literal
 
 __all__ = ["MAX_STATES", "REPORTED_HORIZONS", "OptimumTooLargeError", "HorizonValue", "OptimalPolicy",
@@ -245,7 +245,8 @@ class _Tables:
         # Fact axes: the facts most often cut by a happening's cube or effects go outermost, so
         # that the views the sweep works on keep long contiguous runs.
         use = {f: 0 for f in facts}
-        for a in problem.actions.values():
+        actions = world_actions(problem, model)
+        for a in actions:
             for lits in (a.start_conditions, a.end_conditions, a.start_effects, a.end_effects):
                 for lit in lits:
                     use[lit.fact] += 1
@@ -256,7 +257,7 @@ class _Tables:
                 f"problem {problem.name}: {n} facts give 2**{n} fact vectors, above the exact ceiling's"
                 f" limit of {limit:,} states (configurations × fact vectors)")
         X = self.X = 1 << n
-        self.actions = acts = list(problem.actions.values())
+        self.actions = acts = actions
         self.action_index = {a.name: i for i, a in enumerate(acts)}
         self.appear = np.array([model.appear(f) for f in self.order], dtype=float)
         self.disappear = np.array([model.disappear(f) for f in self.order], dtype=float)

@@ -42,7 +42,7 @@ import numpy as np
 
 from .compiled import compile_model
 from .evaluator import required_literals
-from .model import ProbabilityModel
+from .model import ProbabilityModel, world_actions
 from .pddl import GroundProblem, Happening, HappeningKind, open_sets
 
 __all__ = ["RolloutValue", "pexec_value", "CompiledOrder"]
@@ -92,7 +92,7 @@ class CompiledOrder:
         fi = problem.fact_index
         n = len(facts)
         self.n = n
-        durative = sorted(a for a, act in problem.actions.items() if act.durative)
+        durative = sorted(a.name for a in world_actions(problem, model) if a.durative)
         self.actions = durative
         ai = {a: k for k, a in enumerate(durative)}
         self.action_index = ai

@@ -626,6 +626,24 @@ def test_an_unreachable_instance_is_ground_on_demand_and_in_widened_tables(tmp_p
     assert pickle.loads(pickle.dumps(prob.actions))[far] == prob.actions[far]
 
 
+def test_world_actions_are_the_reachable_ones_and_those_a_fact_the_world_may_make_true_enables(tmp_path):
+    # the exact ceiling and olisipo-plus's rollouts iterate over these, not over the reachable actions alone
+    from olisipo_pgm.model import load_model, world_actions
+    from olisipo_pgm.optimal import MAX_STATES, _tables
+
+    d, p = _write(tmp_path, EITHER, EITHER_PROBLEM)
+    prob = load_problem(d, p)
+    far = "(board person1 plane1 city1)"
+    m = tmp_path / "m.yaml"
+    m.write_text("actions:\n  board: {success: 0.5}\n")
+    assert world_actions(prob, load_model(m, prob)) == list(prob.actions.values())
+    m.write_text("actions:\n  board: {success: 0.5}\nfacts:\n  at: {appear: 0.1}\n")
+    model = load_model(m, prob)
+    names = [a.name for a in world_actions(prob, model)]
+    assert far in names and far not in list(prob.actions) and names == sorted(names)
+    assert far in {a.name for a in _tables(prob, model, MAX_STATES).actions}
+
+
 def test_static_facts_and_reachability_prune_peg_solitaire_jumps(tmp_path):
     domain = """(define (domain peg) (:requirements :typing :durative-actions) (:types loc)
 (:predicates (in-line ?x ?y ?z - loc) (occupied ?l - loc) (free ?l - loc))
