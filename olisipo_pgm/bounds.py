@@ -7,11 +7,13 @@ after the pruning rules), so what the rest of an order can contribute is
 bounded fact by fact:
 
 - landmarks first: a literal ``f = v`` the rest must make true (a goal, or a
-  condition of a happening the rest must contain) while ``P(f = v)`` is 0 now
-  and cannot drift up on its own needs an effect of an unused node, so its
-  chain gives at most the best such effect; when every such node belongs to
-  one action, that action is needed too: its start's success (unless it is
-  open) and its conditions, recursively;
+  condition of a happening the rest must contain) that is false in the
+  deterministic state needs an effect of an unused node (that state changes
+  only by effects), so its chain gives at most the best such effect, drifted
+  up for the layers left where the literal drifts toward ``v`` on its own
+  (:func:`landmark_factor`); when every such node belongs to one action, that
+  action is needed too: its start's success (unless it is open) and its
+  conditions, recursively;
 - the literals a completion must read are the goal's, the end conditions of
   the open actions (each must end before the goal is read) and the
   conditions of the actions the landmarks need.  One that may hold now (or
@@ -80,6 +82,29 @@ SMALLEST = 5e-324
 #: Relative margin on the decay-aware part of the bound: rounding in the evaluator is ~1e-16 per
 #: operation, so the bound stays above every completion's computed value with room to spare.
 DECAY_SLACK = 1.0 + 1e-12
+
+
+def landmark_factor(best: float, remaining: int, piv: float | None, lam: float) -> float:
+    """What a landmark ``f = v`` can multiply ``P(A ∩ G)`` by, its best first achiever giving ``best``.
+
+    The effect sets ``P(f = v)`` to at most ``best`` (rule 3); the literal is read at the same or a
+    later layer, after at most ``remaining - 1`` layers of drift.  Drift moves ``P(f = v)`` toward
+    the fixed point ``piv`` of ``v``, so where ``piv`` is above ``best`` the read may find more than
+    ``best``: at most the chain after ``remaining - 1`` layers (``λ ≥ 0``: monotone), and with
+    ``λ < 0`` (an alternating chain) nothing smaller than 1 is claimed, as the goal terms do.  Where
+    the literal cannot drift up (``piv`` None, or not above ``best``) this is ``best`` itself, bit
+    for bit.
+
+    >>> landmark_factor(0.5, 3, None, 1.0), landmark_factor(0.5, 3, 0.25, 0.5)
+    (0.5, 0.5)
+    >>> round(landmark_factor(0.5, 3, 2 / 3, 0.25), 6)   # 0.5 drifting up for two layers
+    0.65625
+    """
+    if piv is None or piv <= best or remaining < 2:
+        return best
+    if lam < 0.0:
+        return 1.0
+    return min(1.0, max(best, closed_form(best, remaining - 1, piv, lam)) * DECAY_SLACK)
 
 
 #: ``factor((used, open, state), remaining, layer) -> float``: what any completion of the prefix held by
@@ -337,7 +362,9 @@ class GoalBound:
             for k, pt, a, needs_t, needs_f in achs:
                 for v, needs in ((True, needs_t), (False, needs_f)):
                     pv = pt if v else 1.0 - pt
-                    if pv > 0.0 and not needs:
+                    piv = literal_chain[2 * f + int(v)][0]
+                    # an effect that leaves P(f = v) at 0 is a first achiever too where f drifts toward v
+                    if (pv > 0.0 or (piv is not None and piv > 0.0)) and not needs:
                         first[2 * f + int(v)].append(FirstAchiever(
                             k, pv, action_bits[a], self.happenings[k].kind is HappeningKind.END))
         #: ``first[2 * f + v]``: the first achievers of ``f = v``
@@ -579,9 +606,10 @@ class GoalBound:
                         has_end = True
                     else:
                         all_end = False
-                if best == 0.0:
+                factor = landmark_factor(best, remaining, *literal_chain[2 * f + v]) if first else 0.0
+                if factor == 0.0:
                     return (tuple(tests), None, seen, counted, ())  # f = v can never hold
-                out *= best
+                out *= factor
                 if not several:
                     succ, sc, oc, ec = action_info[first]
                     if all_end:
@@ -803,9 +831,10 @@ class GoalBound:
             seen |= 1 << f
             unused = [a for a in self.first[2 * f + v] if not used >> a.node & 1]
             best = max((a.p for a in unused), default=0.0)
-            if best == 0.0:
+            factor = landmark_factor(best, remaining, *self.literal_chain[2 * f + int(v)]) if unused else 0.0
+            if factor == 0.0:
                 return 0.0
-            out *= best
+            out *= factor
             if len({a.action_bit for a in unused}) == 1:
                 bit = unused[0].action_bit
                 needs = self.actions[bit]
