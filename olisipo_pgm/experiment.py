@@ -53,6 +53,7 @@ from .registry import adopt
 from .results import (LOCK_NAME, TrialOutcome, _outcome_key, _read_settings, _ResultsWriter, atomic_path, read_outcomes,
                       results_lock, write_atomic)
 from .statistics import (Z_PAPER, DispatcherSummary, improvement_interval, summarise_outcomes, wilson_interval)
+from .supervision import dask_task_cancelled, watch_parent
 from .world import World
 
 __all__ = [
@@ -185,7 +186,7 @@ class _TimedPlanner:
 def run_trial(problem: GroundProblem, model: ProbabilityModel, make: Callable[[], Any],
               seed: np.random.SeedSequence | int, *, name: str = "", trial: int = 0, master_seed: int = 0,
               timing: Timing | None = None, planner: Any = None, keep_trace: bool = False,
-              world_out: list | None = None) -> TrialOutcome:
+              world_out: list | None = None, stop: Callable[[], bool] | None = None) -> TrialOutcome:
     """Run one trial: a fresh world and a fresh dispatcher, step by step until it stops.
 
     Parameters
@@ -204,6 +205,9 @@ def run_trial(problem: GroundProblem, model: ProbabilityModel, make: Callable[[]
         (to tell planner time from the dispatcher's own time in ``timing``).
     keep_trace : bool
         Keep the world's trace (appended to ``world_out`` with the world).
+    stop : callable, optional
+        Asked after every happening; true ends the trial with an :class:`ExecutionError`
+        (a Dask task whose client is gone, see :func:`olisipo_pgm.supervision.dask_task_cancelled`).
 
     Returns
     -------
@@ -238,6 +242,8 @@ def run_trial(problem: GroundProblem, model: ProbabilityModel, make: Callable[[]
         if dec.kind == "dispatch":
             obs = world.dispatch(dec.happening)
             t_world += time.perf_counter() - t1
+            if stop is not None and stop():
+                raise ExecutionError(f"trial {trial} of {name} stopped: its task was cancelled")
             continue
         if dec.kind == "success":
             if not (world.goal_holds() and not world.executing):
@@ -325,6 +331,7 @@ def _run_chunk(config: ProblemConfig, dispatcher: str, trials: Sequence[int], se
     """
     adopt(plugins)
     problem, model, planner = _load(config)
+    stop = dask_task_cancelled()   # on a Dask worker: the client gone, the trial stops at its next happening
     timing = Timing()
     calls0, miss0 = planner.calls, planner.misses
     out = []
@@ -333,7 +340,7 @@ def _run_chunk(config: ProblemConfig, dispatcher: str, trials: Sequence[int], se
             return make_dispatcher(dispatcher, problem, model, planner, max_replans, max_happenings,
                                    **dict(options))
         o = run_trial(problem, model, make, trial_seed(seed, config.name, k), name=config.name, trial=k,
-                      master_seed=seed, timing=timing, planner=planner)
+                      master_seed=seed, timing=timing, planner=planner, stop=stop)
         out.append(o.to_json())
     timing.planner_calls = planner.calls - calls0
     timing.planner_misses = planner.misses - miss0
@@ -730,5 +737,8 @@ def _execute(tasks, seed, max_replans, max_happenings, workers, backend, schedul
             if client is not None:
                 client.close()
         return
-    with parallel_config(backend="loky", n_jobs=workers):
+    # Every worker watches this process and ends within WATCH_INTERVAL of its death, however it dies
+    # (olisipo_pgm.supervision): loky itself notices only between tasks.
+    with parallel_config(backend="loky", n_jobs=workers, initializer=watch_parent,
+                         initargs=(os.getpid(),)):
         yield from Parallel(n_jobs=workers, return_as="generator_unordered")(calls)

@@ -23,6 +23,10 @@ DEFAULT_PLANNER_TIMEOUT = 60.0
 #: planner's process may use (for a unified-planning engine, what it may add to the forked process).
 DEFAULT_PLANNER_MEMORY = 2048
 
+#: Default limit of what is read of a planner command's output (stdout and stderr together), in MiB: a
+#: plan is small, and a planner printing in a loop must not fill this process's memory.
+DEFAULT_PLANNER_OUTPUT_LIMIT = 64
+
 
 @dataclass(frozen=True, slots=True)
 class NoPlan:

@@ -10,9 +10,11 @@ import tempfile
 from pathlib import Path
 
 from ..errors import PlannerError
-from .base import DEFAULT_PLANNER_MEMORY, NoPlan, Planner, PlanRequest
+from ..supervision import run_in_group
+from .base import DEFAULT_PLANNER_MEMORY, DEFAULT_PLANNER_OUTPUT_LIMIT, NoPlan, Planner, PlanRequest
 from .plans import TimedPlan
-from .sandbox import _OUT_OF_MEMORY, _memory_preexec, _memory_reason, _pddl_files, _signal_name, _tail
+from .sandbox import (_OUT_OF_MEMORY, _memory_preexec, _memory_reason, _output_reason, _pddl_files, _signal_name,
+                      _tail)
 from .text import parse_plan_text
 
 
@@ -36,10 +38,18 @@ class CommandPlanner(Planner):
         what the shell starts; default :data:`DEFAULT_PLANNER_MEMORY`; None: none).  A
         command that runs out of it (it prints ``MemoryError``, ``bad_alloc``, ``out of
         memory``...) found no plan.
+    output_limit_mib : float, optional
+        What is read of its output (stdout and stderr together), in MiB (default
+        :data:`DEFAULT_PLANNER_OUTPUT_LIMIT`); past it the call found no plan.
+
+    The command runs in a process group of its own, killed as a group at the
+    timeout, past the output limit, at an interrupt and at the end of the call,
+    and by a guard process if this one dies (:func:`olisipo_pgm.supervision.run_in_group`).
     """
 
     def __init__(self, template: str, timeout: float | None = None,
-                 memory_mib: float | None = DEFAULT_PLANNER_MEMORY):
+                 memory_mib: float | None = DEFAULT_PLANNER_MEMORY,
+                 output_limit_mib: float = DEFAULT_PLANNER_OUTPUT_LIMIT):
         for key in ("{domain}", "{problem}"):
             if key not in template:
                 raise PlannerError(f"planner command {template!r}: expected a {key} field, e.g."
@@ -52,6 +62,7 @@ class CommandPlanner(Planner):
         super().__init__(timeout, memory_mib)
         self.template = template
         self.name = template
+        self.output_limit_mib = output_limit_mib
 
     def _plan(self, request: PlanRequest) -> TimedPlan | NoPlan:
         problem = request.problem
@@ -60,11 +71,14 @@ class CommandPlanner(Planner):
             plan_path = os.path.join(tmp, "plan.txt")
             cmd = self.template.format(domain=shlex.quote(dom), problem=shlex.quote(prob),
                                        plan=shlex.quote(plan_path))
-            try:
-                proc = subprocess.run(cmd, shell=True, cwd=tmp, capture_output=True, text=True,
-                                      timeout=self.timeout, preexec_fn=_memory_preexec(self.memory_mib))
-            except subprocess.TimeoutExpired:
+            run = run_in_group(cmd, shell=True, cwd=tmp, timeout=self.timeout,
+                               output_limit=int(self.output_limit_mib * (1 << 20)),
+                               preexec=_memory_preexec(self.memory_mib))
+            if run.timed_out:
                 return NoPlan(f"planner command {self.template!r}: timed out after {self.timeout:g} s")
+            if run.over_limit:
+                return NoPlan(_output_reason(f"planner command {self.template!r}", self.output_limit_mib))
+            proc = subprocess.CompletedProcess(cmd, run.returncode, run.stdout, run.stderr)
             if "{plan}" in self.template:
                 if not os.path.isfile(plan_path):
                     return self._no_plan(proc)

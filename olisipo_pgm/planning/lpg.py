@@ -12,9 +12,11 @@ import tempfile
 from pathlib import Path
 
 from ..errors import PlannerError
-from .base import DEFAULT_PLANNER_MEMORY, NoPlan, Planner, PlanRequest
+from ..supervision import run_in_group
+from .base import DEFAULT_PLANNER_MEMORY, DEFAULT_PLANNER_OUTPUT_LIMIT, NoPlan, Planner, PlanRequest
 from .plans import TimedPlan
-from .sandbox import _OUT_OF_MEMORY, _memory_preexec, _memory_reason, _pddl_files, _signal_name, _tail
+from .sandbox import (_OUT_OF_MEMORY, _memory_preexec, _memory_reason, _output_reason, _pddl_files, _signal_name,
+                      _tail)
 from .text import parse_plan_text
 
 
@@ -80,13 +82,16 @@ class LPGPlanner(Planner):
             if self.timeout is not None:
                 cmd += ["-cputime", str(int(max(1, self.timeout)))]
             try:
-                proc = subprocess.run(cmd, cwd=tmp, capture_output=True, text=True,
-                                      timeout=None if self.timeout is None else self.timeout + 5,
-                                      preexec_fn=_memory_preexec(self.memory_mib))
-            except subprocess.TimeoutExpired:
-                return NoPlan(f"planner lpg: timed out after {self.timeout:g} s")
+                run = run_in_group(cmd, cwd=tmp, timeout=None if self.timeout is None else self.timeout + 5,
+                                   output_limit=int(DEFAULT_PLANNER_OUTPUT_LIMIT * (1 << 20)),
+                                   preexec=_memory_preexec(self.memory_mib))
             except OSError as exc:
                 raise PlannerError(f"planner lpg cannot run: {exc.strerror}") from None
+            if run.timed_out:
+                return NoPlan(f"planner lpg: timed out after {self.timeout:g} s")
+            if run.over_limit:
+                return NoPlan(_output_reason("planner lpg", DEFAULT_PLANNER_OUTPUT_LIMIT))
+            proc = subprocess.CompletedProcess(cmd, run.returncode, run.stdout, run.stderr)
             out = os.path.join(tmp, "plan")
             text = Path(out).read_text(errors="replace") if os.path.isfile(out) else None
         if text is not None and _LPG_NO_SOLUTION.search(text):

@@ -20,6 +20,7 @@ import time
 from collections.abc import Callable
 
 from ..errors import PlanError, PlannerError
+from ..supervision import guard_own_group, kill_group
 from .base import NoPlan, PlanRequest
 from .plans import TimedPlan
 
@@ -94,6 +95,11 @@ def _memory_reason(who: str, memory_mib: float | None) -> str:
     """``planner tamer: ran out of memory (limit 2048 MiB)``."""
     limit = "" if memory_mib is None else f" (limit {memory_mib:g} MiB)"
     return f"{who}: ran out of memory{limit}"
+
+
+def _output_reason(who: str, limit_mib: float) -> str:
+    """``planner command 'x': no plan (output over 64 MiB)``."""
+    return f"{who}: no plan (output over {limit_mib:g} MiB)"
 
 
 def _died_reason(who: str, returncode: int, memory_mib: float | None, output: str = "") -> str:
@@ -243,6 +249,7 @@ class _PlannerProcess:
         self._close_pipes()
         pid, self.pid = self.pid, None
         if kill:
+            kill_group(pid)   # the child leads its group (guard_own_group): what it started goes too
             with contextlib.suppress(ProcessLookupError):
                 os.kill(pid, signal.SIGKILL)
         if wait or kill:
@@ -293,6 +300,8 @@ class _PlannerProcess:
                 for sig in (signal.SIGINT, signal.SIGTERM):   # not the parent's handlers
                     signal.signal(sig, signal.SIG_DFL)
                 _die_with_parent(parent)
+                # a group of its own with a guard in it: what an engine starts (a binary) ends with this child
+                guard_own_group()
                 if limit is not None:
                     _set_address_limit(limit)
                 self._serve(req_r, ans_w, limit)
