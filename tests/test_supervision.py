@@ -307,12 +307,25 @@ def _wait_for_busy_workers(tmp_path: Path, proc: subprocess.Popen) -> set[tuple[
     raise AssertionError("the workers never started their trials")
 
 
+def _session(sid: int) -> set[int]:
+    out = set()
+    for name in os.listdir("/proc"):
+        with contextlib.suppress(OSError, ValueError, IndexError):
+            text = Path(f"/proc/{name}/stat").read_text()
+            if int(text[text.rindex(")") + 2:].split()[3]) == sid:
+                out.add(int(name))
+    return out
+
+
 def _cleanup(proc: subprocess.Popen) -> None:
-    """Kill what a failed test left in the run's session (its own: nothing else is touched)."""
-    with contextlib.suppress(ProcessLookupError):
-        os.killpg(proc.pid, signal.SIGKILL)
+    """Kill what a failed test left in the run's session (its own, planner groups included: nothing else)."""
+    for pid in _session(proc.pid) | {proc.pid}:
+        with contextlib.suppress(ProcessLookupError):
+            os.kill(pid, signal.SIGKILL)
     proc.wait()
-    proc.stderr.close()
+    for stream in (proc.stdout, proc.stderr):
+        if stream is not None:
+            stream.close()
 
 
 DRIVER = '''
@@ -370,3 +383,88 @@ def test_no_process_of_an_experiment_outlives_its_main_process(tmp_path, how):
 
     assert lines(out) == lines(tmp_path / "ref")
     assert sorted(p.name for p in out.iterdir() if p.name.startswith(".olisipo-tmp")) == []
+
+
+# -- Dask: the cluster is not ours, its trials stop when their client is gone ------------------------------
+
+CLUSTER = '''
+import sys
+import time
+
+from distributed import LocalCluster
+
+cluster = LocalCluster(n_workers=1, threads_per_worker=2, processes=False, dashboard_address=None,
+                       protocol="tcp", host="127.0.0.1")
+print(cluster.scheduler_address, flush=True)
+time.sleep(3600)
+'''
+
+
+@pytest.mark.slow
+def test_a_dask_trial_stops_at_its_next_happening_when_its_client_is_killed(tmp_path):
+    pytest.importorskip("distributed")
+    _write_plugin(tmp_path, seconds=1.0)
+    (tmp_path / "cluster.py").write_text(CLUSTER)
+    env = {**os.environ, "PYTHONPATH": os.pathsep.join([str(tmp_path), os.environ.get("PYTHONPATH", "")])}
+    cluster = subprocess.Popen([sys.executable, str(tmp_path / "cluster.py")], cwd=tmp_path, env=env,
+                               stdout=subprocess.PIPE, stderr=subprocess.DEVNULL, start_new_session=True,
+                               text=True)
+    try:
+        address = cluster.stdout.readline().strip()
+        assert address.startswith("tcp://"), address
+        proc = _experiment(tmp_path, tmp_path / "out", "--backend", "dask", "--scheduler", address)
+        try:
+            marks = tmp_path / "marks"
+            end = time.monotonic() + PATIENCE
+            while not list(marks.glob("worker-*")) and time.monotonic() < end:
+                assert proc.poll() is None, proc.stderr.read().decode()
+                time.sleep(0.1)
+            (mark,) = marks.glob("worker-*")   # the cluster's one worker process
+            while len(mark.read_text()) < 3 and time.monotonic() < end:   # inside a trial
+                time.sleep(0.1)
+            os.kill(proc.pid, signal.SIGKILL)
+            at_kill = len(mark.read_text())
+            # wait until the cluster is idle: no happening for three seconds
+            last, since = at_kill, time.monotonic()
+            while time.monotonic() - since < 3.0 and time.monotonic() < end:
+                time.sleep(0.2)
+                now = len(mark.read_text())
+                if now != last:
+                    last, since = now, time.monotonic()
+            # the happening under way when the client died, and at most one more begun before the
+            # scheduler told the worker (each happening takes a second)
+            assert last - at_kill <= 2, (at_kill, last)
+        finally:
+            _cleanup(proc)
+        assert cluster.poll() is None   # the cluster's workers are not ours to end
+    finally:
+        _cleanup(cluster)
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("how", ["SIGKILL", "SIGINT"])
+def test_no_process_of_a_hanging_planner_command_outlives_olisipo(tmp_path, how):
+    data = Path(__file__).resolve().parents[1] / "olisipo_pgm" / "data" / "sf3"
+    hang = tmp_path / "hang.sh"
+    hang.write_text("sleep 300 &\nsleep 300\n")
+    proc = subprocess.Popen([sys.executable, "-m", "olisipo_pgm", "experiment", "--domain", str(data / "domain.pddl"),
+                             "--problem", str(data / "problem.pddl"), "--model", "deterministic",
+                             "--planner-cmd", f"sh {hang} {{domain}} {{problem}}", "--planner-timeout", "600",
+                             "--out", str(tmp_path / "out"), "--trials", "1", "--workers", "1"],
+                            cwd=tmp_path, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, start_new_session=True)
+    try:
+        end = time.monotonic() + PATIENCE
+        found: set[tuple[int, int]] = set()
+        while time.monotonic() < end:   # the shell, its two sleeps and the guard
+            assert proc.poll() is None, proc.stderr.read().decode()
+            found |= descendants(proc.pid)
+            if len(found) >= 4:
+                break
+            time.sleep(0.05)
+        assert len(found) >= 4
+        os.kill(proc.pid, signal.SIGKILL if how == "SIGKILL" else signal.SIGINT)
+        left = wait_gone(found)
+        assert not left, f"alive {GONE_WITHIN:g} s after {how}: {sorted(left)}"
+        proc.wait(PATIENCE)
+    finally:
+        _cleanup(proc)
