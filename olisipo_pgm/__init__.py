@@ -9,6 +9,7 @@ list, the same as README's Layout and docs/INTERFACES.md)::
 
     olisipo_pgm/
       errors.py          OlisipoError and its subclasses (input errors carry path:line:col)
+      files.py           atomic writes (temporary file, fsync, rename), inputs refused unless regular files
       supervision.py     no process outlives olisipo: workers watch their parent, guarded planner groups
       registry.py        the one registry mechanism: names bound to lazy "module:attr" targets
       identity.py        the identity-keyed cache of what is compiled from immutable objects

@@ -315,8 +315,11 @@ def draw_dbn(dbn: PlanDBN, path: str | Path, **kwargs) -> str:
     n_layers = len(dbn.order) + 1
     fig.set_size_inches(2.5 + 1.1 * n_layers, 1.5 + 0.45 * (len(rows) + 3))
     draw_matplotlib(dbn, ax=fig.add_subplot(), **kwargs)
+    from .files import atomic_path
+
     try:
-        fig.savefig(path, dpi=120, bbox_inches="tight", format=fmt)
+        with atomic_path(path, "the drawing") as tmp:
+            fig.savefig(tmp, dpi=120, bbox_inches="tight", format=fmt)
     except ValueError as exc:   # matplotlib: "Format 'xyz' is not supported"
         raise InputError(f"cannot draw to {fmt!r}: {exc}; expected .dot, .png, .svg or .pdf", str(path)) from None
     except OSError as exc:
@@ -325,12 +328,6 @@ def draw_dbn(dbn: PlanDBN, path: str | Path, **kwargs) -> str:
 
 
 def _write(path: Path, data: str | bytes) -> None:
-    from .errors import InputError
+    from .files import write_atomic
 
-    try:
-        if isinstance(data, str):
-            path.write_text(data)
-        else:
-            path.write_bytes(data)
-    except OSError as exc:
-        raise InputError(f"cannot write the drawing: {exc.strerror}", str(path)) from None
+    write_atomic(path, data, "the drawing")

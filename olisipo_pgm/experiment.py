@@ -47,6 +47,7 @@ import numpy as np
 
 from .dispatch import DISPATCHERS, check_options, make_dispatcher, options_for
 from .errors import ExecutionError, InputError
+from .files import check_regular
 from .model import ProbabilityModel
 from .pddl import GroundProblem
 from .registry import adopt
@@ -654,10 +655,11 @@ def _ceilings(configs: Sequence[ProblemConfig], outdir: Path, horizon: int) -> d
     """The ceiling of every configuration, kept in ``OUT/ceiling.json`` so that a resume reuses it."""
     path = outdir / "ceiling.json"
     known: dict[str, Any] = {}
-    if path.exists():
+    if path.exists() or path.is_symlink():
+        check_regular(path, "the ceilings (JSON)")
         try:
             known = json.loads(path.read_text())
-        except json.JSONDecodeError:
+        except (json.JSONDecodeError, UnicodeDecodeError):
             known = {}
     out = {}
     for c in configs:
@@ -665,9 +667,7 @@ def _ceilings(configs: Sequence[ProblemConfig], outdir: Path, horizon: int) -> d
         hit = known.get(key)
         out[c.name] = Ceiling.from_json(hit) if hit is not None else compute_ceiling(c, horizon)
         known[key] = out[c.name].to_json()
-    tmp = path.with_suffix(".json.tmp")
-    tmp.write_text(json.dumps(known, indent=1, sort_keys=True) + "\n")
-    os.replace(tmp, path)
+    write_atomic(path, json.dumps(known, indent=1, sort_keys=True) + "\n", "the ceilings")
     return out
 
 

@@ -71,6 +71,7 @@ import numpy as np
 from .dbn import import_pgmpy, to_pgmpy
 from .errors import InputError
 from .exact import evaluate_dbn, exact_method, import_pyagrum
+from .files import atomic_path, check_regular, write_atomic
 
 __all__ = ["FORMATS", "STATES", "UAI_LAYOUTS", "ExportedDBN", "export_format", "sanitise_names", "write_dbn",
            "read_evidence", "read_network", "evaluate_files", "import_pyagrum"]
@@ -290,14 +291,15 @@ def write_dbn(dbn, path: str | Path, p_actions: float | None = None,
             rows.append(" ".join([str(len(pairs))] + [f"{i} {v}" for i, v in pairs]))
         evid_text = "2\n" + "\n".join(rows) + "\n"
         paths.append(path.with_name(path.name + ".evid"))
-    try:
-        if fmt == "uai" and uai_layout == "standard":
-            _write_uai_standard(dbn, names, _uai_index(names), path)
-        else:
-            _write_network(_named_network(dbn, names), path, fmt)
-        paths[1].write_text(json.dumps(meta, indent=1) + "\n")
+    try:   # each file written whole or not at all (a full disk leaves the previous one)
+        with atomic_path(path, "the exported network") as tmp:
+            if fmt == "uai" and uai_layout == "standard":
+                _write_uai_standard(dbn, names, _uai_index(names), tmp)
+            else:
+                _write_network(_named_network(dbn, names), tmp, fmt)
+        write_atomic(paths[1], json.dumps(meta, indent=1) + "\n", "the exported network's metadata")
         if evid_text is not None:
-            paths[2].write_text(evid_text)
+            write_atomic(paths[2], evid_text, "the exported network's evidence")
     except OSError as exc:
         raise InputError(f"cannot write the exported network: {exc.strerror}", str(exc.filename or path)) from None
     return ExportedDBN(path, fmt, tuple(paths), names, p_actions, p_success)
@@ -318,6 +320,7 @@ def read_evidence(path: str | Path) -> tuple[dict[str, str], dict[str, str]]:
     path = Path(path)
     if export_format(path) == "uai":
         evid = path.with_name(path.name + ".evid")
+        check_regular(evid, "the UAI evidence")
         try:
             tokens = evid.read_text().split()
         except OSError as exc:
@@ -332,6 +335,7 @@ def read_evidence(path: str | Path) -> tuple[dict[str, str], dict[str, str]]:
             raise InputError(f"expected 2 evidence samples (A, then A ∩ G), found {n}", str(evid), 1)
         return out[0], out[1]
     meta_path = path.with_name(path.name + ".evidence.json")
+    check_regular(meta_path, "the evidence (JSON)")
     try:
         meta = json.loads(meta_path.read_text())
     except OSError as exc:

@@ -64,6 +64,7 @@ Examples
 from __future__ import annotations
 
 import json
+import math
 from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
@@ -71,6 +72,7 @@ from pathlib import Path
 import numpy as np
 
 from .errors import InputError
+from .files import check_regular
 from .model import ProbabilityModel, dump_model_yaml
 from .pddl import GroundProblem, Happening, HappeningKind
 
@@ -223,13 +225,14 @@ def read_traces(source: str | Path, problem: GroundProblem) -> list[dict]:
         files = sorted(source.glob("*.jsonl"))
         if not files:
             raise InputError("no *.jsonl trace file in this directory", str(source))
-    elif source.is_file():
+    elif source.exists() or source.is_symlink():
         files = [source]
     else:
         raise InputError("no such file or directory: expected a .jsonl trace file or a directory of them",
                          str(source))
     out = []
     for f in files:
+        check_regular(f, "a trace file (JSON lines)")   # not a device, a FIFO, a symlink loop, a huge file
         try:
             text = f.read_text()
         except (OSError, UnicodeDecodeError) as exc:
@@ -257,8 +260,8 @@ def _parse_lines(records: Iterable[Mapping], problem: GroundProblem) -> list[_Li
         where = rec.get("_where", ("<trace>", i + 1))
         trial = str(rec.get("trial", ""))
         step = rec.get("step", i)
-        if not isinstance(step, (int, float)) or isinstance(step, bool):
-            raise InputError(f"'step': expected a number, found {step!r}", *where)
+        if not isinstance(step, (int, float)) or isinstance(step, bool) or not math.isfinite(step):
+            raise InputError(f"'step': expected a finite number, found {step!r}", *where)
         if "abandoned" in rec and "happening" not in rec:
             continue
         for key in ("happening", "succeeded", "before", "after"):
@@ -314,14 +317,11 @@ def simulate_traces(problem: GroundProblem, model: ProbabilityModel, order: Sequ
 
 def write_traces(path: str | Path, records: Iterable[Mapping]) -> Path:
     """Write trace lines as JSON Lines, atomically (a temporary file renamed over ``path``)."""
-    from .results import write_atomic
+    from .files import write_atomic
 
     path = Path(path)
     text = "".join(json.dumps({k: v for k, v in rec.items() if k != "_where"}) + "\n" for rec in records)
-    try:
-        write_atomic(path, text)
-    except OSError as exc:
-        raise InputError(f"cannot write the traces: {exc.strerror or exc}", str(path)) from None
+    write_atomic(path, text, "the traces")
     return path
 
 

@@ -44,6 +44,7 @@ from types import MappingProxyType
 import numpy as np
 
 from .errors import InputError
+from .files import write_atomic
 from .model import ProbabilityModel, dump_model_yaml
 from .pddl import GroundProblem
 
@@ -359,10 +360,10 @@ def write_models(directory: str | Path, problem: GroundProblem, configs: int = 1
         model = random_model(problem, np.random.default_rng([int(seed), k]), ranges, change_static)
         if fmt == "yaml":
             path = out / f"p{k}.yaml"
-            path.write_text(dump_model_yaml(model))
+            write_atomic(path, dump_model_yaml(model), "the probability file")
         else:
             path = out / f"p{k}.txt"
-            path.write_text(dump_model_text(model, problem))
+            write_atomic(path, dump_model_text(model, problem), "the probability file")
         paths.append(path)
     return tuple(paths)
 
@@ -384,8 +385,8 @@ def write_factory(directory: str | Path, kind: str, machines: int, configs: int 
     out = Path(directory)
     out.mkdir(parents=True, exist_ok=True)
     dom, prob = out / "domain.pddl", out / "problem.pddl"
-    dom.write_text(factory_domain(k))
-    prob.write_text(factory_problem(k, machines))
+    write_atomic(dom, factory_domain(k), "the domain")
+    write_atomic(prob, factory_problem(k, machines), "the problem")
     ground = load_problem(dom, prob)
     models = write_models(out, ground, configs, seed, fmt, ranges, change_static=True)
     return GeneratedProblem(f"{k}{machines}", dom, prob, models)

@@ -14,7 +14,6 @@ import contextlib
 import fcntl
 import json
 import os
-import tempfile
 import threading
 from collections.abc import Iterable, Iterator, Mapping
 from dataclasses import asdict, dataclass
@@ -22,6 +21,7 @@ from pathlib import Path
 from typing import Any
 
 from .errors import InputError
+from .files import TMP_PREFIX, atomic_path, check_regular, write_atomic, write_failure
 
 __all__ = ["TrialOutcome", "LOCK_NAME", "read_outcomes", "atomic_path", "write_atomic", "results_lock"]
 
@@ -71,19 +71,8 @@ class TrialOutcome:
 #: The lock file of a results folder (held with ``fcntl.flock`` for a whole run; holds the pid).
 LOCK_NAME = ".olisipo-lock"
 
-#: Prefix of the temporary files an atomic rewrite makes in the results folder.
-_TMP_PREFIX = ".olisipo-tmp-"
-
-
-def _umask() -> int:
-    mask = os.umask(0o022)
-    os.umask(mask)
-    return mask
-
-
-#: The mode of a file an atomic rewrite makes: what ``open(path, "w")`` would give
-#: (``mkstemp`` makes its files readable by their owner only).
-_FILE_MODE = 0o666 & ~_umask()
+#: Bytes of the lock file's content: the holder's pid, a newline, spaces.
+_LOCK_WIDTH = 16
 
 # Results folders this process holds the lock of: resolved path -> [fd, depth].
 _HELD: dict[str, list[int]] = {}
@@ -119,10 +108,11 @@ def read_outcomes(path: str | Path) -> list[TrialOutcome]:
     """
     path = Path(path)
     out: list[TrialOutcome] = []
-    if not path.exists():
+    if not path.exists() and not path.is_symlink():
         return out
     if path.is_dir():
         raise InputError("is a folder: expected the results file (JSON lines) there", str(path))
+    check_regular(path, "the results file (JSON lines)")   # not /dev/zero, a FIFO, a loop: read to no end
     try:
         text = path.read_text()
     except (OSError, UnicodeDecodeError) as exc:
@@ -150,69 +140,6 @@ def read_outcomes(path: str | Path) -> list[TrialOutcome]:
                              f" {first[0]} and {n}: expected one outcome per (problem, dispatcher, trial)",
                              str(path), n)
     return out
-
-
-def _fsync_dir(folder: Path) -> None:
-    """Make a rename in ``folder`` durable (where the platform allows opening a folder)."""
-    try:
-        fd = os.open(folder, os.O_RDONLY)
-    except OSError:
-        return
-    try:
-        os.fsync(fd)
-    except OSError:
-        pass
-    finally:
-        os.close(fd)
-
-
-@contextlib.contextmanager
-def atomic_path(path: str | Path) -> Iterator[Path]:
-    """Yield a temporary path in ``path``'s folder for a writer that wants a file name; rename it over ``path``.
-
-    The temporary name ends with ``path``'s own name (``.olisipo-tmp-XXXX.fig4_sf3.png``), so
-    writers that read the format from the suffix (matplotlib) see the right one.  If the block
-    raises, the temporary file is removed and ``path`` keeps its old content.
-
-    Raises
-    ------
-    InputError
-        If the folder cannot be written.
-    """
-    path = Path(path)
-    try:
-        fd, tmp = tempfile.mkstemp(prefix=_TMP_PREFIX, suffix="." + path.name, dir=path.parent)
-    except OSError as exc:
-        raise InputError(f"cannot write in the folder: {exc.strerror}", str(path.parent)) from None
-    os.close(fd)
-    try:
-        yield Path(tmp)
-        with open(tmp, "rb+") as fh:
-            os.fsync(fh.fileno())
-        os.chmod(tmp, _FILE_MODE)
-        os.replace(tmp, path)
-    except BaseException:
-        with contextlib.suppress(OSError):
-            os.unlink(tmp)
-        raise
-    _fsync_dir(path.parent)
-
-
-def write_atomic(path: str | Path, text: str | bytes) -> None:
-    """Replace ``path`` by ``text`` (or bytes) atomically: a temporary file in the same folder, fsynced, renamed.
-
-    A crash at any point leaves either the old file or the new one, never a
-    mix or an empty file (the temporary file is removed by the next run in
-    that folder, see :func:`results_lock`).
-
-    Raises
-    ------
-    InputError
-        If the folder cannot be written.
-    """
-    with atomic_path(path) as tmp, os.fdopen(os.open(tmp, os.O_WRONLY | os.O_TRUNC),
-                                             "wb" if isinstance(text, bytes) else "w") as fh:
-        fh.write(text)
 
 
 def _prepare_folder(outdir: Path) -> None:
@@ -280,11 +207,16 @@ def results_lock(out: str | Path) -> Iterator[Path]:
         os.close(fd)
         raise InputError(f"cannot lock the results folder: {exc.strerror}", str(outdir)) from None
     try:
-        os.ftruncate(fd, 0)
-        os.pwrite(fd, f"{os.getpid()}\n".encode(), 0)
+        # The pid in one write of a fixed width, then the length cut to it: the file never reads empty
+        # or mixed with an earlier holder's pid (readers strip the padding).
+        try:
+            os.pwrite(fd, f"{os.getpid()}\n".ljust(_LOCK_WIDTH).encode(), 0)
+            os.ftruncate(fd, _LOCK_WIDTH)
+        except OSError as exc:
+            raise write_failure(exc, lock_path, "the results folder's lock") from None
         with _HELD_LOCK:
             _HELD[key] = [fd, 1]
-        for stale in outdir.glob(_TMP_PREFIX + "*"):
+        for stale in outdir.glob(TMP_PREFIX + "*"):
             with contextlib.suppress(OSError):
                 stale.unlink()
         yield outdir
@@ -296,8 +228,9 @@ def results_lock(out: str | Path) -> Iterator[Path]:
 
 def _read_settings(meta_path: Path) -> dict[str, Any] | None:
     """The settings a results folder was made with (None without ``settings.json``)."""
-    if not meta_path.exists():
+    if not meta_path.exists() and not meta_path.is_symlink():
         return None
+    check_regular(meta_path, "the results' settings (JSON)")
     try:
         text = meta_path.read_text()
     except (OSError, UnicodeDecodeError) as exc:
@@ -329,7 +262,10 @@ class _ResultsWriter:
             self.written.update((_outcome_key(o), o) for o in kept)
         else:
             write_atomic(path, "")
-        self.fh = open(path, "a")
+        try:
+            self.fd: int | None = os.open(path, os.O_WRONLY | os.O_APPEND)
+        except OSError as exc:
+            raise write_failure(exc, path, "the trial outcomes") from None
 
     def append(self, rows: Iterable[Mapping[str, Any]]) -> list[TrialOutcome]:
         """Append the rows not written yet; return them as outcomes."""
@@ -347,10 +283,17 @@ class _ResultsWriter:
             new.append(o)
             lines.append(json.dumps(o.to_json()) + "\n")
         if lines:
-            self.fh.write("".join(lines))
-            self.fh.flush()
-            os.fsync(self.fh.fileno())
+            try:
+                view = memoryview("".join(lines).encode())
+                while view:
+                    view = view[os.write(self.fd, view):]
+                os.fsync(self.fd)
+            except OSError as exc:   # a full disk: what is written stays, at most a torn last line
+                raise write_failure(exc, self.path, "the trial outcomes", "the outcomes written so far are kept:"
+                                    " make room and run the same command with --resume") from None
         return new
 
     def close(self) -> None:
-        self.fh.close()
+        if self.fd is not None:
+            os.close(self.fd)
+            self.fd = None

@@ -163,32 +163,20 @@ def test_a_failing_write_leaves_the_previous_report_whole(tmp_path, monkeypatch)
     # (here: the disk fills up after the first half of each file) leaves the last report as it was
     import os
 
-    import olisipo_pgm.experiment as experiment
+    from olisipo_pgm.errors import InputError
 
     write_report(fake(), tmp_path)
     before = {p.name: p.read_bytes() for p in tmp_path.iterdir()}
     assert {"table.md", "table.csv", "summary.json", "comparison.md"} <= set(before)
     assert any(n.endswith(".png") for n in before)
-    class DiskFull:
-        def __init__(self, fh):
-            self.fh = fh
+    real_write = os.write
 
-        def __enter__(self):
-            return self
+    def disk_full(fd, data):   # half of the first write lands, then the disk is full
+        real_write(fd, bytes(data[:len(data) // 2]))
+        raise OSError(28, "No space left on device")
 
-        def __exit__(self, *exc):
-            self.fh.close()
-
-        def write(self, data):
-            self.fh.write(data[:len(data) // 2])
-            raise OSError(28, "No space left on device")
-
-        def __getattr__(self, name):
-            return getattr(self.fh, name)
-
-    real_fdopen = os.fdopen
-    monkeypatch.setattr(experiment.os, "fdopen", lambda *a, **k: DiskFull(real_fdopen(*a, **k)))
-    with pytest.raises(OSError, match="No space left"):
+    monkeypatch.setattr(os, "write", disk_full)
+    with pytest.raises(InputError, match=r"\.(md|csv|json): cannot write the file: no space left on the device"):
         write_report(fake("sf3/p2"), tmp_path)
     monkeypatch.undo()
     # a figure whose drawing fails half way

@@ -33,6 +33,7 @@ from typing import Any
 from ..data import Bundled, bundled, is_bundled
 from ..dispatch import DEFAULT_PGEN_NODES
 from ..errors import InputError
+from ..files import check_regular
 
 __all__ = ["MIN_NORMAL", "format_probability", "probability_json",
            "ProblemSpec", "add_problem_args", "add_plan_args", "add_model_arg", "add_json_arg",
@@ -485,7 +486,8 @@ def read_state(value: str, problem, option: str = "--state") -> frozenset[str]:
     if value == "-":
         return parse_state_text(sys.stdin.read(), problem, "<stdin>")
     path = Path(value)
-    if path.is_file():
+    if path.is_symlink() or (path.exists() and not path.is_dir()):
+        check_regular(path, "a state file")
         try:
             text = path.read_text()
         except (OSError, UnicodeDecodeError) as exc:

@@ -3,10 +3,12 @@
 from __future__ import annotations
 
 import argparse
+import os
 import time
 from pathlib import Path
 
 from ..errors import InputError
+from ..files import check_regular
 from .common import (add_json_arg, add_model_arg, add_plan_args, add_problem_args, add_state_arg,
                      MIN_NORMAL, check_draw_path, emit_json, format_probability, load_model_from_args,
                      load_problem_from_args,
@@ -54,6 +56,8 @@ def register(sub: argparse._SubParsersAction) -> None:
 
 def read_order_file(path: str, problem) -> list:
     """Read one happening per line."""
+    if os.path.lexists(path) and not os.path.isdir(path):
+        check_regular(path, "an order file (one happening per line)")
     try:
         text = Path(path).read_text()
     except FileNotFoundError:

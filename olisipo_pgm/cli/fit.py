@@ -54,10 +54,9 @@ def run(args: argparse.Namespace) -> int:
     spec, problem = load_problem_from_args(args)
     fit = fit_model(problem, read_traces(args.traces, problem), prior, args.share)
     out = Path(args.out)
-    try:
-        out.write_text(fit.to_yaml())
-    except OSError as exc:
-        raise InputError(f"cannot write the fitted model: {exc.strerror}", str(out)) from None
+    from ..files import write_atomic
+
+    write_atomic(out, fit.to_yaml(), "the fitted model")
     if args.json:
         emit_json({**fit.to_json(), "out": str(out)})
         return 0

@@ -3,9 +3,7 @@
 from __future__ import annotations
 
 import argparse
-from pathlib import Path
 
-from ..errors import InputError
 from .common import (add_json_arg, add_plan_args, add_problem_args, emit_json, load_problem_from_args,
                      no_plan_message, plan_from_args)
 
@@ -71,10 +69,9 @@ def run(args: argparse.Namespace) -> int:
         if args.dot == "-":
             print(text, end="")
             return 0
-        try:
-            Path(args.dot).write_text(text)
-        except OSError as exc:
-            raise InputError(f"cannot write the DOT file: {exc.strerror}", args.dot) from None
+        from ..files import write_atomic
+
+        write_atomic(args.dot, text, "the DOT file")
     if args.json:
         js = graph_to_json(graph)
         emit_json({"nodes": js["nodes"], "edges": js["edges"], "relaxed": js["relaxed"]})

@@ -7,11 +7,13 @@ of unified-planning's is located in the user's file (``path:line:col``).
 
 from __future__ import annotations
 
+import os
 import re
 from collections.abc import Iterable
 from pathlib import Path
 
 from ..errors import InputError, PDDLError, UnsupportedFeatureError
+from ..files import check_regular
 
 
 _FEATURE_TOKENS = {
@@ -108,6 +110,11 @@ def _read_up(domain: str, problem: str):
     from .text import check_text_features, rewrite
 
     for p in (domain, problem):
+        if os.path.lexists(p) and not os.path.isdir(p):
+            try:   # a device, a FIFO, a symlink loop or a huge file: refused before a byte is read
+                check_regular(p, "a PDDL file")
+            except InputError as exc:
+                raise PDDLError(exc.message, p) from None
         if not Path(p).is_file():
             raise PDDLError("no such file: expected a PDDL file", p)
     # a non-UTF-8 byte is reported in its own file, with its place
@@ -194,6 +201,11 @@ def read_text_file(path: str, what: str, expected: str, error: type[InputError] 
     olisipo_pgm.errors.InputError: ...:2:6: cannot read the domain: expected UTF-8 text, found byte 0xe9 ...
     >>> os.unlink(fh.name)
     """
+    if os.path.lexists(path) and not os.path.isdir(path):
+        try:   # a device, a FIFO, a symlink loop or a huge file: refused before a byte is read
+            check_regular(path, expected)
+        except InputError as exc:
+            raise error(exc.message, path) from None
     try:
         data = Path(path).read_bytes()
     except FileNotFoundError:

@@ -4,11 +4,13 @@
 from __future__ import annotations
 
 import math
+import os
 import re
 from collections.abc import Callable
 from pathlib import Path
 
-from ..errors import PlanError
+from ..errors import InputError, PlanError
+from ..files import check_regular
 from ..pddl import GroundProblem, canonical_fact
 from .plans import DURATION_TOLERANCE, PlanStep, TimedPlan
 
@@ -142,6 +144,11 @@ def _print_precision(text: str) -> float:
 def read_plan_file(path: str | Path, problem: GroundProblem) -> TimedPlan:
     """Read and parse a plan file (see :func:`parse_plan_text`); it is not validated here."""
     path = str(path)
+    if os.path.lexists(path) and not os.path.isdir(path):
+        try:   # a device, a FIFO, a symlink loop or a huge file: refused before a byte is read
+            check_regular(path, "a plan file")
+        except InputError as exc:
+            raise PlanError(exc.message, path) from None
     try:
         text = Path(path).read_text(errors="replace")
     except FileNotFoundError:
