@@ -150,6 +150,9 @@ __all__ = ["MAX_STATES", "REPORTED_HORIZONS", "OptimumTooLargeError", "HorizonVa
 MAX_STATES = 1 << 23
 #: Horizons at which the initial value is reported (those not above the horizon, and the horizon).
 REPORTED_HORIZONS = (20, 50, 100, 200)
+#: Backups run at most: a longer horizon stops at the values' fixpoint, or here with lower bounds
+#: of its values (they never decrease with the horizon: a longer one allows every shorter policy).
+MAX_ITERATIONS = 100_000
 #: A later happening replaces the best one only when it is better by more than this.
 TIE_TOLERANCE = 1e-12
 # The inverse of a fact's spontaneous-change matrix is used only when its determinant 1-a-d is at
@@ -727,13 +730,17 @@ def _backup(t: _Tables, sw: _Sweep, V: np.ndarray, B: np.ndarray, arg: np.ndarra
 
 
 def _iterate(t: _Tables, horizon: int, variants: Sequence[int], keep_policy: int | None,
-             report: Sequence[int]) -> tuple[dict[int, list[float]], "_PolicyLayers | None"]:
-    """Run the value iteration; return the initial values at ``report`` and the kept policy.
+             report: Sequence[int]) -> tuple[dict[int, list[float]], "_PolicyLayers | None", int | None]:
+    """Run the value iteration; return the initial values at ``report``, the kept policy and the fixpoint.
 
     A variant whose values come out bitwise equal to the previous step's has
     reached the fixpoint of the (deterministic) backup: every later step would
     repeat it exactly, so it leaves the arrays and its values and policy are
-    carried forward unchanged.
+    carried forward unchanged.  Once every variant has, the iteration stops:
+    the values of every longer horizon are those (so a horizon of 10**30 costs
+    what the fixpoint costs), and the policy's last layer stands for every
+    later one.  The third value is the horizon from which nothing changes
+    (None if the iteration reached ``horizon`` first).
     """
     m, n = t.m, t.n
     zero = (0,) * m
@@ -766,13 +773,14 @@ def _iterate(t: _Tables, horizon: int, variants: Sequence[int], keep_policy: int
     B = np.empty_like(V)
     arg = np.empty(t.shape_s + (2,) * n, dtype=np.uint8) if keep_policy is not None else None
     _overall_check(t, sw, V)                        # V holds W_0 from here on
+    fixpoint = None
     for k in range(1, horizon + 1):
-        if not active:
-            if layers is not None:
-                layers.append_same()
-            if k in report:
-                values[k] = initial(V)
-            continue
+        if not active:   # every variant at its fixpoint: every later horizon has these values
+            fixpoint = k - 1
+            for h in report:
+                if h >= k:
+                    values[h] = initial(V)
+            break
         _backup(t, sw, V, B, arg if keep is not None else None)
         # B = V_k; V = W_{k-1}
         B[zero][:, goal] = 1.0
@@ -801,7 +809,7 @@ def _iterate(t: _Tables, horizon: int, variants: Sequence[int], keep_policy: int
             V = np.ascontiguousarray(V[(slice(None),) * m + (still,)]) if still else V
             B = np.empty_like(V)
             sw = _Sweep(t, len(active), keep, scratch)
-    return values, layers
+    return values, layers, fixpoint
 
 
 class _PolicyLayers:
@@ -842,8 +850,11 @@ class _PolicyLayers:
         self._last = None
 
     def lookup(self, k: int, flat_index: int) -> int:
-        """The entry ``flat_index`` of layer ``k`` (0-based: ``k + 1`` steps left)."""
-        for j in range(k, -1, -1):
+        """The entry ``flat_index`` of layer ``k`` (0-based: ``k + 1`` steps left).
+
+        Layers past the last one recorded (the iteration stopped at its fixpoint) are the last one.
+        """
+        for j in range(min(k, self.count - 1), -1, -1):
             if j in self.full:
                 return int(self.full[j][flat_index])
             d = self.diffs.get(j)
@@ -969,6 +980,12 @@ class OptimumResult:
         Wall-clock time of the solution, tables included.
     policy : OptimalPolicy or None
         The kept policy (give-up variant when computed).
+    fixpoint : int or None
+        The horizon from which the values no longer change, bit for bit, when the iteration
+        reached it before ``horizon`` (it stopped there: every longer horizon has these values).
+    iterations : int or None
+        Backups run.  Below ``horizon`` without a ``fixpoint``, the iteration stopped at
+        :data:`MAX_ITERATIONS` and the values are lower bounds of the horizon's.
     """
 
     problem: str
@@ -981,6 +998,8 @@ class OptimumResult:
     fact_vectors: int
     seconds: float
     policy: OptimalPolicy | None = field(default=None, repr=False, compare=False)
+    fixpoint: int | None = None
+    iterations: int | None = None
 
     def to_json(self) -> dict[str, Any]:
         """The machine-readable form (the keys of ``olisipo optimum --json``)."""
@@ -1044,8 +1063,12 @@ def solve_optimum(problem: GroundProblem, model: ProbabilityModel, horizon: int 
     else:
         raise InputError(f"give_up: expected True, False or 'both', found {give_up!r}")
     t = _tables(problem, model, limit)
-    report = sorted({h for h in REPORTED_HORIZONS if h <= horizon} | {int(horizon)})
-    values, layers = _iterate(t, int(horizon), variants, 0 if keep_policy else None, report)
+    steps = min(int(horizon), MAX_ITERATIONS)
+    report = sorted({h for h in REPORTED_HORIZONS if h <= steps} | {steps})
+    values, layers, fixpoint = _iterate(t, steps, variants, 0 if keep_policy else None, report)
+    if steps < horizon:   # the values at ``steps``: exact at a fixpoint, else lower bounds
+        values[int(horizon)] = values.pop(steps) if steps not in REPORTED_HORIZONS else values[steps]
+        report = [h for h in report if h != steps or h in REPORTED_HORIZONS] + [int(horizon)]
 
     def value(k: int, variant: int) -> float | None:
         return values[k][variants.index(variant)] if variant in variants else None
@@ -1058,7 +1081,8 @@ def solve_optimum(problem: GroundProblem, model: ProbabilityModel, horizon: int 
     return OptimumResult(problem=problem.name, horizon=int(horizon), p_optimal=value(horizon, NO_GIVE_UP),
                          p_optimal_give_up=value(horizon, GIVE_UP), by_horizon=by_h,
                          states=t.consistent_count(), configurations=t.C, fact_vectors=t.X,
-                         seconds=time.perf_counter() - t0, policy=policy)
+                         seconds=time.perf_counter() - t0, policy=policy, fixpoint=fixpoint,
+                         iterations=steps if fixpoint is None else fixpoint)
 
 
 _TABLE_CACHE = IdentityCache(2)

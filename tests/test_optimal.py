@@ -408,3 +408,39 @@ def test_cli_bad_input(capsys):
     assert main(["optimum", "sf3"]) == 2           # no probability file
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 2
+
+
+# ------------------------------------------------------------------------------------------------
+# Horizons of any size (issue 21.4): the fixpoint, or lower bounds at the iteration's limit
+# ------------------------------------------------------------------------------------------------
+
+
+@pytest.mark.parametrize("case", ["tiny", "toy"])
+def test_a_huge_horizon_stops_at_the_fixpoint_with_the_values_of_every_horizon_past_it(case):
+    p, m = {"tiny": tiny, "toy": toy}[case]()
+    big = solve_optimum(p, m, horizon=10 ** 30)
+    assert big.fixpoint is not None and big.iterations == big.fixpoint < 10 ** 30
+    for h in (big.fixpoint, big.fixpoint + 7):   # the whole iteration, step by step, gives the same bits
+        r = solve_optimum(p, m, horizon=h)
+        assert (r.p_optimal, r.p_optimal_give_up) == (big.p_optimal, big.p_optimal_give_up)
+        assert r.by_horizon[h] == big.by_horizon[10 ** 30]
+    s = frozenset(p.init)
+    assert big.policy.decide(s, (), (), 10 ** 30) == solve_optimum(p, m, horizon=big.fixpoint + 7).policy.decide(
+        s, (), (), big.fixpoint + 7)
+
+
+def test_a_horizon_past_the_iteration_s_limit_gives_lower_bounds(monkeypatch, capsys):
+    import olisipo_pgm.optimal as optimal
+    from olisipo_pgm.cli import main
+
+    p, m = toy()
+    exact = solve_optimum(p, m, horizon=10 ** 9)
+    monkeypatch.setattr(optimal, "MAX_ITERATIONS", 3)
+    r = solve_optimum(p, m, horizon=10 ** 9)
+    assert r.fixpoint is None and r.iterations == 3
+    three = solve_optimum(p, m, horizon=3)
+    assert (r.p_optimal, r.p_optimal_give_up) == (three.p_optimal, three.p_optimal_give_up)
+    assert r.p_optimal <= exact.p_optimal and r.p_optimal_give_up <= exact.p_optimal_give_up
+    assert main(["optimum", "sf3/p1", "--horizon", str(10 ** 30)]) == 0
+    assert "stopped after 3 happenings (the limit of the iteration) without reaching the values' fixpoint: the" \
+           f" values are lower bounds of horizon {10 ** 30}'s" in capsys.readouterr().out

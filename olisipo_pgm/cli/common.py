@@ -100,7 +100,7 @@ def number(kind: type = int, minimum: float | None = None, maximum: float | None
     if minimum is not None:
         cond.append(f"{'>' if exclusive else '>='} {minimum:g}")
     if maximum is not None:
-        cond.append(f"<= {maximum:g}")
+        cond.append(f"<= {maximum:,}" if isinstance(maximum, int) else f"<= {maximum:g}")
     want = f"expected {what}: " + ("a whole number" if kind is int else "a finite number") + (
         " " + " and ".join(cond) if cond else "")
 
@@ -121,20 +121,28 @@ def number(kind: type = int, minimum: float | None = None, maximum: float | None
     return parse
 
 
+#: The largest numbers the flags take (issue 21.4: every number a user gives is capped, so that a
+#: typo such as 10**30 is refused in one line instead of running for ever or filling memory).
+MAX_TRIALS = 10 ** 6           # per dispatcher and problem (the paper runs 2000)
+MAX_WORKERS = 1024             # processes
+MAX_BUDGET = 10 ** 6           # replans, happenings per trial
+MAX_SECONDS = 10.0 ** 6        # about 11.6 days: a planner timeout, a PGen budget
+MAX_MIB = float(1 << 30)       # 1 PiB of planner memory: no limit in practice, but a finite one
+
 #: ``--seed``: numpy's seed sequences take non-negative integers.
 SEED = number(int, 0, what="a seed")
 #: ``--trials``: at least one.
-TRIALS = number(int, 1, what="the number of trials")
+TRIALS = number(int, 1, MAX_TRIALS, what="the number of trials")
 #: ``--workers``: at least one.
-WORKERS = number(int, 1, what="the number of worker processes")
+WORKERS = number(int, 1, MAX_WORKERS, what="the number of worker processes")
 #: ``--max-replans``: zero or more.
-REPLANS = number(int, 0, what="the replan budget")
+REPLANS = number(int, 0, MAX_BUDGET, what="the replan budget")
 #: ``--max-happenings``: at least one.
-HAPPENINGS = number(int, 1, what="the happening budget")
+HAPPENINGS = number(int, 1, MAX_BUDGET, what="the happening budget")
 #: Seconds (``--planner-timeout``, ``--pgen-budget``): positive and finite.
-SECONDS = number(float, 0, exclusive=True, what="seconds")
+SECONDS = number(float, 0, MAX_SECONDS, exclusive=True, what="seconds")
 #: ``--planner-memory``: a positive, finite number of MiB.
-MIB = number(float, 0, exclusive=True, what="MiB")
+MIB = number(float, 0, MAX_MIB, exclusive=True, what="MiB")
 
 
 @dataclass(frozen=True, slots=True)
@@ -163,7 +171,7 @@ class PGenBudget:
 
 
 _PGEN_SECONDS = number(float, 0, exclusive=True, what="seconds")
-_PGEN_NODES = number(int, 1, what="a number of nodes")
+_PGEN_NODES = number(int, 1, 10 ** 9, what="a number of nodes")
 
 
 def pgen_budget(text: str) -> PGenBudget:

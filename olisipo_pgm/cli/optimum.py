@@ -45,7 +45,9 @@ def run(args: argparse.Namespace) -> int:
     out = {"problem": spec.name, **{k: v for k, v in r.to_json().items() if k != "problem"},
            "first_decisions": [{"happening": str(s.happening), "steps_left": s.steps_left,
                                 "succeeded": s.succeeded} for s in steps],
-           "first_decisions_end": end, "policy_bytes": r.policy.nbytes}
+           "first_decisions_end": end, "policy_bytes": r.policy.nbytes,
+           "fixpoint": r.fixpoint, "iterations": r.iterations,
+           "lower_bounds": r.fixpoint is None and r.iterations is not None and r.iterations < r.horizon}
     if args.json:
         emit_json(out)
         return 0
@@ -53,6 +55,12 @@ def run(args: argparse.Namespace) -> int:
           f" vectors, consistent ones), horizon {r.horizon}, {r.seconds:.2f} s")
     print(f"p_optimal_give_up {r.p_optimal_give_up:.6f}   (failing in dead ends, as every executor here)")
     print(f"p_optimal {r.p_optimal:.6f}   (never giving up)")
+    if r.fixpoint is not None and r.fixpoint < r.horizon:
+        print(f"the values reach their fixpoint at horizon {r.fixpoint}: every longer horizon has the same"
+              f" values, so the iteration stopped there")
+    elif r.iterations is not None and r.iterations < r.horizon:
+        print(f"stopped after {r.iterations:,} happenings (the limit of the iteration) without reaching the"
+              f" values' fixpoint: the values are lower bounds of horizon {r.horizon}'s")
     print("by horizon:  " + "  ".join(f"{k}: {v.p_optimal_give_up:.4f} / {v.p_optimal:.4f}"
                                       for k, v in r.by_horizon.items()) + "   (give up / never)")
     print("first decisions from the most likely initial state, every effect taking place:")

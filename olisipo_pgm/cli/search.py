@@ -44,7 +44,7 @@ def register(sub: argparse._SubParsersAction) -> None:
                         " best order found so far is printed, not proven optimal, with an upper bound on"
                         " the optimum; 'none' searches until the order is proven optimal (which can take"
                         " very long on large plans)")
-    p.add_argument("--max-nodes", metavar="N", type=number(int, 1, what="the number of nodes"),
+    p.add_argument("--max-nodes", metavar="N", type=number(int, 1, 10 ** 9, what="the number of nodes"),
                    help="budget in expanded search nodes")
     p.add_argument("--exhaustive", action="store_true",
                    help="enumerate every valid order instead (for checking; grows factorially)")
