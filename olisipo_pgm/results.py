@@ -11,6 +11,7 @@ and every rewrite in it is atomic (:func:`write_atomic`).
 from __future__ import annotations
 
 import contextlib
+import errno
 import fcntl
 import json
 import os
@@ -143,6 +144,12 @@ def read_outcomes(path: str | Path) -> list[TrialOutcome]:
 
 
 def _prepare_folder(outdir: Path) -> None:
+    if outdir.is_symlink() and not outdir.exists():   # mkdir would say "File exists"
+        try:
+            os.stat(outdir)
+        except OSError as exc:
+            kind = "a symlink loop" if exc.errno == errno.ELOOP else "a dangling symlink"
+            raise InputError(f"is {kind}: expected a results folder (--out DIR)", str(outdir)) from None
     if outdir.exists() and not outdir.is_dir():
         raise InputError("is a file: expected a results folder (--out DIR)", str(outdir))
     try:

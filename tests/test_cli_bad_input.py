@@ -106,8 +106,9 @@ def test_a_dask_scheduler_that_never_answers_is_refused_after_dask_timeout(tmp_p
 def test_planner_out_of_memory_is_one_line_and_exit_1(capsys):
     hog = f"{sys.executable} -c 'x = bytearray(10 ** 9)' {{domain}} {{problem}}"
     assert main(["plan", "sf3", "--planner-cmd", hog, "--planner-memory", "200"]) == 1
-    out = capsys.readouterr().out.strip()
-    assert out == f"no plan found for sf3: planner command {hog!r}: ran out of memory (limit 200 MiB)"
+    cap = capsys.readouterr()
+    assert cap.out == ""
+    assert cap.err == f"no plan found for sf3: planner command {hog!r}: ran out of memory (limit 200 MiB)\n"
 
 
 def test_a_goal_no_plan_can_reach_is_one_line_and_exit_2(tmp_path, capsys):
@@ -228,3 +229,49 @@ def test_a_plan_time_of_1e400_is_one_line(tmp_path):
     r = subprocess.run([sys.executable, "-m", "olisipo_pgm", "check", "sf3", "--plan", str(plan)],
                        capture_output=True, text=True, env={"PYTHONPATH": str(ROOT), "PATH": "/usr/bin:/bin"})
     assert r.returncode == 2 and len(r.stderr.strip().splitlines()) == 1 and "p.plan:1" in r.stderr
+
+
+# -- issue 21.5: the messages made right ---------------------------------------------------------------
+
+
+@pytest.mark.parametrize("prior", ["-1,nan", "-1,1", "1,nan", "1,inf", "-inf,1"])
+def test_a_prior_that_starts_with_a_minus_gets_the_prior_s_own_message(capsys, tmp_path, prior):
+    err = _error(capsys, ["fit", str(tmp_path / "t.jsonl"), "--domain", "sf3", "--out", str(tmp_path / "f.yaml"),
+                          "--prior", prior])
+    assert err == f"--prior: expected two positive numbers A,B such as 1,1, found {prior!r}"
+
+
+def test_an_option_after_a_one_value_option_is_still_an_option(capsys):
+    err = _argparse_error(capsys, ["fit", "t.jsonl", "--domain", "sf3", "--prior", "--json"])
+    assert "argument --prior: expected one argument" in err
+
+
+@pytest.mark.parametrize("char,name,bidi", [("\u202e", "RIGHT-TO-LEFT OVERRIDE", True),
+                                            ("\u2067", "RIGHT-TO-LEFT ISOLATE", True),
+                                            ("á", "LATIN SMALL LETTER A WITH ACUTE", False)])
+def test_a_non_ascii_name_is_named_with_its_column(capsys, tmp_path, char, name, bidi):
+    sf3 = ROOT / "olisipo_pgm" / "data" / "sf3"
+    problem = tmp_path / "p.pddl"
+    problem.write_text("; comments may say café\n" + (sf3 / "problem.pddl").read_text().replace(
+        "m1 m2 m3 - machine", f"m1 m{char}2 m3 - machine"))
+    err = _error(capsys, ["check", str(sf3 / "domain.pddl"), str(problem)])
+    assert err == (f"{problem}:6:9: expected ASCII (unified-planning's PDDL reader takes ASCII names only), found"
+                   f" U+{ord(char):04X} {name}" + (", a bidirectional control character" if bidi else ""))
+
+
+@pytest.mark.parametrize("kind", ["loop", "dangling"])
+def test_a_symlink_that_leads_nowhere_as_the_results_folder(capsys, tmp_path, kind):
+    out = tmp_path / "out"
+    out.symlink_to(out if kind == "loop" else tmp_path / "absent" / "x")
+    err = _error(capsys, ["experiment", "sf3/p1", "--trials", "1", "--out", str(out)])
+    what = "a symlink loop" if kind == "loop" else "a dangling symlink"
+    assert err == f"{out}: is {what}: expected a results folder (--out DIR)"
+
+
+@pytest.mark.parametrize("argv", [["--trials", str(10 ** 30)], ["--workers", "100000"],
+                                  ["--max-happenings", str(10 ** 9)], ["--max-replans", str(10 ** 7)],
+                                  ["--planner-timeout", "1e30"],
+                                  ["--pgen-budget", f"{10 ** 12}nodes"]])
+def test_every_number_a_flag_takes_has_an_upper_bound(capsys, argv):
+    err = _argparse_error(capsys, ["experiment", "sf3/p1", *argv])
+    assert argv[0] in err and "expected" in err

@@ -176,8 +176,8 @@ def test_plan_prints_why_there_is_no_plan(capsys, tmp_path):
     script = tmp_path / "slow.py"
     script.write_text("import time\ntime.sleep(30)\n")
     cmd = f"{shlex.quote(sys.executable)} {shlex.quote(str(script))} {{domain}} {{problem}}"
-    code, out, _ = run(capsys, "plan", "af3", "--planner-cmd", cmd, "--planner-timeout", "0.3")
-    assert code == 1 and out.startswith("no plan found for af3: planner command") and "timed out" in out
+    code, out, err = run(capsys, "plan", "af3", "--planner-cmd", cmd, "--planner-timeout", "0.3")
+    assert code == 1 and out == "" and err.startswith("no plan found for af3: planner command") and "timed out" in err
 
 
 # -- the clone stays clean ---------------------------------------------------------------------------

@@ -258,9 +258,9 @@ def test_plan_from_state(capsys, tmp_path):
 def test_plan_from_a_hopeless_state(capsys, tmp_path):
     state = tmp_path / "state.txt"
     state.write_text("(robot_at m1)\n")
-    code, out, _ = run(capsys, "plan", "af3", "--from-state", str(state))
-    # the planner's reason is kept
-    assert code == 1 and out.strip() == "no plan found for af3: planner tamer: unsolvable incompletely"
+    code, out, err = run(capsys, "plan", "af3", "--from-state", str(state))
+    # the planner's reason is kept, on stderr (a failed run: stdout stays empty)
+    assert code == 1 and out == "" and err.strip() == "no plan found for af3: planner tamer: unsolvable incompletely"
     code, out, _ = run(capsys, "plan", "af3", "--state", str(state), "--json")
     js = json.loads(out)
     assert code == 1 and js["steps"] is None and js["reason"] == "planner tamer: unsolvable incompletely"

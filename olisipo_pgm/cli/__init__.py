@@ -51,9 +51,43 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
+def _one_value_options(parser: argparse.ArgumentParser, command: str) -> set[str]:
+    """The option strings of ``command`` that take exactly one value."""
+    sub = next((a for a in parser._actions if isinstance(a, argparse._SubParsersAction)), None)
+    chosen = None if sub is None else sub.choices.get(command)
+    if chosen is None:
+        return set()
+    return {o for a in chosen._actions if a.option_strings and a.nargs is None
+            and isinstance(a, (argparse._StoreAction, argparse._AppendAction)) for o in a.option_strings}
+
+
+def _join_dash_values(parser: argparse.ArgumentParser, argv: list[str]) -> list[str]:
+    """``--prior -1,nan`` as ``--prior=-1,nan``: argparse reads a value that starts with ``-`` as an option.
+
+    Only for options that take one value, and only when the next word is not an option of the
+    command (``--json``), so that the value reaches the option's own check and its message.
+    """
+    command = next((a for a in argv if not a.startswith("-")), None)
+    options = _one_value_options(parser, command) if command else set()
+    sub = next((a for a in parser._actions if isinstance(a, argparse._SubParsersAction)), None)
+    known = set(sub.choices[command]._option_string_actions) if options else set()
+    out, i = [], 0
+    while i < len(argv):
+        word = argv[i]
+        if (word in options and i + 1 < len(argv) and argv[i + 1].startswith("-") and argv[i + 1] != "-"
+                and argv[i + 1].split("=", 1)[0] not in known):
+            out.append(f"{word}={argv[i + 1]}")
+            i += 2
+            continue
+        out.append(word)
+        i += 1
+    return out
+
+
 def main(argv: list[str] | None = None) -> int:
-    """Run the command line; return the exit status (0 success, 1 a failed run, 2 bad input)."""
+    """Run the command line; return the exit status (0 success, 1 a failed run, 2 bad input, 130 interrupted)."""
     parser = build_parser()
+    argv = _join_dash_values(parser, list(sys.argv[1:] if argv is None else argv))
     args = parser.parse_args(argv)
     try:
         return int(args.func(args) or 0)

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import sys
 
 from .common import (add_json_arg, add_model_arg, add_plan_args, add_problem_args, emit_json,
                      load_model_from_args, load_problem_from_args, planner_from_args)
@@ -62,7 +63,7 @@ def run(args: argparse.Namespace) -> int:
     if "plan" in out:
         if not out["plan"]["found"]:
             why = out["plan"]["reason"]
-            print("no plan found" + (f": {why}" if why else ""))
+            print("no plan found" + (f": {why}" if why else ""), file=sys.stderr)
             return 1
         pl = out["plan"]
         print(f"plan from {pl['source']}: {pl['steps']} actions, makespan {pl['makespan']:g}: valid")

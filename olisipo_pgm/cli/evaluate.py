@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import sys
 import os
 import time
 from pathlib import Path
@@ -100,7 +101,7 @@ def run(args: argparse.Namespace) -> int:
     else:
         plan, planner = plan_from_args(args, spec, problem)
         if plan is None:
-            print(no_plan_message(spec, planner) + "; give --order or --order-file")
+            print(no_plan_message(spec, planner) + "; give --order or --order-file", file=sys.stderr)
             return 1
         order = list(plan.order(problem))
     belief = None

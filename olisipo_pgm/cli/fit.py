@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import math
 from pathlib import Path
 
 from ..errors import InputError
@@ -41,7 +42,7 @@ def parse_prior(text: str | None) -> tuple[float, float] | None:
         a, b = (float(x) for x in text.split(","))
     except ValueError:
         raise InputError(f"--prior: expected two positive numbers A,B such as 1,1, found {text!r}") from None
-    if not (a > 0 and b > 0):
+    if not (a > 0 and b > 0 and math.isfinite(a) and math.isfinite(b)):
         raise InputError(f"--prior: expected two positive numbers A,B such as 1,1, found {text!r}")
     return a, b
 

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import sys
 
 from .common import (add_json_arg, add_plan_args, add_problem_args, emit_json, load_problem_from_args,
                      no_plan_message, plan_from_args)
@@ -59,7 +60,7 @@ def run(args: argparse.Namespace) -> int:
     spec, problem = load_problem_from_args(args)
     plan, planner = plan_from_args(args, spec, problem)
     if plan is None:
-        print(no_plan_message(spec, planner))
+        print(no_plan_message(spec, planner), file=sys.stderr)
         return 1
     graph = build_plan_graph(problem, plan)
     if args.relaxed:

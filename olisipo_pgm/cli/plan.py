@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import sys
 import time
 
 from .common import (add_json_arg, add_plan_args, add_problem_args, emit_json, load_problem_from_args,
@@ -66,7 +67,7 @@ def run(args: argparse.Namespace) -> int:
         emit_json(plan_json(spec, plan, problem, planner, seconds))
         return 0 if plan is not None else 1
     if plan is None:
-        print(no_plan_message(spec, planner))
+        print(no_plan_message(spec, planner), file=sys.stderr)
         return 1
     n = len(plan.steps)
     print(f"plan for {spec.name} from {plan.source}: {n} action{'s' * (n != 1)},"

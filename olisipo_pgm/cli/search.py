@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import sys
 import gc
 
 from ..errors import InputError
@@ -104,7 +105,7 @@ def run(args: argparse.Namespace) -> int:
         if args.json:
             emit_json({"problem": spec.name, "found": False, "reason": planner.last_failure})
         else:
-            print(no_plan_message(spec, planner))
+            print(no_plan_message(spec, planner), file=sys.stderr)
         return 1
     graph = relax(build_plan_graph(problem, plan))
     if args.exhaustive:

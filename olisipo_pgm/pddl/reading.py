@@ -120,6 +120,8 @@ def _read_up(domain: str, problem: str):
     # a non-UTF-8 byte is reported in its own file, with its place
     dtext = read_text_file(domain, "the PDDL file", "a PDDL file", PDDLError)
     ptext = read_text_file(problem, "the PDDL file", "a PDDL file", PDDLError)
+    for text, path in ((dtext, domain), (ptext, problem)):
+        _check_ascii(text, path)
     try:
         check_text_features(dtext, domain, ptext, problem)
         rw = rewrite(dtext, domain, ptext, problem)
@@ -175,6 +177,31 @@ def _read_up(domain: str, problem: str):
 
 
 _MESSAGE_AT = re.compile(r"(?:found at|from) line: (\d+), col:? (\d+)", re.IGNORECASE)
+
+
+def _check_ascii(text: str, path: str) -> None:
+    r"""Refuse a character outside ASCII in PDDL text (comments aside), naming it and its place.
+
+    unified-planning's PDDL reader takes ASCII names only, and reports one that is not as a
+    syntax error elsewhere ("Expected ':init', found ':objects'").
+
+    >>> _check_ascii("(:objects m\u202e2 - machine) ; café", "p.pddl")   # doctest: +ELLIPSIS
+    Traceback (most recent call last):
+    ...
+    olisipo_pgm.errors.PDDLError: p.pddl:1:12: expected ASCII ... found U+202E RIGHT-TO-LEFT OVERRIDE, a bidi...
+    """
+    import unicodedata
+
+    for no, line in enumerate(text.splitlines(), 1):
+        code = line.split(";", 1)[0]
+        if code.isascii():
+            continue
+        col, ch = next((i, c) for i, c in enumerate(code, 1) if not c.isascii())
+        name = unicodedata.name(ch, "unnamed")
+        bidi = ", a bidirectional control character" if unicodedata.bidirectional(ch) in (
+            "LRE", "RLE", "LRO", "RLO", "PDF", "LRI", "RLI", "FSI", "PDI") or ch in "\u200e\u200f\u061c" else ""
+        raise PDDLError(f"expected ASCII (unified-planning's PDDL reader takes ASCII names only), found"
+                        f" U+{ord(ch):04X} {name}{bidi}", path, no, col)
 
 
 def read_text_file(path: str, what: str, expected: str, error: type[InputError] = InputError) -> str:
