@@ -170,7 +170,7 @@ class PGenBudget:
         return "no PGen budget"
 
 
-_PGEN_SECONDS = number(float, 0, exclusive=True, what="seconds")
+_PGEN_SECONDS = number(float, 0, MAX_SECONDS, exclusive=True, what="seconds")
 _PGEN_NODES = number(int, 1, 10 ** 9, what="a number of nodes")
 
 

@@ -132,8 +132,8 @@ def run(args: argparse.Namespace) -> int:
                 ev.push(h)
         else:
             order_m = order
-    except ValueError as exc:
-        raise InputError(f"invalid order: {exc}") from None
+    except ValueError as exc:   # the order file, where the order came from one
+        raise InputError(f"invalid order: {exc}", args.order_file) from None
     out: dict = {"order": [str(h) for h in order]}
     if args.method not in ("exact",):
         from ..evaluator import log10_of_scaled

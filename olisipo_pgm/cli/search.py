@@ -7,8 +7,8 @@ import sys
 import gc
 
 from ..errors import InputError
-from .common import (add_json_arg, add_model_arg, add_plan_args, add_problem_args, add_state_arg, emit_json,
-                     format_probability,
+from .common import (MAX_SECONDS, add_json_arg, add_model_arg, add_plan_args, add_problem_args, add_state_arg,
+                     emit_json, format_probability,
                      load_model_from_args, load_problem_from_args, no_plan_message, number, plan_from_args,
                      read_state)
 
@@ -17,7 +17,7 @@ ORDER = 40
 #: Seconds ``olisipo search`` gives PGen unless ``--budget`` says otherwise (``--budget none``: no limit).
 DEFAULT_BUDGET = 10.0
 
-_SECONDS = number(float, 0, what="seconds or 'none'")
+_SECONDS = number(float, 0, MAX_SECONDS, what="seconds or 'none'")
 
 
 def read_budget(text: str) -> float | None:
