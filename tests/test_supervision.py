@@ -468,3 +468,15 @@ def test_no_process_of_a_hanging_planner_command_outlives_olisipo(tmp_path, how)
         proc.wait(PATIENCE)
     finally:
         _cleanup(proc)
+
+
+def test_a_command_planner_printing_without_end_is_no_plan_past_its_output_limit():
+    from olisipo_pgm.data import bundled
+    from olisipo_pgm.pddl import load_problem
+    from olisipo_pgm.planning.command import CommandPlanner
+
+    problem = load_problem(*bundled("sf3").pddl_paths())
+    planner = CommandPlanner("yes {domain} {problem}", timeout=120, output_limit_mib=1)
+    planner = planner.tolerant() if hasattr(planner, "tolerant") else planner
+    assert planner.plan(problem) is None
+    assert planner.last_failure == "planner command 'yes {domain} {problem}': no plan (output over 1 MiB)"
