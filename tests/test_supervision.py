@@ -165,9 +165,11 @@ def _owner_of_a_group(tmp_path: Path) -> tuple[int, int, set[tuple[int, int]]]:
     while not pids.exists() and time.monotonic() < end:
         time.sleep(0.02)
     pgid = int(pids.read_text())
-    while len(group_members(pgid, 0)) < 3 and time.monotonic() < end:   # sh, two sleeps (and the guard)
+    found = descendants(owner)
+    while len(found) < 4 and time.monotonic() < end:   # the shell, two sleeps and the guard
         time.sleep(0.02)
-    return owner, pgid, descendants(owner)
+        found = descendants(owner)
+    return owner, pgid, found
 
 
 def test_the_guard_kills_the_group_when_its_owner_is_killed(tmp_path):
@@ -194,9 +196,11 @@ def test_the_guard_outlives_a_kill_of_its_owner_s_group(tmp_path):
     end = time.monotonic() + PATIENCE
     while not (tmp_path / "pids").exists() and time.monotonic() < end:
         time.sleep(0.02)
-    time.sleep(0.2)
     pgid = int((tmp_path / "pids").read_text())
     found = descendants(owner)
+    while len(found) < 5 and time.monotonic() < end:   # the owner, the shell, two sleeps and the guard
+        time.sleep(0.02)
+        found = descendants(owner)
     os.killpg(owner, signal.SIGKILL)
     os.waitpid(owner, 0)
     assert not wait_gone(found)
