@@ -36,8 +36,9 @@ ORDER = ["start (go_maintain_machine m1)", "end (go_maintain_machine m1)"]
 LINE = json.dumps({"problem": "sf3/p1", "dispatcher": "esterel", "trial": 0, "success": True, "replans": 0,
                    "happenings": 6, "reason": None, "seed": 0})
 
-#: Seconds a case may take (a case that reads a FIFO or loops for ever fails here, not the suite).
-CASE_SECONDS = 60
+#: Seconds a case may take (a case that reads a FIFO or loops for ever fails here, not the suite);
+#: ``OLISIPO_CASE_SECONDS`` overrides it.
+CASE_SECONDS = int(os.environ.get("OLISIPO_CASE_SECONDS", "60"))
 
 
 @dataclass(frozen=True)
@@ -253,8 +254,14 @@ def _cases() -> list[Case]:
 CASES = _cases()
 
 
-def _run(case: Case, folder: Path) -> tuple[int, str, str]:
-    """Run the case in this process (a timer bounds it); return (status, stdout, stderr)."""
+def _run(case: Case, folder: Path) -> tuple[int | str, str, str]:
+    """Run the case in this process (a timer bounds it); return (status, stdout, stderr).
+
+    The status is ``"slow"`` for a case that ran past :data:`CASE_SECONDS`, ``"traceback"`` for one
+    that raised (its traceback on the returned stderr).
+    """
+    import traceback
+
     from olisipo_pgm.cli import main
 
     _make(folder, case.files)
@@ -272,15 +279,22 @@ def _run(case: Case, folder: Path) -> tuple[int, str, str]:
                 code = main(argv)
             except SystemExit as exc:
                 code = exc.code if isinstance(exc.code, int) else 2
+            except TimeoutError:
+                code = "slow"
+            except Exception:   # noqa: BLE001 - a bug of the command: the case's verdict says so
+                code = "traceback"
+                traceback.print_exc()
     finally:
         signal.alarm(0)
         signal.signal(signal.SIGALRM, old)
     return code, out.getvalue(), err.getvalue()
 
 
-def verdict(case: Case, code: int, out: str, err: str, folder: Path) -> str:
-    """What the run got: ``refused``, ``accepted``, or the failure (``traceback``, ``silent``, ``weak``)."""
-    if "Traceback" in err:
+def verdict(case: Case, code: int | str, out: str, err: str, folder: Path) -> str:
+    """What the run got: ``refused``, ``accepted``, or the failure (``slow``, ``traceback``, ``weak``)."""
+    if code == "slow":
+        return "slow"
+    if "Traceback" in err or code == "traceback":
         return "traceback"
     if code == 2:
         lines = err.strip().splitlines()
