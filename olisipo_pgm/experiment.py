@@ -48,12 +48,14 @@ import numpy as np
 
 from .dispatch import DISPATCHERS, check_options, make_dispatcher, oracle_base, oracle_label, options_for
 from .errors import ExecutionError, InputError
+from .files import check_regular
 from .model import ProbabilityModel
 from .pddl import GroundProblem
 from .registry import adopt
 from .results import (LOCK_NAME, TrialOutcome, _outcome_key, _read_settings, _ResultsWriter, atomic_path, read_outcomes,
                       results_lock, write_atomic)
 from .statistics import (Z_PAPER, DispatcherSummary, improvement_interval, summarise_outcomes, wilson_interval)
+from .supervision import dask_task_cancelled, watch_parent
 from .world import World
 
 __all__ = [
@@ -193,7 +195,7 @@ class _TimedPlanner:
 def run_trial(problem: GroundProblem, model: ProbabilityModel, make: Callable[[], Any],
               seed: np.random.SeedSequence | int, *, name: str = "", trial: int = 0, master_seed: int = 0,
               timing: Timing | None = None, planner: Any = None, keep_trace: bool = False,
-              world_out: list | None = None) -> TrialOutcome:
+              world_out: list | None = None, stop: Callable[[], bool] | None = None) -> TrialOutcome:
     """Run one trial: a fresh world and a fresh dispatcher, step by step until it stops.
 
     Parameters
@@ -212,6 +214,9 @@ def run_trial(problem: GroundProblem, model: ProbabilityModel, make: Callable[[]
         (to tell planner time from the dispatcher's own time in ``timing``).
     keep_trace : bool
         Keep the world's trace (appended to ``world_out`` with the world).
+    stop : callable, optional
+        Asked after every happening; true ends the trial with an :class:`ExecutionError`
+        (a Dask task whose client is gone, see :func:`olisipo_pgm.supervision.dask_task_cancelled`).
 
     Returns
     -------
@@ -246,6 +251,8 @@ def run_trial(problem: GroundProblem, model: ProbabilityModel, make: Callable[[]
         if dec.kind == "dispatch":
             obs = world.dispatch(dec.happening)
             t_world += time.perf_counter() - t1
+            if stop is not None and stop():
+                raise ExecutionError(f"trial {trial} of {name} stopped: its task was cancelled")
             continue
         if dec.kind == "success":
             if not (world.goal_holds() and not world.executing):
@@ -359,6 +366,7 @@ def _run_chunk(config: ProblemConfig, dispatcher: str, trials: Sequence[int], se
     base = oracle_base(dispatcher)
     model = world if base is not None else believed
     name = base or dispatcher
+    stop = dask_task_cancelled()   # on a Dask worker: the client gone, the trial stops at its next happening
     timing = Timing()
     calls0, miss0 = planner.calls, planner.misses
     out = []
@@ -367,7 +375,7 @@ def _run_chunk(config: ProblemConfig, dispatcher: str, trials: Sequence[int], se
             return make_dispatcher(name, problem, model, planner, max_replans, max_happenings,
                                    **dict(options))
         o = run_trial(problem, world, make, trial_seed(seed, config.stream or config.name, k), name=config.name,
-                      trial=k, master_seed=seed, timing=timing, planner=planner)
+                      trial=k, master_seed=seed, timing=timing, planner=planner, stop=stop)
         if base is not None:
             o = dataclasses.replace(o, dispatcher=dispatcher)
         out.append(o.to_json())
@@ -709,10 +717,11 @@ def _ceilings(configs: Sequence[ProblemConfig], outdir: Path, horizon: int) -> d
     """The ceiling of every configuration, kept in ``OUT/ceiling.json`` so that a resume reuses it."""
     path = outdir / "ceiling.json"
     known: dict[str, Any] = {}
-    if path.exists():
+    if path.exists() or path.is_symlink():
+        check_regular(path, "the ceilings (JSON)")
         try:
             known = json.loads(path.read_text())
-        except json.JSONDecodeError:
+        except (json.JSONDecodeError, UnicodeDecodeError):
             known = {}
     out = {}
     for c in configs:
@@ -722,9 +731,7 @@ def _ceilings(configs: Sequence[ProblemConfig], outdir: Path, horizon: int) -> d
         hit = known.get(key)
         out[c.name] = Ceiling.from_json(hit) if hit is not None else compute_ceiling(c, horizon)
         known[key] = out[c.name].to_json()
-    tmp = path.with_suffix(".json.tmp")
-    tmp.write_text(json.dumps(known, indent=1, sort_keys=True) + "\n")
-    os.replace(tmp, path)
+    write_atomic(path, json.dumps(known, indent=1, sort_keys=True) + "\n", "the ceilings")
     return out
 
 
@@ -794,5 +801,8 @@ def _execute(tasks, seed, max_replans, max_happenings, workers, backend, schedul
             if client is not None:
                 client.close()
         return
-    with parallel_config(backend="loky", n_jobs=workers):
+    # Every worker watches this process and ends within WATCH_INTERVAL of its death, however it dies
+    # (olisipo_pgm.supervision): loky itself notices only between tasks.
+    with parallel_config(backend="loky", n_jobs=workers, initializer=watch_parent,
+                         initargs=(os.getpid(),)):
         yield from Parallel(n_jobs=workers, return_as="generator_unordered")(calls)

@@ -3,11 +3,13 @@
 from __future__ import annotations
 
 import argparse
+import os
 import sys
 import time
 from pathlib import Path
 
 from ..errors import InputError
+from ..files import check_regular
 from .common import (add_json_arg, add_model_arg, add_plan_args, add_problem_args, add_state_arg,
                      MIN_NORMAL, check_draw_path, emit_json, format_probability, load_model_from_args,
                      load_problem_from_args,
@@ -75,6 +77,8 @@ def _exact_limit(text: str) -> int:
 
 def read_order_file(path: str, problem) -> list:
     """Read one happening per line."""
+    if os.path.lexists(path) and not os.path.isdir(path):
+        check_regular(path, "an order file (one happening per line)")
     try:
         text = Path(path).read_text()
     except FileNotFoundError:
@@ -127,7 +131,7 @@ def run(args: argparse.Namespace) -> int:
     else:
         plan, planner = plan_from_args(args, spec, problem)
         if plan is None:
-            print(no_plan_message(spec, planner) + "; give --order or --order-file")
+            print(no_plan_message(spec, planner) + "; give --order or --order-file", file=sys.stderr)
             return 1
         order = list(plan.order(problem))
     belief = None
@@ -158,8 +162,8 @@ def run(args: argparse.Namespace) -> int:
                 ev.push(h)
         else:
             order_m = order
-    except ValueError as exc:
-        raise InputError(f"invalid order: {exc}") from None
+    except ValueError as exc:   # the order file, where the order came from one
+        raise InputError(f"invalid order: {exc}", args.order_file) from None
     out: dict = {"order": [str(h) for h in order]}
     if args.method not in ("exact",):
         from ..evaluator import log10_of_scaled

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import math
 from pathlib import Path
 
 from ..errors import InputError
@@ -41,7 +42,7 @@ def parse_prior(text: str | None) -> tuple[float, float] | None:
         a, b = (float(x) for x in text.split(","))
     except ValueError:
         raise InputError(f"--prior: expected two positive numbers A,B such as 1,1, found {text!r}") from None
-    if not (a > 0 and b > 0):
+    if not (a > 0 and b > 0 and math.isfinite(a) and math.isfinite(b)):
         raise InputError(f"--prior: expected two positive numbers A,B such as 1,1, found {text!r}")
     return a, b
 
@@ -54,10 +55,9 @@ def run(args: argparse.Namespace) -> int:
     spec, problem = load_problem_from_args(args)
     fit = fit_model(problem, read_traces(args.traces, problem), prior, args.share)
     out = Path(args.out)
-    try:
-        out.write_text(fit.to_yaml())
-    except OSError as exc:
-        raise InputError(f"cannot write the fitted model: {exc.strerror}", str(out)) from None
+    from ..files import write_atomic
+
+    write_atomic(out, fit.to_yaml(), "the fitted model")
     if args.json:
         emit_json({**fit.to_json(), "out": str(out)})
         return 0

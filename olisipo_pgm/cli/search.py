@@ -3,11 +3,12 @@
 from __future__ import annotations
 
 import argparse
+import sys
 import gc
 
 from ..errors import InputError
-from .common import (add_json_arg, add_model_arg, add_plan_args, add_problem_args, add_state_arg, emit_json,
-                     format_probability,
+from .common import (MAX_SECONDS, add_json_arg, add_model_arg, add_plan_args, add_problem_args, add_state_arg,
+                     emit_json, format_probability,
                      load_model_from_args, load_problem_from_args, no_plan_message, number, plan_from_args,
                      read_state)
 
@@ -16,7 +17,7 @@ ORDER = 40
 #: Seconds ``olisipo search`` gives PGen unless ``--budget`` says otherwise (``--budget none``: no limit).
 DEFAULT_BUDGET = 10.0
 
-_SECONDS = number(float, 0, what="seconds or 'none'")
+_SECONDS = number(float, 0, MAX_SECONDS, what="seconds or 'none'")
 
 
 def read_budget(text: str) -> float | None:
@@ -44,7 +45,7 @@ def register(sub: argparse._SubParsersAction) -> None:
                         " best order found so far is printed, not proven optimal, with an upper bound on"
                         " the optimum; 'none' searches until the order is proven optimal (which can take"
                         " very long on large plans)")
-    p.add_argument("--max-nodes", metavar="N", type=number(int, 1, what="the number of nodes"),
+    p.add_argument("--max-nodes", metavar="N", type=number(int, 1, 10 ** 9, what="the number of nodes"),
                    help="budget in expanded search nodes")
     p.add_argument("--exhaustive", action="store_true",
                    help="enumerate every valid order instead (for checking; grows factorially)")
@@ -104,7 +105,7 @@ def run(args: argparse.Namespace) -> int:
         if args.json:
             emit_json({"problem": spec.name, "found": False, "reason": planner.last_failure})
         else:
-            print(no_plan_message(spec, planner))
+            print(no_plan_message(spec, planner), file=sys.stderr)
         return 1
     graph = relax(build_plan_graph(problem, plan))
     if args.exhaustive:

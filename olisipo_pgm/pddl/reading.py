@@ -7,11 +7,13 @@ of unified-planning's is located in the user's file (``path:line:col``).
 
 from __future__ import annotations
 
+import os
 import re
 from collections.abc import Iterable
 from pathlib import Path
 
 from ..errors import InputError, PDDLError, UnsupportedFeatureError
+from ..files import check_regular
 
 
 _FEATURE_TOKENS = {
@@ -108,11 +110,18 @@ def _read_up(domain: str, problem: str):
     from .text import check_text_features, rewrite
 
     for p in (domain, problem):
+        if os.path.lexists(p) and not os.path.isdir(p):
+            try:   # a device, a FIFO, a symlink loop or a huge file: refused before a byte is read
+                check_regular(p, "a PDDL file")
+            except InputError as exc:
+                raise PDDLError(exc.message, p) from None
         if not Path(p).is_file():
             raise PDDLError("no such file: expected a PDDL file", p)
     # a non-UTF-8 byte is reported in its own file, with its place
     dtext = read_text_file(domain, "the PDDL file", "a PDDL file", PDDLError)
     ptext = read_text_file(problem, "the PDDL file", "a PDDL file", PDDLError)
+    for text, path in ((dtext, domain), (ptext, problem)):
+        _check_ascii(text, path)
     try:
         check_text_features(dtext, domain, ptext, problem)
         rw = rewrite(dtext, domain, ptext, problem)
@@ -170,6 +179,31 @@ def _read_up(domain: str, problem: str):
 _MESSAGE_AT = re.compile(r"(?:found at|from) line: (\d+), col:? (\d+)", re.IGNORECASE)
 
 
+def _check_ascii(text: str, path: str) -> None:
+    r"""Refuse a character outside ASCII in PDDL text (comments aside), naming it and its place.
+
+    unified-planning's PDDL reader takes ASCII names only, and reports one that is not as a
+    syntax error elsewhere ("Expected ':init', found ':objects'").
+
+    >>> _check_ascii("(:objects m\u202e2 - machine) ; café", "p.pddl")   # doctest: +ELLIPSIS
+    Traceback (most recent call last):
+    ...
+    olisipo_pgm.errors.PDDLError: p.pddl:1:12: expected ASCII ... found U+202E RIGHT-TO-LEFT OVERRIDE, a bidi...
+    """
+    import unicodedata
+
+    for no, line in enumerate(text.splitlines(), 1):
+        code = line.split(";", 1)[0]
+        if code.isascii():
+            continue
+        col, ch = next((i, c) for i, c in enumerate(code, 1) if not c.isascii())
+        name = unicodedata.name(ch, "unnamed")
+        bidi = ", a bidirectional control character" if unicodedata.bidirectional(ch) in (
+            "LRE", "RLE", "LRO", "RLO", "PDF", "LRI", "RLI", "FSI", "PDI") or ch in "\u200e\u200f\u061c" else ""
+        raise PDDLError(f"expected ASCII (unified-planning's PDDL reader takes ASCII names only), found"
+                        f" U+{ord(ch):04X} {name}{bidi}", path, no, col)
+
+
 def read_text_file(path: str, what: str, expected: str, error: type[InputError] = InputError) -> str:
     r"""Read a UTF-8 text file; a missing file, a folder or a non-UTF-8 byte is ``error`` with its place.
 
@@ -194,6 +228,11 @@ def read_text_file(path: str, what: str, expected: str, error: type[InputError] 
     olisipo_pgm.errors.InputError: ...:2:6: cannot read the domain: expected UTF-8 text, found byte 0xe9 ...
     >>> os.unlink(fh.name)
     """
+    if os.path.lexists(path) and not os.path.isdir(path):
+        try:   # a device, a FIFO, a symlink loop or a huge file: refused before a byte is read
+            check_regular(path, expected)
+        except InputError as exc:
+            raise error(exc.message, path) from None
     try:
         data = Path(path).read_bytes()
     except FileNotFoundError:
