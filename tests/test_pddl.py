@@ -737,3 +737,28 @@ def test_the_cache_is_bounded_and_can_be_turned_off(tmp_path, monkeypatch):
     monkeypatch.delenv("OLISIPO_CACHE_DIR")
     monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path / "xdg"))
     assert cache.cache_dir() == tmp_path / "xdg" / "olisipo_pgm" / "ground"
+
+
+def test_a_problem_with_more_typed_atoms_than_the_limit_is_refused_before_any_is_built(tmp_path, monkeypatch):
+    # 2,000 objects and a ternary predicate: 8 billion facts, refused in one line instead of never ending
+    domain = """(define (domain big) (:requirements :typing :durative-actions) (:types obj)
+(:predicates (near ?x ?y ?z - obj) (seen ?x - obj))
+(:durative-action look :parameters (?x - obj) :duration (= ?duration 1)
+ :condition (at start (near ?x ?x ?x)) :effect (at end (seen ?x))))"""
+    objects = " ".join(f"o{i}" for i in range(2_000))
+    problem = f"(define (problem p) (:domain big) (:objects {objects} - obj) (:init (near o0 o0 o0)) (:goal (seen o0)))"
+    d, p = tmp_path / "d.pddl", tmp_path / "p.pddl"
+    d.write_text(domain)
+    p.write_text(problem)
+    limit = r"8,000,002,000 facts .* more than the limit of 2,000,000; OLISIPO_MAX_FACTS"
+    with pytest.raises(PDDLError, match=limit) as e:
+        load_problem(d, p)
+    assert str(e.value).startswith(str(p)) and "\n" not in str(e.value)
+    monkeypatch.setenv("OLISIPO_MAX_FACTS", "100")
+    small = tmp_path / "small.pddl"
+    small.write_text(problem.replace(objects, "o0 o1 o2 o3 o4"))   # 130 facts
+    with pytest.raises(PDDLError, match="130 facts"):
+        load_problem(d, small)
+    monkeypatch.setenv("OLISIPO_MAX_FACTS", "many")
+    with pytest.raises(PDDLError, match="OLISIPO_MAX_FACTS: expected a whole number"):
+        load_problem(d, small)

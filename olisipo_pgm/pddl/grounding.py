@@ -10,6 +10,8 @@ done here: relaxed reachability over the temporal actions, as planners do
 from __future__ import annotations
 
 import itertools
+import math
+import os
 from collections.abc import Mapping
 from dataclasses import dataclass
 from types import MappingProxyType
@@ -581,6 +583,26 @@ def _type_name(t, names: Mapping[str, str] | None = None) -> str:
     return (names or {}).get(low, low)
 
 
+#: The most facts (typed atoms of every predicate) a problem may have: every fact is a chain in the
+#: evaluator and a string in memory (about 2 GiB resident at this many). ``OLISIPO_MAX_FACTS``
+#: overrides it.
+MAX_FACTS = 2_000_000
+
+
+def max_facts() -> int:
+    """:data:`MAX_FACTS`, or the whole number in ``OLISIPO_MAX_FACTS`` when that is set."""
+    text = os.environ.get("OLISIPO_MAX_FACTS", "").strip()
+    if not text:
+        return MAX_FACTS
+    try:
+        value = int(text)
+    except ValueError:
+        raise PDDLError(f"OLISIPO_MAX_FACTS: expected a whole number of facts, found {text!r}") from None
+    if value < 1:
+        raise PDDLError(f"OLISIPO_MAX_FACTS: expected a whole number of at least 1, found {text!r}")
+    return value
+
+
 def ground(up_problem, domain: str, problem: str, names: Mapping[str, str] | None = None,
            reachable: bool = True) -> GroundProblem:
     """Ground a unified-planning problem read from ``domain`` and ``problem`` into a :class:`GroundProblem`.
@@ -628,12 +650,14 @@ def ground(up_problem, domain: str, problem: str, names: Mapping[str, str] | Non
 
     predicates: dict[str, tuple[str, ...]] = {}
     facts: list[str] = []
-    for fl in upp.fluents:
-        if not fl.type.is_bool_type():
-            continue
-        types = [prm.type for prm in fl.signature]
-        predicates[user(fl.name)] = tuple(_type_name(t, names) for t in types)
-        doms = [[o.name.lower() for o in upp.objects(t)] for t in types]
+    typed = [(fl, [[o.name.lower() for o in upp.objects(prm.type)] for prm in fl.signature])
+             for fl in upp.fluents if fl.type.is_bool_type()]
+    count, limit = sum(math.prod(len(d) for d in doms) for _, doms in typed), max_facts()
+    if count > limit:   # counted before any is built: a refusal in a second, not minutes and gigabytes
+        raise PDDLError(f"{count:,} facts (every typed atom of every predicate) are more than the limit of"
+                        f" {limit:,}; OLISIPO_MAX_FACTS raises it", problem)
+    for fl, doms in typed:
+        predicates[user(fl.name)] = tuple(_type_name(prm.type, names) for prm in fl.signature)
         for combo in itertools.product(*doms):
             facts.append(canonical_fact(user(fl.name), combo))
 
