@@ -112,6 +112,18 @@ def table_note(improvement: bool = True, ceiling: bool = True) -> str:
     return " ".join(parts)
 
 
+def _improvement_cells(s: ProblemSummary, pairs: Sequence[tuple[str, str]]) -> list[str]:
+    """The improvement interval of each pair ``(ours, baseline)`` on one problem, "-" where one is missing."""
+    cells = []
+    for o, b in pairs:
+        if o in s.dispatchers and b in s.dispatchers:
+            lo, hi = improvement_interval(s.dispatchers[o].wilson, s.dispatchers[b].wilson)
+            cells.append(f"[{lo:.4f}, {hi:.4f}]")
+        else:
+            cells.append("-")
+    return cells
+
+
 def table_text(summaries: Sequence[ProblemSummary], width: int = 100) -> str:
     """Table 1 for a terminal of ``width`` columns: success rates and improvements only, plain text.
 
@@ -138,12 +150,7 @@ def table_text(summaries: Sequence[ProblemSummary], width: int = 100) -> str:
             x = s.dispatchers.get(d)
             cells.append("-" if x is None or not x.trials else f"{x.successes}/{x.trials} ="
                          f" {x.successes / x.trials:.4f} [{x.wilson[0]:.2f}, {x.wilson[1]:.2f}]")
-        for o, b in pairs:
-            if o in s.dispatchers and b in s.dispatchers:
-                lo, hi = improvement_interval(s.dispatchers[o].wilson, s.dispatchers[b].wilson)
-                cells.append(f"[{lo:.4f}, {hi:.4f}]")
-            else:
-                cells.append("-")
+        cells += _improvement_cells(s, pairs)
         rows.append(cells)
     head = ["problem", *ds, *(f"{o} vs {b}" for o, b in pairs)]
     widths = [max(len(r[i]) for r in [head, *rows]) for i in range(len(head))]
@@ -281,12 +288,7 @@ def table_markdown(summaries: Sequence[ProblemSummary], title: str | None = None
     lines += ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
     for s in summaries:
         cells = [s.name] + [_summary_cell(s.dispatchers[d]) if d in s.dispatchers else "-" for d in ds]
-        for o, b in pairs:
-            if o in s.dispatchers and b in s.dispatchers:
-                lo, hi = improvement_interval(s.dispatchers[o].wilson, s.dispatchers[b].wilson)
-                cells.append(f"[{lo:.4f}, {hi:.4f}]")
-            else:
-                cells.append("-")
+        cells += _improvement_cells(s, pairs)
         for o, d in losses:
             if o in s.dispatchers and d in s.dispatchers:
                 lo, hi = improvement_interval(s.dispatchers[o].wilson, s.dispatchers[d].wilson)
