@@ -56,7 +56,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .dispatch import DEFAULT_MAX_HAPPENINGS, DEFAULT_MAX_REPLANS, DEFAULT_PGEN_NODES, Decision, Observation
+from .dispatch import (DEFAULT_MAX_HAPPENINGS, DEFAULT_MAX_REPLANS, DEFAULT_PGEN_NODES, Decision, Observation,
+                       oracle_label)
 from .errors import InputError
 from .executor import OlisipoExecutor
 from .model import ProbabilityModel
@@ -427,11 +428,17 @@ def run_chains(config, chains: int, trials: int, seed: int = 0, mode: str = "mea
     if workers <= 1:
         rows = [_run_chain(config, r, *args) for r in range(chains)]
     else:
-        from joblib import Parallel, delayed
+        import os
 
-        rows = Parallel(n_jobs=workers, backend="loky")(delayed(_run_chain)(config, r, *args) for r in range(chains))
+        from joblib import Parallel, delayed, parallel_config
+
+        from .supervision import watch_parent
+
+        # as in the experiment's pool: every worker ends when this process does, however it ends
+        with parallel_config(backend="loky", n_jobs=workers, initializer=watch_parent, initargs=(os.getpid(),)):
+            rows = Parallel(n_jobs=workers)(delayed(_run_chain)(config, r, *args) for r in range(chains))
     name = {"mean": "olisipo-learn", "thompson": "olisipo-learn (Thompson)", "fixed": "olisipo",
-            "oracle": "olisipo@oracle"}[mode]
+            "oracle": oracle_label("olisipo")}[mode]
     return ChainResult(config.name, name, np.array([r[0] for r in rows], dtype=bool),
                        np.array([r[1] for r in rows], dtype=int), np.array([r[2] for r in rows]),
                        np.array([r[3] for r in rows]), np.array([r[4] for r in rows]))

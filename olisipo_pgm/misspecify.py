@@ -45,6 +45,7 @@ from pathlib import Path
 import numpy as np
 
 from .errors import InputError
+from .files import write_atomic
 from .model import ProbabilityModel, dump_model_yaml
 from .pddl import GroundProblem
 
@@ -155,8 +156,8 @@ def misspecified_configs(configs: Sequence, sigmas: Sequence[float], draws: int,
                                                                   zlib.crc32(f"{sigma:g}".encode())))
                 believed = misspecify_model(truth, problem, sigma, np.random.Generator(np.random.PCG64(ss)))
                 path = folder / f"{_safe(name)}.yaml"
-                path.write_text(f"# believed model of {c.name}, σ = {sigma:g}, draw {j}, seed {seed}\n"
-                                + dump_model_yaml(believed))
+                write_atomic(path, f"# believed model of {c.name}, σ = {sigma:g}, draw {j}, seed {seed}\n"
+                             + dump_model_yaml(believed), "the believed model")
                 # draw j of every σ on the same streams (σ changes only the belief); different draws on
                 # independent ones, so that pooling the draws of one σ pools independent trials
                 stream = c.name if draws == 1 else f"{c.name}#{j}"

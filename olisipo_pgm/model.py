@@ -131,11 +131,16 @@ def world_actions(problem: GroundProblem, model: ProbabilityModel) -> list:
     ceiling, olisipo-plus's rollouts) sees each one the world may enable.
     Without such facts this is ``list(problem.actions.values())``.
     """
+    return _reachable_with(problem, (*model.appears, *(f for f, v in model.initial.items() if v > 0)))
+
+
+def _reachable_with(problem: GroundProblem, maybe_true: Iterable[str]) -> list:
+    """The actions reachable from ``:init`` together with ``maybe_true`` (facts the world may make true)."""
     acts = problem.actions
     reached = problem.reachable_facts
     if reached is None:
         return list(acts.values())
-    outside = {f for f in (*model.appears, *(f for f, v in model.initial.items() if v > 0)) if f not in reached}
+    outside = {f for f in maybe_true if f not in reached}
     return acts.widen(outside) if outside else list(acts.values())
 
 
@@ -220,13 +225,9 @@ class _Builder:
     def _actions(self, appears: Mapping[str, float]) -> list:
         """The actions the model's tables cover: every reachable one, those reachable from a fact the world
         may make true (``appear``, a layer-0 belief) that grounding left out, and every ground key."""
-        p = self.problem
-        acts = p.actions
-        outside = set()
-        if p.reachable_facts is not None:
-            outside = {f for f in (*appears, *(f for f, v in self.initial.items() if v > 0))
-                       if f not in p.reachable_facts}
-        found = {a.name: a for a in (acts.widen(outside) if outside else acts.values())}
+        acts = self.problem.actions
+        maybe_true = (*appears, *(f for f, v in self.initial.items() if v > 0))
+        found = {a.name: a for a in _reachable_with(self.problem, maybe_true)}
         for name in self.act_ground:
             if name not in found:
                 found[name] = acts[name]

@@ -83,13 +83,6 @@ MEAN_COLUMNS = (("mean_replans_success", "mean replans over successes"),
                 ("mean_happenings_success", "mean happenings over successes"),
                 ("mean_happenings_failure", "mean happenings over failures"))
 
-#: The line under every Markdown table that says how to read it.
-TABLE_NOTE = ("Success: k/n = observed rate [95% Wilson interval, z = 1.9599]. Improvement: the"
-              " paper's interval [lo_O - hi_E, hi_O - lo_E]. Ceiling: the optimal policy's success"
-              " probability when it gives up in dead ends (docs/MODEL.md section 7), and each"
-              " dispatcher's observed rate over it. Replans and happenings: means over the"
-              " successful trials only, or over the failed trials only, as the column says.")
-
 #: Added to :data:`TABLE_NOTE` when the table has oracle runs (a world that differs from the belief).
 LOSS_NOTE = (" NAME@oracle: the dispatcher believing the world's own model, on the same trial streams. Loss:"
              " the oracle's rate minus the dispatcher's, with the interval [lo_oracle - hi_D, hi_oracle - lo_D].")
@@ -110,6 +103,10 @@ def table_note(improvement: bool = True, ceiling: bool = True) -> str:
     parts.append("Replans and happenings: means over the successful trials only, or over the failed trials"
                  " only, as the column says.")
     return " ".join(parts)
+
+
+#: The line under every Markdown table that says how to read it (every column's sentence).
+TABLE_NOTE = table_note()
 
 
 def _improvement_cells(s: ProblemSummary, pairs: Sequence[tuple[str, str]]) -> list[str]:

@@ -13,7 +13,7 @@ from ..files import check_regular
 from .common import (add_json_arg, add_model_arg, add_plan_args, add_problem_args, add_state_arg,
                      MIN_NORMAL, check_draw_path, emit_json, format_probability, load_model_from_args,
                      load_problem_from_args,
-                     no_plan_message, plan_from_args, probability_json, read_state)
+                     no_plan_message, number, plan_from_args, probability_json, read_state)
 
 ORDER = 30
 
@@ -45,7 +45,8 @@ def register(sub: argparse._SubParsersAction) -> None:
                    help="the incremental evaluator (fast), exact variable elimination on the pruned DBN"
                         " (exact), both (default), or the fast evaluator beside one exact method by name: "
                         + exact)
-    p.add_argument("--exact-limit", metavar="VARIABLES", type=_exact_limit, default=DEFAULT_EXACT_LIMIT,
+    p.add_argument("--exact-limit", metavar="VARIABLES", type=number(int, 1, 1000, what="a number of variables"),
+                   default=DEFAULT_EXACT_LIMIT,
                    help="skip exact inference, saying so in one line, when the largest factor variable"
                         " elimination would build (estimated on the DBN's graph, min-fill order) spans more"
                         f" than this many binary variables (default {DEFAULT_EXACT_LIMIT}: 2^"
@@ -63,16 +64,6 @@ def register(sub: argparse._SubParsersAction) -> None:
 #: Exact inference is skipped above a largest factor of this many binary variables (2**24 entries, 128 MB
 #: of float64 for that factor alone).
 DEFAULT_EXACT_LIMIT = 24
-
-
-def _exact_limit(text: str) -> int:
-    try:
-        value = int(text)
-    except ValueError:
-        value = -1
-    if value < 1:
-        raise argparse.ArgumentTypeError(f"expected a whole number of variables of at least 1, found {text!r}")
-    return value
 
 
 def read_order_file(path: str, problem) -> list:

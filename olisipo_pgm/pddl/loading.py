@@ -9,7 +9,7 @@ from pathlib import Path
 from ..errors import PDDLError
 from .cache import cache_dir, cache_key, read_cached, write_cached
 from .grounding import ground
-from .reading import _check_domain_name, _goal_place, _read_up, _unsupported
+from .reading import _check_domain_name, _goal_place, _read_up, _unsupported, refuse_special
 from .vocabulary import DeferredUPProblem, GroundProblem
 
 
@@ -49,6 +49,8 @@ def load_problem(domain: str | Path, problem: str | Path) -> GroundProblem:
     paths = (domain, problem)
     folder, key = cache_dir(), None
     if folder is not None:
+        for p in paths:   # before the cache reads them: a FIFO would hang, a huge file be read whole
+            refuse_special(p, "a PDDL file", PDDLError)
         try:
             key = cache_key(Path(domain).read_bytes(), Path(problem).read_bytes())
         except OSError:

@@ -109,15 +109,7 @@ def _read_up(domain: str, problem: str):
 
     from .text import check_text_features, rewrite
 
-    for p in (domain, problem):
-        if os.path.lexists(p) and not os.path.isdir(p):
-            try:   # a device, a FIFO, a symlink loop or a huge file: refused before a byte is read
-                check_regular(p, "a PDDL file")
-            except InputError as exc:
-                raise PDDLError(exc.message, p) from None
-        if not Path(p).is_file():
-            raise PDDLError("no such file: expected a PDDL file", p)
-    # a non-UTF-8 byte is reported in its own file, with its place
+    # a missing file, a folder, a special file or a non-UTF-8 byte is reported in its own file, with its place
     dtext = read_text_file(domain, "the PDDL file", "a PDDL file", PDDLError)
     ptext = read_text_file(problem, "the PDDL file", "a PDDL file", PDDLError)
     for text, path in ((dtext, domain), (ptext, problem)):
@@ -204,6 +196,18 @@ def _check_ascii(text: str, path: str) -> None:
                         f" U+{ord(ch):04X} {name}{bidi}", path, no, col)
 
 
+def refuse_special(path: str, expected: str, error: type[InputError] = InputError) -> None:
+    """Refuse a device, a FIFO, a symlink loop or a huge file as ``error`` before a byte of it is read.
+
+    A missing file or a folder passes: the reader reports those with its own words.
+    """
+    if os.path.lexists(path) and not os.path.isdir(path):
+        try:
+            check_regular(path, expected)
+        except InputError as exc:
+            raise error(exc.message, path) from None
+
+
 def read_text_file(path: str, what: str, expected: str, error: type[InputError] = InputError) -> str:
     r"""Read a UTF-8 text file; a missing file, a folder or a non-UTF-8 byte is ``error`` with its place.
 
@@ -228,11 +232,7 @@ def read_text_file(path: str, what: str, expected: str, error: type[InputError] 
     olisipo_pgm.errors.InputError: ...:2:6: cannot read the domain: expected UTF-8 text, found byte 0xe9 ...
     >>> os.unlink(fh.name)
     """
-    if os.path.lexists(path) and not os.path.isdir(path):
-        try:   # a device, a FIFO, a symlink loop or a huge file: refused before a byte is read
-            check_regular(path, expected)
-        except InputError as exc:
-            raise error(exc.message, path) from None
+    refuse_special(path, expected, error)
     try:
         data = Path(path).read_bytes()
     except FileNotFoundError:

@@ -354,9 +354,10 @@ class GroundProblem:
                        for lit in a.start_effects + a.end_effects]
             added = frozenset(lit.fact for lit in effects if lit.positive)
             deleted = frozenset(lit.fact for lit in effects if not lit.positive)
+        changed = self.actions.changed() if self.reachable_facts is not None else frozenset()
         for lit in self.goal:
             which = "no action"
-            if self.reachable_facts is not None and lit.fact[1:-1].split(" ", 1)[0] in self.actions.changed():
+            if lit.fact[1:-1].split(" ", 1)[0] in changed:
                 which = "no action reachable from :init" if state is None else "no action reachable from it"
             if lit.positive and lit.fact not in s and lit.fact not in added:
                 return f"the goal requires {lit.fact}, which {which} adds and {where} lacks"
