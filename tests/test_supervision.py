@@ -397,7 +397,7 @@ import time
 
 from distributed import LocalCluster
 
-cluster = LocalCluster(n_workers=1, threads_per_worker=2, processes=False, dashboard_address=None,
+cluster = LocalCluster(n_workers=1, threads_per_worker=1, processes=False, dashboard_address=None,
                        protocol="tcp", host="127.0.0.1")
 print(cluster.scheduler_address, flush=True)
 time.sleep(3600)
