@@ -188,7 +188,8 @@ def test_the_guard_outlives_a_kill_of_its_owner_s_group(tmp_path):
         sub = os.fork()
         if sub == 0:
             try:
-                run_in_group(f"echo $$ > {tmp_path}/pids; sleep 60 & sleep 60", shell=True)
+                run_in_group(f"echo $$ > {tmp_path}/pids.tmp; mv {tmp_path}/pids.tmp {tmp_path}/pids; "
+                             "sleep 60 & sleep 60", shell=True)
             finally:
                 os._exit(0)
         os.waitpid(sub, 0)
@@ -226,7 +227,8 @@ def test_a_worker_ends_within_a_second_of_its_parent_s_death_even_mid_computatio
         worker = os.fork()
         if worker == 0:
             watch_parent(os.getppid())
-            (tmp_path / "worker").write_text(str(os.getpid()))
+            (tmp_path / "worker.tmp").write_text(str(os.getpid()))
+            os.replace(tmp_path / "worker.tmp", tmp_path / "worker")   # never seen empty (a CI run read '')
             while True:   # a long pure-Python computation, as PGen is
                 sum(i * i for i in range(1000))
         time.sleep(3600)
