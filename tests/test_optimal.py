@@ -208,7 +208,7 @@ def test_against_the_slow_reference(case, horizon):
         assert value == pytest.approx(ref.initial(horizon), abs=1e-12)
 
 
-@pytest.mark.parametrize("case", ["toy", "sf3/p1", "af2"])
+@pytest.mark.parametrize("case", ["toy", "sf3/p1", pytest.param("af2", marks=pytest.mark.slow)])   # af2: 5 s
 def test_policy_and_dead_ends_against_the_reference(case):
     """Every decision reaches the reference's best value; dead ends agree everywhere."""
     p, m = {"toy": toy, "af2": af2}.get(case, lambda: load(case))()

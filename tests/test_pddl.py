@@ -560,9 +560,11 @@ def _reference_reachable(instances, init):
     return kept, reached
 
 
-REACHABILITY_CASES = ["sf3", "af3/p5", "delivery/w4_m3_g2", "skip_door/r2_w3", "ipc/depots/p01", "ipc/driverlog/p01",
-                      "ipc/floortile/p01", "ipc/matchcellar/p02", "ipc/rovers/p01", "ipc/satellite/p02",
-                      "ipc/zenotravel/p01"]
+# the fast tier grounds one IPC problem; the others (2-6 s each, unified-planning's unfiltered grounding) are slow
+REACHABILITY_CASES = ["sf3", "af3/p5", "delivery/w4_m3_g2", "skip_door/r2_w3", "ipc/depots/p01"] + [
+    pytest.param(name, marks=pytest.mark.slow)
+    for name in ("ipc/driverlog/p01", "ipc/floortile/p01", "ipc/matchcellar/p02", "ipc/rovers/p01",
+                 "ipc/satellite/p02", "ipc/zenotravel/p01")]
 
 
 @pytest.mark.parametrize("name", REACHABILITY_CASES)

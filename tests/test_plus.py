@@ -144,6 +144,7 @@ def test_never_dispatches_an_illegal_happening(name, load_bundled, planner):
         assert o.dispatcher == "olisipo-plus" and o.happenings <= 200
 
 
+@pytest.mark.slow   # two experiments, one with a worker pool (5 s)
 def test_same_seed_same_outcomes_for_any_worker_count(tmp_path):
     configs = [bundled_config("af3/p2")]
     opts = {"rollouts": 64, "leave_states": 4}

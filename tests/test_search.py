@@ -504,6 +504,7 @@ def test_branch_and_bound_equals_exhaustive_below_the_smallest_float(case, facto
         assert problem.run(got.order, state, executing).valid and is_consistent(graph, got.nodes)
 
 
+@pytest.mark.slow   # 7 s: a search at a size the fast tier's small CLI searches do not reach
 def test_cli_search_returns_an_order_on_a_160_happening_factory(tmp_path, capsys):
     """SF with 80 machines, spontaneous losses and no gains: every order's P(A ∩ G) is below 1e-308."""
     import json

@@ -261,6 +261,7 @@ def test_the_beam_and_the_moves_return_valid_orders_worth_what_they_say(tmp_path
         assert math.isclose(evaluate_order(problem, model, order).p_success, moved[0], rel_tol=1e-12)
 
 
+@pytest.mark.slow   # 200 examples take 14 s on CI; the dominance pruning's other properties run in the fast tier
 @settings(max_examples=200)
 @given(search_cases(), st.data())
 def test_equal_future_projections_admit_the_same_futures(case, data):
