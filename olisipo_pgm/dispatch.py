@@ -42,7 +42,7 @@ __all__ = ["Observation", "Decision", "Dispatcher", "DispatcherSpec", "Dispatche
            "DEFAULT_MAX_REPLANS", "DEFAULT_MAX_HAPPENINGS", "DEFAULT_PGEN_NODES", "ROLES", "DEFAULT_COLOUR",
            "register_dispatcher", "make_dispatcher", "describe_dispatcher", "dispatcher_names", "dispatcher_role",
            "dispatcher_colour", "parse_dispatcher_option", "options_for", "check_options", "no_plan_reason",
-           "ORACLE", "oracle_label", "oracle_base"]
+           "ORACLE", "oracle_label", "oracle_base", "trial_options"]
 
 #: Replans a trial may make (docs/MODEL.md section 5); needing one more is a failure.
 DEFAULT_MAX_REPLANS = 10
@@ -393,6 +393,38 @@ def make_dispatcher(name: str, problem, model, planner, max_replans: int = DEFAU
     kept = {k: v for k, v in options.items() if k in accepted}
     return spec.factory()(problem, model, planner, max_replans=max_replans, max_happenings=max_happenings, **kept)
 
+
+def trial_options(name: str, options: Mapping[str, Any], seed: int, stream: str, trial: int) -> dict[str, Any]:
+    """The options of dispatcher ``name`` for trial ``trial``: a ``seed`` of its own for a randomised dispatcher.
+
+    A dispatcher whose factory takes a ``seed`` (olisipo-learn's Thompson
+    draws) gets, in every trial, a seed drawn from a stream of its own:
+    derived from the master ``seed`` (or the user's ``seed`` option, which
+    then seeds every trial's stream instead), the problem's ``stream`` name and
+    the trial, and independent of the world's stream (:func:`~olisipo_pgm.experiment.trial_seed`).
+    Without it every trial of a run drew the same numbers.  Other dispatchers'
+    options are returned unchanged.
+
+    >>> trial_options("olisipo", {"budget": 1.0}, 0, "sf3/p1", 4)
+    {'budget': 1.0}
+    >>> a = trial_options("olisipo-learn", {"thompson": True}, 0, "sf3/p1", 4)
+    >>> b = trial_options("olisipo-learn", {"thompson": True}, 0, "sf3/p1", 5)
+    >>> a == trial_options("olisipo-learn", {"thompson": True}, 0, "sf3/p1", 4), a["seed"] == b["seed"]
+    (True, False)
+    """
+    if "seed" not in DISPATCHERS.lookup(name).options():
+        return dict(options)
+    import zlib
+
+    import numpy as np
+
+    base = int(options.get("seed", seed))
+    ss = np.random.SeedSequence(base, spawn_key=(zlib.crc32(stream.encode()), int(trial), _DISPATCHER_STREAM))
+    return {**options, "seed": int(ss.generate_state(1)[0])}
+
+
+#: The last spawn key of a dispatcher's own stream (a trial's world stream has two keys, a chain's three).
+_DISPATCHER_STREAM = 0x0D15
 
 def parse_dispatcher_option(text: str) -> tuple[str, Any]:
     """Read ``[DISPATCHER.]OPTION=VALUE`` (``--dispatcher-option``) into a key and a typed value.

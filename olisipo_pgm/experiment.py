@@ -46,7 +46,8 @@ from typing import Any
 
 import numpy as np
 
-from .dispatch import DISPATCHERS, check_options, make_dispatcher, oracle_base, oracle_label, options_for
+from .dispatch import (DISPATCHERS, check_options, make_dispatcher, oracle_base, oracle_label, options_for,
+                       trial_options)
 from .errors import ExecutionError, InputError
 from .files import check_regular
 from .model import ProbabilityModel
@@ -370,11 +371,12 @@ def _run_chunk(config: ProblemConfig, dispatcher: str, trials: Sequence[int], se
     timing = Timing()
     calls0, miss0 = planner.calls, planner.misses
     out = []
+    stream = config.stream or config.name
     for k in trials:
         def make():
             return make_dispatcher(name, problem, model, planner, max_replans, max_happenings,
-                                   **dict(options))
-        o = run_trial(problem, world, make, trial_seed(seed, config.stream or config.name, k), name=config.name,
+                                   **trial_options(name, dict(options), seed, stream, k))
+        o = run_trial(problem, world, make, trial_seed(seed, stream, k), name=config.name,
                       trial=k, master_seed=seed, timing=timing, planner=planner, stop=stop)
         if base is not None:
             o = dataclasses.replace(o, dispatcher=dispatcher)

@@ -81,3 +81,23 @@ def test_chains_are_identical_for_any_number_of_workers():
     one = run_chains(c, 3, 6, seed=5, mode="thompson", uniform=WRONG, workers=1)
     two = run_chains(c, 3, 6, seed=5, mode="thompson", uniform=WRONG, workers=2)
     assert (one.success == two.success).all() and (one.happenings == two.happenings).all()
+
+
+def test_thompson_draws_differ_between_the_trials_of_an_experiment(monkeypatch, tmp_path):
+    # make_dispatcher took no seed, so every trial of `olisipo experiment` drew the same numbers
+    import olisipo_pgm.experiment as experiment
+
+    seeds = []
+    real = experiment.make_dispatcher
+
+    def spy(name, *args, **options):
+        seeds.append(options.get("seed"))
+        return real(name, *args, **options)
+
+    monkeypatch.setattr(experiment, "make_dispatcher", spy)
+    run = dict(dispatchers=["olisipo-learn"], trials=4, seed=2, dispatcher_options={"thompson": True})
+    first = experiment.run_experiment([bundled_config("sf3/p1")], out=tmp_path / "a", **run)
+    taken, seeds[:] = list(seeds), []
+    again = experiment.run_experiment([bundled_config("sf3/p1")], out=tmp_path / "b", **run)
+    assert len(set(taken)) == 4 and None not in taken and seeds == taken   # one seed a trial, reproducible
+    assert [o.to_json() for o in first.outcomes] == [o.to_json() for o in again.outcomes]

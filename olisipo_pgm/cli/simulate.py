@@ -14,7 +14,7 @@ from __future__ import annotations
 
 import argparse
 
-from ..dispatch import DISPATCHERS, check_options, make_dispatcher, options_for
+from ..dispatch import DISPATCHERS, check_options, make_dispatcher, options_for, trial_options
 from ..errors import InputError
 from .common import (DEFAULT_PGEN_BUDGET, HAPPENINGS, REPLANS, SEED, TRIALS, TrialProgress, add_dispatcher_args,
                      add_json_arg, add_model_arg, add_pgen_budget_arg, add_quiet_arg, add_world_model_arg,
@@ -171,7 +171,8 @@ def _closed_loop(args, spec, problem, model) -> int:
     for k in range(args.trials):
         o = run_trial(problem, args.world,
                       lambda: make_dispatcher(args.dispatcher, problem, model, planner, args.max_replans,
-                                              args.max_happenings, **options),
+                                              args.max_happenings,
+                                              **trial_options(args.dispatcher, options, args.seed, spec.name, k)),
                       trial_seed(args.seed, spec.name, k), name=spec.name, trial=k, master_seed=args.seed,
                       keep_trace=worlds is not None, world_out=worlds)
         outcomes.append(o)
