@@ -23,6 +23,7 @@ from ..errors import PlanError, PlannerError
 from ..supervision import guard_own_group, kill_group
 from .base import NoPlan, PlanRequest
 from .plans import TimedPlan
+from .state import replan_template
 
 
 def _first_line(text: str, default: str) -> str:
@@ -343,23 +344,23 @@ class _PlannerProcess:
 
 @contextlib.contextmanager
 def _pddl_files(request: PlanRequest):
-    """Yield ``(domain, problem, rename)``: the original files as absolute paths, or files written for the state."""
+    """Yield ``(domain, problem, rename)``: the original files as absolute paths, or files written for the state.
+
+    The files for a state come from the problem's :class:`~olisipo_pgm.planning.state.ReplanTemplate`:
+    its domain, written once, and its problem with the state's ``:init``, the bytes unified-planning's
+    writer gives for the re-initialised problem, without building that problem.
+    """
     problem = request.problem
     if request.state is None:
         yield os.path.abspath(problem.domain_path), os.path.abspath(problem.problem_path), None
         return
-    from unified_planning.io import PDDLWriter
-
-    writer = PDDLWriter(request.up_problem)
+    template = replan_template(problem)
     with tempfile.TemporaryDirectory(prefix="olisipo-") as tmp:
         d, p = os.path.join(tmp, "domain.pddl"), os.path.join(tmp, "problem.pddl")
-        writer.write_domain(d)
-        writer.write_problem(p)
-
-        def rename(token: str) -> str:
-            return writer.get_item_named(token.lower()).name
-
-        yield d, p, rename
+        for path, text in ((d, template.domain()), (p, template.problem_text(request.state))):
+            with open(path, "w") as fh:
+                fh.write(text)
+        yield d, p, template.rename
 
 
 def _signal_name(returncode: int) -> str:

@@ -1,11 +1,186 @@
-"""Replanning from an observed state: the unified-planning problem re-initialised to it.
+"""Replanning from an observed state: the unified-planning problem re-initialised to it, and its PDDL.
+
+A replan changes only the initial state.  :class:`ReplanTemplate`, built once
+per :class:`GroundProblem` (:func:`replan_template`), keeps what every replan
+shares: the boolean fluent expressions to set, each with its canonical fact,
+and the PDDL text that unified-planning's writer gives, cut around the entries
+of ``:init``.  A replan then clones the template's problem and sets only the
+values that differ from it (:func:`problem_from_state`), or writes the problem
+file by joining the template's lines (:meth:`ReplanTemplate.problem_text`),
+without building a problem at all.  Both give exactly what the slow, readable
+references :func:`problem_from_state_reference` and unified-planning's
+``PDDLWriter`` on that problem give; the tests check it bit for bit.
 """
 
 from __future__ import annotations
 
+import itertools
+import threading
 
 from ..pddl import GroundProblem, canonical_fact
 
+#: Ground problems whose template is kept (the oldest is dropped beyond this); a worker holds a few.
+TEMPLATES_KEPT = 8
+
+_TEMPLATES: dict[int, tuple[GroundProblem, ReplanTemplate]] = {}
+_TEMPLATES_LOCK = threading.Lock()
+
+
+def _boolean_entries(problem: GroundProblem, upp):
+    """``[(FluentExp, fact)]``: every boolean fluent over the product of its parameters' object domains.
+
+    The order is that of the fluents, then of :func:`itertools.product`: the
+    order in which the reference sets them, hence the order of ``:init``.
+    """
+    em = upp.environment.expression_manager
+    user = {v: k for k, v in problem.up_names.items()}   # renamed predicates: internal -> user's name
+    out = []
+    for fl in upp.fluents:
+        if not fl.type.is_bool_type():
+            continue
+        domains = [list(upp.objects(prm.type)) for prm in fl.signature]
+        pred = user.get(fl.name.lower(), fl.name)
+        for combo in itertools.product(*domains):
+            out.append((em.FluentExp(fl, combo), canonical_fact(pred, (o.name for o in combo))))
+    return out
+
+
+def problem_from_state_reference(problem: GroundProblem, state: frozenset[str]):
+    """Return a clone of ``problem.up_problem`` whose boolean initial values are ``state`` (the slow reference).
+
+    Numeric initial values (static durations) are kept; every boolean fluent
+    over the product of its parameters' object domains is set, true if its
+    fact is in ``state``, false otherwise (facts outside the ground problem's
+    fact set included: a state names none of them, so they are false).
+    Executing actions are abandoned on a replan (docs/MODEL.md section 4), so
+    the state is facts only.  :func:`problem_from_state` gives the same problem
+    faster; the tests hold it to this one.
+    """
+    state = problem.check_state(state)
+    upp = problem.up_problem.clone()
+    em = upp.environment.expression_manager
+    for fx, fact in _boolean_entries(problem, upp):
+        upp.set_initial_value(fx, em.TRUE() if fact in state else em.FALSE())
+    return upp
+
+
+class ReplanTemplate:
+    """What every replan of one problem shares, built once (see :func:`replan_template`).
+
+    Parameters
+    ----------
+    problem : GroundProblem
+
+    Attributes
+    ----------
+    problem : GroundProblem
+    base_state : frozenset of str
+        The state the template's problem is initialised to (``problem.init``).
+    up_problem : unified_planning.model.Problem
+        The original problem with every boolean fluent of :func:`_boolean_entries`
+        set explicitly to ``base_state``; never changed after construction.
+    entries : list of (FNode, str)
+        The boolean fluent expressions and their canonical facts, in ``:init`` order.
+    domain_text : str
+        The domain as unified-planning's ``PDDLWriter`` writes it (the same for every state).
+    """
+
+    def __init__(self, problem: GroundProblem):
+        self.problem = problem
+        self.base_state = frozenset(problem.init)
+        upp = problem.up_problem
+        self.entries = _boolean_entries(problem, upp)
+        em = upp.environment.expression_manager
+        self._true, self._false = em.TRUE(), em.FALSE()
+        base = upp.clone()
+        for fx, fact in self.entries:
+            base.set_initial_value(fx, self._true if fact in self.base_state else self._false)
+        self.up_problem = base
+        self._writer = None
+        self._lines = None
+        self._text_lock = threading.Lock()
+
+    def problem_from_state(self, state: frozenset[str]):
+        """A fresh clone of :attr:`up_problem` initialised to ``state`` (canonical facts, already checked).
+
+        Only the facts where ``state`` and :attr:`base_state` differ are set;
+        the clone keeps the template's order of initial values, so it equals
+        :func:`problem_from_state_reference`'s problem, initial values in order.
+        """
+        upp = self.up_problem.clone()
+        if state != self.base_state:
+            changed = state ^ self.base_state
+            for fx, fact in self.entries:
+                if fact in changed:
+                    upp.set_initial_value(fx, self._true if fact in state else self._false)
+        return upp
+
+    # -- the PDDL text -----------------------------------------------------------------------------
+
+    def _text(self):
+        """Write the template once: the writer (its names) and the problem text cut into lines."""
+        with self._text_lock:
+            if self._lines is None:
+                from unified_planning.io import PDDLWriter
+
+                # every boolean entry true: one init line per initial value, in the order the writer uses
+                full = self.up_problem.clone()
+                for fx, _ in self.entries:
+                    full.set_initial_value(fx, self._true)
+                writer = PDDLWriter(full)
+                text = writer.get_problem()
+                domain = writer.get_domain()
+                keys = list(full.initial_values)
+                facts = {fx: fact for fx, fact in self.entries}
+                head, sep, rest = text.partition(" (:init")
+                lines = rest.split("\n")
+                # lines[0] is what follows " (:init" on its line (nothing); then one line per initial value
+                if not sep or lines[0] != "" or len(lines) < len(keys) + 1:
+                    self._writer, self.domain_text, self._lines = writer, domain, ()
+                    return self._lines
+                entries = [(facts.get(k), line) for k, line in zip(keys, lines[1:len(keys) + 1])]
+                tail = lines[len(keys) + 1:]
+                self._writer, self.domain_text = writer, domain
+                self._lines = (head + sep, entries, "\n" + "\n".join(tail))
+                # the check that the cut is right: the template's own state, against the writer; where it
+                # fails (a writer unlike the one this was written for) every state is written by the writer
+                if self._join(self.base_state) != PDDLWriter(self.up_problem).get_problem():
+                    self._lines = ()
+        return self._lines
+
+    def _join(self, state: frozenset[str]) -> str:
+        head, entries, tail = self._lines
+        return head + "".join("\n" + line for fact, line in entries if fact is None or fact in state) + tail
+
+    def problem_text(self, state: frozenset[str]) -> str:
+        """The problem file for ``state``, as ``PDDLWriter(problem_from_state(...)).get_problem()`` writes it."""
+        if not self._text():
+            from unified_planning.io import PDDLWriter
+
+            return PDDLWriter(self.problem_from_state(state)).get_problem()
+        return self._join(state)
+
+    def domain(self) -> str:
+        """The domain file's text (the writer's, the same for every state)."""
+        self._text()
+        return self.domain_text
+
+    def rename(self, token: str) -> str:
+        """The unified-planning name of a name in the written files (the writer may have changed it)."""
+        self._text()
+        return self._writer.get_item_named(token.lower()).name
+
+
+def replan_template(problem: GroundProblem) -> ReplanTemplate:
+    """The :class:`ReplanTemplate` of ``problem``, built on the first call and kept (:data:`TEMPLATES_KEPT`)."""
+    with _TEMPLATES_LOCK:
+        hit = _TEMPLATES.pop(id(problem), None)
+        if hit is None or hit[0] is not problem:
+            hit = (problem, ReplanTemplate(problem))
+        _TEMPLATES[id(problem)] = hit   # most recent last; the problem is kept so that its id is not reused
+        while len(_TEMPLATES) > TEMPLATES_KEPT:
+            _TEMPLATES.pop(next(iter(_TEMPLATES)))
+        return hit[1]
 
 
 def problem_from_state(problem: GroundProblem, state: frozenset[str]):
@@ -13,27 +188,12 @@ def problem_from_state(problem: GroundProblem, state: frozenset[str]):
 
     Numeric initial values (static durations) are kept; every boolean fluent
     not in ``state`` is false.  Executing actions are abandoned on a replan
-    (docs/MODEL.md section 4), so the state is facts only.
+    (docs/MODEL.md section 4), so the state is facts only.  Built from the
+    problem's :class:`ReplanTemplate`; the same problem as
+    :func:`problem_from_state_reference`.
     """
     state = problem.check_state(state)
-    upp = problem.up_problem.clone()
-    em = upp.environment.expression_manager
-    user = {v: k for k, v in problem.up_names.items()}   # renamed predicates: internal -> user's name
-    for fl in upp.fluents:
-        if not fl.type.is_bool_type():
-            continue
-        domains = [list(upp.objects(prm.type)) for prm in fl.signature]
-        pred = user.get(fl.name.lower(), fl.name)
-        for combo in _product(domains):
-            fact = canonical_fact(pred, (o.name for o in combo))
-            upp.set_initial_value(em.FluentExp(fl, combo), em.TRUE() if fact in state else em.FALSE())
-    return upp
-
-
-def _product(domains):
-    import itertools
-
-    return itertools.product(*domains)
+    return replan_template(problem).problem_from_state(state)
 
 
 def _quiet_up() -> None:
