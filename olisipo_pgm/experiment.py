@@ -148,9 +148,11 @@ class Timing:
     planner_misses: int = 0
     pgen_calls: int = 0         # PGen calls (dispatchers with ``pgen_calls``)
     pgen_nodes: int = 0         # prefixes PGen expanded (dispatchers with ``pgen_nodes``)
+    planner_retries: int = 0    # reruns of a stochastic planner with another seed (Planner.retries)
+    planner_rejected: int = 0   # planner calls answered by an invalid plan or a failure (Planner.rejected)
 
     _FIELDS = ("trials", "total", "dispatcher", "planner", "world", "pgen", "planner_calls", "planner_misses",
-               "pgen_calls", "pgen_nodes")
+               "pgen_calls", "pgen_nodes", "planner_retries", "planner_rejected")
 
     def add(self, other: Timing) -> None:
         for f in self._FIELDS:
@@ -190,6 +192,14 @@ class _TimedPlanner:
     @property
     def misses(self) -> int:
         return getattr(self.inner, "misses", self.calls)
+
+    @property
+    def retries(self) -> int:
+        return getattr(self.inner, "retries", 0)
+
+    @property
+    def rejected(self) -> int:
+        return getattr(self.inner, "rejected", 0)
 
 
 def run_trial(problem: GroundProblem, model: ProbabilityModel, make: Callable[[], Any],
@@ -368,7 +378,7 @@ def _run_chunk(config: ProblemConfig, dispatcher: str, trials: Sequence[int], se
     name = base or dispatcher
     stop = dask_task_cancelled()   # on a Dask worker: the client gone, the trial stops at its next happening
     timing = Timing()
-    calls0, miss0 = planner.calls, planner.misses
+    calls0, miss0, retries0, rejected0 = planner.calls, planner.misses, planner.retries, planner.rejected
     out = []
     for k in trials:
         def make():
@@ -381,6 +391,8 @@ def _run_chunk(config: ProblemConfig, dispatcher: str, trials: Sequence[int], se
         out.append(o.to_json())
     timing.planner_calls = planner.calls - calls0
     timing.planner_misses = planner.misses - miss0
+    timing.planner_retries = planner.retries - retries0
+    timing.planner_rejected = planner.rejected - rejected0
     return out, timing.to_json()
 
 

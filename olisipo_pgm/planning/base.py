@@ -56,11 +56,13 @@ class PlanRequest:
         As given.
     """
 
-    __slots__ = ("problem", "state", "_up")
+    __slots__ = ("problem", "state", "attempt", "_up")
 
     def __init__(self, problem: GroundProblem, state: frozenset[str] | None):
         self.problem = problem
         self.state = state
+        #: 0 for the first run; ``k`` for the ``k``-th rerun of a stochastic planner (:attr:`Planner.seed_retries`)
+        self.attempt = 0
         self._up = None
 
     @property
@@ -106,7 +108,13 @@ class Planner(abc.ABC):
        order is not reproducible (:attr:`sort_simultaneous`);
     3. validates the plan against the problem from that state
        (:func:`validate_plan`), so that no adapter can return an invalid plan;
-    4. times the call and records why it gave no plan (:attr:`last_failure`).
+       unified-planning's second opinion is asked as :attr:`up_validate` says
+       (by default on plans of at most 200 steps, and never inside a trial);
+    4. reruns a stochastic adapter (:attr:`seed_retries` > 0, such as LPG) whose
+       plan was invalid or whose run failed, with ``request.attempt`` counting
+       the reruns (the adapter picks another seed from it), at most
+       :attr:`seed_retries` times, each one counted in :attr:`retries`;
+    5. times the call and records why it gave no plan (:attr:`last_failure`).
 
     With ``in_trial=True`` (or through :meth:`tolerant`) a planner that
     returns an invalid plan, fails or crashes gives no plan (None) for that
@@ -138,12 +146,23 @@ class Planner(abc.ABC):
         Calls to :meth:`plan`.
     seconds : float
         Wall-clock time spent in :meth:`plan`, validation included.
+    retries : int
+        Reruns with another seed after an invalid plan or a failed run (:attr:`seed_retries`).
+    rejected : int
+        Calls whose answer, after any reruns, was an invalid plan or a failed planner
+        (raised, or with ``in_trial`` "no plan" with :attr:`last_error` set).
     """
 
     name: str = "planner"
     #: Sort steps that start at the same time by action name: for adapters whose order of
     #: simultaneous steps varies from process to process (PDDL 2.1 gives it no meaning).
     sort_simultaneous: bool = False
+    #: Reruns of a stochastic adapter after an invalid plan or a failed run (0: a deterministic one).
+    seed_retries: int = 0
+    #: unified-planning's second opinion on a plan (:func:`validate_plan`): None asks for it on plans of
+    #: at most :data:`~olisipo_pgm.planning.validation.UP_VALIDATION_MAX_STEPS` steps outside trials and
+    #: never inside one (the project's own validator decides there); True always; False never.
+    up_validate: bool | None = None
 
     def __init__(self, timeout: float | None = None, memory_mib: float | None = DEFAULT_PLANNER_MEMORY):
         if timeout is not None and not timeout > 0:
@@ -157,6 +176,8 @@ class Planner(abc.ABC):
         self.last_error: str | None = None
         self.calls = 0
         self.seconds = 0.0
+        self.retries = 0
+        self.rejected = 0
 
     def plan(self, problem: GroundProblem, state: frozenset[str] | None = None, *,
              in_trial: bool = False) -> TimedPlan | None:
@@ -188,19 +209,31 @@ class Planner(abc.ABC):
         """
         request = PlanRequest(problem, None if state is None else problem.check_state(state))
         self.last_failure = self.last_error = None
+        up_check = self.up_validate if self.up_validate is not None or not in_trial else False
         t0 = time.perf_counter()
         try:
             # a goal no plan can reach, seen on the goal alone, costs no planner call (a runaway one on
             # g and (not g)); from :init the loader has refused it already
             unreachable = problem.unreachable_goal(request.state)
-            out = NoPlan(unreachable) if unreachable is not None else self._plan(request)
-            if out is None or isinstance(out, NoPlan):
-                self.last_failure = out.reason if out is not None else f"planner {self.name} found no plan"
+            if unreachable is not None:
+                self.last_failure = unreachable
                 return None
-            if self.sort_simultaneous:
-                out = sort_simultaneous_steps(out)
-            return validate_plan(out, problem, request.state, request.up_problem)
+            while True:
+                try:
+                    out = self._plan(request)
+                    if out is None or isinstance(out, NoPlan):
+                        self.last_failure = out.reason if out is not None else f"planner {self.name} found no plan"
+                        return None
+                    if self.sort_simultaneous:
+                        out = sort_simultaneous_steps(out)
+                    return validate_plan(out, problem, request.state, request._up, up_check=up_check)
+                except (PlanError, PlannerError) as exc:
+                    if request.attempt >= self.seed_retries or not _may_retry(exc):
+                        raise
+                    request.attempt += 1
+                    self.retries += 1
         except (PlanError, PlannerError) as exc:
+            self.rejected += 1
             if not in_trial:
                 raise
             self.last_failure = self.last_error = str(exc)
@@ -219,6 +252,11 @@ class Planner(abc.ABC):
 
     def __repr__(self) -> str:
         return f"{type(self).__name__}({self.name!r})"
+
+
+def _may_retry(exc: Exception) -> bool:
+    """Whether a rerun with another seed may do better: an invalid plan, or a run that failed."""
+    return isinstance(exc, PlanError) or bool(getattr(exc, "retryable", False))
 
 
 class TolerantPlanner:
@@ -254,9 +292,28 @@ class TolerantPlanner:
         """The error behind the last "no plan" (None when the planner simply found none)."""
         return self.planner.last_error
 
+    @property
+    def retries(self) -> int:
+        """The planner's reruns with another seed (:attr:`Planner.retries`)."""
+        return self.planner.retries
+
+    @property
+    def rejected(self) -> int:
+        """The planner's calls answered by an invalid plan or a failure (:attr:`Planner.rejected`)."""
+        return self.planner.rejected
+
 
 class CachedPlanner:
-    """Cache a planner's plans by (problem identity, state).
+    """Cache a planner's plans by (problem identity, state): the per-worker plan cache of an experiment.
+
+    The key needs no executing actions: a replan abandons them (docs/MODEL.md
+    section 4), so a planner is asked for a plan from facts alone.  Every
+    planner here is deterministic given the state: tamer and aries, a plan
+    file, and LPG with its fixed seed and its fixed sequence of reruns
+    (:attr:`Planner.seed_retries`).  A cached answer is therefore the answer
+    the planner would give again, and trials run the same with and without
+    the cache (tests/test_replans.py runs them both ways).  A command the
+    user names is assumed deterministic too.
 
     Parameters
     ----------
@@ -309,3 +366,13 @@ class CachedPlanner:
     def clear(self) -> None:
         """Forget every cached plan."""
         self._cache.clear()
+
+    @property
+    def retries(self) -> int:
+        """The wrapped planner's reruns with another seed (0 for one that does not count them)."""
+        return getattr(self.planner, "retries", 0)
+
+    @property
+    def rejected(self) -> int:
+        """The wrapped planner's calls answered by an invalid plan or a failure (cache hits not counted)."""
+        return getattr(self.planner, "rejected", 0)

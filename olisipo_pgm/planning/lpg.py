@@ -32,6 +32,11 @@ def lpg_binary() -> str | None:
     return None
 
 
+#: Reruns of LPG with another seed after an invalid plan or a failed run (``LPGPlanner(seed_retries=...)``).
+#: LPG-td's local search binds one robot to both robot parameters of the delivery domain's
+#: ``wait_load_at_machine`` on some seeds, a plan the validator refuses; another seed usually plans it.
+LPG_SEED_RETRIES = 3
+
 #: What LPG-td 1.4 writes in its plan file (after the ``;`` header) when it finds no plan.
 _LPG_NO_SOLUTION = re.compile(r"^\s*no solution\s*$", re.IGNORECASE | re.MULTILINE)
 
@@ -50,10 +55,19 @@ class LPGPlanner(Planner):
     a state where an abandoned move left a robot nowhere).  An exit with a
     positive status and no plan is a failure (:class:`PlannerError`).
 
+    LPG is a local-search planner: some seeds give an invalid plan (one robot
+    bound to both robot parameters of the delivery domain's
+    ``wait_load_at_machine``) or a failed run.  :meth:`Planner.plan` then reruns
+    it with seed ``seed + k`` for the ``k``-th rerun, at most ``seed_retries``
+    times, each counted in :attr:`Planner.retries`.  The seeds are fixed, so a
+    call's answer depends only on the state and a plan cache stays exact.
+
     Parameters
     ----------
     seed : int
-        LPG's random seed (LPG is a local-search planner): a fixed seed makes runs repeatable.
+        LPG's random seed for the first run: a fixed seed makes runs repeatable.
+    seed_retries : int
+        Reruns after an invalid plan or a failed run (default :data:`LPG_SEED_RETRIES`; 0: none).
     timeout : float, optional
         CPU time limit passed to LPG (``-cputime``), and a wall-clock limit on the process.
     memory_mib : float, optional
@@ -64,9 +78,12 @@ class LPGPlanner(Planner):
     name = "lpg"
 
     def __init__(self, seed: int = 1, timeout: float | None = None,
-                 memory_mib: float | None = DEFAULT_PLANNER_MEMORY):
+                 memory_mib: float | None = DEFAULT_PLANNER_MEMORY, seed_retries: int = LPG_SEED_RETRIES):
         super().__init__(timeout, memory_mib)
+        if isinstance(seed_retries, bool) or not isinstance(seed_retries, int) or seed_retries < 0:
+            raise PlannerError(f"planner lpg: expected a number of seed retries >= 0, found {seed_retries!r}")
         self.seed = seed
+        self.seed_retries = seed_retries
 
     def __repr__(self) -> str:
         return "LPGPlanner()"
@@ -78,7 +95,7 @@ class LPGPlanner(Planner):
         problem = request.problem
         with _pddl_files(request) as (dom, prob, rename), \
                 tempfile.TemporaryDirectory(prefix="olisipo-lpg-") as tmp:
-            cmd = [binary, "-o", dom, "-f", prob, "-n", "1", "-out", "plan", "-seed", str(self.seed)]
+            cmd = [binary, "-o", dom, "-f", prob, "-n", "1", "-out", "plan", "-seed", str(self.seed + request.attempt)]
             if self.timeout is not None:
                 cmd += ["-cputime", str(int(max(1, self.timeout)))]
             try:
@@ -104,7 +121,9 @@ class LPGPlanner(Planner):
                               f" (last output: {_tail(proc)})")
             if proc.returncode > 0 and "no solution" not in proc.stdout.lower() \
                     and "can not be reached" not in proc.stdout.lower():
-                raise PlannerError(f"planner lpg failed on {problem.problem_path} (status"
+                exc = PlannerError(f"planner lpg failed on {problem.problem_path} (status"
                                    f" {proc.returncode}): {_tail(proc)}")
+                exc.retryable = True   # a crash of this seed's search: another seed may plan
+                raise exc
             return NoPlan(f"planner lpg: no solution ({_tail(proc)})")
         return parse_plan_text(text, problem, "lpg", rename)
