@@ -230,3 +230,27 @@ def test_trial_outcomes_are_the_same_with_and_without_the_cache(load_bundled, di
 def test_lpg_trial_outcomes_are_the_same_with_and_without_the_cache(load_bundled, dispatcher):
     # LPG with its seed retries: still a function of the state
     _same_with_and_without_cache(load_bundled, "ipc/depots/p01", "lpg", dispatcher, 12)
+
+
+@pytest.mark.parametrize("choice, asked", [("auto", 1), ("always", 1), ("never", 0)])
+def test_check_asks_unified_planning_as_up_validate_says(monkeypatch, tmp_path, capsys, choice, asked):
+    from olisipo_pgm.cli import main
+    from olisipo_pgm.planning import validation
+
+    calls = []
+    monkeypatch.setattr(validation, "_validate_with_up", lambda *a: calls.append(a))
+    path = tmp_path / "af3.plan"
+    path.write_text(AF3_PLAN)
+    assert main(["check", "af3", "--plan", str(path), "--up-validate", choice]) == 0
+    assert len(calls) == asked
+    assert "valid" in capsys.readouterr().out
+
+
+def test_up_validate_refuses_an_unknown_choice_in_one_line(capsys):
+    from olisipo_pgm.cli import main
+
+    with pytest.raises(SystemExit) as e:
+        main(["plan", "af3", "--up-validate", "sometimes"])
+    assert e.value.code == 2
+    err = capsys.readouterr().err.strip()
+    assert len(err.splitlines()) == 1 and "up-validate" in err

@@ -5,8 +5,8 @@ from __future__ import annotations
 import argparse
 import sys
 
-from .common import (add_json_arg, add_model_arg, add_plan_args, add_problem_args, emit_json,
-                     load_model_from_args, load_problem_from_args, planner_from_args)
+from .common import (add_json_arg, add_model_arg, add_plan_args, add_problem_args, add_up_validate_arg,
+                     emit_json, load_model_from_args, load_problem_from_args, planner_from_args)
 
 ORDER = 30
 
@@ -21,6 +21,7 @@ def register(sub: argparse._SubParsersAction) -> None:
     add_problem_args(p)
     add_plan_args(p)
     add_model_arg(p, required=False)
+    add_up_validate_arg(p)
     add_json_arg(p)
     p.set_defaults(func=run)
 

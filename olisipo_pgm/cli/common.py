@@ -324,6 +324,17 @@ def add_json_arg(p: argparse.ArgumentParser) -> None:
     p.add_argument("--json", action="store_true", help="print machine-readable JSON")
 
 
+#: ``--up-validate``: unified-planning's second opinion, as :attr:`olisipo_pgm.planning.Planner.up_validate`.
+UP_VALIDATE = {"auto": None, "always": True, "never": False}
+
+
+def add_up_validate_arg(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--up-validate", choices=tuple(UP_VALIDATE), default="auto",
+                   help="after the project's own PDDL 2.1 validator, also ask unified-planning's"
+                        " time-triggered validator: auto on plans of at most 200 steps (its time is quadratic"
+                        " in the length), always, or never (default auto; trials never ask it)")
+
+
 def add_quiet_arg(p: argparse.ArgumentParser) -> None:
     p.add_argument("--quiet", action="store_true",
                    help="no progress bar on standard error (there is none either when standard error is not a"
@@ -532,6 +543,8 @@ def planner_from_args(args: argparse.Namespace, spec: ProblemSpec, problem=None)
                            timeout=getattr(args, "planner_timeout", None),
                            memory_mib=getattr(args, "planner_memory", DEFAULT_PLANNER_MEMORY))
     planner.chosen_because = because
+    if hasattr(planner, "up_validate"):
+        planner.up_validate = UP_VALIDATE[getattr(args, "up_validate", "auto")]
     return planner
 
 

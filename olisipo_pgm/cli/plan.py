@@ -6,8 +6,8 @@ import argparse
 import sys
 import time
 
-from .common import (add_json_arg, add_plan_args, add_problem_args, emit_json, load_problem_from_args,
-                     no_plan_message, planner_from_args, read_state)
+from .common import (add_json_arg, add_plan_args, add_problem_args, add_up_validate_arg, emit_json,
+                     load_problem_from_args, no_plan_message, planner_from_args, read_state)
 
 ORDER = 10
 
@@ -25,6 +25,7 @@ def register(sub: argparse._SubParsersAction) -> None:
                    help="plan from this observed state instead of :init: a file ('-': standard input) or"
                         " the facts inline, as '(robot_at m2) (machine_is_working m2)' or a YAML/JSON list"
                         ' \'["(robot_at m2)"]\' (--from-state is the old name)')
+    add_up_validate_arg(p)
     add_json_arg(p)
     p.set_defaults(func=run)
 
