@@ -16,11 +16,14 @@ Two parts, both printed, never asserted (timings depend on the machine's load):
    after the reruns) and the reruns.  Every plan our validator accepted in
    those trials is also given to unified-planning's validator, to show that
    trials dropping its opinion change no outcome there.
+3. ``opinion`` (on request): the same count in trials on bundled configurations
+   (``--names``, by default the IPC p01 problems), with their own planner and model.
 
 Usage::
 
     python verification/benchmark_replans.py                       # both parts
     python verification/benchmark_replans.py --part delivery --trials 8 --delivery 'w[4-8]_m[35]_g2'
+    python verification/benchmark_replans.py --part opinion --names 'ipc/*/p01,sf3/p1,af3/p4' --trials 20
 """
 
 from __future__ import annotations
@@ -167,9 +170,34 @@ def part_delivery(pattern: str, trials: int, seed: int, timeout: float, dispatch
               f" {time.perf_counter() - t0:.0f} |", flush=True)
 
 
+def part_second_opinion(names, trials: int, seed: int, dispatchers) -> None:
+    """Trials on bundled configurations: how often unified-planning refuses a plan our validator accepted."""
+    from olisipo_pgm.experiment import _load, _load_world, bundled_config
+
+    print(f"\n## unified-planning's opinion on the plans trials accepted ({trials} trials of"
+          f" {', '.join(dispatchers)}, bundled planner and model)\n")
+    print("| configuration | planner | plans | UP disagrees | seconds |")
+    print("|---|---|---|---|---|")
+    for name in names:
+        config = bundled_config(name)
+        problem, model, planner = _load(config)
+        world = _load_world(config)
+        judged = _SecondOpinion(planner.inner)
+        t0 = time.perf_counter()
+        for d in dispatchers:
+            for t in range(trials):
+                run_trial(problem, world, lambda: make_dispatcher(d, problem, model, judged, 10, 200),
+                          trial_seed(seed, config.stream or config.name, t))
+        print(f"| {name} | {config.planner} | {judged.plans} | {judged.disagree} |"
+              f" {time.perf_counter() - t0:.0f} |", flush=True)
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--part", choices=("replan", "delivery", "both"), default="both")
+    ap.add_argument("--part", choices=("replan", "delivery", "opinion", "both"), default="both",
+                    help="both: replan and delivery; opinion: unified-planning's verdicts in trials on --names")
+    ap.add_argument("--names", default="ipc/*/p01",
+                    help="opinion: bundled configurations, comma-separated patterns (default 'ipc/*/p01')")
     ap.add_argument("--states", type=int, default=10, help="states per problem in the replan part (default 10)")
     ap.add_argument("--trials", type=int, default=8, help="trials per delivery problem and dispatcher (default 8)")
     ap.add_argument("--seed", type=int, default=0)
@@ -183,6 +211,11 @@ def main(argv=None) -> int:
         part_replan(["ipc/depots/p01", "delivery/w6_m4_g3"], args.states)
     if args.part in ("delivery", "both"):
         part_delivery(args.delivery, args.trials, args.seed, args.planner_timeout, args.dispatchers.split(","))
+    if args.part == "opinion":
+        from olisipo_pgm.data import expand_names
+
+        part_second_opinion(expand_names(args.names.split(",")), args.trials, args.seed,
+                            args.dispatchers.split(","))
     return 0
 
 

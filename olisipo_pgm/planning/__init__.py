@@ -20,8 +20,9 @@ Every plan a planner returns has been validated against the problem (from
 ``:init``, or from the observed state when replanning): its happenings, in the
 order of :meth:`TimedPlan.happenings`, are run under the deterministic semantics
 (:meth:`olisipo_pgm.pddl.GroundProblem.run`), each duration is checked against
-the action's bounds, and unified-planning's time-triggered validator checks the
-PDDL 2.1 timing.  An invalid plan is refused with a :class:`PlanError` that names
+the action's bounds, and, outside a trial, unified-planning's time-triggered
+validator gives a second opinion on the PDDL 2.1 timing of plans of at most
+200 steps (:attr:`Planner.up_validate`).  An invalid plan is refused with a :class:`PlanError` that names
 the plan's source and the first failing happening or the unmet goal.  Inside a
 trial (docs/MODEL.md section 8) ``plan(..., in_trial=True)`` or
 :meth:`Planner.tolerant` turn that, a crash or a timeout into "no plan" with the
@@ -32,7 +33,8 @@ The package, module by module
 * :mod:`~olisipo_pgm.planning.plans`: the values (:class:`PlanStep`, :class:`TimedPlan`, its happenings);
 * :mod:`~olisipo_pgm.planning.text`: the plan text format (:func:`parse_plan_text`, :func:`read_plan_file`);
 * :mod:`~olisipo_pgm.planning.validation`: :func:`validate_plan` and :func:`check_timed_happenings`;
-* :mod:`~olisipo_pgm.planning.state`: the unified-planning problem of an observed state;
+* :mod:`~olisipo_pgm.planning.state`: the unified-planning problem and PDDL of an observed state, from a
+  :class:`~olisipo_pgm.planning.state.ReplanTemplate` built once per problem;
 * :mod:`~olisipo_pgm.planning.base`: the :class:`Planner` base, :class:`TolerantPlanner`, :class:`CachedPlanner`;
 * :mod:`~olisipo_pgm.planning.sandbox`: planner processes (fork, ``RLIMIT_AS``, deadlines);
 * one module per adapter: :mod:`~olisipo_pgm.planning.up_engine`, :mod:`~olisipo_pgm.planning.lpg`,
