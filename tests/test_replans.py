@@ -254,3 +254,28 @@ def test_up_validate_refuses_an_unknown_choice_in_one_line(capsys):
     assert e.value.code == 2
     err = capsys.readouterr().err.strip()
     assert len(err.splitlines()) == 1 and "up-validate" in err
+
+
+# -- instances that break their own over-all condition --------------------------------------------
+
+
+@pytest.mark.parametrize("name", FAMILIES)
+def test_only_delivery_has_self_contradictory_bindings(load_bundled, name):
+    t = replan_template(load_bundled(name))
+    assert t.exclusions == ([("wait_load_at_machine", "r", "h")] if name.startswith("delivery/") else [])
+    if not t.exclusions:
+        assert t.domain(exclude=True) == t.domain()
+
+
+def test_a_rerun_domain_excludes_one_robot_in_both_roles(load_bundled):
+    problem = load_bundled("delivery/w4_m3_g2")
+    t = replan_template(problem)
+    plain, excluding = t.domain(), t.domain(exclude=True)
+    assert "(not (= ?r ?h))" in excluding and "(not (= ?r ?h))" not in plain
+    # the same text but the one condition (and the requirement it needs)
+    added = [line for line in excluding.splitlines() if line not in plain.splitlines()]
+    assert all("(= ?r ?h)" in line or ":equality" in line for line in added), added
+    with _pddl_files(PlanRequest(problem, None), exclude=True) as (d, p, _):
+        assert open(d).read() == excluding and open(p).read() == t.problem_text(problem.init)
+    with _pddl_files(PlanRequest(problem, None)) as (d, p, rename):
+        assert rename is None and d == str(problem.domain_path)

@@ -343,21 +343,24 @@ class _PlannerProcess:
 
 
 @contextlib.contextmanager
-def _pddl_files(request: PlanRequest):
+def _pddl_files(request: PlanRequest, exclude: bool = False):
     """Yield ``(domain, problem, rename)``: the original files as absolute paths, or files written for the state.
 
     The files for a state come from the problem's :class:`~olisipo_pgm.planning.state.ReplanTemplate`:
     its domain, written once, and its problem with the state's ``:init``, the bytes unified-planning's
-    writer gives for the re-initialised problem, without building that problem.
+    writer gives for the re-initialised problem, without building that problem.  With ``exclude``
+    (from ``:init`` too) the domain leaves out the instances that break their own over-all condition
+    (:meth:`ReplanTemplate.domain`).
     """
     problem = request.problem
-    if request.state is None:
+    template = replan_template(problem) if request.state is not None or exclude else None
+    if template is None or (request.state is None and not template.exclusions):
         yield os.path.abspath(problem.domain_path), os.path.abspath(problem.problem_path), None
         return
-    template = replan_template(problem)
+    state = problem.init if request.state is None else request.state
     with tempfile.TemporaryDirectory(prefix="olisipo-") as tmp:
         d, p = os.path.join(tmp, "domain.pddl"), os.path.join(tmp, "problem.pddl")
-        for path, text in ((d, template.domain()), (p, template.problem_text(request.state))):
+        for path, text in ((d, template.domain(exclude)), (p, template.problem_text(state))):
             with open(path, "w") as fh:
                 fh.write(text)
         yield d, p, template.rename

@@ -64,6 +64,48 @@ def problem_from_state_reference(problem: GroundProblem, state: frozenset[str]):
     return upp
 
 
+def self_contradictory_bindings(upp) -> list[tuple[str, str, str]]:
+    """``[(action, ?a, ?b)]``: durative actions whose instances with ``?a = ?b`` can never run (PDDL 2.1).
+
+    Such an instance deletes a fact at its start that its own over-all
+    condition needs (start deletes ``P(..?a..)``, over all needs ``P(..?b..)``,
+    the arguments differing only there), so it breaks its own condition just
+    after it starts.  The delivery domain's ``wait_load_at_machine ?r ?h ?m``
+    with ``?r = ?h`` is one; LPG-td plans with it, and every such plan is
+    invalid.  Found on the lifted schema, not on its ground instances.
+    """
+    out = []
+    try:
+        for act in upp.actions:
+            if not hasattr(act, "duration"):
+                continue
+            dels = [e.fluent for t, effs in act.effects.items()
+                    if t.is_from_start() and t.delay == 0 for e in effs if e.value.is_false()]
+            adds = {e.fluent for t, effs in act.effects.items()
+                    if t.is_from_start() and t.delay == 0 for e in effs if e.value.is_true()}
+            needs = []
+            for interval, conds in act.conditions.items():
+                if interval.lower == interval.upper or not interval.lower.is_from_start() \
+                        or not interval.upper.is_from_end():
+                    continue
+                for c in conds:
+                    needs.extend(c.args if c.is_and() else (c,))
+            for d in dels:
+                for c in needs:
+                    if not c.is_fluent_exp() or c.fluent() != d.fluent() or c == d or c in adds:
+                        continue
+                    diff = {(a, b) for a, b in zip(d.args, c.args) if a != b}
+                    if len(diff) == 1:
+                        a, b = next(iter(diff))
+                        if a.is_parameter_exp() and b.is_parameter_exp() and a.type == b.type:
+                            pair = (act.name, a.parameter().name, b.parameter().name)
+                            if pair not in out:
+                                out.append(pair)
+    except (AttributeError, TypeError):   # a problem of another shape than PDDL 2.1's: nothing to exclude
+        return []
+    return out
+
+
 class ReplanTemplate:
     """What every replan of one problem shares, built once (see :func:`replan_template`).
 
@@ -83,6 +125,8 @@ class ReplanTemplate:
         The boolean fluent expressions and their canonical facts, in ``:init`` order.
     domain_text : str
         The domain as unified-planning's ``PDDLWriter`` writes it (the same for every state).
+    exclusions : list of (str, str, str)
+        :func:`self_contradictory_bindings` of the problem.
     """
 
     def __init__(self, problem: GroundProblem):
@@ -96,8 +140,10 @@ class ReplanTemplate:
         for fx, fact in self.entries:
             base.set_initial_value(fx, self._true if fact in self.base_state else self._false)
         self.up_problem = base
+        self.exclusions = self_contradictory_bindings(upp)
         self._writer = None
         self._lines = None
+        self._excluding = None
         self._text_lock = threading.Lock()
 
     def problem_from_state(self, state: frozenset[str]):
@@ -160,10 +206,29 @@ class ReplanTemplate:
             return PDDLWriter(self.problem_from_state(state)).get_problem()
         return self._join(state)
 
-    def domain(self) -> str:
-        """The domain file's text (the writer's, the same for every state)."""
+    def domain(self, exclude: bool = False) -> str:
+        """The domain file's text (the writer's, the same for every state).
+
+        With ``exclude``, each action of :attr:`exclusions` also has the start
+        condition ``(not (= ?a ?b))``: the same plans are valid, and a planner
+        that ignores PDDL 2.1's over-all semantics cannot pick the instances
+        that break their own condition.  LPG's reruns use it.
+        """
         self._text()
-        return self.domain_text
+        if not exclude or not self.exclusions:
+            return self.domain_text
+        with self._text_lock:
+            if self._excluding is None:
+                from unified_planning.io import PDDLWriter
+                from unified_planning.model import StartTiming
+
+                upp = self.up_problem.clone()
+                em = upp.environment.expression_manager
+                for name, a, b in self.exclusions:
+                    act = upp.action(name)
+                    act.add_condition(StartTiming(), em.Not(em.Equals(act.parameter(a), act.parameter(b))))
+                self._excluding = PDDLWriter(upp).get_domain()
+        return self._excluding
 
     def rename(self, token: str) -> str:
         """The unified-planning name of a name in the written files (the writer may have changed it)."""
