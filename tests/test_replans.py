@@ -279,3 +279,16 @@ def test_a_rerun_domain_excludes_one_robot_in_both_roles(load_bundled):
         assert open(d).read() == excluding and open(p).read() == t.problem_text(problem.init)
     with _pddl_files(PlanRequest(problem, None)) as (d, p, rename):
         assert rename is None and d == str(problem.domain_path)
+
+
+@pytest.mark.slow   # a closed loop with tamer: about 10 s on a loaded machine
+def test_simulate_json_reports_the_planner_calls(capsys):
+    import json
+
+    from olisipo_pgm.cli import main
+
+    assert main(["simulate", "sf3/p1", "--dispatcher", "esterel", "--trials", "3", "--json", "--quiet"]) in (0, 1)
+    out = json.loads(capsys.readouterr().out)
+    planner = out["planner"]
+    assert set(planner) == {"calls", "cache_hits", "retries", "rejected"}
+    assert planner["calls"] >= 3 and planner["cache_hits"] >= 2 and planner["retries"] == planner["rejected"] == 0

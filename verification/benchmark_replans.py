@@ -122,20 +122,32 @@ class _SecondOpinion:
         self.name = inner.name
         self.plans = 0
         self.disagree = 0
+        self.cases = []   # (problem, state, plan, unified-planning's reason) of each disagreement
 
     def plan(self, problem, state=None):
         out = self.inner.plan(problem, state)
         if out is not None:
             self.plans += 1
-            if up_verdict(out, problem, state) is not None:
+            verdict = up_verdict(out, problem, state)
+            if verdict is not None:
                 self.disagree += 1
+                self.cases.append((problem, state, out, verdict[0]))
         return out
+
+
+def _print_cases(cases) -> None:
+    for problem, state, plan, why in cases:
+        print(f"\n{problem.name}: unified-planning refuses a plan ours accepts: {why}")
+        print("  state: " + " ".join(sorted(problem.init if state is None else state)))
+        for s in sorted(plan.steps, key=lambda s: s.time):
+            print(f"  {s.time:g}: {s.action} [{s.duration}]")
 
     def __getattr__(self, attr):
         return getattr(self.inner, attr)
 
 
-def part_delivery(pattern: str, trials: int, seed: int, timeout: float, dispatchers) -> None:
+def part_delivery(pattern: str, trials: int, seed: int, timeout: float, dispatchers,
+                  retries_tried=(0, LPG_SEED_RETRIES)) -> None:
     names = sorted(n for n in bundled_names() if n.startswith("delivery/")
                    and fnmatch.fnmatchcase(n.split("/", 1)[1], pattern))
     work = Path(tempfile.mkdtemp(prefix="olisipo-bench-replans-"))
@@ -150,7 +162,8 @@ def part_delivery(pattern: str, trials: int, seed: int, timeout: float, dispatch
         (path,) = write_models(work / name.replace("/", "_"), problem, configs=1, seed=seed,
                                ranges=DELIVERY_RANGES, change_static=False)
         loaded.append((name, problem, load_model(path, problem)))
-    for retries in (0, LPG_SEED_RETRIES):
+    cases = []
+    for retries in retries_tried:
         lpg = LPGPlanner(timeout=timeout, seed_retries=retries)
         cache = CachedPlanner(lpg.tolerant())
         planner = _SecondOpinion(cache)
@@ -168,6 +181,8 @@ def part_delivery(pattern: str, trials: int, seed: int, timeout: float, dispatch
         print(f"| {retries} | {cache.calls} | {lpg.calls} | {lpg.rejected} | {rate:.1f} % | {lpg.retries} |"
               f" {planner.plans} | {planner.disagree} | {wins}/{len(loaded) * trials * len(dispatchers)} |"
               f" {time.perf_counter() - t0:.0f} |", flush=True)
+        cases.extend(planner.cases)
+    _print_cases(cases)
 
 
 def part_second_opinion(names, trials: int, seed: int, dispatchers) -> None:
@@ -177,6 +192,7 @@ def part_second_opinion(names, trials: int, seed: int, dispatchers) -> None:
     print(f"\n## unified-planning's opinion on the plans trials accepted ({trials} trials of"
           f" {', '.join(dispatchers)}, bundled planner and model)\n")
     print("| configuration | planner | plans | UP disagrees | seconds |")
+    cases = []
     print("|---|---|---|---|---|")
     for name in names:
         config = bundled_config(name)
@@ -190,6 +206,8 @@ def part_second_opinion(names, trials: int, seed: int, dispatchers) -> None:
                           trial_seed(seed, config.stream or config.name, t))
         print(f"| {name} | {config.planner} | {judged.plans} | {judged.disagree} |"
               f" {time.perf_counter() - t0:.0f} |", flush=True)
+        cases.extend(judged.cases)
+    _print_cases(cases)
 
 
 def main(argv=None) -> int:
@@ -206,11 +224,14 @@ def main(argv=None) -> int:
     ap.add_argument("--dispatchers", default="esterel",
                     help="comma-separated; olisipo runs with a 0.1 s PGen budget (default esterel)")
     ap.add_argument("--planner-timeout", type=float, default=20.0)
+    ap.add_argument("--retries", default=f"0,{LPG_SEED_RETRIES}",
+                    help=f"delivery: LPG seed retries to compare, comma-separated (default 0,{LPG_SEED_RETRIES})")
     args = ap.parse_args(argv)
     if args.part in ("replan", "both"):
         part_replan(["ipc/depots/p01", "delivery/w6_m4_g3"], args.states)
     if args.part in ("delivery", "both"):
-        part_delivery(args.delivery, args.trials, args.seed, args.planner_timeout, args.dispatchers.split(","))
+        part_delivery(args.delivery, args.trials, args.seed, args.planner_timeout, args.dispatchers.split(","),
+                      tuple(int(r) for r in args.retries.split(",")))
     if args.part == "opinion":
         from olisipo_pgm.data import expand_names
 

@@ -184,6 +184,9 @@ def _closed_loop(args, spec, problem, model) -> int:
     out = {"problem": spec.name, "dispatcher": args.dispatcher, "pgen_budget": budget.to_json(),
            "dispatcher_options": given, **s.to_json(),
            **({"model": model.source, "world_model": args.world_model} if args.world_model is not None else {}),
+           # the planner's calls, answered by the cache, rerun with another seed, rejected (issue 19)
+           "planner": {"calls": planner.calls, "cache_hits": planner.hits, "retries": planner.retries,
+                       "rejected": planner.rejected},
            "outcomes": [{"trial": o.trial, "success": o.success, "replans": o.replans,
                          "happenings": o.happenings, "reason": o.reason} for o in outcomes]}
     if args.json:
