@@ -7,8 +7,8 @@ import random
 import pytest
 
 from olisipo_pgm.errors import PlanError, PlannerError
-from olisipo_pgm.planning import (CachedPlanner, LPGPlanner, PlanFilePlanner, Planner, PlanRequest, parse_plan_text,
-                                  problem_from_state)
+from olisipo_pgm.planning import (CachedPlanner, LPGPlanner, PlanFilePlanner, Planner, PlanRequest, lpg_binary,
+                                  parse_plan_text, problem_from_state)
 from olisipo_pgm.planning.lpg import LPG_SEED_RETRIES
 from olisipo_pgm.planning.sandbox import _pddl_files
 from olisipo_pgm.planning.state import ReplanTemplate, problem_from_state_reference, replan_template
@@ -263,22 +263,40 @@ def test_up_validate_refuses_an_unknown_choice_in_one_line(capsys):
 def test_only_delivery_has_self_contradictory_bindings(load_bundled, name):
     t = replan_template(load_bundled(name))
     assert t.exclusions == ([("wait_load_at_machine", "r", "h")] if name.startswith("delivery/") else [])
-    if not t.exclusions:
-        assert t.domain(exclude=True) == t.domain()
 
 
-def test_a_rerun_domain_excludes_one_robot_in_both_roles(load_bundled):
+def test_a_rerun_domain_is_stricter_and_nothing_else(load_bundled):
     problem = load_bundled("delivery/w4_m3_g2")
     t = replan_template(problem)
-    plain, excluding = t.domain(), t.domain(exclude=True)
-    assert "(not (= ?r ?h))" in excluding and "(not (= ?r ?h))" not in plain
-    # the same text but the one condition (and the requirement it needs)
-    added = [line for line in excluding.splitlines() if line not in plain.splitlines()]
-    assert all("(= ?r ?h)" in line or ":equality" in line for line in added), added
-    with _pddl_files(PlanRequest(problem, None), exclude=True) as (d, p, _):
-        assert open(d).read() == excluding and open(p).read() == t.problem_text(problem.init)
+    plain, rerun = t.domain(), t.domain(rerun=True)
+    assert "(not (= ?r ?h))" in rerun and "(not (= ?r ?h))" not in plain
+    # only conditions at start (and the requirements they need) are added: every plan of the rerun
+    # domain is one of the original's
+    added = [line for line in rerun.splitlines() if line not in plain.splitlines()]
+    assert "(at start (robot_at ?r ?w))" in " ".join(added)   # ditch's over-all condition, also at its start
+    assert all(line.strip().startswith("(at start") or ":requirements" in line for line in added), added
+    with _pddl_files(PlanRequest(problem, None), rerun=True) as (d, p, _):
+        assert open(d).read() == rerun and open(p).read() == t.problem_text(problem.init)
     with _pddl_files(PlanRequest(problem, None)) as (d, p, rename):
         assert rename is None and d == str(problem.domain_path)
+
+
+def test_a_rerun_domain_plans_what_lpg_got_wrong(load_bundled):
+    # a state the world perturbed, where LPG-td's plan from the plain domain starts ditch and moves the
+    # robot away while ditch needs it there; from the rerun domain its plan is valid
+    if lpg_binary() is None:
+        pytest.skip("up-lpg is not installed")
+    problem = load_bundled("delivery/w4_m3_g2")
+    state = frozenset({
+        "(asked_unload robot1)", "(delivery_destination wp2)", "(delivery_destination wp3)", "(localised robot0)",
+        "(localised robot1)", "(localised robot2)", "(machine_off machine0)", "(machine_off machine1)",
+        "(nocarrying_order robot0)", "(nocarrying_order robot1)", "(robot_at robot0 machine2)",
+        "(robot_at robot1 machine2)", "(robot_at robot2 machine2)", "(undocked robot0)", "(undocked robot1)",
+        "(undocked robot2)"})
+    lpg = LPGPlanner(seed_retries=0)
+    assert lpg.plan(problem, state, in_trial=True) is None and "invalid plan" in lpg.last_error
+    lpg = LPGPlanner()
+    assert lpg.plan(problem, state, in_trial=True) is not None and lpg.retries >= 1
 
 
 @pytest.mark.slow   # a closed loop with tamer: about 10 s on a loaded machine

@@ -59,11 +59,13 @@ class LPGPlanner(Planner):
     bound to both robot parameters of the delivery domain's
     ``wait_load_at_machine``) or a failed run.  :meth:`Planner.plan` then reruns
     it with seed ``seed + k`` for the ``k``-th rerun, at most ``seed_retries``
-    times, each counted in :attr:`Planner.retries`.  A rerun's domain also
+    times, each counted in :attr:`Planner.retries`.  A rerun's domain is
+    stricter (:meth:`~olisipo_pgm.planning.state.ReplanTemplate.domain`): it
     leaves out the instances that break their own over-all condition
     (:func:`~olisipo_pgm.planning.state.self_contradictory_bindings`, written
-    as ``(at start (not (= ?r ?h)))``): LPG-td's temporal semantics admits
-    them, PDDL 2.1's and our validator's do not.  The seeds are fixed, so a
+    as ``(at start (not (= ?r ?h)))``) and requires every over-all condition
+    at the start too.  LPG-td's temporal semantics admits plans that break
+    those, PDDL 2.1's and our validator's do not.  The seeds are fixed, so a
     call's answer depends only on the state and a plan cache stays exact.
 
     Parameters
@@ -97,9 +99,9 @@ class LPGPlanner(Planner):
         if binary is None:
             raise PlannerError("planner lpg is not installed: pip install 'olisipo_pgm[lpg]' (up-lpg)")
         problem = request.problem
-        # a rerun also leaves out the instances that break their own over-all condition, which LPG-td's
-        # semantics admits (the first run gets the files unchanged, so its plans are those of before)
-        with _pddl_files(request, exclude=request.attempt > 0) as (dom, prob, rename), \
+        # a rerun gets a stricter domain, whose plans LPG-td's temporal semantics gets right more often
+        # (ReplanTemplate.domain); the first run gets the files unchanged, so its plans are those of before
+        with _pddl_files(request, rerun=request.attempt > 0) as (dom, prob, rename), \
                 tempfile.TemporaryDirectory(prefix="olisipo-lpg-") as tmp:
             cmd = [binary, "-o", dom, "-f", prob, "-n", "1", "-out", "plan", "-seed", str(self.seed + request.attempt)]
             if self.timeout is not None:

@@ -343,24 +343,24 @@ class _PlannerProcess:
 
 
 @contextlib.contextmanager
-def _pddl_files(request: PlanRequest, exclude: bool = False):
+def _pddl_files(request: PlanRequest, rerun: bool = False):
     """Yield ``(domain, problem, rename)``: the original files as absolute paths, or files written for the state.
 
     The files for a state come from the problem's :class:`~olisipo_pgm.planning.state.ReplanTemplate`:
     its domain, written once, and its problem with the state's ``:init``, the bytes unified-planning's
-    writer gives for the re-initialised problem, without building that problem.  With ``exclude``
-    (from ``:init`` too) the domain leaves out the instances that break their own over-all condition
+    writer gives for the re-initialised problem, without building that problem.  With ``rerun``
+    (from ``:init`` too) the domain is the stricter one of a stochastic planner's rerun
     (:meth:`ReplanTemplate.domain`).
     """
     problem = request.problem
-    template = replan_template(problem) if request.state is not None or exclude else None
-    if template is None or (request.state is None and not template.exclusions):
+    template = replan_template(problem) if request.state is not None or rerun else None
+    if template is None:
         yield os.path.abspath(problem.domain_path), os.path.abspath(problem.problem_path), None
         return
     state = problem.init if request.state is None else request.state
     with tempfile.TemporaryDirectory(prefix="olisipo-") as tmp:
         d, p = os.path.join(tmp, "domain.pddl"), os.path.join(tmp, "problem.pddl")
-        for path, text in ((d, template.domain(exclude)), (p, template.problem_text(state))):
+        for path, text in ((d, template.domain(rerun)), (p, template.problem_text(state))):
             with open(path, "w") as fh:
                 fh.write(text)
         yield d, p, template.rename

@@ -143,7 +143,7 @@ class ReplanTemplate:
         self.exclusions = self_contradictory_bindings(upp)
         self._writer = None
         self._lines = None
-        self._excluding = None
+        self._rerun_domain = None
         self._text_lock = threading.Lock()
 
     def problem_from_state(self, state: frozenset[str]):
@@ -206,29 +206,50 @@ class ReplanTemplate:
             return PDDLWriter(self.problem_from_state(state)).get_problem()
         return self._join(state)
 
-    def domain(self, exclude: bool = False) -> str:
+    def domain(self, rerun: bool = False) -> str:
         """The domain file's text (the writer's, the same for every state).
 
-        With ``exclude``, each action of :attr:`exclusions` also has the start
-        condition ``(not (= ?a ?b))``: the same plans are valid, and a planner
-        that ignores PDDL 2.1's over-all semantics cannot pick the instances
-        that break their own condition.  LPG's reruns use it.
+        With ``rerun``, the domain a stochastic planner's rerun gets after an
+        invalid plan: each action of :attr:`exclusions` also has the start
+        condition ``(not (= ?a ?b))``, and every over-all condition of a
+        durative action is also required at its start.  Both only remove
+        plans (every plan of this domain is one of the original's), so a
+        rerun's plan is still a plan of the problem, and it is validated as
+        every plan is.  They keep LPG-td away from the instances that break
+        their own over-all condition, and from starting an action whose
+        over-all condition does not hold (LPG-td checks the ``ditch`` of the
+        delivery domain's over-all condition nowhere).
         """
         self._text()
-        if not exclude or not self.exclusions:
+        if not rerun:
             return self.domain_text
         with self._text_lock:
-            if self._excluding is None:
-                from unified_planning.io import PDDLWriter
-                from unified_planning.model import StartTiming
+            if self._rerun_domain is None:
+                self._rerun_domain = self._write_rerun_domain()
+        return self._rerun_domain
 
-                upp = self.up_problem.clone()
-                em = upp.environment.expression_manager
-                for name, a, b in self.exclusions:
-                    act = upp.action(name)
-                    act.add_condition(StartTiming(), em.Not(em.Equals(act.parameter(a), act.parameter(b))))
-                self._excluding = PDDLWriter(upp).get_domain()
-        return self._excluding
+    def _write_rerun_domain(self) -> str:
+        from unified_planning.io import PDDLWriter
+        from unified_planning.model import StartTiming
+
+        upp = self.up_problem.clone()
+        em = upp.environment.expression_manager
+        for name, a, b in self.exclusions:
+            act = upp.action(name)
+            act.add_condition(StartTiming(), em.Not(em.Equals(act.parameter(a), act.parameter(b))))
+        for act in upp.actions:
+            if not hasattr(act, "duration"):
+                continue
+            at_start = {c for interval, conds in act.conditions.items()
+                        if interval.lower == interval.upper and interval.lower.is_from_start()
+                        and interval.lower.delay == 0 for c in conds}
+            over_all = [c for interval, conds in list(act.conditions.items())
+                        if interval.lower != interval.upper and interval.lower.is_from_start()
+                        and interval.upper.is_from_end() for c in conds]
+            for c in over_all:
+                if c not in at_start:
+                    act.add_condition(StartTiming(), c)
+        return PDDLWriter(upp).get_domain()
 
     def rename(self, token: str) -> str:
         """The unified-planning name of a name in the written files (the writer may have changed it)."""
