@@ -34,6 +34,7 @@ list, the same as README's Layout and docs/INTERFACES.md)::
         plan_file.py     adapter: a fixed plan file
         command.py       adapter: an external planner command
         registry.py      PLANNERS, register_planner, make_planner
+        plan_cache.py    a deterministic planner's first plan, kept by the files' contents
       partial_order.py   Π and Π^f (networkx) and the incremental STN check
       compiled.py        the floor under the model's arithmetic: chains, drift, effect tables
       dbn.py             the explicit plan DBN (pgmpy) of one order, the three pruning rules

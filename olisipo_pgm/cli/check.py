@@ -45,7 +45,9 @@ def run(args: argparse.Namespace) -> int:
                         "initial": len(model.initial), "deterministic": model.is_deterministic()}
     if args.plan or args.planner or args.planner_cmd:
         planner = planner_from_args(args, spec, problem)
-        plan = planner.plan(problem)
+        from ..planning.plan_cache import first_plan
+
+        plan = first_plan(planner, problem)
         out["plan"] = ({"found": False, "reason": planner.last_failure} if plan is None else
                        {"found": True, "source": plan.source, "steps": len(plan.steps),
                         "makespan": plan.makespan(problem), "valid": True})

@@ -341,7 +341,7 @@ class TrialProgress:
         self.successes = 0
         self.done = 0
         self.bar = None
-        if quiet or not sys.stderr.isatty():
+        if not progress_wanted(quiet):
             return
         try:
             from tqdm import tqdm
@@ -365,6 +365,86 @@ class TrialProgress:
         if self.bar is not None:
             self.bar.close()
             self.bar = None
+
+
+def progress_wanted(quiet: bool) -> bool:
+    """Whether a progress bar is shown: standard error is a terminal and ``--quiet`` was not given."""
+    return not quiet and sys.stderr.isatty()
+
+
+class WorkProgress:
+    """A progress bar on standard error for work whose loop is not ours to call back from (a search).
+
+    A daemon thread reads ``status()`` every ``interval`` seconds and, once the
+    work has run ``delay`` seconds (short work shows nothing), shows it with
+    tqdm: ``status()`` returns ``(n, total, postfix)`` -- units done, their
+    total (None: unknown), and what else is meaningful (the incumbent, the
+    bound, the budget left) -- or None while there is nothing to show.  The
+    thread only reads; shown only when :func:`progress_wanted` (a no-op
+    otherwise, no thread started), so results never depend on it.  A context
+    manager: the bar is gone when the block ends, before the results are printed.
+    """
+
+    def __init__(self, desc: str, status, unit: str = "it", quiet: bool = False, delay: float = 1.0,
+                 interval: float = 0.25):
+        import threading
+        import time
+
+        self.desc, self.status, self.unit, self.delay, self.interval = desc, status, unit, delay, interval
+        self.bar = None
+        self.shown = 0     # refreshes of the bar (for the tests)
+        self._t0 = time.monotonic()
+        self._stop = threading.Event()
+        self._thread = None
+        if not progress_wanted(quiet):
+            return
+        self._thread = threading.Thread(target=self._run, name="olisipo-progress", daemon=True)
+        self._thread.start()
+
+    def _run(self) -> None:
+        import time
+
+        while not self._stop.wait(self.interval):
+            if time.monotonic() - self._t0 < self.delay:
+                continue
+            try:
+                self.refresh()
+            except Exception:  # noqa: BLE001 - a bar is not worth failing the work for
+                return
+
+    def refresh(self) -> None:
+        """Show ``status()`` now (the thread calls this; the tests call it directly)."""
+        got = self.status()
+        if got is None:
+            return
+        n, total, postfix = got
+        if self.bar is None:
+            from tqdm import tqdm
+
+            self.bar = tqdm(total=total, desc=self.desc, unit=self.unit, file=sys.stderr, leave=False,
+                            dynamic_ncols=True)
+        if total != self.bar.total:
+            self.bar.total = total
+        self.bar.set_postfix_str(postfix, refresh=False)
+        self.bar.update(max(0, n - self.bar.n))
+        self.bar.refresh()
+        self.shown += 1
+
+    def close(self) -> None:
+        """Stop the thread and remove the bar."""
+        self._stop.set()
+        if self._thread is not None:
+            self._thread.join()
+            self._thread = None
+        if self.bar is not None:
+            self.bar.close()
+            self.bar = None
+
+    def __enter__(self) -> WorkProgress:
+        return self
+
+    def __exit__(self, *exc) -> None:
+        self.close()
 
 
 def add_dispatcher_args(p: argparse.ArgumentParser) -> None:
@@ -542,9 +622,14 @@ def plan_from_args(args: argparse.Namespace, spec: ProblemSpec, problem, state=N
     -------
     (TimedPlan or None, Planner)
         The plan, and the planner (whose ``last_failure`` says why there is no plan).
+
+    A deterministic planner's plan from ``:init`` comes from the disk cache where it is kept
+    (:mod:`olisipo_pgm.planning.plan_cache`): the same plan, without unified-planning's import.
     """
+    from ..planning.plan_cache import first_plan
+
     planner = planner_from_args(args, spec, problem)
-    return planner.plan(problem, state), planner
+    return first_plan(planner, problem, state), planner
 
 
 def no_plan_message(spec: ProblemSpec, planner) -> str:

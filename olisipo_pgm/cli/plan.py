@@ -60,8 +60,10 @@ def run(args: argparse.Namespace) -> int:
     spec, problem = load_problem_from_args(args)
     state = None if args.state is None else read_state(args.state, problem)
     planner = planner_from_args(args, spec, problem)
+    from ..planning.plan_cache import first_plan
+
     t0 = time.perf_counter()
-    plan = planner.plan(problem, state)
+    plan = first_plan(planner, problem, state)
     seconds = time.perf_counter() - t0
     if args.json:
         emit_json(plan_json(spec, plan, problem, planner, seconds))

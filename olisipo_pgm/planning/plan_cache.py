@@ -1,0 +1,217 @@
+"""The first-plan disk cache: a deterministic planner's plan from ``:init``, kept by the problem files' contents.
+
+A command's first plan (``plan``, ``evaluate``, ``search``, ``graph``,
+``simulate``, ``check --planner``) costs unified-planning's import (1.5 to 2.5
+s, most of it ConfigSpace importing scipy.stats) and the planner's run, on
+every call, although a deterministic planner gives the same plan every time
+(issue 19's start-up target, 2 s to the first output).  This module keeps
+that plan, as JSON, under a key made of:
+
+* the domain and problem files' bytes;
+* the planner: its name and every option that can change its answer
+  (timeout, memory limit; LPG's seed and the binary's path, size and time);
+* the versions of olisipo_pgm, unified-planning, the planner's package and Python.
+
+Only deterministic planners are cached: ``tamer`` (its simultaneous steps
+sorted by :class:`~olisipo_pgm.planning.base.Planner`) and ``lpg`` (a fixed
+seed).  Only plans from ``:init`` that were found are kept: a failure is
+planned again, so a planner given more time may still succeed.  A plan read
+back is validated again by the project's own validator
+(:func:`~olisipo_pgm.planning.validation.validate_plan` without
+unified-planning's opinion, which the plan had when it was kept); an entry
+that cannot be read or no longer validates is a miss and is removed, never
+an error.
+
+The folder is ``plans/`` under the ground-problem cache's
+(:func:`olisipo_pgm.pddl.cache.cache_dir`): ``$OLISIPO_CACHE_DIR/plans``, by
+default ``~/.cache/olisipo_pgm/ground/plans``; ``OLISIPO_CACHE_DIR=off``
+turns both off.  It holds at most :data:`MAX_ENTRIES` plans, the least
+recently used dropped first.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import os
+import stat
+import sys
+import tempfile
+from pathlib import Path
+
+from ..errors import PlanError
+from ..pddl.cache import cache_dir
+from .plans import PlanStep, TimedPlan
+
+__all__ = ["MAX_ENTRIES", "plan_cache_dir", "plan_cache_key", "first_plan"]
+
+#: Plans kept at most; the least recently used go first.
+MAX_ENTRIES = 256
+#: The entries' format (a new one is a new key).
+_FORMAT = 1
+#: The planners whose plan from ``:init`` is kept, with the package whose version is in the key.
+_CACHED = {"tamer": "up_tamer", "lpg": "up_lpg"}
+
+
+def plan_cache_dir() -> Path | None:
+    """The plan cache's folder, or None when the cache is off."""
+    folder = cache_dir()
+    return None if folder is None else folder / "plans"
+
+
+def _version(package: str) -> str:
+    from importlib.metadata import PackageNotFoundError, version
+
+    try:
+        return version(package)
+    except PackageNotFoundError:
+        return "?"
+
+
+def _planner_identity(planner) -> list[str] | None:
+    """What of ``planner`` the key holds, or None for a planner whose plans are not kept."""
+    from .lpg import LPGPlanner, lpg_binary
+    from .up_engine import UPPlanner
+
+    if type(planner) is UPPlanner and planner.name == "tamer":
+        extra: list[str] = []
+    elif type(planner) is LPGPlanner:
+        binary = lpg_binary()
+        if binary is None:
+            return None
+        st = os.stat(binary)
+        extra = [f"seed={planner.seed}", binary, str(st.st_size), str(st.st_mtime_ns)]
+    else:
+        return None
+    from .. import __version__
+
+    return [f"format={_FORMAT}", __version__, sys.version, planner.name, _version(_CACHED[planner.name]),
+            _version("unified_planning"), f"timeout={planner.timeout!r}", f"memory={planner.memory_mib!r}",
+            *extra]
+
+
+def _regular_bytes(path: str) -> bytes:
+    """The bytes of a regular file (a FIFO or a device would hang or never end: refused by OSError)."""
+    with open(path, "rb", opener=lambda p, flags: os.open(p, flags | os.O_NONBLOCK)) as fh:
+        if not stat.S_ISREG(os.fstat(fh.fileno()).st_mode):
+            raise OSError(f"not a regular file: {path}")
+        return fh.read()
+
+
+def plan_cache_key(planner, problem) -> str | None:
+    """The key of ``planner``'s plan of ``problem`` from ``:init``, or None when it is not kept."""
+    identity = _planner_identity(planner)
+    if identity is None:
+        return None
+    try:
+        parts = [_regular_bytes(problem.domain_path), _regular_bytes(problem.problem_path)]
+    except OSError:
+        return None
+    h = hashlib.sha256()
+    for part in [p.encode() for p in identity] + parts:
+        h.update(len(part).to_bytes(8, "little"))
+        h.update(part)
+    return h.hexdigest()
+
+
+def _read(path: Path) -> TimedPlan | None:
+    """The plan kept in ``path``, or None (missing, or unreadable: then removed)."""
+    try:
+        data = json.loads(path.read_text(encoding="utf-8"))
+    except FileNotFoundError:
+        return None
+    except (OSError, ValueError):
+        path.unlink(missing_ok=True)
+        return None
+    try:
+        if data["format"] != _FORMAT:
+            raise ValueError
+        steps = []
+        for time, action, duration, line in data["steps"]:
+            if not (isinstance(time, (int, float)) and isinstance(action, str)
+                    and (duration is None or isinstance(duration, (int, float)))
+                    and (line is None or isinstance(line, int))):
+                raise ValueError
+            steps.append(PlanStep(float(time), action, None if duration is None else float(duration), line))
+        source = data["source"]
+        if not isinstance(source, str):
+            raise ValueError
+    except (KeyError, TypeError, ValueError):
+        path.unlink(missing_ok=True)
+        return None
+    try:
+        os.utime(path)   # recently used
+    except OSError:
+        pass
+    return TimedPlan(tuple(steps), source)
+
+
+def _write(folder: Path, key: str, plan: TimedPlan) -> bool:
+    """Keep ``plan`` under ``key`` (atomically); return whether it was kept. Never raises on I/O."""
+    text = json.dumps({"format": _FORMAT, "source": plan.source,
+                       "steps": [[s.time, s.action, s.duration, s.line] for s in plan.steps]})
+    tmp = None
+    try:
+        folder.mkdir(parents=True, exist_ok=True)
+        fd, tmp = tempfile.mkstemp(dir=folder, prefix=".tmp-", suffix=".part")
+        with os.fdopen(fd, "w", encoding="utf-8") as fh:
+            fh.write(text)
+        os.replace(tmp, folder / f"{key}.json")
+        tmp = None
+        entries = sorted(folder.glob("*.json"), key=lambda p: p.stat().st_mtime, reverse=True)
+        for old in entries[MAX_ENTRIES:]:
+            old.unlink(missing_ok=True)
+    except OSError:
+        return False
+    finally:
+        if tmp is not None:
+            Path(tmp).unlink(missing_ok=True)
+    return True
+
+
+def first_plan(planner, problem, state: frozenset[str] | None = None) -> TimedPlan | None:
+    """Return ``planner.plan(problem, state)``, from the disk cache where it holds the plan.
+
+    Parameters
+    ----------
+    planner : Planner
+        A planner from :func:`~olisipo_pgm.planning.make_planner`; only
+        ``tamer`` and ``lpg`` plans from ``:init`` are cached, any other call
+        is passed on.
+    problem : GroundProblem
+    state : frozenset of str, optional
+        A state to plan from: never cached (passed on).
+
+    Returns
+    -------
+    TimedPlan or None
+        The validated plan, or None (the planner's ``last_failure`` says why).
+        A plan from the cache sets ``last_failure`` to None and counts no call.
+
+    Raises
+    ------
+    PlanError, PlannerError
+        As :meth:`Planner.plan` (a cached plan that no longer validates is
+        planned again instead).
+    """
+    folder = plan_cache_dir()
+    key = None if folder is None or state is not None else plan_cache_key(planner, problem)
+    if key is None:
+        return planner.plan(problem, state)
+    from .validation import validate_plan
+
+    path = folder / f"{key}.json"
+    kept = _read(path)
+    if kept is not None:
+        try:
+            # the project's own validator: unified-planning's opinion was had when the plan was kept
+            plan = validate_plan(kept, problem, None, up_check=False)
+        except (PlanError, KeyError, ValueError):   # an unknown action, a bad duration: a stale entry
+            path.unlink(missing_ok=True)
+        else:
+            planner.last_failure = planner.last_error = None
+            return plan
+    plan = planner.plan(problem, state)
+    if plan is not None:
+        _write(folder, key, plan)
+    return plan

@@ -1,0 +1,142 @@
+"""The first-plan disk cache (olisipo_pgm.planning.plan_cache): issue 19's start-up target."""
+
+from __future__ import annotations
+
+import json
+import os
+import subprocess
+import sys
+
+import pytest
+
+from olisipo_pgm.cli import main
+from olisipo_pgm.planning import NoPlan, make_planner, parse_plan_text
+from olisipo_pgm.planning.plan_cache import first_plan, plan_cache_dir, plan_cache_key
+from olisipo_pgm.planning.up_engine import UPPlanner
+
+AF3_PLAN = """\
+0.000: (maintain_machine m1) [1.000]
+1.010: (go_to_machine m1 m2) [1.000]
+2.020: (maintain_machine m2) [1.000]
+3.030: (go_to_machine m2 m3) [1.000]
+4.040: (maintain_machine m3) [1.000]
+"""
+
+
+@pytest.fixture
+def cache(tmp_path, monkeypatch):
+    monkeypatch.setenv("OLISIPO_CACHE_DIR", str(tmp_path / "cache"))
+    return tmp_path / "cache" / "plans"
+
+
+def _tamer(monkeypatch, problem, text=AF3_PLAN, timeout=None):
+    """A tamer planner whose engine is replaced by a fixed plan; ``calls`` counts the engine's runs."""
+    planner = make_planner("tamer", timeout=timeout)
+    calls = []
+
+    def fake(request):
+        calls.append(request.state)
+        return text if isinstance(text, NoPlan) else parse_plan_text(text, problem, "tamer")
+
+    monkeypatch.setattr(planner, "_plan", fake)
+    return planner, calls
+
+
+def _never(monkeypatch, planner):
+    def fail(request):
+        raise AssertionError("the planner ran although its plan was kept")
+
+    monkeypatch.setattr(planner, "_plan", fail)
+
+
+def test_a_tamer_plan_is_kept_and_read_back_without_the_planner(af3, cache, monkeypatch):
+    planner, calls = _tamer(monkeypatch, af3)
+    plan = first_plan(planner, af3)
+    assert len(calls) == 1 and plan is not None and len(list(cache.glob("*.json"))) == 1
+    again = make_planner("tamer")
+    _never(monkeypatch, again)
+    kept = first_plan(again, af3)
+    assert kept == plan and kept.source == "tamer" and again.last_failure is None
+
+
+def test_the_key_holds_the_planner_and_its_options(af3, cache, monkeypatch):
+    keys = {plan_cache_key(make_planner("tamer"), af3), plan_cache_key(make_planner("tamer", timeout=5), af3),
+            plan_cache_key(make_planner("tamer", memory_mib=100), af3)}
+    assert len(keys) == 3 and None not in keys
+    planner, calls = _tamer(monkeypatch, af3, timeout=5)
+    first_plan(planner, af3)
+    other, other_calls = _tamer(monkeypatch, af3)
+    first_plan(other, af3)   # another timeout: another key, so the planner runs
+    assert len(calls) == len(other_calls) == 1
+
+
+def test_states_failures_and_other_planners_are_not_kept(af3, cache, monkeypatch, tmp_path):
+    planner, calls = _tamer(monkeypatch, af3)
+    state = frozenset(af3.init)
+    first_plan(planner, af3, state)
+    first_plan(planner, af3, state)
+    assert calls == [state, state] and not cache.exists()
+    failing, fails = _tamer(monkeypatch, af3, NoPlan("planner tamer: timeout"))
+    assert first_plan(failing, af3) is None and first_plan(failing, af3) is None
+    assert len(fails) == 2 and failing.last_failure == "planner tamer: timeout" and not cache.exists()
+    plan_file = tmp_path / "p.plan"
+    plan_file.write_text(AF3_PLAN)
+    assert plan_cache_key(make_planner(plan_file=str(plan_file)), af3) is None
+    assert plan_cache_key(UPPlanner("aries"), af3) is None   # not known to be deterministic
+
+
+@pytest.mark.parametrize("entry", ["{not json", "", '{"format": 1}', '{"format": 1, "source": "tamer", "steps": 3}',
+                                   '{"format": 99, "source": "tamer", "steps": []}',
+                                   # valid JSON, but the plan no longer solves the problem (a step dropped)
+                                   json.dumps({"format": 1, "source": "tamer", "steps": [
+                                       [0.0, "(maintain_machine m1)", 1.0, 2]]}),
+                                   json.dumps({"format": 1, "source": "tamer", "steps": [
+                                       [0.0, "(fly m1)", 1.0, None]]})])
+def test_a_corrupt_or_stale_entry_is_ignored_and_replaced(af3, cache, monkeypatch, entry):
+    planner, calls = _tamer(monkeypatch, af3)
+    path = cache / f"{plan_cache_key(planner, af3)}.json"
+    cache.mkdir(parents=True)
+    path.write_text(entry)
+    plan = first_plan(planner, af3)
+    assert len(calls) == 1 and plan is not None and len(plan.steps) == 5
+    assert json.loads(path.read_text())["steps"][0][1] == "(maintain_machine m1)"   # rewritten
+
+
+def test_the_cache_off_keeps_nothing(af3, monkeypatch, tmp_path):
+    monkeypatch.setenv("OLISIPO_CACHE_DIR", "off")
+    assert plan_cache_dir() is None
+    planner, calls = _tamer(monkeypatch, af3)
+    first_plan(planner, af3)
+    first_plan(planner, af3)
+    assert len(calls) == 2
+
+
+def _run(capsys, *argv):
+    assert main(list(argv)) == 0
+    return capsys.readouterr().out
+
+
+def test_plan_prints_the_same_from_the_cache(cache, capsys, monkeypatch):
+    fresh = json.loads(_run(capsys, "plan", "sf3/p1", "--json"))
+    monkeypatch.setattr(UPPlanner, "_plan", lambda self, request: pytest.fail("tamer ran"))
+    kept = json.loads(_run(capsys, "plan", "sf3/p1", "--json"))
+    assert kept.pop("solve_seconds") < fresh.pop("solve_seconds") and kept == fresh
+
+
+def test_evaluate_prints_the_same_numbers_from_the_cache(cache, capsys, monkeypatch):
+    monkeypatch.setenv("OLISIPO_CACHE_DIR", "off")
+    fresh = _run(capsys, "evaluate", "sf3/p1", "--method", "fast")
+    monkeypatch.setenv("OLISIPO_CACHE_DIR", str(cache.parent))
+    assert _run(capsys, "evaluate", "sf3/p1", "--method", "fast") == fresh   # fills the cache
+    monkeypatch.setattr(UPPlanner, "_plan", lambda self, request: pytest.fail("tamer ran"))
+    assert _run(capsys, "evaluate", "sf3/p1", "--method", "fast") == fresh
+
+
+def test_a_warm_plan_never_imports_unified_planning(cache, capsys):
+    assert main(["plan", "sf3/p1"]) == 0   # fills the ground-problem and the plan caches
+    capsys.readouterr()
+    code = ("import sys; from olisipo_pgm.cli import main; code = main(['plan', 'sf3/p1']);"
+            " print('UP' if any(m.startswith('unified_planning') for m in sys.modules) else 'no UP', code)")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True,
+                         env={**os.environ, "OLISIPO_CACHE_DIR": str(cache.parent)}).stdout
+    assert out.splitlines()[-1] == "no UP 0"
