@@ -129,7 +129,7 @@ from __future__ import annotations
 
 import math
 import time
-from collections.abc import Iterable, Mapping, Sequence
+from collections.abc import Callable, Iterable, Mapping, Sequence
 from dataclasses import dataclass, field
 from types import MappingProxyType
 from typing import Any
@@ -731,7 +731,8 @@ def _backup(t: _Tables, sw: _Sweep, V: np.ndarray, B: np.ndarray, arg: np.ndarra
 
 
 def _iterate(t: _Tables, horizon: int, variants: Sequence[int], keep_policy: int | None,
-             report: Sequence[int]) -> tuple[dict[int, list[float]], "_PolicyLayers | None", int | None]:
+             report: Sequence[int], progress: Callable[[int, Callable[[], list[float]]], None] | None = None,
+             ) -> tuple[dict[int, list[float]], "_PolicyLayers | None", int | None]:
     """Run the value iteration; return the initial values at ``report``, the kept policy and the fixpoint.
 
     A variant whose values come out bitwise equal to the previous step's has
@@ -742,6 +743,10 @@ def _iterate(t: _Tables, horizon: int, variants: Sequence[int], keep_policy: int
     what the fixpoint costs), and the policy's last layer stands for every
     later one.  The third value is the horizon from which nothing changes
     (None if the iteration reached ``horizon`` first).
+
+    ``progress``, if given, is called after every step ``k`` with ``k`` and a
+    function returning the initial values at horizon ``k`` (computed only if
+    called: a progress display reads them now and then); it changes nothing.
     """
     m, n = t.m, t.n
     zero = (0,) * m
@@ -796,6 +801,8 @@ def _iterate(t: _Tables, horizon: int, variants: Sequence[int], keep_policy: int
         if k in report:
             values[k] = initial(B)
         _overall_check(t, sw, B)                    # B = W_k
+        if progress is not None:
+            progress(k, lambda B=B: initial(B))
         # W_k == W_{k-1} bit for bit: V_{k+1} = V_k for ever after (the backup is deterministic).
         done = [kpos for kpos in range(len(active)) if np.array_equal(
             V[(slice(None),) * m + (kpos,)], B[(slice(None),) * m + (kpos,)])]
@@ -1014,7 +1021,8 @@ class OptimumResult:
 
 def solve_optimum(problem: GroundProblem, model: ProbabilityModel, horizon: int = DEFAULT_MAX_HAPPENINGS,
                   give_up: bool | str = "both", keep_policy: bool = True,
-                  limit: int = MAX_STATES) -> OptimumResult:
+                  limit: int = MAX_STATES,
+                  progress: Callable[[int, int, Callable[[], list[float]]], None] | None = None) -> OptimumResult:
     """Compute the ceiling of docs/MODEL.md section 7 by exact value iteration.
 
     Parameters
@@ -1029,6 +1037,13 @@ def solve_optimum(problem: GroundProblem, model: ProbabilityModel, horizon: int 
         Keep the policy (of the give-up variant when it is computed).
     limit : int
         Largest ``configurations × 2**n`` accepted (default :data:`MAX_STATES`).
+    progress : callable, optional
+        Called after every step of the iteration as ``progress(k, steps, values)``:
+        ``k`` steps done of ``steps`` (the iteration may stop earlier, at its
+        fixpoint), and ``values()`` the initial values at horizon ``k`` in the
+        order of ``give_up``'s variants (give-up first with "both"), lower
+        bounds of the final ones, valid during the call only.  For a progress display; it
+        changes nothing.
 
     Returns
     -------
@@ -1066,7 +1081,8 @@ def solve_optimum(problem: GroundProblem, model: ProbabilityModel, horizon: int 
     t = _tables(problem, model, limit)
     steps = min(int(horizon), MAX_ITERATIONS)
     report = sorted({h for h in REPORTED_HORIZONS if h <= steps} | {steps})
-    values, layers, fixpoint = _iterate(t, steps, variants, 0 if keep_policy else None, report)
+    step = None if progress is None else (lambda k, values: progress(k, steps, values))
+    values, layers, fixpoint = _iterate(t, steps, variants, 0 if keep_policy else None, report, step)
     if steps < horizon:   # the values at ``steps``: exact at a fixpoint, else lower bounds
         values[int(horizon)] = values.pop(steps) if steps not in REPORTED_HORIZONS else values[steps]
         report = [h for h in report if h != steps or h in REPORTED_HORIZONS] + [int(horizon)]

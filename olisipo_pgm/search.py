@@ -117,7 +117,7 @@ from .partial_order import IncrementalSTN, PlanGraph, is_consistent
 from .structure import NodeStructure
 from .pddl import GroundProblem, Happening, HappeningKind
 
-__all__ = ["SearchStats", "SearchResult", "SearchOptions", "PGen", "pgen", "enumerate_orders",
+__all__ = ["SearchStats", "SearchResult", "SearchOptions", "SearchProgress", "PGen", "pgen", "enumerate_orders",
            "exhaustive_search"]
 
 _START, _END, _INSTANT = 0, 1, 2
@@ -305,6 +305,35 @@ class _Candidate(NamedTuple):
     open: int
     solution: bool
     bound: float            #: ``P(A) · goal bound`` of the child
+
+
+@dataclass(frozen=True, slots=True)
+class SearchProgress:
+    """What :meth:`PGen.search` has done so far (:meth:`PGen.progress`): for a progress bar, not a result.
+
+    Attributes
+    ----------
+    expanded, work, solutions : int
+        Prefixes expanded, units of the incumbents' work, solutions evaluated.
+    p_incumbent : float or None
+        The best ``P(A ∩ G)`` known so far (a solution's or an incumbent's);
+        None before any, and in the log-space pass (``log_space``).
+    log_space : bool
+        Whether the search restarted in log space (docs/MODEL.md section 9).
+    seconds : float
+        Since the search started.
+    budget : float or None
+        Its budget in seconds; ``max_nodes`` its budget in nodes (``expanded + work``).
+    """
+
+    expanded: int
+    work: int
+    solutions: int
+    p_incumbent: float | None
+    log_space: bool
+    seconds: float
+    budget: float | None
+    max_nodes: int | None
 
 
 class _Counters:
@@ -513,6 +542,7 @@ class PGen:
         # applicable children per (state, open, used): static data, so kept across searches
         self._children_cache: dict[tuple[int, int, int], tuple[_Child, ...]] = {}
         self._merge_setup()
+        self._live: _Search | None = None   # the pass under way, for progress() (read only)
 
     # the names the tests and older callers use
     @property
@@ -824,11 +854,34 @@ class PGen:
         """:meth:`search` without the collector's pause: the guarded plain pass, then log space if needed."""
         counts = _Counters()   # shared by both passes: max_nodes and the stats count them together
         try:
-            return _Search(self, state, executing, opts, t0, counts, log_space=False).run()
-        except Underflow:
-            while len(self.stn):   # the pass stopped wherever the value fell
-                self.stn.pop()
-        return _Search(self, state, executing, opts, t0, counts, log_space=True).run()
+            try:
+                self._live = _Search(self, state, executing, opts, t0, counts, log_space=False)
+                return self._live.run()
+            except Underflow:
+                while len(self.stn):   # the pass stopped wherever the value fell
+                    self.stn.pop()
+            self._live = _Search(self, state, executing, opts, t0, counts, log_space=True)
+            return self._live.run()
+        finally:
+            self._live = None
+
+    def progress(self) -> SearchProgress | None:
+        """A snapshot of the search under way (None between searches), for a progress display.
+
+        Safe to call from another thread while :meth:`search` runs: it only reads
+        the running counts, so the search's decisions are the same whether anyone
+        looks or not.
+        """
+        live = self._live
+        if live is None:
+            return None
+        counts, inc, lifted = live.counts, live.inc, live.lifted
+        best = None
+        if not live.log_space:
+            best = max(inc.ps, lifted[0] if lifted is not None else 0.0)
+            best = best if best > 0.0 or counts.solutions else None
+        return SearchProgress(counts.expanded, counts.work, counts.solutions, best, live.log_space,
+                              time.perf_counter() - live.t0, live.opts.budget, live.opts.max_nodes)
 
 
 class _Search:

@@ -257,3 +257,103 @@ def test_the_progress_bar_changes_no_result(monkeypatch, capsys, tmp_path):
         assert ("trial" in term.getvalue()) != quiet
         outs.append((out / "trials.jsonl").read_text())
     assert outs[0] == outs[1]
+
+
+@pytest.fixture(scope="module")
+def sf3p1_graph(sf3):
+    """SF3 p1's problem, model and relaxed plan graph (the plan written out: no planner runs)."""
+    from olisipo_pgm.model import load_model
+    from olisipo_pgm.partial_order import build_plan_graph, relax
+    from olisipo_pgm.planning import parse_plan_text, validate_plan
+
+    text = "".join(f"0.000: (go_maintain_machine m{i}) [1.000]\n" for i in (1, 2, 3))
+    plan = validate_plan(parse_plan_text(text, sf3, "hand"), sf3, up_check=False)
+    return sf3, load_model(bundled("sf3/p1").model, sf3), relax(build_plan_graph(sf3, plan))
+
+
+def test_work_progress_shows_its_status_on_a_terminal_only(monkeypatch):
+    from olisipo_pgm.cli.common import WorkProgress
+
+    term = _Terminal()
+    monkeypatch.setattr(sys, "stderr", term)
+    with WorkProgress("PGen sf3/p1", lambda: (1234, None, "incumbent P(A ∩ G) 0.5"), unit="node",
+                      delay=0.0, interval=0.01) as bar:
+        bar.refresh()   # the thread refreshes too; one refresh is enough to see it
+    assert bar.shown >= 1 and "PGen sf3/p1" in term.getvalue() and "incumbent P(A ∩ G) 0.5" in term.getvalue()
+    assert "1234" in term.getvalue() and "node/s" in term.getvalue()
+    for quiet, stream in ((True, _Terminal()), (False, io.StringIO())):   # --quiet, or not a terminal
+        monkeypatch.setattr(sys, "stderr", stream)
+        bar = WorkProgress("x", lambda: pytest.fail("status read"), quiet=quiet, delay=0.0, interval=0.001)
+        bar.close()
+        assert stream.getvalue() == "" and bar._thread is None and bar.shown == 0
+
+
+def test_the_search_status_reads_the_search_under_way(sf3p1_graph):
+    from dataclasses import replace
+
+    from olisipo_pgm.cli.search import search_status
+    from olisipo_pgm.search import PGen, _Search
+
+    problem, model, graph = sf3p1_graph
+    pgen = PGen(problem, model, graph)
+    assert pgen.progress() is None and search_status(pgen) is None
+    seen = []
+    solution = _Search.solution
+
+    def spy(self, pa):   # what a progress bar would read in the middle of the search
+        seen.append(search_status(pgen))
+        solution(self, pa)
+
+    quiet = pgen.search(budget=5.0)
+    _Search.solution = spy
+    try:
+        looked = pgen.search(budget=5.0)
+    finally:
+        _Search.solution = solution
+    untimed = {"seconds": 0.0, "first_solution": None}
+    assert replace(looked, stats=replace(looked.stats, **untimed)) == \
+        replace(quiet, stats=replace(quiet.stats, **untimed))
+    assert pgen.progress() is None and seen
+    n, total, text = seen[-1]
+    assert n >= 0 and total is None and "of 5 s left" in text and "solution" in text
+
+
+def test_the_optimum_progress_changes_no_value(sf3p1_graph, monkeypatch, capsys):
+    from olisipo_pgm.cli.optimum import IterationStatus
+    from olisipo_pgm.optimal import solve_optimum
+
+    problem, model, _ = sf3p1_graph
+    status = IterationStatus(every=0.0)
+    assert status()[2].startswith("building")
+    watched = solve_optimum(problem, model, horizon=30, progress=status.step)
+    plain = solve_optimum(problem, model, horizon=30)
+    assert watched.by_horizon == plain.by_horizon and watched.p_optimal == plain.p_optimal
+    n, total, text = status()
+    assert n == status.k <= total == 30 and "p_optimal_give_up >= " in text
+    assert status.values[0] <= plain.p_optimal_give_up and status.values[1] <= plain.p_optimal
+    shown = []
+    for quiet in (False, True):
+        term = _Terminal()
+        monkeypatch.setattr(sys, "stderr", term)
+        assert main(["optimum", "sf3/p1", "--json"] + (["--quiet"] if quiet else [])) == 0
+        shown.append(json.loads(capsys.readouterr().out))
+        if quiet:
+            assert term.getvalue() == ""
+    for out in shown:
+        out.pop("seconds")
+    assert shown[0] == shown[1]
+
+
+def test_search_takes_quiet_and_prints_the_same(monkeypatch, capsys):
+    outs = []
+    for quiet in (False, True):
+        term = _Terminal()
+        monkeypatch.setattr(sys, "stderr", term)
+        assert main(["search", "sf3/p1", "--max-nodes", "500", "--json"] + (["--quiet"] if quiet else [])) == 0
+        out = json.loads(capsys.readouterr().out)
+        out["stats"].pop("seconds", None)
+        out["stats"].pop("first_solution", None)
+        outs.append(out)
+        if quiet:
+            assert term.getvalue() == ""
+    assert outs[0] == outs[1]

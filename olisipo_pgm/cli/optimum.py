@@ -12,11 +12,12 @@ assumed to take all its effects.
 from __future__ import annotations
 
 import argparse
+import math
 
 from ..dispatch import DEFAULT_MAX_HAPPENINGS
 from ..errors import InputError
-from .common import (add_json_arg, add_model_arg, add_problem_args, emit_json, load_model_from_args,
-                     load_problem_from_args, number, plain_text)
+from .common import (WorkProgress, add_json_arg, add_model_arg, add_problem_args, add_quiet_arg, emit_json,
+                     load_model_from_args, load_problem_from_args, number, plain_text, progress_wanted)
 
 ORDER = 45
 
@@ -30,7 +31,40 @@ def register(sub) -> None:
                    default=DEFAULT_MAX_HAPPENINGS, metavar="H",
                    help=f"happenings that may be dispatched, failed ones included (default {DEFAULT_MAX_HAPPENINGS})")
     add_json_arg(p)
+    add_quiet_arg(p)
     p.set_defaults(func=run)
+
+
+class IterationStatus:
+    """What the value iteration has done, for the progress bar (:class:`WorkProgress`).
+
+    :meth:`step` is ``solve_optimum``'s ``progress``: it records the step and,
+    at most every ``every`` seconds, the initial values (computed in the
+    iteration's own thread, where they are valid); :meth:`__call__` is the
+    bar's ``status``.
+    """
+
+    def __init__(self, every: float = 0.5):
+        import time
+
+        self.k, self.steps, self.values = 0, None, None
+        self.every, self._clock, self._last = every, time.monotonic, -math.inf
+
+    def step(self, k: int, steps: int, values) -> None:
+        self.k, self.steps = k, steps
+        now = self._clock()
+        if now - self._last >= self.every:
+            self._last = now
+            self.values = values()
+
+    def __call__(self):
+        if self.steps is None:
+            return 0, None, "building the tables of the world's states"
+        text = f"horizon {self.k} of {self.steps}"
+        if self.values is not None:
+            text += (f", p_optimal_give_up >= {self.values[0]:.6f}, p_optimal >= {self.values[-1]:.6f}"
+                     if len(self.values) > 1 else f", value >= {self.values[0]:.6f}")
+        return self.k, self.steps, text
 
 
 def run(args: argparse.Namespace) -> int:
@@ -40,7 +74,12 @@ def run(args: argparse.Namespace) -> int:
         raise InputError(f"--horizon: expected a non-negative number of happenings, found {args.horizon}")
     spec, problem = load_problem_from_args(args)
     model = load_model_from_args(args, spec, problem)
-    r = solve_optimum(problem, model, horizon=args.horizon)
+    if progress_wanted(args.quiet):   # the bar's values are the ones at the horizons reached so far
+        status = IterationStatus()
+        with WorkProgress(f"optimum {spec.name}", status, unit="step", delay=0.25):
+            r = solve_optimum(problem, model, horizon=args.horizon, progress=status.step)
+    else:
+        r = solve_optimum(problem, model, horizon=args.horizon)
     steps, end = nominal_decisions(problem, r.policy)
     out = {"problem": spec.name, **{k: v for k, v in r.to_json().items() if k != "problem"},
            "first_decisions": [{"happening": str(s.happening), "steps_left": s.steps_left,

@@ -7,8 +7,8 @@ import sys
 import gc
 
 from ..errors import InputError
-from .common import (MAX_SECONDS, add_json_arg, add_model_arg, add_plan_args, add_problem_args, add_state_arg,
-                     emit_json, format_probability,
+from .common import (MAX_SECONDS, WorkProgress, add_json_arg, add_model_arg, add_plan_args, add_problem_args,
+                     add_quiet_arg, add_state_arg, emit_json, format_probability,
                      load_model_from_args, load_problem_from_args, no_plan_message, number, plan_from_args,
                      read_state)
 
@@ -50,7 +50,22 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--exhaustive", action="store_true",
                    help="enumerate every valid order instead (for checking; grows factorially)")
     add_json_arg(p)
+    add_quiet_arg(p)
     p.set_defaults(func=run)
+
+
+def search_status(pgen):
+    """The progress bar's ``(n, total, postfix)`` of ``pgen``'s search under way (:class:`WorkProgress`)."""
+    live = pgen.progress()
+    if live is None:
+        return None
+    done = live.expanded + live.work
+    best = ("log space" if live.log_space else "no solution yet" if live.p_incumbent is None
+            else f"incumbent P(A ∩ G) {live.p_incumbent:.6g}")
+    parts = [best, f"{live.solutions} solution{'s' * (live.solutions != 1)}"]
+    if live.budget is not None:
+        parts.append(f"{max(0.0, live.budget - live.seconds):.1f} s of {live.budget:g} s left")
+    return done, live.max_nodes, ", ".join(parts)
 
 
 def read_executing(names: list[str], problem) -> frozenset[str]:
@@ -116,7 +131,8 @@ def run(args: argparse.Namespace) -> int:
         # ends: out of the collector's way, a full collection during the search no longer walks it
         # (0.2-0.3 s measured, enough to overrun a budget of 1 s by 30 %).
         gc.freeze()
-        result = pgen.search(state, executing, budget=args.budget, max_nodes=args.max_nodes)
+        with WorkProgress(f"PGen {spec.name}", lambda: search_status(pgen), unit="node", quiet=args.quiet):
+            result = pgen.search(state, executing, budget=args.budget, max_nodes=args.max_nodes)
     budget_bound = not args.exhaustive and not result.optimal   # only a budget leaves a search unproven
     if args.json:
         emit_json({**result.to_json(), "budget": None if args.exhaustive else args.budget,
