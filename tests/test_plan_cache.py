@@ -140,3 +140,19 @@ def test_a_warm_plan_never_imports_unified_planning(cache, capsys):
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True,
                          env={**os.environ, "OLISIPO_CACHE_DIR": str(cache.parent)}).stdout
     assert out.splitlines()[-1] == "no UP 0"
+
+
+def test_the_default_planner_choice_is_kept(af3, cache, monkeypatch):
+    from olisipo_pgm.planning import registry
+    from olisipo_pgm.planning.plan_cache import cached_default_planner
+
+    calls = []
+    monkeypatch.setattr(registry, "default_planner", lambda problem: calls.append(1) or ("lpg", "a reason"))
+    assert cached_default_planner(af3) == ("lpg", "a reason") == cached_default_planner(af3)
+    assert len(calls) == 1
+    entry = next(cache.glob("default-*.json"))
+    entry.write_text("[1, 2")   # corrupt: asked again
+    assert cached_default_planner(af3) == ("lpg", "a reason") and len(calls) == 2
+    monkeypatch.setenv("OLISIPO_CACHE_DIR", "off")
+    cached_default_planner(af3)
+    assert len(calls) == 3

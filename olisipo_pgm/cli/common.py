@@ -597,14 +597,15 @@ def planner_from_args(args: argparse.Namespace, spec: ProblemSpec, problem=None)
     ``lpg`` where tamer does not support them, said in one line on standard
     error and kept in the planner's ``chosen_because`` (``plan --json`` prints it).
     """
-    from ..planning import DEFAULT_PLANNER_MEMORY, default_planner, make_planner
+    from ..planning import DEFAULT_PLANNER_MEMORY, make_planner
+    from ..planning.plan_cache import cached_default_planner
 
     name = getattr(args, "planner", None)
     because = None
     if name is None and not (getattr(args, "plan", None) or getattr(args, "planner_cmd", None)):
         name = spec.planner
         if name is None and problem is not None:
-            name, because = default_planner(problem)
+            name, because = cached_default_planner(problem)   # kept on disk: it needs unified-planning
             if because is not None:
                 print(f"olisipo: planner {name}: {because} (name one with --planner)", file=sys.stderr)
     planner = make_planner(name=name, plan_file=getattr(args, "plan", None),

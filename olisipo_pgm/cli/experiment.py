@@ -137,9 +137,9 @@ def _default_planner(args: argparse.Namespace, domain: str, problem: str) -> str
     The reason is kept in ``args.planner_choice`` for the report's settings.
     """
     from ..pddl import load_problem
-    from ..planning import default_planner
+    from ..planning.plan_cache import cached_default_planner
 
-    name, because = default_planner(load_problem(domain, problem))
+    name, because = cached_default_planner(load_problem(domain, problem))   # kept: it needs unified-planning
     if because is not None:
         print(f"olisipo: planner {name}: {because} (name one with --planner)", file=sys.stderr)
         args.planner_choice = {"planner": name, "because": because}

@@ -25,8 +25,10 @@ an error.
 The folder is ``plans/`` under the ground-problem cache's
 (:func:`olisipo_pgm.pddl.cache.cache_dir`): ``$OLISIPO_CACHE_DIR/plans``, by
 default ``~/.cache/olisipo_pgm/ground/plans``; ``OLISIPO_CACHE_DIR=off``
-turns both off.  It holds at most :data:`MAX_ENTRIES` plans, the least
-recently used dropped first.
+turns both off.  It holds at most :data:`MAX_ENTRIES` entries, the least
+recently used dropped first.  The default planner's choice for files
+(:func:`cached_default_planner`) is kept there too: it needs
+unified-planning's parse of the problem.
 """
 
 from __future__ import annotations
@@ -43,7 +45,7 @@ from ..errors import PlanError
 from ..pddl.cache import cache_dir
 from .plans import PlanStep, TimedPlan
 
-__all__ = ["MAX_ENTRIES", "plan_cache_dir", "plan_cache_key", "first_plan"]
+__all__ = ["MAX_ENTRIES", "plan_cache_dir", "plan_cache_key", "first_plan", "cached_default_planner"]
 
 #: Plans kept at most; the least recently used go first.
 MAX_ENTRIES = 256
@@ -98,11 +100,8 @@ def _regular_bytes(path: str) -> bytes:
         return fh.read()
 
 
-def plan_cache_key(planner, problem) -> str | None:
-    """The key of ``planner``'s plan of ``problem`` from ``:init``, or None when it is not kept."""
-    identity = _planner_identity(planner)
-    if identity is None:
-        return None
+def _key(identity: list[str], problem) -> str | None:
+    """The hash of ``identity`` and ``problem``'s two files (None: a file that cannot be read)."""
     try:
         parts = [_regular_bytes(problem.domain_path), _regular_bytes(problem.problem_path)]
     except OSError:
@@ -112,6 +111,48 @@ def plan_cache_key(planner, problem) -> str | None:
         h.update(len(part).to_bytes(8, "little"))
         h.update(part)
     return h.hexdigest()
+
+
+def plan_cache_key(planner, problem) -> str | None:
+    """The key of ``planner``'s plan of ``problem`` from ``:init``, or None when it is not kept."""
+    identity = _planner_identity(planner)
+    return None if identity is None else _key(identity, problem)
+
+
+def cached_default_planner(problem) -> tuple[str, str | None]:
+    """:func:`~olisipo_pgm.planning.default_planner`, its answer kept with the plans.
+
+    The choice reads unified-planning's kind check of the problem, which costs
+    unified-planning's import and parse (5 s and more on peg solitaire p01)
+    even when the plan itself is kept.  It depends on the files, the versions
+    and whether LPG is installed only, so it is kept under those; an entry
+    that cannot be read is a miss.
+    """
+    from .lpg import lpg_binary
+    from .registry import default_planner
+
+    folder = plan_cache_dir()
+    key = None
+    if folder is not None:
+        from .. import __version__
+
+        key = _key([f"default-planner format={_FORMAT}", __version__, sys.version, _version("unified_planning"),
+                    _version("up_tamer"), _version("up_lpg"), str(lpg_binary())], problem)
+    path = None if key is None else folder / f"default-{key}.json"
+    if path is not None:
+        try:
+            data = json.loads(path.read_text(encoding="utf-8"))
+            name, because = data["planner"], data["because"]
+            if isinstance(name, str) and (because is None or isinstance(because, str)):
+                return name, because
+        except FileNotFoundError:
+            pass
+        except (OSError, ValueError, KeyError, TypeError):
+            path.unlink(missing_ok=True)
+    name, because = default_planner(problem)
+    if path is not None:
+        _write_text(folder, path.name, json.dumps({"planner": name, "because": because}))
+    return name, because
 
 
 def _read(path: Path) -> TimedPlan | None:
@@ -150,13 +191,18 @@ def _write(folder: Path, key: str, plan: TimedPlan) -> bool:
     """Keep ``plan`` under ``key`` (atomically); return whether it was kept. Never raises on I/O."""
     text = json.dumps({"format": _FORMAT, "source": plan.source,
                        "steps": [[s.time, s.action, s.duration, s.line] for s in plan.steps]})
+    return _write_text(folder, f"{key}.json", text)
+
+
+def _write_text(folder: Path, name: str, text: str) -> bool:
+    """Write ``folder/name`` atomically, dropping the least recently used entries; never raises on I/O."""
     tmp = None
     try:
         folder.mkdir(parents=True, exist_ok=True)
         fd, tmp = tempfile.mkstemp(dir=folder, prefix=".tmp-", suffix=".part")
         with os.fdopen(fd, "w", encoding="utf-8") as fh:
             fh.write(text)
-        os.replace(tmp, folder / f"{key}.json")
+        os.replace(tmp, folder / name)
         tmp = None
         entries = sorted(folder.glob("*.json"), key=lambda p: p.stat().st_mtime, reverse=True)
         for old in entries[MAX_ENTRIES:]:
