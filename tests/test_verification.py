@@ -52,3 +52,31 @@ def test_domains_quick_row_works_and_a_slow_row_is_stopped(capsys, tmp_path):
     # fast enough now that the row can reach the experiment within its 0.5 s)
     assert status == "timed out" and seconds < 10
     assert "still running after 0.5 s" in detail or "no time left for a trial within the row's limit" in detail
+
+
+def test_the_startup_benchmark_builds_command_lines_the_parser_accepts(tmp_path):
+    from olisipo_pgm.cli import build_parser
+
+    bench = _load("benchmark_startup")
+    parser = build_parser()
+    (tmp_path / "traces-sf3_p1.jsonl").write_text("")
+    for problem in bench.PROBLEMS:
+        for command in bench.COMMANDS:
+            line = bench.command_line(command, problem, tmp_path)
+            if line is None:
+                assert command == "fit" and problem != "sf3/p1"
+                continue
+            args = parser.parse_args(line)
+            assert args.command == command
+            needs = command in ("evaluate", "search", "optimum", "simulate", "experiment")
+            if needs and not problem.startswith(("sf3/", "af3/", "ipc/")):
+                assert args.model == "deterministic"
+
+
+def test_the_startup_benchmark_times_a_first_byte(tmp_path):
+    bench = _load("benchmark_startup")
+    import os
+
+    env = {**os.environ, "OLISIPO_CACHE_DIR": "off"}
+    seconds = bench.first_output(["--version"], env, tmp_path, 60)
+    assert seconds is not None and seconds > 0
