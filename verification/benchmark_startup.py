@@ -121,6 +121,7 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--commands", default=",".join(COMMANDS), help="comma-separated (default: all)")
     ap.add_argument("--problems", default=",".join(PROBLEMS), help="comma-separated (default: the target)")
     ap.add_argument("--repeat", type=int, default=3, help="runs per cell and cache state (default 3)")
+    ap.add_argument("--cold-repeat", type=int, help="runs per cell with a cold cache (default: --repeat)")
     ap.add_argument("--timeout", type=float, default=30.0, help="seconds to wait for a first byte (default 30)")
     ap.add_argument("--source", help="a folder holding another olisipo_pgm package, put first on PYTHONPATH")
     ap.add_argument("--states", default="cold,warm", help="cache states: cold, warm or both (default)")
@@ -142,7 +143,8 @@ def main(argv: list[str] | None = None) -> int:
             model = [] if problem.startswith(("sf3/", "af3/", "ipc/")) else ["--model", "deterministic"]
             run_to_end(["simulate", *problem_args(problem), *model, "--trials", "5", "--traces", str(traces)],
                        scratch, work, 300)
-    print(f"# time to first output, median of {args.repeat} fresh processes (s); cold: empty"
+    runs = f"{args.repeat}" + (f" ({args.cold_repeat} cold)" if args.cold_repeat else "")
+    print(f"# time to first output, median of {runs} fresh processes (s); cold: empty"
           f" OLISIPO_CACHE_DIR, warm: filled by one 'olisipo plan'; '>T': nothing within {args.timeout:g} s")
     print(f"# python {sys.version.split()[0]}, {os.cpu_count()} cores, load {os.getloadavg()[0]:.2f}"
           + (f", source {args.source}" if args.source else ""))
@@ -162,7 +164,8 @@ def main(argv: list[str] | None = None) -> int:
                     cells.append("n/a")
                     continue
                 times = []
-                for i in range(args.repeat):
+                repeat = args.cold_repeat if state == "cold" and args.cold_repeat else args.repeat
+                for i in range(repeat):
                     if state == "cold":
                         cache = work / f"cold-{i}"
                         shutil.rmtree(cache, ignore_errors=True)

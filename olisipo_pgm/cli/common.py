@@ -394,6 +394,7 @@ class WorkProgress:
         self.bar = None
         self.shown = 0     # refreshes of the bar (for the tests)
         self._t0 = time.monotonic()
+        self._t0_wall = time.time()   # tqdm's clock: the bar's elapsed time and rate count from here
         self._stop = threading.Event()
         self._thread = None
         if not progress_wanted(quiet):
@@ -421,8 +422,10 @@ class WorkProgress:
         if self.bar is None:
             from tqdm import tqdm
 
+            # the average rate since the work began (smoothing=0), not since the bar appeared
             self.bar = tqdm(total=total, desc=self.desc, unit=self.unit, file=sys.stderr, leave=False,
-                            dynamic_ncols=True)
+                            dynamic_ncols=True, smoothing=0)
+            self.bar.start_t = self._t0_wall
         if total != self.bar.total:
             self.bar.total = total
         self.bar.set_postfix_str(postfix, refresh=False)
