@@ -60,7 +60,8 @@ def test_the_startup_benchmark_builds_command_lines_the_parser_accepts(tmp_path)
     bench = _load("benchmark_startup")
     parser = build_parser()
     (tmp_path / "traces-sf3_p1.jsonl").write_text("")
-    for problem in bench.PROBLEMS:
+    bench.PEGSOL = (str(tmp_path / "domain.pddl"), str(tmp_path / "p01.pddl"))   # as --pegsol DIR sets it
+    for problem in [*bench.PROBLEMS, "pegsol/p01"]:
         for command in bench.COMMANDS:
             line = bench.command_line(command, problem, tmp_path)
             if line is None:

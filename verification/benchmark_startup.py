@@ -43,12 +43,15 @@ import termios
 import time
 from pathlib import Path
 
-PEGSOL = ("/work/ipc_unseen/pegsol/domain.pddl", "/work/ipc_unseen/pegsol/p01.pddl")
+#: Peg solitaire p01 (IPC 2008 temporal, not bundled): its domain and problem files, from ``--pegsol DIR``
+#: (``DIR/domain.pddl`` and ``DIR/p01.pddl``, e.g. from potassco/pddl-instances).
+PEGSOL: tuple[str, str] | None = None
 
-#: The problems of the target: the bundled families (one of each) and every IPC p01, then peg solitaire.
+#: The problems of the target: the bundled families (one of each) and every IPC p01 (then peg
+#: solitaire, with ``--pegsol``).
 PROBLEMS = ["sf3/p1", "af3/p1", "delivery/w4_m3_g2", "delivery/w8_m5_g3", "skip_door/r1_w3",
             "ipc/depots/p01", "ipc/driverlog/p01", "ipc/floortile/p01", "ipc/matchcellar/p01",
-            "ipc/rovers/p01", "ipc/satellite/p01", "ipc/zenotravel/p01", "pegsol/p01"]
+            "ipc/rovers/p01", "ipc/satellite/p01", "ipc/zenotravel/p01"]
 
 COMMANDS = ["check", "plan", "graph", "evaluate", "search", "optimum", "simulate", "experiment", "fit"]
 
@@ -119,7 +122,9 @@ def run_to_end(argv: list[str], env: dict, cwd: Path, timeout: float) -> None:
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--commands", default=",".join(COMMANDS), help="comma-separated (default: all)")
-    ap.add_argument("--problems", default=",".join(PROBLEMS), help="comma-separated (default: the target)")
+    ap.add_argument("--problems", help="comma-separated (default: the target's bundled problems, then pegsol/p01"
+                    " with --pegsol)")
+    ap.add_argument("--pegsol", metavar="DIR", help="a folder with peg solitaire's domain.pddl and p01.pddl")
     ap.add_argument("--repeat", type=int, default=3, help="runs per cell and cache state (default 3)")
     ap.add_argument("--cold-repeat", type=int, help="runs per cell with a cold cache (default: --repeat)")
     ap.add_argument("--timeout", type=float, default=30.0, help="seconds to wait for a first byte (default 30)")
@@ -127,8 +132,13 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--states", default="cold,warm", help="cache states: cold, warm or both (default)")
     ap.add_argument("--demo", action="store_true", help="also time 'olisipo demo' (no problem; cold cache)")
     args = ap.parse_args(argv)
+    global PEGSOL
+    if args.pegsol:
+        PEGSOL = (str(Path(args.pegsol) / "domain.pddl"), str(Path(args.pegsol) / "p01.pddl"))
     commands = args.commands.split(",")
-    problems = args.problems.split(",")
+    problems = (args.problems or ",".join(PROBLEMS + (["pegsol/p01"] if PEGSOL else []))).split(",")
+    if "pegsol/p01" in problems and PEGSOL is None:
+        ap.error("pegsol/p01 needs --pegsol DIR (its domain.pddl and p01.pddl)")
     states = args.states.split(",")
     work = Path(tempfile.mkdtemp(prefix="olisipo-startup-"))
     base = dict(os.environ)
