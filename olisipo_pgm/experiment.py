@@ -194,6 +194,12 @@ class _TimedPlanner:
     def misses(self) -> int:
         return getattr(self.inner, "misses", self.calls)
 
+    def close(self) -> None:
+        """End the planner's child processes (its cached plans are kept)."""
+        close = getattr(self.inner, "close", None)
+        if callable(close):
+            close()
+
     @property
     def retries(self) -> int:
         return getattr(self.inner, "retries", 0)
@@ -299,6 +305,12 @@ def run_trial(problem: GroundProblem, model: ProbabilityModel, make: Callable[[]
 _WORKER: dict[ProblemConfig, tuple[GroundProblem, ProbabilityModel, _TimedPlanner]] = {}
 _WORKER_LOCK = threading.Lock()
 
+#: How many configurations' planners keep their child processes in a worker (the most recently used).
+#: A unified-planning engine plans in a forked child of 100-150 MB resident; a worker keeps every
+#: configuration's planner, with its cached plans, for the whole run, so without this bound a run over
+#: 18 configurations held 36 idle processes.  An older planner's next call forks its child again.
+LIVE_PLANNERS = 2
+
 
 def _load(config: ProblemConfig):
     """Load a problem, its model and a cached planner once per worker process.
@@ -320,7 +332,12 @@ def _load(config: ProblemConfig):
             inner = make_planner(name=config.planner, plan_file=config.plan_file, command=config.planner_cmd,
                                  timeout=config.planner_timeout, memory_mib=config.planner_memory)
             planner = _TimedPlanner(CachedPlanner(inner.tolerant() if hasattr(inner, "tolerant") else inner))
-            hit = _WORKER[config] = (problem, model, planner)
+            hit = (problem, model, planner)
+        _WORKER.pop(config, None)
+        _WORKER[config] = hit   # most recently used last
+        if len(_WORKER) > LIVE_PLANNERS:
+            for _, _, older in list(_WORKER.values())[:-LIVE_PLANNERS]:
+                older.close()
         return hit
 
 

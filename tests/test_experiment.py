@@ -229,3 +229,24 @@ def test_a_planner_that_fails_inside_trials_is_no_plan_and_the_run_goes_on(tmp_p
     assert failed, "some trial must have needed a replan"
     assert all("segmentation fault (simulated)" in (o.reason or "") or "status 139" in (o.reason or "")
                for o in failed)
+
+
+def test_a_worker_keeps_child_planner_processes_for_its_last_configurations_only(monkeypatch):
+    # every configuration's planner stays loaded with its plans; only the most recent keep their forked child
+    import olisipo_pgm.experiment as experiment
+
+    monkeypatch.setattr(experiment, "_WORKER", {})
+    monkeypatch.setattr(experiment, "LIVE_PLANNERS", 2)
+    loaded = []
+    for name in ("sf3/p1", "sf3/p2", "sf3/p3"):
+        problem, _, planner = experiment._load(experiment.bundled_config(name))
+        assert planner.plan(problem) is not None   # forks the engine's child
+        loaded.append((problem, planner))
+    engines = [p.inner.planner.planner for _, p in loaded]   # _TimedPlanner > CachedPlanner > Tolerant > UPPlanner
+    assert [len(e._processes) for e in engines] == [0, 1, 1]
+    problem, planner = loaded[0]
+    before = planner.calls
+    assert planner.plan(problem) is not None and planner.misses == 1   # the cached plan, no new child needed
+    assert planner.calls == before + 1 and len(engines[0]._processes) == 0
+    for e in engines:
+        e.close()

@@ -250,6 +250,9 @@ class Planner(abc.ABC):
         """Return this planner wrapped for trials: :meth:`plan` never raises for a failing planner."""
         return TolerantPlanner(self)
 
+    def close(self) -> None:
+        """End the planner's child processes, if it keeps any; the next call starts them again."""
+
     def __repr__(self) -> str:
         return f"{type(self).__name__}({self.name!r})"
 
@@ -281,6 +284,10 @@ class TolerantPlanner:
     def plan(self, problem: GroundProblem, state: frozenset[str] | None = None) -> TimedPlan | None:
         """Plan as :meth:`Planner.plan` with ``in_trial=True``."""
         return self.planner.plan(problem, state, in_trial=True)
+
+    def close(self) -> None:
+        """End the wrapped planner's child processes (:meth:`Planner.close`)."""
+        self.planner.close()
 
     @property
     def last_failure(self) -> str | None:
@@ -366,6 +373,12 @@ class CachedPlanner:
     def clear(self) -> None:
         """Forget every cached plan."""
         self._cache.clear()
+
+    def close(self) -> None:
+        """End the wrapped planner's child processes; the cached plans are kept."""
+        close = getattr(self.planner, "close", None)
+        if callable(close):
+            close()
 
     @property
     def retries(self) -> int:
