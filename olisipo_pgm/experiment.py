@@ -48,7 +48,7 @@ import numpy as np
 
 from .dispatch import (DISPATCHERS, check_options, make_dispatcher, oracle_base, oracle_label, options_for,
                        trial_options)
-from .errors import ExecutionError, InputError
+from .errors import ExecutionError, InputError, PlannerError
 from .files import check_regular
 from .model import ProbabilityModel
 from .pddl import GroundProblem
@@ -360,8 +360,13 @@ def _load_world(config: ProblemConfig) -> ProbabilityModel:
         return hit
 
 
-def check_config(config: ProblemConfig) -> None:
+def check_config(config: ProblemConfig) -> str | None:
     """Load ``config`` and plan it once from ``:init``: any error is the user's input, before a trial.
+
+    Returns
+    -------
+    str or None
+        Why the planner found no plan from ``:init``; None when it found one.
 
     Raises
     ------
@@ -373,8 +378,18 @@ def check_config(config: ProblemConfig) -> None:
     _load_world(config)
     from .planning import make_planner
 
-    make_planner(name=config.planner, plan_file=config.plan_file, command=config.planner_cmd,
-                 timeout=config.planner_timeout, memory_mib=config.planner_memory).plan(problem)
+    planner = make_planner(name=config.planner, plan_file=config.plan_file, command=config.planner_cmd,
+                           timeout=config.planner_timeout, memory_mib=config.planner_memory)
+    try:
+        plan = planner.plan(problem)
+    finally:
+        planner.close()
+    return None if plan is not None else (planner.last_failure or f"planner {planner.name} found no plan")
+
+
+def starts_at_init(problem: GroundProblem, world: ProbabilityModel) -> bool:
+    """Whether every trial's world starts in ``:init`` (its layer-0 belief is certain and agrees with it)."""
+    return all(v in (0.0, 1.0) and (v == 1.0) == (f in problem.init) for f, v in world.initial.items())
 
 
 def _run_chunk(config: ProblemConfig, dispatcher: str, trials: Sequence[int], seed: int,
@@ -653,7 +668,13 @@ def run_experiment(configs: Sequence[ProblemConfig], dispatchers: Sequence[str] 
     # planner that cannot plan the problem at all) stops the run before its first trial; inside
     # the trials a failing planner is "no plan" for that call.
     for c in configs:
-        check_config(c)
+        why = check_config(c)
+        if why is not None and starts_at_init(_load(c)[0], _load_world(c)):
+            # every trial would fail at its first planner call (its world starts in :init): refused, as
+            # a planner that cannot plan the problem at all is, instead of a table of failures
+            raise PlannerError(f"no plan found for {c.name} from :init ({why}): every trial would fail at"
+                               " its first plan, so none was run (try another --planner or a longer"
+                               " --planner-timeout)")
     with results_lock(out) as outdir:
         path = outdir / "trials.jsonl"
         settings = {"seed": int(seed), "max_replans": max_replans, "max_happenings": max_happenings}

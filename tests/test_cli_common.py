@@ -357,3 +357,17 @@ def test_search_takes_quiet_and_prints_the_same(monkeypatch, capsys):
         if quiet:
             assert term.getvalue() == ""
     assert outs[0] == outs[1]
+
+
+def test_a_planner_s_invalid_plan_is_no_plan_and_a_plan_file_s_is_bad_input(capsys, tmp_path):
+    # a planner that returns a plan missing the goal: its fault (exit 1); the same plan as the user's file: exit 2
+    plan = tmp_path / "plan.txt"
+    plan.write_text("0.000: (go_maintain_machine m1) [2.000]\n")
+    cmd = f"cat {shlex.quote(str(plan))} {{domain}} {{problem}}"
+    code, out, err = run(capsys, "plan", "af3", "--planner-cmd", cmd)
+    assert code == 1 and out == "" and "gave an invalid plan" in err and len(err.strip().splitlines()) == 1
+    code, out, err = run(capsys, "simulate", "af3", "--model", "deterministic", "--planner-cmd", cmd, "--open-loop",
+                         "--trials", "10")
+    assert code == 1 and "gave an invalid plan" in err and "give --order or --plan" in err
+    code, out, err = run(capsys, "plan", "af3", "--plan", str(plan))
+    assert code == 2 and err.startswith(f"{plan}:1:")

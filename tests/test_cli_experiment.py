@@ -166,3 +166,14 @@ def test_ctrl_c_keeps_the_trials_and_resume_finishes(tmp_path, capsys, monkeypat
     monkeypatch.setattr(E, "_run_chunk", real)
     code, js = run_json(capsys, argv + ["--resume"])
     assert code == 0 and js["problems"][0]["dispatchers"]["esterel"]["trials"] == 8
+
+
+def test_an_experiment_with_no_plan_from_init_is_refused_before_its_trials(capsys, tmp_path):
+    # a world that starts in :init and a planner that finds no plan there: every trial would fail at once
+    cmd = "true {domain} {problem}"   # prints no plan
+    b = bundled("sf3/p1")
+    code = main(["experiment", "--domain", str(b.domain), "--problem", str(b.problem), "--model", str(b.model),
+                 "--planner-cmd", cmd, "--trials", "3", "--out", str(tmp_path / "r")])
+    err = capsys.readouterr().err
+    assert code == 2 and err.startswith("no plan found for ") and "from :init (planner command" in err and len(err.strip().splitlines()) == 1
+    assert not (tmp_path / "r" / "trials.jsonl").exists()

@@ -39,7 +39,8 @@ __all__ = ["MIN_NORMAL", "format_probability", "probability_json",
            "ProblemSpec", "add_problem_args", "add_plan_args", "add_model_arg", "add_json_arg",
            "add_state_arg", "problem_spec", "load_problem_from_args", "load_model_from_args",
            "planner_from_args", "plan_from_args", "emit_json", "resolve_path", "read_state",
-           "parse_state_text", "no_plan_message", "plain_text", "DETERMINISTIC", "MODEL_REQUIRED_HELP",
+           "parse_state_text", "no_plan_message", "first_plan_or_none", "plain_text", "DETERMINISTIC",
+           "MODEL_REQUIRED_HELP",
            "domain_names", "number", "check_draw_path", "check_scheduler"]
 
 #: The ``--model`` value that asks for the deterministic model.
@@ -643,10 +644,31 @@ def plan_from_args(args: argparse.Namespace, spec: ProblemSpec, problem, state=N
     A deterministic planner's plan from ``:init`` comes from the disk cache where it is kept
     (:mod:`olisipo_pgm.planning.plan_cache`): the same plan, without unified-planning's import.
     """
-    from ..planning.plan_cache import first_plan
-
     planner = planner_from_args(args, spec, problem)
-    return first_plan(planner, problem, state), planner
+    return first_plan_or_none(planner, problem, state), planner
+
+
+def first_plan_or_none(planner, problem, state=None):
+    """The planner's first plan (:func:`~olisipo_pgm.planning.plan_cache.first_plan`), or None.
+
+    A planner's invalid plan is its fault, not the user's input: it is "no plan"
+    (exit status 1), with the reason in ``planner.last_failure``, as a planner
+    that crashes or times out is.  An invalid plan from the user's own plan file
+    (``--plan``) stays an input error (exit status 2, its file and line).
+    """
+    from ..errors import PlanError
+    from ..planning.plan_cache import first_plan
+    from ..planning.plan_file import PlanFilePlanner
+
+    try:
+        return first_plan(planner, problem, state)
+    except PlanError as exc:
+        if isinstance(planner, PlanFilePlanner):
+            raise
+        where = f" (line {exc.line} of its output)" if exc.line else ""
+        why = exc.message.removeprefix("invalid plan: ")
+        planner.last_failure = planner.last_error = f"planner {planner.name} gave an invalid plan{where}: {why}"
+        return None
 
 
 def no_plan_message(spec: ProblemSpec, planner) -> str:

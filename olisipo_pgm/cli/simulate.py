@@ -13,6 +13,7 @@ after), the trace format ``olisipo fit`` reads.
 from __future__ import annotations
 
 import argparse
+import sys
 
 from ..dispatch import DISPATCHERS, check_options, make_dispatcher, options_for, trial_options
 from ..errors import InputError
@@ -20,7 +21,8 @@ from .common import (DEFAULT_PGEN_BUDGET, HAPPENINGS, REPLANS, SEED, TRIALS, Tri
                      add_json_arg, add_model_arg, add_pgen_budget_arg, add_quiet_arg, add_world_model_arg,
                      load_model_path, world_model_path,
                      add_plan_args, add_problem_args, dispatcher_options_from_args, emit_json, import_plugins,
-                     load_model_from_args, load_problem_from_args, plain_text, plan_from_args, planner_from_args)
+                     load_model_from_args, load_problem_from_args, no_plan_message, plain_text, plan_from_args,
+                     planner_from_args)
 
 ORDER = 50
 
@@ -71,9 +73,9 @@ def _order(args, spec, problem):
                 raise InputError(f"--order: {exc}") from None
         return tuple(out)
     plan, planner = plan_from_args(args, spec, problem)
-    if plan is None:
-        why = f" ({planner.last_failure})" if planner.last_failure else ""
-        raise InputError(f"the planner found no plan{why}: give --order or --plan", spec.problem)
+    if plan is None:   # as plan, evaluate and search: exit status 1
+        print(no_plan_message(spec, planner) + "; give --order or --plan", file=sys.stderr)
+        return None
     return tuple(plan.order(problem))
 
 
@@ -121,6 +123,8 @@ def _open_loop(args, spec, problem, model) -> int:
     from ..world import simulate_open_loop
 
     order = _order(args, spec, problem)
+    if order is None:
+        return 1
     try:   # an order the evaluator refuses (an end before its start) is the user's, as in evaluate
         ev = evaluate_order(problem, model, order)
     except ValueError as exc:
