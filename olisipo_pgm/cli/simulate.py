@@ -21,8 +21,8 @@ from .common import (DEFAULT_PGEN_BUDGET, HAPPENINGS, REPLANS, SEED, TRIALS, Tri
                      add_json_arg, add_model_arg, add_pgen_budget_arg, add_quiet_arg, add_world_model_arg,
                      load_model_path, world_model_path,
                      add_plan_args, add_problem_args, dispatcher_options_from_args, emit_json, import_plugins,
-                     load_model_from_args, load_problem_from_args, no_plan_message, plain_text, plan_from_args,
-                     planner_from_args)
+                     format_probability, load_model_from_args, load_problem_from_args, no_plan_message, plain_text,
+                     plan_from_args, planner_from_args)
 
 ORDER = 50
 
@@ -147,12 +147,14 @@ def _open_loop(args, spec, problem, model) -> int:
         lo, hi = wilson_interval(r.successes, r.trials, 3.2905)
         print("order:", " ; ".join(out["order"]))
         print(f"goal reached in {r.successes}/{r.trials} = {r.p_success:.4f} [99.9% Wilson {lo:.4f},"
-              f" {hi:.4f}]; the DBN's P(A ∩ G) = {ev.p_success:.4f}")
+              f" {hi:.4f}]; the DBN's P(A ∩ G) = {format_probability(ev.p_success, ev.log10_p_success, True)}")
         print(f"every happening succeeded in {r.all_succeeded}/{r.trials} = {r.p_actions:.4f};"
-              f" the DBN's P(A) = {ev.p_actions:.4f}")
+              f" the DBN's P(A) = {format_probability(ev.p_actions, ev.log10_p_actions, True)}")
         if args.world_model is not None:
-            print(f"the world follows {args.world_model}: its DBN's P(A ∩ G) = {out['p_world_model']:.4f},"
-                  f" P(A) = {out['p_actions_world_model']:.4f} (the DBN's figures above are the belief's,"
+            print(f"the world follows {args.world_model}: its DBN's P(A ∩ G) ="
+                  f" {format_probability(out['p_world_model'], fixed=True)},"
+                  f" P(A) = {format_probability(out['p_actions_world_model'], fixed=True)}"
+                  f" (the DBN's figures above are the belief's,"
                   f" {model.source or 'deterministic'})")
     return 0
 
