@@ -44,7 +44,7 @@ from types import MappingProxyType
 import numpy as np
 
 from .errors import InputError
-from .files import write_atomic
+from .files import write_atomic, write_failure
 from .model import ProbabilityModel, dump_model_yaml
 from .pddl import GroundProblem
 
@@ -354,7 +354,10 @@ def write_models(directory: str | Path, problem: GroundProblem, configs: int = 1
     if fmt not in ("yaml", "text"):
         raise InputError(f"expected fmt 'yaml' or 'text', found {fmt!r}")
     out = Path(directory)
-    out.mkdir(parents=True, exist_ok=True)
+    try:
+        out.mkdir(parents=True, exist_ok=True)
+    except OSError as exc:   # a file in the way, a read-only or full file system: one line, exit status 2
+        raise write_failure(exc, out, "the folder", "nothing was written") from None
     paths = []
     for k in range(1, int(configs) + 1):
         model = random_model(problem, np.random.default_rng([int(seed), k]), ranges, change_static)
