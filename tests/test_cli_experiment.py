@@ -175,5 +175,6 @@ def test_an_experiment_with_no_plan_from_init_is_refused_before_its_trials(capsy
     code = main(["experiment", "--domain", str(b.domain), "--problem", str(b.problem), "--model", str(b.model),
                  "--planner-cmd", cmd, "--trials", "3", "--out", str(tmp_path / "r")])
     err = capsys.readouterr().err
-    assert code == 2 and err.startswith("no plan found for ") and "from :init (planner command" in err and len(err.strip().splitlines()) == 1
+    assert code == 2 and err.startswith("no plan found for ") and "from :init (planner command" in err
+    assert len(err.strip().splitlines()) == 1
     assert not (tmp_path / "r" / "trials.jsonl").exists()
