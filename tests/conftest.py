@@ -57,3 +57,17 @@ def pytest_report_header(config):
     if marks == "slow":
         return "tier: slow (the fast tier runs with `pytest`)"
     return None
+
+
+#: Doctests too slow for the fast tier, run in the slow one; what each shows is also tested in the fast tier.
+SLOW_DOCTESTS = {
+    "olisipo_pgm.plus": "9 s, olisipo-plus's first decision on af3/p4 (tests/test_plus.py::"
+                        "test_first_plan_is_chosen_among_goal_orders_and_explained)",
+}
+
+
+@pytest.hookimpl(tryfirst=True)   # before -m deselects
+def pytest_collection_modifyitems(config, items):
+    for item in items:
+        if type(item).__name__ == "DoctestItem" and item.name in SLOW_DOCTESTS:
+            item.add_marker(pytest.mark.slow)

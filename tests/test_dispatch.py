@@ -120,6 +120,7 @@ def test_adopt_registers_a_plug_in_in_its_home_registry():
         DISPATCHERS.unregister("adopted")
 
 
+@pytest.mark.slow   # 5 s: two pooled runs; a plug-in in two workers runs in the fast tier
 def test_two_runs_with_different_plug_ins_of_one_name_in_a_reused_pool(plugin, tmp_path, monkeypatch):
     # the README's example after this module's: the same name, another module, the same loky workers
     configs = [bundled_config("sf3/p1")]

@@ -44,7 +44,9 @@ def test_ipc_problem_loads_with_its_model(name, loaded):
     loaded[name] = (problem, model)
 
 
-@pytest.mark.parametrize("name", [n for n in IPC if n.endswith("/p01")])
+# floortile p01 (3.5 s, a 24-step plan) in the slow tier, the other p01 problems in the fast one
+@pytest.mark.parametrize("name", [pytest.param(n, marks=pytest.mark.slow) if n == "ipc/floortile/p01" else n
+                                  for n in IPC if n.endswith("/p01")])
 def test_ipc_problem_plans_and_fast_equals_exact(name, loaded):
     b = bundled(name)
     if b.planner not in installed_planners():

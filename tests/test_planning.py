@@ -753,6 +753,7 @@ def test_tamer_runs_in_a_child_process_with_the_same_plan(af3):
     assert sort_simultaneous_steps(in_child) == sort_simultaneous_steps(here)
 
 
+@pytest.mark.slow   # 4-10 s; the command planner's memory limit is tested in the fast tier
 def test_tamer_out_of_memory_is_no_plan_with_the_limit(tmp_path):
     # g and (not g) in the goal: tamer's search grows without bound (20 GB in issue 13's probe); the
     # loader refuses such a goal, so tamer is handed unified-planning's reading of the file directly

@@ -277,6 +277,7 @@ def test_random_kill_points_then_resume_give_the_uninterrupted_result(tmp_path, 
     assert cmp == (0, 0, 0) and lost_by_kill == 0
 
 
+@pytest.mark.slow   # 9 s: two experiment processes; the lock itself is tested in the fast tier
 def test_two_runs_at_once_on_one_folder_one_refuses(tmp_path, clean_run):
     kr, clean, _ = clean_run
     refused, msg = kr.concurrent_runs(tmp_path, 5)

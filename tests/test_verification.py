@@ -30,6 +30,7 @@ def test_cross_check_quick_finds_no_disagreement(capsys):
 
 @pytest.mark.skipif(__import__("olisipo_pgm.planning").planning.lpg_binary() is None,
                     reason="up-lpg (the lpg extra) is not installed")
+@pytest.mark.slow   # 3 s: a row of verification/domains.py, LPG included
 def test_domains_quick_row_works_and_a_slow_row_is_stopped(capsys, tmp_path):
     domains = _load("domains")
     out = tmp_path / "table.txt"
