@@ -14,13 +14,8 @@ from olisipo_pgm.planning import NoPlan, make_planner, parse_plan_text
 from olisipo_pgm.planning.plan_cache import first_plan, plan_cache_dir, plan_cache_key
 from olisipo_pgm.planning.up_engine import UPPlanner
 
-AF3_PLAN = """\
-0.000: (maintain_machine m1) [1.000]
-1.010: (go_to_machine m1 m2) [1.000]
-2.020: (maintain_machine m2) [1.000]
-3.030: (go_to_machine m2 m3) [1.000]
-4.040: (maintain_machine m3) [1.000]
-"""
+from examples import AF3_PLAN
+
 
 
 @pytest.fixture

@@ -13,6 +13,8 @@ from olisipo_pgm.planning.lpg import LPG_SEED_RETRIES
 from olisipo_pgm.planning.sandbox import _pddl_files
 from olisipo_pgm.planning.state import ReplanTemplate, problem_from_state_reference, replan_template
 
+from examples import AF3_PLAN
+
 #: One problem of each bundled family whose replans write PDDL or build a unified-planning problem.
 FAMILIES = ("sf3", "af3", "delivery/w4_m3_g2", "skip_door/r1_w3", "ipc/depots/p01", "ipc/driverlog/p01",
             "ipc/floortile/p01", "ipc/matchcellar/p01", "ipc/rovers/p01", "ipc/satellite/p01",
@@ -77,13 +79,6 @@ def test_template_is_built_once_per_problem_and_never_changed(load_bundled):
 
 # -- seed retries ---------------------------------------------------------------------------------
 
-AF3_PLAN = """\
-0.000: (maintain_machine m1) [1.000]
-1.010: (go_to_machine m1 m2) [1.000]
-2.020: (maintain_machine m2) [1.000]
-3.030: (go_to_machine m2 m3) [1.000]
-4.040: (maintain_machine m3) [1.000]
-"""
 #: The same plan with its last step gone: the goal is not reached.
 AF3_SHORT = "\n".join(AF3_PLAN.splitlines()[:-1])
 

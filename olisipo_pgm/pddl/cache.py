@@ -87,16 +87,26 @@ def write_cached(folder: Path, key: str, problem) -> bool:
         return False
     if len(data) > MAX_ENTRY_BYTES:
         return False
+    return write_entry(folder, f"{key}.pickle", data, MAX_ENTRIES)
+
+
+def write_entry(folder: Path, name: str, data: bytes, keep: int) -> bool:
+    """Write ``folder/name`` atomically, then keep the ``keep`` most recently written entries of its kind.
+
+    The kind is the name's suffix (``*.pickle``, ``*.json``): the least recently used are dropped
+    first.  Never raises on I/O: returns whether the entry was written (a cache that cannot be
+    written is no cache, not an error).
+    """
     tmp = None
     try:
         folder.mkdir(parents=True, exist_ok=True)
         fd, tmp = tempfile.mkstemp(dir=folder, prefix=".tmp-", suffix=".part")
         with os.fdopen(fd, "wb") as fh:
             fh.write(data)
-        os.replace(tmp, folder / f"{key}.pickle")
+        os.replace(tmp, folder / name)
         tmp = None
-        entries = sorted(folder.glob("*.pickle"), key=lambda p: p.stat().st_mtime, reverse=True)
-        for old in entries[MAX_ENTRIES:]:
+        entries = sorted(folder.glob(f"*{Path(name).suffix}"), key=lambda p: p.stat().st_mtime, reverse=True)
+        for old in entries[keep:]:
             old.unlink(missing_ok=True)
     except OSError:
         return False

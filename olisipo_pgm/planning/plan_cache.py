@@ -38,11 +38,10 @@ import json
 import os
 import stat
 import sys
-import tempfile
 from pathlib import Path
 
 from ..errors import PlanError
-from ..pddl.cache import cache_dir
+from ..pddl.cache import cache_dir, write_entry
 from .plans import PlanStep, TimedPlan
 
 __all__ = ["MAX_ENTRIES", "plan_cache_dir", "plan_cache_key", "first_plan", "cached_default_planner"]
@@ -196,23 +195,7 @@ def _write(folder: Path, key: str, plan: TimedPlan) -> bool:
 
 def _write_text(folder: Path, name: str, text: str) -> bool:
     """Write ``folder/name`` atomically, dropping the least recently used entries; never raises on I/O."""
-    tmp = None
-    try:
-        folder.mkdir(parents=True, exist_ok=True)
-        fd, tmp = tempfile.mkstemp(dir=folder, prefix=".tmp-", suffix=".part")
-        with os.fdopen(fd, "w", encoding="utf-8") as fh:
-            fh.write(text)
-        os.replace(tmp, folder / name)
-        tmp = None
-        entries = sorted(folder.glob("*.json"), key=lambda p: p.stat().st_mtime, reverse=True)
-        for old in entries[MAX_ENTRIES:]:
-            old.unlink(missing_ok=True)
-    except OSError:
-        return False
-    finally:
-        if tmp is not None:
-            Path(tmp).unlink(missing_ok=True)
-    return True
+    return write_entry(folder, name, text.encode("utf-8"), MAX_ENTRIES)
 
 
 def first_plan(planner, problem, state: frozenset[str] | None = None) -> TimedPlan | None:
