@@ -78,8 +78,10 @@ class ProblemConfig:
 
     ``planner`` is a unified-planning engine name (``tamer``), ``plan_file`` a
     fixed plan, ``planner_cmd`` an external command (see :func:`olisipo_pgm.planning.make_planner`);
-    ``planner_timeout`` (seconds, None: none) and ``planner_memory`` (MiB, None: none; by default
-    :data:`olisipo_pgm.planning.DEFAULT_PLANNER_MEMORY`) limit each call.
+    ``planner_timeout`` (seconds, None: none; by default
+    :data:`olisipo_pgm.planning.DEFAULT_PLANNER_TIMEOUT`, as on the command line) and
+    ``planner_memory`` (MiB, None: none; by default :data:`olisipo_pgm.planning.DEFAULT_PLANNER_MEMORY`)
+    limit each call.
 
     ``model`` is what the dispatchers believe; ``world_model`` the probability file the world
     follows (docs/MODEL.md section 10), None for the believed one (every run before it).  ``stream``
@@ -94,7 +96,7 @@ class ProblemConfig:
     planner: str | None = "tamer"
     plan_file: str | None = None
     planner_cmd: str | None = None
-    planner_timeout: float | None = None
+    planner_timeout: float | None = 60.0   # olisipo_pgm.planning.DEFAULT_PLANNER_TIMEOUT (not imported here)
     planner_memory: float | None = 2048   # olisipo_pgm.planning.DEFAULT_PLANNER_MEMORY (not imported here)
     world_model: str | None = None
     stream: str | None = None

@@ -20,7 +20,7 @@ from dataclasses import dataclass, field
 from typing import Any
 
 
-__all__ = ["Z_PAPER", "wilson_interval", "improvement_interval", "DispatcherSummary", "summarise_outcomes"]
+__all__ = ["Z_PAPER", "wilson_interval", "improvement_interval", "mcnemar_p", "DispatcherSummary", "summarise_outcomes"]
 
 
 #: z of the paper's Wilson intervals (Eq. 4).
@@ -77,6 +77,23 @@ def improvement_interval(olisipo: tuple[float, float], baseline: tuple[float, fl
     return (olisipo[0] - baseline[1], olisipo[1] - baseline[0])
 
 
+
+
+def mcnemar_p(b: int, c: int) -> float:
+    """The exact two-sided McNemar p-value of ``b`` and ``c`` discordant pairs (binomial, p = 1/2).
+
+    For two dispatchers run on the same trial streams (common random numbers): ``b``
+    trials only the first wins, ``c`` only the second.
+
+    >>> mcnemar_p(0, 0), round(mcnemar_p(10, 2), 4)
+    (1.0, 0.0386)
+    """
+    n = b + c
+    if n == 0:
+        return 1.0
+    k = min(b, c)
+    tail = sum(math.comb(n, i) for i in range(k + 1)) / 2.0 ** n
+    return min(1.0, 2.0 * tail)
 
 
 def _mean(xs: Sequence[int]) -> float | None:

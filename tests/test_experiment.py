@@ -250,3 +250,12 @@ def test_a_worker_keeps_child_planner_processes_for_its_last_configurations_only
     assert planner.calls == before + 1 and len(engines[0]._processes) == 0
     for e in engines:
         e.close()
+
+
+def test_a_configuration_bounds_every_planner_call_by_the_command_line_s_defaults():
+    # the Python API's runs (verification scripts, a user's run_experiment) are bounded as the CLI's are:
+    # with no timeout a tamer replan of a misspecified belief planned for minutes
+    from olisipo_pgm.planning import DEFAULT_PLANNER_MEMORY, DEFAULT_PLANNER_TIMEOUT
+
+    c = bundled_config("sf3/p1")
+    assert (c.planner_timeout, c.planner_memory) == (DEFAULT_PLANNER_TIMEOUT, DEFAULT_PLANNER_MEMORY)

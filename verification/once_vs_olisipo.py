@@ -27,7 +27,6 @@ from __future__ import annotations
 import argparse
 import gzip
 import json
-import math
 import os
 import sys
 import tempfile
@@ -39,23 +38,9 @@ sys.path.insert(0, str(HERE.parent))
 
 from olisipo_pgm.data import expand_names  # noqa: E402
 from olisipo_pgm.experiment import bundled_config, run_experiment, write_atomic  # noqa: E402
-from olisipo_pgm.statistics import improvement_interval, wilson_interval  # noqa: E402
+from olisipo_pgm.statistics import improvement_interval, mcnemar_p, wilson_interval  # noqa: E402
 
 PAIR = ("olisipo", "olisipo-once")
-
-
-def mcnemar_p(b: int, c: int) -> float:
-    """The exact two-sided McNemar p-value of ``b`` and ``c`` discordant pairs (binomial, p = 1/2).
-
-    >>> mcnemar_p(0, 0), round(mcnemar_p(10, 2), 4)
-    (1.0, 0.0386)
-    """
-    n = b + c
-    if n == 0:
-        return 1.0
-    k = min(b, c)
-    tail = sum(math.comb(n, i) for i in range(k + 1)) / 2.0 ** n
-    return min(1.0, 2.0 * tail)
 
 
 def _row(name: str, trials: dict, pgen: dict | None = None) -> dict:
