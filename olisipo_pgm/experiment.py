@@ -197,10 +197,11 @@ class _TimedPlanner:
         return getattr(self.inner, "misses", self.calls)
 
     def close(self) -> None:
-        """End the planner's child processes (its cached plans are kept)."""
+        """End the planner's child processes (its cached plans are kept), between calls, never during one."""
         close = getattr(self.inner, "close", None)
         if callable(close):
-            close()
+            with self._lock:   # a trial of another thread (Dask) may be in a call of this planner
+                close()
 
     @property
     def retries(self) -> int:
@@ -337,10 +338,10 @@ def _load(config: ProblemConfig):
             hit = (problem, model, planner)
         _WORKER.pop(config, None)
         _WORKER[config] = hit   # most recently used last
-        if len(_WORKER) > LIVE_PLANNERS:
-            for _, _, older in list(_WORKER.values())[:-LIVE_PLANNERS]:
-                older.close()
-        return hit
+        older = [p for _, _, p in list(_WORKER.values())[:-LIVE_PLANNERS]]
+    for p in older:   # outside the lock: a close waits for a call under way in another thread
+        p.close()
+    return hit
 
 
 _WORLDS: dict[ProblemConfig, ProbabilityModel] = {}
