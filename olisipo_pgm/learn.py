@@ -124,6 +124,7 @@ class Posterior:
         self.observations = 0
         self.version = 0
         self._entries: dict = {}
+        self._pending: dict = {}        # observation -> times seen since the last reading (observe)
         self._drift = tuple((f, self.index[("appear", f, None)], self.index[("disappear", f, None)])
                             for f in problem.facts)
 
@@ -138,15 +139,18 @@ class Posterior:
     @property
     def alpha(self) -> np.ndarray:
         """The prior's α plus the hits, per parameter."""
+        self._settle()
         return self.alpha0 + np.array(self._hits, dtype=float)
 
     @property
     def beta(self) -> np.ndarray:
         """The prior's β plus the misses, per parameter."""
+        self._settle()
         return self.beta0 + np.array(self._misses, dtype=float)
 
     def counts(self) -> dict[tuple[str, str, str | None], tuple[int, int]]:
         """Hits and trials per parameter, as :func:`olisipo_pgm.fit.fit_model` counts them (``k``, ``n``)."""
+        self._settle()
         return {k: (h, h + m) for k, h, m in zip(self.keys, self._hits, self._misses)}
 
     @staticmethod
@@ -159,24 +163,47 @@ class Posterior:
         return model.appear(name) if kind == "appear" else model.disappear(name)
 
     def observe(self, before: frozenset[str], happening, succeeded: bool, after: frozenset[str]) -> None:
-        """Count one dispatched happening: the true facts before it, its outcome and the true facts after it."""
-        # plain Python: a problem has tens of facts, for which numpy's per-call overhead dominates
+        """Count one dispatched happening: the true facts before it, its outcome and the true facts after it.
+
+        The observation is tallied by what it is -- (before, happening, outcome, after) -- and its
+        hits and misses are added when the posterior is next read (:meth:`_settle`), once per
+        distinct observation with its multiplicity.  The counts are the same integers as counting
+        each observation on arrival; a decision only pays for a dictionary update, and a state the
+        robot meets again is counted once per reading instead of once per visit.
+        """
+        key = (frozenset(before), happening, bool(succeeded), frozenset(after))
+        pending = self._pending
+        pending[key] = pending.get(key, 0) + 1
+        self.observations += 1
+        self.version += 1
+
+    def _settle(self) -> None:
+        """Add the hits and misses of the observations tallied since the last reading."""
+        if not self._pending:
+            return
         hits, misses = self._hits, self._misses
+        for key, times in self._pending.items():
+            hit, miss = self._increments(*key)
+            for i in hit:
+                hits[i] += times
+            for i in miss:
+                misses[i] += times
+        self._pending.clear()
+
+    def _increments(self, before: frozenset[str], happening, succeeded: bool,
+                    after: frozenset[str]) -> tuple[tuple[int, ...], tuple[int, ...]]:
+        """The parameters one observation counts as hits, and those it counts as misses (the module's rules)."""
         entry = self._entries.get(happening)
         if entry is None:
             entry = self._entries[happening] = self._entry(happening)
         i_success, conditions, effects, affected = entry
+        hit: list[int] = []
+        miss: list[int] = []
         if i_success is not None and all((f in before) == v for f, v in conditions):
-            if succeeded:
-                hits[i_success] += 1
-            else:
-                misses[i_success] += 1
+            (hit if succeeded else miss).append(i_success)
         if succeeded:
             for f, v, i in effects:
-                if (f in after) == v:
-                    hits[i] += 1
-                else:
-                    misses[i] += 1
+                ((hit if (f in after) == v else miss)).append(i)
         else:
             affected = ()
         # every other fact: true before, a trial of disappear (a hit if false after); false before, of appear
@@ -184,16 +211,10 @@ class Posterior:
             if f in affected:
                 continue
             if f in before:
-                if f in after:
-                    misses[i_disappear] += 1
-                else:
-                    hits[i_disappear] += 1
-            elif f in after:
-                hits[i_appear] += 1
+                (miss if f in after else hit).append(i_disappear)
             else:
-                misses[i_appear] += 1
-        self.observations += 1
-        self.version += 1
+                (hit if f in after else miss).append(i_appear)
+        return tuple(hit), tuple(miss)
 
     def means(self) -> np.ndarray:
         """The posterior means α / (α + β)."""
@@ -333,8 +354,10 @@ def chain_seed(seed: int, name: str, chain: int, trial: int) -> np.random.SeedSe
 class ChainResult:
     """The trials of R chains of T trials: ``success[r, t]``, and where the time went.
 
-    ``decision_seconds[r]`` is the median over chain r's decisions (``next`` calls) of their time,
-    the planner's included (the planner is cached per observed state).
+    ``median_decision[r]`` is the median over chain r's decisions (``next`` calls) of their time,
+    the planner's included (the planner is cached per observed state); ``decision_seconds[r]``
+    their sum, so that the mean is ``decision_seconds / decisions``; ``planner_seconds[r]`` the part
+    of that sum spent in the planner (cache misses: a mode that reaches new states pays for them).
     """
 
     name: str
@@ -344,11 +367,14 @@ class ChainResult:
     decisions: np.ndarray
     seconds: np.ndarray
     median_decision: np.ndarray
+    decision_seconds: np.ndarray
+    planner_seconds: np.ndarray
 
     def to_json(self) -> dict:
         return {"name": self.name, "dispatcher": self.dispatcher, "success": self.success.astype(int).tolist(),
                 "happenings": self.happenings.tolist(), "decisions": self.decisions.tolist(),
-                "seconds": self.seconds.tolist(), "median_decision": self.median_decision.tolist()}
+                "seconds": self.seconds.tolist(), "median_decision": self.median_decision.tolist(),
+                "decision_seconds": self.decision_seconds.tolist(), "planner_seconds": self.planner_seconds.tolist()}
 
 
 class _Timed:
@@ -370,7 +396,8 @@ class _Timed:
 
 
 def _run_chain(config, chain: int, trials: int, seed: int, mode: str, uniform, pseudo_count: float,
-               max_replans: int, max_happenings: int) -> tuple[list[bool], list[int], int, float, float]:
+               max_replans: int, max_happenings: int) -> tuple[list[bool], list[int], int, float, float, float,
+                                                                       float]:
     """Run one chain in this process: ``mode`` is ``mean``, ``thompson``, ``fixed`` (no learning) or ``oracle``."""
     from .experiment import _load, _load_world, run_trial
 
@@ -381,6 +408,7 @@ def _run_chain(config, chain: int, trials: int, seed: int, mode: str, uniform, p
     rng = np.random.default_rng(np.random.SeedSequence(int(seed), spawn_key=(zlib.crc32(config.name.encode()),
                                                                               2 << 20 | int(chain))))
     succ, haps, times = [], [], []
+    planner0 = getattr(planner, "seconds", 0.0)
     t_all = time.perf_counter()
     for t in range(trials):
         def make():
@@ -398,13 +426,15 @@ def _run_chain(config, chain: int, trials: int, seed: int, mode: str, uniform, p
         succ.append(bool(o.success))
         haps.append(int(o.happenings))
         times.extend(made[0].times)
-    return succ, haps, len(times), time.perf_counter() - t_all, float(np.median(times)) if times else 0.0
+    return (succ, haps, len(times), time.perf_counter() - t_all, float(np.median(times)) if times else 0.0,
+            float(sum(times)), getattr(planner, "seconds", 0.0) - planner0)
 
 
 def run_chains(config, chains: int, trials: int, seed: int = 0, mode: str = "mean",
                uniform: tuple[float, float, float, float] | None = None,
                pseudo_count: float = DEFAULT_PSEUDO_COUNT, workers: int = 1,
-               max_replans: int = DEFAULT_MAX_REPLANS, max_happenings: int = DEFAULT_MAX_HAPPENINGS) -> ChainResult:
+               max_replans: int = DEFAULT_MAX_REPLANS, max_happenings: int = DEFAULT_MAX_HAPPENINGS,
+               first: int = 0) -> ChainResult:
     """Run ``chains`` independent chains of ``trials`` trials each; the workers split the chains.
 
     Parameters
@@ -420,13 +450,16 @@ def run_chains(config, chains: int, trials: int, seed: int = 0, mode: str = "mea
         Believe :func:`uniform_model` of these values (the prior); default the configuration's model.
     workers : int
         Processes (loky); each chain runs whole in one of them, so the results do not depend on it.
+    first : int
+        The first chain's number: chains ``first`` … ``first + chains - 1`` (a chain's streams
+        depend on its number only, so a run can be split).
     """
     if mode not in ("mean", "thompson", "fixed", "oracle"):
         raise InputError(f"mode: expected mean, thompson, fixed or oracle, found {mode!r}")
     args = (trials, seed, mode, None if uniform is None else tuple(float(x) for x in uniform), pseudo_count,
             max_replans, max_happenings)
     if workers <= 1:
-        rows = [_run_chain(config, r, *args) for r in range(chains)]
+        rows = [_run_chain(config, r, *args) for r in range(first, first + chains)]
     else:
         import os
 
@@ -436,10 +469,12 @@ def run_chains(config, chains: int, trials: int, seed: int = 0, mode: str = "mea
 
         # as in the experiment's pool: every worker ends when this process does, however it ends
         with parallel_config(backend="loky", n_jobs=workers, initializer=watch_parent, initargs=(os.getpid(),)):
-            rows = Parallel(n_jobs=workers)(delayed(_run_chain)(config, r, *args) for r in range(chains))
+            rows = Parallel(n_jobs=workers)(delayed(_run_chain)(config, r, *args)
+                                            for r in range(first, first + chains))
     name = {"mean": "olisipo-learn", "thompson": "olisipo-learn (Thompson)", "fixed": "olisipo",
             "oracle": oracle_label("olisipo")}[mode]
     return ChainResult(config.name, name, np.array([r[0] for r in rows], dtype=bool),
                        np.array([r[1] for r in rows], dtype=int), np.array([r[2] for r in rows]),
-                       np.array([r[3] for r in rows]), np.array([r[4] for r in rows]))
+                       np.array([r[3] for r in rows]), np.array([r[4] for r in rows]),
+                       np.array([r[5] for r in rows]), np.array([r[6] for r in rows]))
 

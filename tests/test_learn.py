@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from olisipo_pgm.data import bundled
 from olisipo_pgm.dispatch import DISPATCHERS, make_dispatcher
@@ -64,6 +66,62 @@ def test_a_chain_carries_its_experience_and_moves_toward_the_world(planner, sf3)
     # a Thompson draw keeps a certain parameter certain and stays within [0, 1]
     x = post.sample(np.random.default_rng(0))
     assert ((0 <= x) & (x <= 1)).all()
+
+
+def _count_on_arrival(problem, observations):
+    """The module's counting rules, one observation at a time (the reference for the tallied counts)."""
+    n: dict = {}
+
+    def count(key, hit):
+        k, m = n.get(key, (0, 0))
+        n[key] = (k + hit, m + 1)
+
+    for before, h, ok, after in observations:
+        if h.kind.value != "end" and all(lit.holds(before) for lit in problem.conditions(h)):
+            count(("success", h.action, None), ok)
+        affected = set()
+        if ok:
+            for lit in problem.effects(h):
+                count(("effect", h.action, lit.fact), lit.holds(after))
+                affected.add(lit.fact)
+        for f in problem.facts:
+            if f not in affected:
+                if f in before:
+                    count(("disappear", f, None), f not in after)
+                else:
+                    count(("appear", f, None), f in after)
+    return n
+
+
+@settings(max_examples=60, deadline=None)
+@given(st.data())
+def test_tallied_counts_equal_counting_each_observation_on_arrival(af3, data):
+    # observe() tallies observations and counts them when the posterior is read; reading at any
+    # point in between must give what counting every observation as it came gives
+    facts = sorted(af3.facts)
+    happenings = [h for a in af3.actions.values() for h in a.happenings()]
+    states = st.frozensets(st.sampled_from(facts))
+    obs = data.draw(st.lists(st.tuples(states, st.sampled_from(happenings), st.booleans(), states), max_size=40))
+    post = Posterior(af3, uniform_model(af3, *WRONG))
+    reads = data.draw(st.sets(st.integers(0, len(obs))))
+    for i, o in enumerate(obs + [obs[0]] * 3 if obs else obs):     # repeats: one tally, counted thrice
+        if i in reads:
+            post.counts()
+        post.observe(*o)
+    expected = _count_on_arrival(af3, obs + [obs[0]] * 3 if obs else obs)
+    got = {k: kn for k, kn in post.counts().items() if kn[1]}
+    assert got == expected
+    assert post.observations == sum(1 for _ in (obs + [obs[0]] * 3 if obs else obs))
+    assert np.allclose(post.alpha + post.beta, post.alpha0 + post.beta0
+                       + np.array([post.counts()[k][1] for k in post.keys]))
+
+
+def test_a_run_of_chains_can_be_split_by_its_first_chain():
+    c = bundled_config("sf3/p1")
+    both = run_chains(c, 2, 3, seed=4, mode="mean", uniform=WRONG)
+    second = run_chains(c, 1, 3, seed=4, mode="mean", uniform=WRONG, first=1)
+    assert (second.success[0] == both.success[1]).all() and (second.happenings[0] == both.happenings[1]).all()
+    assert both.decision_seconds.shape == (2,) and (both.decision_seconds > 0).all()
 
 
 def test_chains_do_not_depend_on_which_run_holds_them():
