@@ -59,9 +59,9 @@ list, the same as README's Layout and docs/INTERFACES.md)::
       statistics.py      Wilson intervals, Table 1's improvement interval, M1-M3 of outcomes
       results.py         the results store: trial outcomes in JSON lines, a locked folder
       experiment.py      the harness: trials, seeds, joblib / Dask workers, run_experiment
+      fit.py             probabilities fitted from execution traces
       misspecify.py      believed models drawn around the world's (--misspecify)
       learn.py           olisipo-learn: Beta posteriors from every observation, learning chains
-      fit.py             probabilities fitted from execution traces
       report.py          Table 1, Figures 4-6, the side-by-side with the paper
       testing.py         checks for your own domains: Hypothesis strategies, the three-way check
       cli/               one module per subcommand (ORDER, register(subparsers))

@@ -334,6 +334,46 @@ def _predicate(fact: str) -> str:
     return fact[1:-1].split()[0]
 
 
+def ground_parameters(problem: GroundProblem) -> list[tuple[str, str, str | None]]:
+    """Every parameter of docs/MODEL.md section 2 the problem has, as ``(kind, action or fact, fact or None)``.
+
+    The order is :func:`fit_model`'s: success per action, effect per action and fact it affects,
+    then appear and disappear per fact (the layer-0 belief, ``initial``, is not among them).
+    """
+    out: list[tuple[str, str, str | None]] = [("success", a, None) for a in problem.actions]
+    for a in problem.actions.values():
+        for lit in dict.fromkeys((*a.start_effects, *a.end_effects)):
+            out.append(("effect", a.name, lit.fact))
+    out += [("appear", f, None) for f in problem.facts] + [("disappear", f, None) for f in problem.facts]
+    return list(dict.fromkeys(out))
+
+
+def count_observation(problem: GroundProblem, before: frozenset[str], happening: Happening, succeeded: bool,
+                      after: frozenset[str]):
+    """The trials one dispatched happening makes, as ``((kind, action or fact, fact or None), hit)`` pairs.
+
+    The module's counting rules (its docstring): a start or instantaneous action whose conditions
+    held before it is a trial of its success; after a success, each fact it affects is a trial of
+    that effect; every other fact is a trial of disappear (true before) or appear (false before).
+    :func:`fit_model` and :class:`olisipo_pgm.learn.Posterior` both count with it.
+    """
+    h = happening
+    if h.kind is not HappeningKind.END and all(lit.holds(before) for lit in problem.conditions(h)):
+        yield ("success", h.action, None), bool(succeeded)
+    affected = set()
+    if succeeded:
+        for lit in problem.effects(h):
+            affected.add(lit.fact)
+            yield ("effect", h.action, lit.fact), (lit.fact in after) == lit.positive
+    for f in problem.facts:
+        if f in affected:
+            continue
+        if f in before:
+            yield ("disappear", f, None), f not in after
+        else:
+            yield ("appear", f, None), f in after
+
+
 def fit_model(problem: GroundProblem, records: Iterable[Mapping], prior: tuple[float, float] | None = None,
               share: str = "ground") -> FittedModel:
     """Estimate success, effect, appear, disappear and the layer-0 belief from trace lines.
@@ -394,27 +434,12 @@ def fit_model(problem: GroundProblem, records: Iterable[Mapping], prior: tuple[f
         for f in facts:
             count("initial", f, f in first)
         for ln in trial_lines:
-            h = ln.happening
-            if h.kind is not HappeningKind.END and all(lit.holds(ln.before) for lit in problem.conditions(h)):
-                count("success", h.action, ln.succeeded)
-            affected = set()
-            if ln.succeeded:
-                for lit in problem.effects(h):
-                    affected.add(lit.fact)
-                    count("effect", f"{h.action} {lit.fact}", (lit.fact in ln.after) == lit.positive)
-            for f in facts:
-                if f in affected:
-                    continue
-                if f in ln.before:
-                    count("disappear", f, f not in ln.after)
-                else:
-                    count("appear", f, f in ln.after)
+            for (kind, name, fact), hit in count_observation(problem, ln.before, ln.happening, ln.succeeded,
+                                                             ln.after):
+                count(kind, name if fact is None else f"{name} {fact}", hit)
 
-    ground: list[tuple[str, str]] = [("success", a) for a in problem.actions]
-    for a in problem.actions.values():
-        for lit in dict.fromkeys((*a.start_effects, *a.end_effects)):
-            ground.append(("effect", f"{a.name} {lit.fact}"))
-    ground += [("appear", f) for f in facts] + [("disappear", f) for f in facts] + [("initial", f) for f in facts]
+    ground = [(kind, name if fact is None else f"{name} {fact}") for kind, name, fact in ground_parameters(problem)]
+    ground += [("initial", f) for f in facts]
     ground = list(dict.fromkeys(ground))
     keys = list(dict.fromkeys((kind, key_of(kind, key)) for kind, key in ground))
     params = []

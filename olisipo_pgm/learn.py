@@ -60,8 +60,9 @@ from .dispatch import (DEFAULT_MAX_HAPPENINGS, DEFAULT_MAX_REPLANS, DEFAULT_PGEN
                        oracle_label)
 from .errors import InputError
 from .executor import OlisipoExecutor
+from .fit import count_observation, ground_parameters
 from .model import ProbabilityModel
-from .pddl import GroundProblem, HappeningKind
+from .pddl import GroundProblem
 from .search import PGen, SearchResult
 
 __all__ = ["Posterior", "LearningExecutor", "uniform_model", "DEFAULT_PSEUDO_COUNT", "ChainResult", "run_chains",
@@ -98,7 +99,7 @@ class Posterior:
     Attributes
     ----------
     keys : list of (kind, action or fact, fact or None)
-        The parameters (:func:`olisipo_pgm.misspecify.ground_parameters`).
+        The parameters (:func:`olisipo_pgm.fit.ground_parameters`).
     alpha0, beta0 : numpy arrays
         The prior's pseudo-counts, one entry per parameter; :attr:`alpha` and :attr:`beta`
         add the hits and misses.
@@ -109,8 +110,6 @@ class Posterior:
     def __init__(self, problem: GroundProblem, prior: ProbabilityModel, pseudo_count: float = DEFAULT_PSEUDO_COUNT):
         if not (math.isfinite(pseudo_count) and pseudo_count > 0):
             raise InputError(f"pseudo_count: expected a positive number, found {pseudo_count!r}")
-        from .misspecify import ground_parameters
-
         self.problem = problem
         self.prior = prior
         self.pseudo_count = float(pseudo_count)
@@ -123,18 +122,7 @@ class Posterior:
         self._misses = [0] * len(self.keys)
         self.observations = 0
         self.version = 0
-        self._entries: dict = {}
         self._pending: dict = {}        # observation -> times seen since the last reading (observe)
-        self._drift = tuple((f, self.index[("appear", f, None)], self.index[("disappear", f, None)])
-                            for f in problem.facts)
-
-    def _entry(self, h):
-        """What counting ``h`` needs: its success parameter (None for an end), conditions, effects, facts."""
-        pb = self.problem
-        i_success = None if h.kind is HappeningKind.END else self.index[("success", h.action, None)]
-        conditions = tuple((lit.fact, lit.positive) for lit in pb.conditions(h))
-        effects = tuple((lit.fact, lit.positive, self.index[("effect", h.action, lit.fact)]) for lit in pb.effects(h))
-        return i_success, conditions, effects, frozenset(f for f, _, _ in effects)
 
     @property
     def alpha(self) -> np.ndarray:
@@ -192,28 +180,12 @@ class Posterior:
 
     def _increments(self, before: frozenset[str], happening, succeeded: bool,
                     after: frozenset[str]) -> tuple[tuple[int, ...], tuple[int, ...]]:
-        """The parameters one observation counts as hits, and those it counts as misses (the module's rules)."""
-        entry = self._entries.get(happening)
-        if entry is None:
-            entry = self._entries[happening] = self._entry(happening)
-        i_success, conditions, effects, affected = entry
+        """The parameters one observation counts as hits, and those it counts as misses."""
         hit: list[int] = []
         miss: list[int] = []
-        if i_success is not None and all((f in before) == v for f, v in conditions):
-            (hit if succeeded else miss).append(i_success)
-        if succeeded:
-            for f, v, i in effects:
-                ((hit if (f in after) == v else miss)).append(i)
-        else:
-            affected = ()
-        # every other fact: true before, a trial of disappear (a hit if false after); false before, of appear
-        for f, i_appear, i_disappear in self._drift:
-            if f in affected:
-                continue
-            if f in before:
-                (miss if f in after else hit).append(i_disappear)
-            else:
-                (hit if f in after else miss).append(i_appear)
+        index = self.index
+        for key, h in count_observation(self.problem, before, happening, succeeded, after):
+            (hit if h else miss).append(index[key])
         return tuple(hit), tuple(miss)
 
     def means(self) -> np.ndarray:

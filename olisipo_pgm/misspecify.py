@@ -46,24 +46,11 @@ import numpy as np
 
 from .errors import InputError
 from .files import write_atomic
+from .fit import ground_parameters
 from .model import ProbabilityModel, dump_model_yaml
 from .pddl import GroundProblem
 
 __all__ = ["ground_parameters", "misspecify_model", "misspecified_configs", "parse_sigmas", "perturb"]
-
-
-def ground_parameters(problem: GroundProblem) -> list[tuple[str, str, str | None]]:
-    """Every parameter of docs/MODEL.md section 2 the problem has, as ``(kind, action or fact, fact or None)``.
-
-    The order (and the set) is :func:`olisipo_pgm.fit.fit_model`'s: success per action, effect per
-    action and fact it affects, then appear and disappear per fact.
-    """
-    out: list[tuple[str, str, str | None]] = [("success", a, None) for a in problem.actions]
-    for a in problem.actions.values():
-        for lit in dict.fromkeys((*a.start_effects, *a.end_effects)):
-            out.append(("effect", a.name, lit.fact))
-    out += [("appear", f, None) for f in problem.facts] + [("disappear", f, None) for f in problem.facts]
-    return list(dict.fromkeys(out))
 
 
 def perturb(p: float, eps: float) -> float:
