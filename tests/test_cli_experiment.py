@@ -53,7 +53,7 @@ def test_experiment_from_files_with_a_type_hierarchy_defaults_to_lpg(tmp_path, c
                  "--out", str(tmp_path), "--no-plots", "--json"])
     out, err = capsys.readouterr()
     assert code == 0 and json.loads(out)["problems"][0]["dispatchers"]["esterel"]["successes"] == 2
-    assert "olisipo: planner lpg: tamer, the default planner, cannot solve" in err
+    assert "olisipo: planner lpg: tamer, the default planner, does not read this problem as written" in err
     settings = json.loads((tmp_path / "summary.json").read_text())["settings"]
     assert settings["planners"] == {"problem": "lpg"}
     assert settings["planner_choice"]["planner"] == "lpg"

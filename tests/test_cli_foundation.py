@@ -85,13 +85,13 @@ def test_plan_files_with_a_type_hierarchy_default_to_lpg_and_say_why(capsys):
     code, out, err = run(capsys, "plan", *files)
     assert code == 0 and " from lpg: " in out.splitlines()[0]
     assert len(err.strip().splitlines()) == 1
-    assert err.startswith("olisipo: planner lpg: tamer, the default planner, cannot solve this problem:")
+    assert err.startswith("olisipo: planner lpg: tamer, the default planner, does not read this problem as written:")
     assert "type hierarchies (truck - vehicle)" in err and "--planner" in err
     code, out, err = run(capsys, "plan", *files, "--json")
     js = json.loads(out)
     assert code == 0 and js["planner"] == "lpg" and "type hierarchies" in js["planner_choice"]
-    code, out, err = run(capsys, "plan", *files, "--planner", "tamer")   # named: kept, and refused
-    assert code == 2 and "planner tamer cannot solve" in err and "--planner lpg" in err
+    code, out, err = run(capsys, "plan", *files, "--planner", "tamer")   # named: kept (its ground encoding)
+    assert code == 0 and " from tamer: " in out.splitlines()[0] and err == ""
     code, out, err = run(capsys, "plan", *files, "--planner", "lpg", "--json")
     assert code == 0 and err == "" and "planner_choice" not in json.loads(out)
 

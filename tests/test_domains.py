@@ -9,15 +9,17 @@ plan's order.
 
 from __future__ import annotations
 
+import re
+
 import pytest
 
 from olisipo_pgm.data import IPC_DOMAINS, bundled, bundled_names
-from olisipo_pgm.errors import PlannerError
 from olisipo_pgm.evaluator import evaluate_order
 from olisipo_pgm.exact import evaluate_exact
 from olisipo_pgm.model import load_model
 from olisipo_pgm.pddl import load_problem
 from olisipo_pgm.planning import check_timed_happenings, installed_planners, make_planner, up_verdict
+from olisipo_pgm.planning.up_engine import _engine_limit
 
 IPC = [n for n in bundled_names() if n.startswith("ipc/")]
 
@@ -66,8 +68,8 @@ def test_ipc_problem_plans_and_fast_equals_exact(name, loaded):
     assert 0 < fast.p_success <= fast.p_actions <= 1
 
 
-def test_tamer_refuses_the_hierarchies_with_the_engines_words(loaded):
+def test_the_default_names_the_hierarchy_tamer_does_not_read_as_written(loaded):
     name = "ipc/driverlog/p01"
     problem = loaded.get(name, (None,))[0] or load_problem(*bundled(name).pddl_paths())
-    with pytest.raises(PlannerError, match=r"does not support type hierarchies \(.* - .*\), a limit of tamer"):
-        make_planner("tamer").plan(problem)
+    assert re.search(r"does not support type hierarchies \(.* - .*\), a limit of tamer",
+                     _engine_limit("tamer", problem.up_problem, problem))

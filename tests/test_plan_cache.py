@@ -10,7 +10,7 @@ import sys
 import pytest
 
 from olisipo_pgm.cli import main
-from olisipo_pgm.planning import NoPlan, make_planner, parse_plan_text
+from olisipo_pgm.planning import NoPlan, installed_planners, make_planner, parse_plan_text
 from olisipo_pgm.planning.plan_cache import first_plan, plan_cache_dir, plan_cache_key
 from olisipo_pgm.planning.up_engine import UPPlanner
 
@@ -151,3 +151,58 @@ def test_the_default_planner_choice_is_kept(af3, cache, monkeypatch):
     monkeypatch.setenv("OLISIPO_CACHE_DIR", "off")
     cached_default_planner(af3)
     assert len(calls) == 3
+
+
+needs_lpg = pytest.mark.skipif("lpg" not in installed_planners(), reason="up-lpg (the lpg extra) is not installed")
+
+
+@needs_lpg
+def test_where_the_default_finds_no_plan_the_other_planner_is_asked_and_kept(cache, capsys, monkeypatch):
+    # tamer (the default on sf3's flat types) is made to find no plan; lpg plans sf3 and is kept
+    from olisipo_pgm.cli import common
+    from olisipo_pgm.data import bundled
+
+    real = common.first_plan_or_none
+    asked = []
+
+    def tamer_finds_nothing(planner, problem, state=None):
+        asked.append(planner.name)
+        if planner.name == "tamer":
+            planner.last_failure = "planner tamer: timed out after 60 s"
+            return None
+        return real(planner, problem, state)
+
+    monkeypatch.setattr(common, "first_plan_or_none", tamer_finds_nothing)
+    files = [str(p) for p in bundled("sf3/p1").pddl_paths()]
+    assert main(["plan", *files, "--json"]) == 0
+    out, err = capsys.readouterr()
+    js = json.loads(out)
+    assert js["planner"] == "lpg" and asked == ["tamer", "lpg"]
+    assert err.strip().splitlines() == [
+        "olisipo: planner lpg: tamer, the default planner, found no plan from :init (planner tamer: timed out"
+        " after 60 s); lpg did (name one with --planner)"]
+    assert "found no plan from :init" in js["planner_choice"]
+    # the next command asks lpg first, and says why in the same line
+    asked.clear()
+    assert main(["plan", *files]) == 0
+    _, err = capsys.readouterr()
+    assert asked == ["lpg"] and err.count("\n") == 1 and "tamer, the default planner, found no plan" in err
+    # a planner the user names is never replaced
+    asked.clear()
+    assert main(["plan", *files, "--planner", "tamer"]) == 1
+    assert asked == ["tamer"]
+
+
+def test_where_no_other_planner_plans_it_the_first_reason_stands(af3, cache):
+    from olisipo_pgm.planning.plan_cache import cached_default_planner, fallback_first_plan
+
+    class Failing:
+        def __init__(self, name):
+            self.name, self.last_failure = name, f"planner {name}: crashed"
+
+    first = Failing("tamer")
+    made = []
+    plan, planner, because = fallback_first_plan(first, af3, lambda n: made.append(n) or Failing(n),
+                                                 lambda p, problem: None)
+    assert (plan, planner, because) == (None, first, None) and "tamer" not in made
+    assert cached_default_planner(af3) == ("tamer", None)     # nothing was kept in place of the choice

@@ -132,11 +132,16 @@ def test_one_source_only():
         make_planner("tamer", plan_file="x.plan")
 
 
-def test_tamer_refuses_delivery_types(load_bundled):
-    # the error is raised in tamer's child process and raised again here
+def test_an_engine_refusal_in_the_child_is_raised_here_with_the_engines_limit(load_bundled, monkeypatch):
+    # the error is raised in tamer's child process (forked from this one, so the patch holds there) and
+    # raised again here; the patch gives tamer delivery's type hierarchy as written, not its ground encoding
+    from olisipo_pgm.planning.up_engine import UPPlanner
+
+    monkeypatch.setattr(UPPlanner, "_engine_problem", lambda self, request: (request.up_problem, None))
     problem = load_bundled("delivery/w4_m3_g2")
-    with pytest.raises(PlannerError, match="tamer"):
-        make_planner("tamer").plan(problem)
+    with pytest.raises(PlannerError, match=r"planner tamer cannot solve .*type hierarchies \(machine - waypoint\),"
+                                           r" a limit of tamer, not of the domain; use another planner"):
+        make_planner("tamer", timeout=30).plan(problem)
 
 
 @needs_aries
@@ -491,8 +496,9 @@ def test_default_planner_is_lpg_where_tamer_cannot_read_a_type_hierarchy():
     assert "tamer" in because and "type hierarchies (truck - vehicle)" in because
     plan = make_planner(name).plan(problem)
     assert plan is not None and [s.action for s in plan.steps] == ["(drive t1 home depot)"]
-    with pytest.raises(PlannerError, match="does not support type hierarchies"):   # the choice is right
-        make_planner("tamer").plan(problem)
+    # named, tamer plans the hierarchy through the problem's ground encoding: the same plan, validated
+    tamer = make_planner("tamer").plan(problem)
+    assert [s.action for s in tamer.steps] == ["(drive t1 home depot)"]
 
 
 def test_default_planner_stays_tamer_on_flat_types_or_without_lpg(sf3, af3, monkeypatch):
@@ -718,14 +724,43 @@ def test_our_validator_agrees_with_unified_planning_on_af3(af3):
         assert (ours is None) == (up_verdict(plan, af3) is None), (text, ours)
 
 
-def test_tamer_on_a_type_hierarchy_says_it_is_the_engine_and_points_to_lpg():
-    # issue 8: TypeCheckingError / RedefinitionError on DriverLog, Depots, Elevators: up-tamer declares flat
-    # types only (its supported kind); the domain and our translation are fine (LPG plans them)
+def test_tamer_plans_a_type_hierarchy_through_the_ground_encoding_and_nothing_else():
+    # issue 8: up-tamer declares flat types only (TypeCheckingError / RedefinitionError on DriverLog,
+    # Depots, Elevators); it now gets the ground encoding there, and the problem as written elsewhere
     from olisipo_pgm.data import bundled
-    problem = load_problem(*bundled("delivery/w4_m3_g2").pddl_paths())
-    with pytest.raises(PlannerError, match=r"does not support type hierarchies \(machine - waypoint\), a limit"
-                       r" of tamer, not of the domain; use another planner, e\.g\. --planner lpg"):
-        make_planner("tamer").plan(problem)
+    from olisipo_pgm.planning.base import PlanRequest
+    from olisipo_pgm.planning.validation import validate_plan
+
+    problem = load_problem(*bundled("ipc/driverlog/p01").pddl_paths())
+    tamer = make_planner("tamer")
+    upp, names = tamer._engine_problem(PlanRequest(problem, None))
+    assert names is not None and not upp.kind.has_hierarchical_typing()
+    assert sorted(names.values()) == sorted(problem.actions)
+    plan = tamer.plan(problem)
+    validate_plan(plan, problem, up_check=True)     # ours and unified-planning's, on the problem as written
+    flat = load_problem(*bundled("sf3").pddl_paths())
+    assert tamer._engine_problem(PlanRequest(flat, None))[1] is None    # the reproduction's path is unchanged
+
+
+def test_the_ground_encoding_asks_over_all_conditions_from_the_start_unless_the_action_makes_them():
+    from olisipo_pgm.planning.ground_encoding import ground_encoding
+    from olisipo_pgm.pddl.vocabulary import Action, GroundProblem, Literal
+
+    def lit(f, pos=True):
+        return Literal(f, pos)
+
+    work = Action("(work)", "work", (), True, (2.0, 2.0), (lit("(ready)"),), (lit("(busy)"), lit("(ready)")), (),
+                  (lit("(busy)"),), (lit("(done)"),))
+    problem = GroundProblem("p", "d", ("(busy)", "(done)", "(ready)"), {"(work)": work}, frozenset({"(ready)"}),
+                            (lit("(done)"),), {}, {}, {}, "d.pddl", "p.pddl", None)
+    enc = ground_encoding(problem)
+    act = enc.template.action("action0")
+    fact = {f: str(x()) for f, x in enc.fluents.items()}
+    opens = {str(c): i.is_left_open() for i, cs in act.conditions.items() for c in cs if i.lower != i.upper}
+    assert opens == {fact["(busy)"]: True, fact["(ready)"]: False}     # busy: its own start effect makes it
+    assert enc.names == {"action0": "(work)"} and float(act.duration.lower.constant_value()) == 2.0
+    init = enc.problem(frozenset({"(ready)", "(unknown)"}))
+    assert [str(k) for k, v in init.initial_values.items() if v.bool_constant_value()] == [fact["(ready)"]]
 
 
 # -- resource limits (issue 13) ----------------------------------------------------------------------

@@ -612,22 +612,32 @@ def planner_from_args(args: argparse.Namespace, spec: ProblemSpec, problem=None)
     ``lpg`` where tamer does not support them, said in one line on standard
     error and kept in the planner's ``chosen_because`` (``plan --json`` prints it).
     """
-    from ..planning import DEFAULT_PLANNER_MEMORY, make_planner
     from ..planning.plan_cache import cached_default_planner
 
     name = getattr(args, "planner", None)
     because = None
+    by_default = False
     if name is None and not (getattr(args, "plan", None) or getattr(args, "planner_cmd", None)):
         name = spec.planner
         if name is None and problem is not None:
             name, because = cached_default_planner(problem)   # kept on disk: it needs unified-planning
+            by_default = True
             if because is not None:
                 print(f"olisipo: planner {name}: {because} (name one with --planner)", file=sys.stderr)
+    planner = planner_named(args, name)
+    planner.chosen_because = because
+    planner.chosen_by_default = by_default
+    return planner
+
+
+def planner_named(args: argparse.Namespace, name: str | None):
+    """The planner ``name`` (None: the plan file or command of the arguments) with the arguments' limits."""
+    from ..planning import DEFAULT_PLANNER_MEMORY, make_planner
+
     planner = make_planner(name=name, plan_file=getattr(args, "plan", None),
                            command=getattr(args, "planner_cmd", None),
                            timeout=getattr(args, "planner_timeout", None),
                            memory_mib=getattr(args, "planner_memory", DEFAULT_PLANNER_MEMORY))
-    planner.chosen_because = because
     if hasattr(planner, "up_validate"):
         planner.up_validate = UP_VALIDATE[getattr(args, "up_validate", "auto")]
     return planner
@@ -643,9 +653,21 @@ def plan_from_args(args: argparse.Namespace, spec: ProblemSpec, problem, state=N
 
     A deterministic planner's plan from ``:init`` comes from the disk cache where it is kept
     (:mod:`olisipo_pgm.planning.plan_cache`): the same plan, without unified-planning's import.
+    Where the default planner (none named) finds no plan from ``:init``, the other installed
+    planners are asked in turn (:func:`~olisipo_pgm.planning.plan_cache.fallback_first_plan`);
+    one that plans it is said on standard error and kept as the problem's default.
     """
     planner = planner_from_args(args, spec, problem)
-    return first_plan_or_none(planner, problem, state), planner
+    plan = first_plan_or_none(planner, problem, state)
+    if plan is None and state is None and planner.chosen_by_default:
+        from ..planning.plan_cache import fallback_first_plan
+
+        plan, other, because = fallback_first_plan(planner, problem, lambda name: planner_named(args, name),
+                                                   first_plan_or_none)
+        if plan is not None:
+            print(f"olisipo: planner {other.name}: {because} (name one with --planner)", file=sys.stderr)
+            other.chosen_because, other.chosen_by_default, planner = because, True, other
+    return plan, planner
 
 
 def first_plan_or_none(planner, problem, state=None):

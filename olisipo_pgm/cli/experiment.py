@@ -134,12 +134,24 @@ def configs_from_args(args: argparse.Namespace) -> list:
 def _default_planner(args: argparse.Namespace, domain: str, problem: str) -> str:
     """The planner of files given with no plan source: chosen on the problem's features, said on stderr.
 
-    The reason is kept in ``args.planner_choice`` for the report's settings.
+    Where that planner finds no plan from ``:init``, the other installed planners are asked in
+    turn (:func:`~olisipo_pgm.planning.plan_cache.fallback_first_plan`), under the run's planner
+    limits; the first that plans it is used for every trial.  The reason is kept in
+    ``args.planner_choice`` for the report's settings.
     """
     from ..pddl import load_problem
-    from ..planning.plan_cache import cached_default_planner
+    from ..planning.plan_cache import cached_default_planner, fallback_first_plan
+    from .common import planner_named, first_plan_or_none
 
-    name, because = cached_default_planner(load_problem(domain, problem))   # kept: it needs unified-planning
+    ground = load_problem(domain, problem)
+    name, because = cached_default_planner(ground)   # kept: it needs unified-planning
+    planner = planner_named(args, name)
+    if first_plan_or_none(planner, ground) is None:
+        plan, other, why = fallback_first_plan(planner, ground, lambda n: planner_named(args, n), first_plan_or_none)
+        if plan is not None:
+            name, because = other.name, why
+            other.close()
+    planner.close()   # the trials' workers make their own
     if because is not None:
         print(f"olisipo: planner {name}: {because} (name one with --planner)", file=sys.stderr)
         args.planner_choice = {"planner": name, "because": because}

@@ -7,8 +7,7 @@ import sys
 import time
 
 from .common import (add_json_arg, add_plan_args, add_problem_args, add_up_validate_arg, emit_json,
-                     first_plan_or_none, load_problem_from_args, no_plan_message, planner_from_args,
-                     read_state)
+                     load_problem_from_args, no_plan_message, plan_from_args, read_state)
 
 ORDER = 10
 
@@ -61,9 +60,8 @@ def plan_json(spec, plan, problem, planner, seconds: float) -> dict:
 def run(args: argparse.Namespace) -> int:
     spec, problem = load_problem_from_args(args)
     state = None if args.state is None else read_state(args.state, problem)
-    planner = planner_from_args(args, spec, problem)
     t0 = time.perf_counter()
-    plan = first_plan_or_none(planner, problem, state)
+    plan, planner = plan_from_args(args, spec, problem, state)   # with the default planner's fallback
     seconds = time.perf_counter() - t0
     if args.json:
         emit_json(plan_json(spec, plan, problem, planner, seconds))

@@ -22,7 +22,7 @@ from .common import (DEFAULT_PGEN_BUDGET, HAPPENINGS, REPLANS, SEED, TRIALS, Tri
                      load_model_path, world_model_path,
                      add_plan_args, add_problem_args, dispatcher_options_from_args, emit_json, import_plugins,
                      format_probability, load_model_from_args, load_problem_from_args, no_plan_message, plain_text,
-                     plan_from_args, planner_from_args)
+                     plan_from_args)
 
 ORDER = 50
 
@@ -163,11 +163,14 @@ def _closed_loop(args, spec, problem, model) -> int:
     from ..experiment import run_trial, summarise_outcomes, trial_seed
     from ..planning import CachedPlanner
 
-    inner = planner_from_args(args, spec, problem)
     # A planner that cannot run on the problem at all is the user's input: it raises here, before
-    # the first trial.  Inside the trials a failing planner gives no plan for that call, with its
-    # reason in the outcome (docs/MODEL.md section 8).
-    inner.plan(problem)
+    # the first trial; no plan from :init (after the default planner's fallback) is exit status 1.
+    # Inside the trials a failing planner gives no plan for that call, with its reason in the
+    # outcome (docs/MODEL.md section 8).
+    first, inner = plan_from_args(args, spec, problem)
+    if first is None:
+        print(no_plan_message(spec, inner), file=sys.stderr)
+        return 1
     planner = CachedPlanner(inner.tolerant())
     given = dispatcher_options_from_args(args)
     options = options_for(args.dispatcher, given)

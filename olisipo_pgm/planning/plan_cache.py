@@ -44,7 +44,8 @@ from ..errors import PlanError
 from ..pddl.cache import cache_dir, write_entry
 from .plans import PlanStep, TimedPlan
 
-__all__ = ["MAX_ENTRIES", "plan_cache_dir", "plan_cache_key", "first_plan", "cached_default_planner"]
+__all__ = ["MAX_ENTRIES", "plan_cache_dir", "plan_cache_key", "first_plan", "cached_default_planner",
+           "remember_default_planner", "fallback_first_plan"]
 
 #: Plans kept at most; the least recently used go first.
 MAX_ENTRIES = 256
@@ -118,6 +119,20 @@ def plan_cache_key(planner, problem) -> str | None:
     return None if identity is None else _key(identity, problem)
 
 
+def _default_entry(problem) -> Path | None:
+    """Where the default planner's choice for ``problem`` is kept (None: the cache is off or a file unreadable)."""
+    from .lpg import lpg_binary
+
+    folder = plan_cache_dir()
+    if folder is None:
+        return None
+    from .. import __version__
+
+    key = _key([f"default-planner format={_FORMAT}", __version__, sys.version, _version("unified_planning"),
+                _version("up_tamer"), _version("up_lpg"), str(lpg_binary())], problem)
+    return None if key is None else folder / f"default-{key}.json"
+
+
 def cached_default_planner(problem) -> tuple[str, str | None]:
     """:func:`~olisipo_pgm.planning.default_planner`, its answer kept with the plans.
 
@@ -125,19 +140,13 @@ def cached_default_planner(problem) -> tuple[str, str | None]:
     unified-planning's import and parse (5 s and more on peg solitaire p01)
     even when the plan itself is kept.  It depends on the files, the versions
     and whether LPG is installed only, so it is kept under those; an entry
-    that cannot be read is a miss.
+    that cannot be read is a miss.  Where the chosen planner found no plan
+    from ``:init`` and another one did (:func:`remember_default_planner`),
+    that one is kept instead.
     """
-    from .lpg import lpg_binary
     from .registry import default_planner
 
-    folder = plan_cache_dir()
-    key = None
-    if folder is not None:
-        from .. import __version__
-
-        key = _key([f"default-planner format={_FORMAT}", __version__, sys.version, _version("unified_planning"),
-                    _version("up_tamer"), _version("up_lpg"), str(lpg_binary())], problem)
-    path = None if key is None else folder / f"default-{key}.json"
+    path = _default_entry(problem)
     if path is not None:
         try:
             data = json.loads(path.read_text(encoding="utf-8"))
@@ -149,9 +158,50 @@ def cached_default_planner(problem) -> tuple[str, str | None]:
         except (OSError, ValueError, KeyError, TypeError):
             path.unlink(missing_ok=True)
     name, because = default_planner(problem)
-    if path is not None:
-        _write_text(folder, path.name, json.dumps({"planner": name, "because": because}))
+    remember_default_planner(problem, name, because)
     return name, because
+
+
+def remember_default_planner(problem, name: str, because: str | None) -> None:
+    """Keep ``name`` as the default planner of ``problem`` (after a fallback, :func:`fallback_first_plan`)."""
+    path = _default_entry(problem)
+    if path is not None:
+        _write_text(path.parent, path.name, json.dumps({"planner": name, "because": because}))
+
+
+def fallback_first_plan(planner, problem, make, first_plan_or_none):
+    """Where the default planner found no plan from ``:init``, the first other installed planner that does.
+
+    Parameters
+    ----------
+    planner : Planner
+        The default planner, which found no plan (``planner.last_failure`` says why).
+    make : callable
+        ``make(name)`` -> a planner of that name with the command's limits.
+    first_plan_or_none : callable
+        ``first_plan_or_none(planner, problem)`` -> its plan from ``:init`` or None.
+
+    Returns
+    -------
+    (TimedPlan or None, Planner, str or None)
+        The plan, the planner that made it, and the one-line reason for it; ``(None,
+        planner, None)`` when no other planner plans it either.  A planner that plans it is kept
+        as the problem's default (:func:`remember_default_planner`), so the next command asks it
+        first.  The other planners run under the same time and memory limits as the first.
+    """
+    from .registry import installed_planners
+
+    why = getattr(planner, "last_failure", None) or "no plan"
+    for name in installed_planners():
+        if name == planner.name:
+            continue
+        other = make(name)
+        plan = first_plan_or_none(other, problem)
+        if plan is not None:
+            because = f"{planner.name}, the default planner, found no plan from :init ({why}); {name} did"
+            remember_default_planner(problem, name, because)
+            return plan, other, because
+    return None, planner, None
 
 
 def _read(path: Path) -> TimedPlan | None:

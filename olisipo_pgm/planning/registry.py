@@ -168,10 +168,14 @@ def default_planner(problem: GroundProblem) -> tuple[str, str | None]:
     """Name the planner to use on ``problem`` when the user names none, and why if not ``tamer``.
 
     ``tamer`` is the default; where it declares that it does not support a
-    feature of the problem (:func:`_engine_limit`: a type hierarchy, for
-    up-tamer) and LPG is installed, ``lpg`` is used instead (docs/MODEL.md,
-    section 9).  The choice depends on the problem's features only, never on
-    a planner run, so it is the same on every machine that has both planners.
+    feature of the problem as written (:func:`_engine_limit`: a type hierarchy,
+    for up-tamer, which then plans the problem's ground encoding,
+    :mod:`~olisipo_pgm.planning.ground_encoding`) and LPG is installed, ``lpg``
+    is used instead (docs/MODEL.md, section 9).  The choice depends on the
+    problem's features only, never on a planner run, so it is the same on every
+    machine that has both planners; the commands that plan from ``:init`` then
+    ask the other planner where this one finds no plan
+    (:func:`~olisipo_pgm.planning.plan_cache.fallback_first_plan`).
 
     Returns
     -------
@@ -186,7 +190,7 @@ def default_planner(problem: GroundProblem) -> tuple[str, str | None]:
     limit = _engine_limit("tamer", problem.up_problem, problem)
     if limit is None or _lpg.lpg_binary() is None:
         return "tamer", None
-    return "lpg", f"tamer, the default planner, cannot solve this problem: {limit}"
+    return "lpg", f"tamer, the default planner, does not read this problem as written: {limit}"
 
 
 def available_engines() -> list[str]:

@@ -46,6 +46,7 @@ class UPPlanner(Planner):
         super().__init__(timeout, memory_mib)
         self.name = engine
         self._processes: dict[int, tuple[GroundProblem, _PlannerProcess]] = {}
+        self._ground: dict[int, tuple[GroundProblem, bool]] = {}
 
     def _plan(self, request: PlanRequest) -> TimedPlan | NoPlan:
         return self.process(request.problem).call(request.state, self.timeout)
@@ -90,7 +91,7 @@ class UPPlanner(Planner):
 
         problem = request.problem
         _quiet_up()
-        upp = request.up_problem
+        upp, names = self._engine_problem(request)
         try:
             with warnings.catch_warnings():
                 warnings.simplefilter("ignore")
@@ -112,7 +113,8 @@ class UPPlanner(Planner):
                                    " a time-triggered plan")
             steps = []
             for start, ai, dur in result.plan.timed_actions:
-                name = canonical_fact(ai.action.name, (str(p) for p in ai.actual_parameters))
+                name = (canonical_fact(ai.action.name, (str(p) for p in ai.actual_parameters)) if names is None
+                        else names.get(ai.action.name, ai.action.name))
                 act = problem.actions.get(name)
                 if act is None:
                     raise PlannerError(f"planner {self.name} returned unknown action {name}")
@@ -128,6 +130,33 @@ class UPPlanner(Planner):
         logs = [_first_line(m.message, "") for m in (result.log_messages or []) if m.message.strip()]
         why = f" ({logs[-1]})" if logs else ""
         raise PlannerError(f"planner {self.name} failed on {problem.problem_path}: {result.status.name}{why}")
+
+
+    def _engine_problem(self, request: PlanRequest):
+        """The problem the engine is given, and the map of its action names (None: the problem's own).
+
+        The problem as written where the engine supports it; else its ground encoding
+        (:mod:`~olisipo_pgm.planning.ground_encoding`: no types, no parameters) where the engine
+        supports that; else the problem as written, for the engine to refuse with its reason.
+        Decided once per problem.
+        """
+        problem = request.problem
+        hit = self._ground.get(id(problem))
+        if hit is None or hit[0] is not problem:
+            ground = False
+            if _engine_limit(self.name, problem.up_problem, problem) is not None:
+                from .ground_encoding import ground_up_problem
+
+                try:
+                    ground = _engine_limit(self.name, ground_up_problem(problem)[0]) is None
+                except Exception:  # noqa: BLE001 - no encoding: the engine says why on the problem as written
+                    ground = False
+            hit = self._ground[id(problem)] = (problem, ground)
+        if hit[1]:
+            from .ground_encoding import ground_up_problem
+
+            return ground_up_problem(problem, request.state)
+        return request.up_problem, None
 
 
 def _engine_limit(engine: str, upp, problem: GroundProblem | None = None) -> str | None:
