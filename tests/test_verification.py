@@ -82,3 +82,13 @@ def test_the_startup_benchmark_times_a_first_byte(tmp_path):
     env = {**os.environ, "OLISIPO_CACHE_DIR": "off"}
     seconds = bench.first_output(["--version"], env, tmp_path, 60)
     assert seconds is not None and seconds > 0
+
+
+def test_the_learning_speed_benchmark_measures_every_mode(capsys):
+    bench = _load("benchmark_learning_speed")
+    assert bench.main(["--names", "sf3/p1", "--chains", "1", "--trials", "2"]) == 0
+    out = capsys.readouterr().out
+    row = next(line for line in out.splitlines() if line.startswith("sf3/p1"))
+    numbers = [float(x) for x in row[len("sf3/p1"):].replace("/", " ").replace(",", " ").split()]
+    assert len(numbers) == 10 and all(x > 0 for x in numbers)     # 3 medians, 2 ratios, 3 means, 2 ratios
+    assert "within 2x of both:" in out
