@@ -205,4 +205,5 @@ def test_where_no_other_planner_plans_it_the_first_reason_stands(af3, cache):
     plan, planner, because = fallback_first_plan(first, af3, lambda n: made.append(n) or Failing(n),
                                                  lambda p, problem: None)
     assert (plan, planner, because) == (None, first, None) and "tamer" not in made
+    assert first.last_failure.startswith("planner tamer: crashed; then planner ")    # every reason, in order
     assert cached_default_planner(af3) == ("tamer", None)     # nothing was kept in place of the choice

@@ -969,3 +969,20 @@ def test_a_planner_process_dies_with_the_process_that_forked_it():
     if alive():
         os.kill(child, signal.SIGKILL)
         pytest.fail("the planner process outlived its parent")
+
+
+def test_a_redeclared_object_type_is_named_as_what_makes_the_hierarchy(tmp_path):
+    # turnandopen (IPC 2011) writes (:types room object robot): flat to a reader, a hierarchy to unified-planning
+    from olisipo_pgm.planning.up_engine import _engine_limit
+
+    (tmp_path / "d.pddl").write_text(
+        "(define (domain d) (:requirements :typing :durative-actions) (:types room object robot)"
+        " (:predicates (at ?r - robot ?x - room) (in ?o - object ?x - room))"
+        " (:durative-action move :parameters (?r - robot ?a ?b - room) :duration (= ?duration 1)"
+        " :condition (at start (at ?r ?a)) :effect (and (at start (not (at ?r ?a))) (at end (at ?r ?b)))))")
+    (tmp_path / "p.pddl").write_text("(define (problem p) (:domain d) (:objects r1 r2 - room bot - robot"
+                                     " ball - object) (:init (at bot r1) (in ball r1)) (:goal (at bot r2)))")
+    problem = load_problem(tmp_path / "d.pddl", tmp_path / "p.pddl")
+    assert "declares a type named object, so" in _engine_limit("tamer", problem.up_problem, problem)
+    plan = make_planner("tamer").plan(problem)    # and tamer plans it through the ground encoding
+    assert [s.action for s in plan.steps] == ["(move bot r1 r2)"]

@@ -185,13 +185,15 @@ def fallback_first_plan(planner, problem, make, first_plan_or_none):
     -------
     (TimedPlan or None, Planner, str or None)
         The plan, the planner that made it, and the one-line reason for it; ``(None,
-        planner, None)`` when no other planner plans it either.  A planner that plans it is kept
+        planner, None)`` when no other planner plans it either (``planner.last_failure`` then
+        gives every planner's reason, the default's first).  A planner that plans it is kept
         as the problem's default (:func:`remember_default_planner`), so the next command asks it
         first.  The other planners run under the same time and memory limits as the first.
     """
     from .registry import installed_planners
 
     why = getattr(planner, "last_failure", None) or "no plan"
+    tried = []
     for name in installed_planners():
         if name == planner.name:
             continue
@@ -201,6 +203,12 @@ def fallback_first_plan(planner, problem, make, first_plan_or_none):
             because = f"{planner.name}, the default planner, found no plan from :init ({why}); {name} did"
             remember_default_planner(problem, name, because)
             return plan, other, because
+        tried.append(f"then {getattr(other, 'last_failure', None) or f'{name} found no plan'}")
+        close = getattr(other, "close", None)
+        if callable(close):
+            close()
+    if tried:    # every planner's reason, the default's first
+        planner.last_failure = "; ".join([why, *tried])
     return None, planner, None
 
 

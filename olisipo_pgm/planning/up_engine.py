@@ -193,6 +193,11 @@ def _engine_limit(engine: str, upp, problem: GroundProblem | None = None) -> str
             if dad in user and user[dad].startswith("(either"):
                 # the reader put (either a b) above a and b: a hierarchy tamer cannot read either
                 where = f" ({sub.name} in {user[dad]})"
+            elif user.get(dad, dad) == "object":
+                # (:types room object ...) declares a type named object: to unified-planning it is a
+                # user type above the others, so a flat list reads as a hierarchy
+                where = (f" (the domain declares a type named object, so {user.get(sub.name.lower(), sub.name)}"
+                         " - object is one to unified-planning)")
             else:
                 where = f" ({user.get(sub.name.lower(), sub.name)} - {user.get(dad, sub.father.name)})"
         return (f"the engine does not support type hierarchies{where}, a limit of {engine}, not of the"
