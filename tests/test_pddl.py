@@ -250,9 +250,10 @@ FEAT = """(define (domain feat)
 
 
 @pytest.mark.parametrize("pre, eff, feature", [
-    ("(forall (?z - obj) (p ?z))", "(q)", "quantified formulas (forall)"),
     ("(exists (?z - obj) (p ?z))", "(q)", "quantified conditions (exists)"),
-    ("(imply (r) (p ?x))", "(q)", "implications (imply)"),
+    ("(imply (q) (p ?x))", "(q)", "implications (imply) on a fact actions change (q)"),
+    ("(forall (?z - obj) (imply (q) (p ?z)))", "(q)", "implications (imply) on a fact actions change (q)"),
+    ("(imply (or (r) (p ?x)) (p ?y))", "(q)", "disjunctive conditions (or)"),
     ("(or (p ?x) (r))", "(q)", "disjunctive conditions (or)"),
     ("(> (fuel) 1)", "(q)", "numeric conditions"),
     ("(not (and (p ?x) (r)))", "(q)", "negation of a compound condition"),
@@ -272,6 +273,40 @@ def test_unsupported_features_are_named(tmp_path, pre, eff, feature):
     text = d.read_text().splitlines()[e.value.line - 1]
     assert e.value.col is not None and text[e.value.col - 1] == "(", (text, e.value.col)
     assert "\n" not in str(e.value)
+
+
+QUANTIFIED = """(define (domain quant)
+(:requirements :strips :typing :universal-preconditions :disjunctive-preconditions)
+(:types area truck)
+(:predicates (closer ?a ?b - area) (free ?a - area ?t - truck) (in ?a - area ?t - truck) (done))
+(:action load
+ :parameters (?t - truck ?a - area)
+ :precondition (and (free ?a ?t) (forall (?b - area) (imply (closer ?b ?a) (free ?b ?t))))
+ :effect (and (not (free ?a ?t)) (in ?a ?t)))
+(:action finish
+ :parameters (?t - truck)
+ :precondition (forall (?a - area) (in ?a ?t))
+ :effect (done))
+)"""
+
+
+def test_universal_conditions_and_static_implications_are_ground_per_object(tmp_path):
+    # trucks (IPC 2006): load into an area only when every closer area is free; (closer ...) is static
+    d, p = _write(tmp_path, QUANTIFIED, "(define (problem x) (:domain quant) (:objects a1 a2 a3 - area t - truck)"
+                  " (:init (closer a1 a2) (closer a1 a3) (closer a2 a3) (free a1 t) (free a2 t) (free a3 t))"
+                  " (:goal (and (done) (forall (?a - area) (imply (closer ?a a3) (in ?a t))))))")
+    problem = load_problem(d, p)
+    cond = {n: sorted(str(lit) for lit in a.start_conditions) for n, a in problem.actions.items()}
+    assert cond["(load t a1)"] == ["(free a1 t)"]
+    assert cond["(load t a3)"] == ["(free a1 t)", "(free a2 t)", "(free a3 t)"]
+    assert cond["(finish t)"] == ["(in a1 t)", "(in a2 t)", "(in a3 t)"]
+    assert sorted(str(g) for g in problem.goal) == ["(done)", "(in a1 t)", "(in a2 t)"]
+    # the ground semantics: an area is loaded while every closer one is free, so from the back (a3) first
+    run = problem.run([problem.happening(h) for h in ("(load t a1)", "(load t a2)")])
+    assert not run.valid and "(free a1 t)" in run.reason
+    order = [problem.happening(h) for h in ("(load t a3)", "(load t a2)", "(load t a1)", "(finish t)")]
+    final = problem.run(order)
+    assert final.valid and problem.goal_holds(final.state)
 
 
 def test_derived_predicates_and_requirements(tmp_path):
@@ -764,3 +799,28 @@ def test_a_problem_with_more_typed_atoms_than_the_limit_is_refused_before_any_is
     monkeypatch.setenv("OLISIPO_MAX_FACTS", "many")
     with pytest.raises(PDDLError, match="OLISIPO_MAX_FACTS: expected a whole number"):
         load_problem(d, small)
+
+
+def test_a_plan_of_the_quantified_domain_passes_unified_planning_s_validator_too(tmp_path):
+    # the ground conditions are ours; unified-planning's validator reads the quantifiers as written
+    from olisipo_pgm.planning import make_planner
+
+    durative = """(define (domain quant)
+(:requirements :strips :typing :universal-preconditions :disjunctive-preconditions :durative-actions)
+(:types area truck)
+(:predicates (closer ?a ?b - area) (free ?a - area ?t - truck) (in ?a - area ?t - truck) (done))
+(:durative-action load
+ :parameters (?t - truck ?a - area) :duration (= ?duration 1)
+ :condition (and (at start (free ?a ?t)) (at start (forall (?b - area) (imply (closer ?b ?a) (free ?b ?t)))))
+ :effect (and (at start (not (free ?a ?t))) (at end (in ?a ?t))))
+(:durative-action finish
+ :parameters (?t - truck) :duration (= ?duration 1)
+ :condition (at start (forall (?a - area) (in ?a ?t)))
+ :effect (at end (done)))
+)"""
+    d, p = _write(tmp_path, durative, "(define (problem x) (:domain quant) (:objects a1 a2 - area t - truck)"
+                  " (:init (closer a1 a2) (free a1 t) (free a2 t)) (:goal (done)))")
+    problem = load_problem(d, p)
+    plan = make_planner("tamer", timeout=60).plan(problem)     # validated by both checkers from :init
+    assert sorted(s.action for s in plan.steps) == ["(finish t)", "(load t a1)", "(load t a2)"]
+    assert plan.steps[-1].action == "(finish t)"

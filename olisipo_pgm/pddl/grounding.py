@@ -73,11 +73,24 @@ class _Grounder:
         elif expr.is_or():
             raise self.refuse("disjunctive conditions (or)", heads=("or",))
         elif expr.is_implies():
-            raise self.refuse("implications (imply)", heads=("imply",))
+            # (imply A B): A must be literals of static facts, decided when grounding (see _lits)
+            antecedent: list = []
+            consequent: list = []
+            self.literals(expr.arg(0), antecedent)
+            self.literals(expr.arg(1), consequent)
+            if any(t[0] in ("=>", "<false>") for t in antecedent):
+                raise self.refuse("implications (imply) whose condition is not a conjunction of literals",
+                                  heads=("imply",))
+            out.append(("=>", tuple(antecedent), tuple(consequent)))
         elif expr.is_exists():
             raise self.refuse("quantified conditions (exists)", heads=("exists",))
         elif expr.is_forall():
-            raise self.refuse("quantified formulas (forall)", heads=("forall",))
+            # a conjunction over the objects of the variables' types, one copy of the body per binding
+            em, variables = self.env.expression_manager, expr.variables()
+            domains = [self.p.objects(v.type) for v in variables]
+            for combo in itertools.product(*domains):
+                sub = {em.VariableExp(v): em.ObjectExp(o) for v, o in zip(variables, combo)}
+                self.literals(self.env.substituter.substitute(expr.arg(0), sub), out)
         elif expr.is_false():
             out.append(("<false>", (), True))
         elif expr.is_not():
@@ -154,6 +167,14 @@ class _Grounder:
         for t in tpls:
             if t[0] == "<false>":
                 return None
+            if t[0] == "=>":
+                # (imply A B) with A of static facts: B where A holds in :init, nothing where it does not
+                if self._static_holds(t[1], binding):
+                    then = self._lits(t[2], binding)
+                    if then is None:
+                        return None
+                    out.extend(then)
+                continue
             if t[0] == "=":
                 (k1, v1), (k2, v2) = t[1]
                 same = (binding[v1] if k1 == "p" else v1) == (binding[v2] if k2 == "p" else v2)
@@ -167,6 +188,46 @@ class _Grounder:
                 lit = cache[key] = Literal(canonical_fact(key[0], key[1]), key[2])
             out.append(lit)
         return tuple(dict.fromkeys(out)) if len(out) > 1 else tuple(out)
+
+    def _static_holds(self, tpls, binding) -> bool:
+        """Whether the literals ``tpls`` of static predicates hold in ``:init`` under ``binding``."""
+        for t in tpls:
+            if t[0] == "=":
+                (k1, v1), (k2, v2) = t[1]
+                if ((binding[v1] if k1 == "p" else v1) == (binding[v2] if k2 == "p" else v2)) != t[2]:
+                    return False
+                continue
+            if ((t[0], tuple(binding[v] if k == "p" else v for k, v in t[1])) in self.init_atoms) != t[2]:
+                return False
+        return True
+
+    def check_implications(self, schemas: list[_Schema], init) -> None:
+        """Refuse an implication whose condition can change: only a static one is decided when grounding."""
+        self.init_atoms = frozenset(init)
+        self.changing = changing = frozenset(t[0] for sc in schemas for t in (*sc.start_effects, *sc.end_effects))
+        for sc in schemas:
+            for t in (*sc.start_conditions, *sc.overall_conditions, *sc.end_conditions):
+                if t[0] == "=>" and any(a[0] in changing for a in t[1]):
+                    self.within = sc.name
+                    bad = next(a[0] for a in t[1] if a[0] in changing)
+                    raise self.refuse(f"implications (imply) on a fact actions change ({bad}): only"
+                                      " static conditions can be ground", heads=("imply",))
+        self.within = None
+
+    def decide_implications(self, tpls) -> list:
+        """The goal's templates with each implication decided on ``:init`` (its condition must be static)."""
+        out: list = []
+        for t in tpls:
+            if t[0] != "=>":
+                out.append(t)
+                continue
+            bad = next((a[0] for a in t[1] if a[0] in self.changing), None)
+            if bad is not None:
+                raise self.refuse(f"implications (imply) on a fact actions change ({bad}): only static"
+                                  " conditions can be ground", heads=("imply",))
+            if self._static_holds(t[1], {}):
+                out += self.decide_implications(t[2])
+        return out
 
     @staticmethod
     def _normalise_effects(lits: tuple[Literal, ...]) -> tuple[Literal, ...]:
@@ -431,8 +492,8 @@ class _Schema:
 
 
 def _positive(tpls) -> list:
-    """The positive atom templates of a condition (negative ones and equality are not used to prune)."""
-    return [t for t in tpls if t[2] and t[0] not in ("=", "<false>")]
+    """The positive atom templates of a condition (negative ones, equality and implications do not prune)."""
+    return [t for t in tpls if t[0] not in ("=", "<false>", "=>") and t[2]]
 
 
 def _bindings(tpls: list, needed: tuple[str, ...], domains: dict[str, frozenset[str]],
@@ -668,15 +729,17 @@ def ground(up_problem, domain: str, problem: str, names: Mapping[str, str] | Non
         if fl.fluent().type.is_bool_type() and val.is_true():
             init_atoms.add((user(fl.fluent().name), tuple(str(a).lower() for a in fl.args)))
     init = {canonical_fact(pred, args) for pred, args in init_atoms}
+    grounder.check_implications(schemas, init_atoms)
+    goal_t: list = []
+    for g in upp.goals:
+        grounder.literals(g, goal_t)      # before detach: a quantifier needs the problem's objects
+    goal_t = grounder.decide_implications(goal_t)
     if reachable:
         found, reached = grounder.ground_reachable(schemas, init_atoms)
         actions = GroundActions(found, grounder.detach(schemas, init_atoms))
     else:
         actions, reached = MappingProxyType(dict(sorted(grounder.ground_all(schemas).items()))), None
 
-    goal_t: list = []
-    for g in upp.goals:
-        grounder.literals(g, goal_t)
     # equality between objects in the goal is decided now: (= a a) holds, (= a b) is false
     false_goal = any(t[0] == "<false>" or (t[0] == "=" and (t[1][0] == t[1][1]) != t[2]) for t in goal_t)
     goal = tuple(dict.fromkeys(Literal(canonical_fact(pred, (v for _, v in args)), pos)
