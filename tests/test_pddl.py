@@ -463,6 +463,44 @@ def test_overlapping_either_types_are_refused_with_their_place(tmp_path):
     assert (e.value.path, e.value.line, e.value.col) == (str(d), 5, 23)
 
 
+STORAGE = """(define (domain store)
+(:requirements :typing :durative-actions)
+(:types hoist surface place area - object
+        depot - place
+        storearea transitarea - area
+        area crate - surface)
+(:predicates (in ?x - (either storearea crate) ?p - place) (at ?h - hoist ?a - area) (on ?c - crate ?s - storearea))
+(:durative-action drop
+ :parameters (?h - hoist ?c - crate ?a - storearea ?p - place)
+ :duration (= ?duration 1)
+ :condition (and (at start (at ?h ?a)) (over all (in ?a ?p)))
+ :effect (and (at end (on ?c ?a)) (at end (in ?c ?p))))
+)"""
+
+STORAGE_PROBLEM = """(define (problem s1) (:domain store)
+(:objects h - hoist c - crate a1 - storearea t1 - transitarea d - depot)
+(:init (at h a1) (in a1 d))
+(:goal (in c d)))"""
+
+
+def test_an_either_over_types_with_different_parents_types_a_predicate(tmp_path):
+    # Storage (IPC 2006): (either storearea crate) with storearea - area - surface and crate - surface, and
+    # area declared twice (its last declaration counts): the parameter is a surface, its atoms the members'
+    d, p = _write(tmp_path, STORAGE, STORAGE_PROBLEM)
+    prob = load_problem(d, p)
+    assert prob.predicates["in"] == ("(either crate storearea)", "place")
+    assert sorted(f for f in prob.facts if f.startswith("(in ")) == ["(in a1 d)", "(in c d)"]   # not t1
+    assert sorted(prob.actions) == ["(drop h c a1 d)"]
+    final = prob.run(list(prob.actions["(drop h c a1 d)"].happenings()))
+    assert final.valid and prob.goal_holds(final.state)
+    # as an action parameter's type it would widen the action: still refused, at its place
+    dom = STORAGE.replace(":parameters (?h - hoist ?c - crate", ":parameters (?h - hoist ?c - (either storearea crate)")
+    d, p = _write(tmp_path, dom, STORAGE_PROBLEM)
+    with pytest.raises(UnsupportedFeatureError, match="different parents .* as the type of an action parameter") as e:
+        load_problem(d, p)
+    assert (e.value.path, e.value.line) == (str(d), 9)
+
+
 CLASH = """(define (domain tiles)
 (:requirements :typing :durative-actions)
 (:types robot tile - object)

@@ -665,7 +665,7 @@ def max_facts() -> int:
 
 
 def ground(up_problem, domain: str, problem: str, names: Mapping[str, str] | None = None,
-           reachable: bool = True) -> GroundProblem:
+           reachable: bool = True, unions: Mapping[tuple[str, int], tuple[str, ...]] | None = None) -> GroundProblem:
     """Ground a unified-planning problem read from ``domain`` and ``problem`` into a :class:`GroundProblem`.
 
     The one entry point of grounding (docs/MODEL.md section 1): every typed
@@ -690,6 +690,10 @@ def ground(up_problem, domain: str, problem: str, names: Mapping[str, str] | Non
     reachable : bool
         False grounds every instance over every combination of typed objects
         (the reference the tests compare with; slow on large problems).
+    unions : mapping, optional
+        ``(predicate, position) -> member types`` of a predicate parameter the text declared
+        ``(either ...)`` over types with different parents (:class:`olisipo_pgm.pddl.text.Rewrite`):
+        its atoms are those over the members' objects only.
 
     Returns
     -------
@@ -711,14 +715,32 @@ def ground(up_problem, domain: str, problem: str, names: Mapping[str, str] | Non
 
     predicates: dict[str, tuple[str, ...]] = {}
     facts: list[str] = []
-    typed = [(fl, [[o.name.lower() for o in upp.objects(prm.type)] for prm in fl.signature])
+    unions = dict(unions or {})
+
+    def objects(fl, k, prm):
+        members = unions.get((user(fl.name), k))
+        objs = upp.objects(prm.type)
+        if members is not None:   # (either t1 t2): the objects of t1 or t2 (or of their subtypes)
+            objs = [o for o in objs if members_hold(o.type, members)]
+        return [o.name.lower() for o in objs]
+
+    def members_hold(t, members) -> bool:
+        while t is not None:
+            if _type_name(t, names) in members:
+                return True
+            t = t.father
+        return False
+
+    typed = [(fl, [objects(fl, k, prm) for k, prm in enumerate(fl.signature)])
              for fl in upp.fluents if fl.type.is_bool_type()]
     count, limit = sum(math.prod(len(d) for d in doms) for _, doms in typed), max_facts()
     if count > limit:   # counted before any is built: a refusal in a second, not minutes and gigabytes
         raise PDDLError(f"{count:,} facts (every typed atom of every predicate) are more than the limit of"
                         f" {limit:,}; OLISIPO_MAX_FACTS raises it", problem)
     for fl, doms in typed:
-        predicates[user(fl.name)] = tuple(_type_name(prm.type, names) for prm in fl.signature)
+        predicates[user(fl.name)] = tuple(
+            f"(either {' '.join(unions[(user(fl.name), k)])})" if (user(fl.name), k) in unions
+            else _type_name(prm.type, names) for k, prm in enumerate(fl.signature))
         for combo in itertools.product(*doms):
             facts.append(canonical_fact(user(fl.name), combo))
 

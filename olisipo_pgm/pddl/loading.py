@@ -70,7 +70,7 @@ def load_problem(domain: str | Path, problem: str | Path) -> GroundProblem:
     if getattr(upp, "trajectory_constraints", None):
         raise _unsupported("trajectory constraints (preferences / constraints)", paths)
 
-    ground_problem = ground(upp, domain, problem, names)
+    ground_problem = ground(upp, domain, problem, names, unions=rw.unions)
     # a goal no plan can reach from :init is the problem file's error, refused before any planner
     # searches for it (tamer grew to 20 GB on g and (not g), issue 13; docs/MODEL.md section 9.2)
     why = ground_problem.unreachable_goal()

@@ -12,7 +12,9 @@ and
   "Undefined name found: duration" in unified-planning), PDDL 3 constraints and
   preferences, and an object declared with two types;
 * rewrites what it can express differently (:func:`rewrite`): ``(either t1 t2)``
-  types become one declared type above ``t1`` and ``t2``; a predicate,
+  types become one declared type above ``t1`` and ``t2`` (or, for a predicate's
+  parameter over types with different parents, their nearest common ancestor,
+  with grounding keeping the members' atoms only); a predicate,
   function or type whose name is also an action's, an object's or a
   constant's is renamed (unified-planning keeps one namespace for all of them,
   PDDL does not); an object the problem declares again with its domain
@@ -232,12 +234,18 @@ class Rewrite:
         functions and types (a synthetic ``either`` type maps to ``(either t1 t2)``).
     changed : bool
         Whether anything was rewritten.
+    unions : dict
+        ``(predicate, position) -> (member types)`` for a predicate parameter declared
+        ``(either t1 t2)`` over types with different parents: the text declares it with the
+        members' nearest common ancestor, and grounding keeps the atoms over the members'
+        objects only (:func:`olisipo_pgm.pddl.grounding.ground`).
     """
 
     domain_text: str
     problem_text: str
     names: dict = field(default_factory=dict)
     changed: bool = False
+    unions: dict = field(default_factory=dict)
 
     def user_name(self, name: str) -> str:
         """The user's name for an internal one (itself when it was not renamed)."""
@@ -275,8 +283,9 @@ def rewrite(domain_text: str, domain: str, problem_text: str, problem: str) -> R
     ------
     UnsupportedFeatureError
         ``either`` types that a single type hierarchy cannot express (a type in
-        two different unions, or members with different parents); an object
-        declared with two different types.
+        two different unions, or members with different parents typing an action
+        parameter, an object or a constant; a predicate's parameter is read, see
+        :class:`Rewrite`); an object declared with two different types.
     """
     try:
         dtree, ptree = parse_sexp(domain_text, domain), parse_sexp(problem_text, problem)
@@ -285,12 +294,13 @@ def rewrite(domain_text: str, domain: str, problem_text: str, problem: str) -> R
     dsecs, psecs = _sections(dtree), _sections(ptree)
     ded, ped = _Edits(domain_text), _Edits(problem_text)
     names: dict[str, str] = {}
-    changed = _rewrite_either(dsecs, psecs, ded, ped, domain, problem, names)
+    unions: dict[tuple[str, int], tuple[str, ...]] = {}
+    changed = _rewrite_either(dsecs, psecs, ded, ped, domain, problem, names, unions)
     changed |= _rewrite_objects(dsecs, psecs, ped, problem)
     changed |= _rewrite_clashes(dsecs, psecs, ded, ped, names)
     if not changed:
         return Rewrite(domain_text, problem_text)
-    return Rewrite(ded.apply(), ped.apply(), names, True)
+    return Rewrite(ded.apply(), ped.apply(), names, True, unions)
 
 
 def _declared_types(dsecs) -> tuple[SList | None, dict[str, str], list[str]]:
@@ -307,8 +317,32 @@ def _declared_types(dsecs) -> tuple[SList | None, dict[str, str], list[str]]:
     return types_sec, parents, order
 
 
+def _predicate_places(dsecs) -> dict[int, tuple[str, int]]:
+    """``id(either node) -> (predicate, position)`` for the ``either`` types of predicate parameters."""
+    out: dict[int, tuple[str, int]] = {}
+    for sec in dsecs:
+        if sec.head != ":predicates":
+            continue
+        for decl in sec.items[1:]:
+            if isinstance(decl, SList) and decl.head:
+                for k, (_, typ) in enumerate(_typed_list(decl.items[1:])):
+                    if isinstance(typ, SList) and typ.head == "either":
+                        out[id(typ)] = (decl.head, k)
+    return out
+
+
+def _ancestors(t: str, parents: dict[str, str]) -> list[str]:
+    """``t``, its parent, ... up to ``object`` (a cycle stops the walk)."""
+    out = [t]
+    while out[-1] != "object" and out[-1] in parents and parents[out[-1]] not in out:
+        out.append(parents[out[-1]])
+    if out[-1] != "object":
+        out.append("object")
+    return out
+
+
 def _rewrite_either(dsecs, psecs, ded: _Edits, ped: _Edits, domain: str, problem: str,
-                    names: dict[str, str]) -> bool:
+                    names: dict[str, str], widened: dict[tuple[str, int], tuple[str, ...]]) -> bool:
     unions: list[tuple[SList, frozenset[str], _Edits, str]] = []
     for secs, ed, path in ((dsecs, ded, domain), (psecs, ped, problem)):
         for sec in secs:
@@ -319,6 +353,28 @@ def _rewrite_either(dsecs, psecs, ded: _Edits, ped: _Edits, domain: str, problem
     if not unions:
         return False
     types_sec, parents, order = _declared_types(dsecs)
+    places = _predicate_places(dsecs)
+    # a union over types with different parents that only types predicate parameters: the parameter is
+    # declared with the members' nearest common ancestor, and grounding keeps the members' atoms
+    # (Storage, IPC 2006: (in ?x - (either storearea crate) ?p - place), storearea - area - surface)
+    apart = {m for _, m, _, _ in unions
+             if len(m) > 1 and "object" not in m and len({parents.get(t, "object") for t in m}) > 1}
+    for members in apart:
+        outside = [(node, path) for node, m, _, path in unions if m == members and id(node) not in places]
+        if outside:   # refused where it types what one hierarchy cannot express
+            node, path = outside[0]
+            dads = sorted({parents.get(t, "object") for t in members})
+            raise UnsupportedFeatureError(_feature(
+                f"(either {' '.join(sorted(members))}) over types with different parents ({', '.join(dads)})"
+                " as the type of an action parameter, an object or a constant (one type hierarchy cannot"
+                " express it; as a predicate's parameter type it is read)"), path, node.line, node.col)
+        chains = [_ancestors(t, parents) for t in sorted(members)]
+        common = next(t for t in chains[0] if all(t in c for c in chains[1:]))
+        for node, m, ed, _ in unions:
+            if m == members:
+                ed.replace(node.start, node.end, common)
+                widened[places[id(node)]] = tuple(sorted(members))
+    unions = [u for u in unions if u[1] not in apart]
     taken = set(parents) | {"object"}
     synthetic: dict[frozenset[str], str] = {}
     owner: dict[str, frozenset[str]] = {}
@@ -338,11 +394,6 @@ def _rewrite_either(dsecs, psecs, ded: _Edits, ped: _Edits, domain: str, problem
                 parents.setdefault(m, "object")
                 if m not in order:
                     order.append(m)
-            dads = {parents[m] for m in members}
-            if len(dads) > 1:
-                raise UnsupportedFeatureError(_feature(
-                    f"(either {' '.join(sorted(members))}) over types with different parents"
-                    f" ({', '.join(sorted(dads))})"), path, node.line, node.col)
             name = "either_" + "_".join(sorted(members))
             while name in taken:
                 name += "_"
@@ -352,8 +403,12 @@ def _rewrite_either(dsecs, psecs, ded: _Edits, ped: _Edits, domain: str, problem
             for m in members:
                 owner[m] = members
         ed.replace(node.start, node.end, synthetic[members])
-    if not synthetic:
+    twice = len(order) != len(set(order))
+    if not synthetic and not (widened and twice):
         return True
+    # a type declared twice (Storage declares area - object, then area - surface) is read as its last
+    # declaration, as _declared_types reads it; unified-planning refuses the repetition itself
+    order = list(dict.fromkeys(order))
     for members, name in synthetic.items():
         parent = parents[next(iter(members))]
         for m in members:
