@@ -179,6 +179,8 @@ def test_where_the_default_finds_no_plan_the_other_planner_is_asked_and_kept(cac
     js = json.loads(out)
     assert js["planner"] == "lpg" and asked == ["tamer", "lpg"]
     assert err.strip().splitlines() == [
+        "olisipo: tamer, the default planner, found no plan from :init (planner tamer: timed out after 60 s);"
+        " asking lpg",
         "olisipo: planner lpg: tamer, the default planner, found no plan from :init (planner tamer: timed out"
         " after 60 s); lpg did (name one with --planner)"]
     assert "found no plan from :init" in js["planner_choice"]
@@ -207,3 +209,28 @@ def test_where_no_other_planner_plans_it_the_first_reason_stands(af3, cache):
     assert (plan, planner, because) == (None, first, None) and "tamer" not in made
     assert first.last_failure.startswith("planner tamer: crashed; then planner ")    # every reason, in order
     assert cached_default_planner(af3) == ("tamer", None)     # nothing was kept in place of the choice
+
+
+@needs_lpg
+def test_an_experiment_on_files_uses_the_planner_the_fallback_found(cache, capsys, monkeypatch, tmp_path):
+    from olisipo_pgm.cli import common
+    from olisipo_pgm.data import bundled
+
+    real = common.first_plan_or_none
+
+    def tamer_finds_nothing(planner, problem, state=None):
+        if planner.name == "tamer":
+            planner.last_failure = "planner tamer: timed out after 60 s"
+            return None
+        return real(planner, problem, state)
+
+    monkeypatch.setattr(common, "first_plan_or_none", tamer_finds_nothing)
+    b = bundled("sf3/p1")
+    domain, problem = (str(p) for p in b.pddl_paths())
+    out = tmp_path / "run"
+    assert main(["experiment", "--domain", domain, "--problem", problem, "--model", str(b.model), "--trials", "2",
+                 "--dispatchers", "esterel", "--out", str(out), "--quiet"]) == 0
+    _, err = capsys.readouterr()
+    assert "asking lpg" in err and "lpg did" in err
+    settings = json.loads((out / "summary.json").read_text())["settings"]
+    assert set(settings["planners"].values()) == {"lpg"} and "lpg did" in settings["planner_choice"]["because"]

@@ -663,11 +663,19 @@ def plan_from_args(args: argparse.Namespace, spec: ProblemSpec, problem, state=N
         from ..planning.plan_cache import fallback_first_plan
 
         plan, other, because = fallback_first_plan(planner, problem, lambda name: planner_named(args, name),
-                                                   first_plan_or_none)
+                                                   first_plan_or_none, fallback_notice(planner))
         if plan is not None:
             print(f"olisipo: planner {other.name}: {because} (name one with --planner)", file=sys.stderr)
             other.chosen_because, other.chosen_by_default, planner = because, True, other
     return plan, planner
+
+
+def fallback_notice(planner):
+    """What a command says on standard error before it asks another planner than the default one."""
+    def asking(name: str, why: str) -> None:
+        print(f"olisipo: {planner.name}, the default planner, found no plan from :init ({why}); asking {name}",
+              file=sys.stderr, flush=True)
+    return asking
 
 
 def first_plan_or_none(planner, problem, state=None):

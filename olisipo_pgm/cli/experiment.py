@@ -141,13 +141,14 @@ def _default_planner(args: argparse.Namespace, domain: str, problem: str) -> str
     """
     from ..pddl import load_problem
     from ..planning.plan_cache import cached_default_planner, fallback_first_plan
-    from .common import planner_named, first_plan_or_none
+    from .common import fallback_notice, first_plan_or_none, planner_named
 
     ground = load_problem(domain, problem)
     name, because = cached_default_planner(ground)   # kept: it needs unified-planning
     planner = planner_named(args, name)
     if first_plan_or_none(planner, ground) is None:
-        plan, other, why = fallback_first_plan(planner, ground, lambda n: planner_named(args, n), first_plan_or_none)
+        plan, other, why = fallback_first_plan(planner, ground, lambda n: planner_named(args, n), first_plan_or_none,
+                                               fallback_notice(planner))
         if plan is not None:
             name, because = other.name, why
             other.close()

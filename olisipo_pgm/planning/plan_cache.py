@@ -169,7 +169,7 @@ def remember_default_planner(problem, name: str, because: str | None) -> None:
         _write_text(path.parent, path.name, json.dumps({"planner": name, "because": because}))
 
 
-def fallback_first_plan(planner, problem, make, first_plan_or_none):
+def fallback_first_plan(planner, problem, make, first_plan_or_none, asking=None):
     """Where the default planner found no plan from ``:init``, the first other installed planner that does.
 
     Parameters
@@ -180,6 +180,9 @@ def fallback_first_plan(planner, problem, make, first_plan_or_none):
         ``make(name)`` -> a planner of that name with the command's limits.
     first_plan_or_none : callable
         ``first_plan_or_none(planner, problem)`` -> its plan from ``:init`` or None.
+    asking : callable, optional
+        ``asking(name, why)`` before each other planner is asked (a command says so: the wait is
+        that planner's time limit).
 
     Returns
     -------
@@ -197,6 +200,8 @@ def fallback_first_plan(planner, problem, make, first_plan_or_none):
     for name in installed_planners():
         if name == planner.name:
             continue
+        if asking is not None:
+            asking(name, "; ".join([why, *tried]))
         other = make(name)
         plan = first_plan_or_none(other, problem)
         if plan is not None:
