@@ -352,7 +352,7 @@ class OpenLoopResult:
 def simulate_open_loop(problem: GroundProblem, model: ProbabilityModel, order: Sequence[Happening],
                        trials: int, seed: int | np.random.SeedSequence | None = None,
                        state: frozenset[str] | None = None, executing: Iterable[str] = (),
-                       world_out: list | None = None) -> OpenLoopResult:
+                       world_out: list | None = None, progress=None) -> OpenLoopResult:
     """Run ``order`` open-loop ``trials`` times, each in a fresh world.
 
     Parameters
@@ -370,6 +370,8 @@ def simulate_open_loop(problem: GroundProblem, model: ProbabilityModel, order: S
         If given, every trial's world is appended to it with its trace kept
         (:func:`olisipo_pgm.fit.trace_records` turns one into trace lines); the
         draws, and so the results, are the same either way.
+    progress : callable, optional
+        ``progress(succeeded)`` after every trial (a progress bar); it sees, never changes, the draws.
 
     Returns
     -------
@@ -401,8 +403,12 @@ def simulate_open_loop(problem: GroundProblem, model: ProbabilityModel, order: S
             if not w.dispatch(h).succeeded:
                 ok_all = False
                 break
+        reached = False
         if ok_all:
             allok += 1
             if w.goal_holds():
                 succ += 1
+                reached = True
+        if progress is not None:
+            progress(reached)
     return OpenLoopResult(order, trials, succ, allok)

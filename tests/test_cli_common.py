@@ -371,3 +371,16 @@ def test_a_planner_s_invalid_plan_is_no_plan_and_a_plan_file_s_is_bad_input(caps
     assert code == 1 and "gave an invalid plan" in err and "give --order or --plan" in err
     code, out, err = run(capsys, "plan", "af3", "--plan", str(plan))
     assert code == 2 and err.startswith(f"{plan}:1:")
+
+
+def test_the_open_loop_shows_its_trials_on_a_terminal_and_prints_the_same(monkeypatch, capsys):
+    argv = ["simulate", "sf3/p1", "--open-loop", "--trials", "120", "--json"]
+    term = _Terminal()
+    monkeypatch.setattr(sys, "stderr", term)
+    assert main(argv) == 0
+    shown = json.loads(capsys.readouterr().out)
+    assert "open loop" in term.getvalue() and f"{shown['successes']} successes" in term.getvalue()
+    quiet = _Terminal()
+    monkeypatch.setattr(sys, "stderr", quiet)
+    assert main([*argv, "--quiet"]) == 0
+    assert json.loads(capsys.readouterr().out) == shown and quiet.getvalue() == ""

@@ -373,6 +373,15 @@ class TrialProgress:
         if self.bar is not None:
             self.bar.set_postfix_str(f"{self.successes} successes")
 
+    def trial(self, succeeded: bool) -> None:
+        """Count one finished trial and whether it succeeded (the postfix is refreshed every 50)."""
+        self.done += 1
+        self.successes += bool(succeeded)
+        if self.bar is not None:
+            self.bar.update(1)
+            if self.done % 50 == 0 or self.done == self.bar.total:
+                self.bar.set_postfix_str(f"{self.successes} successes", refresh=self.done == self.bar.total)
+
     def close(self) -> None:
         if self.bar is not None:
             self.bar.close()

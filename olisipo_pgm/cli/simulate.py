@@ -130,7 +130,12 @@ def _open_loop(args, spec, problem, model) -> int:
     except ValueError as exc:
         raise InputError(f"invalid order: {exc}") from None
     worlds = [] if args.traces else None
-    r = simulate_open_loop(problem, args.world, order, args.trials, seed=args.seed, world_out=worlds)
+    bar = TrialProgress(args.trials, f"{spec.name} open loop", args.quiet)
+    try:
+        r = simulate_open_loop(problem, args.world, order, args.trials, seed=args.seed, world_out=worlds,
+                               progress=bar.trial)
+    finally:
+        bar.close()
     _write_traces(args, worlds)
     out = {"order": [str(h) for h in order], "trials": r.trials, "successes": r.successes,
            "p_success": r.p_success, "p_model": ev.p_success,
