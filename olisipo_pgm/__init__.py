@@ -26,6 +26,7 @@ list, the same as README's Layout and docs/INTERFACES.md)::
         plans.py         PlanStep, TimedPlan and its happenings in time order
         text.py          the plan text format (POPF / OPTIC / LPG output)
         state.py         the unified-planning problem of an observed state
+        ground_encoding.py  a problem as ground fluents and actions, for an engine that cannot read it
         validation.py    validate_plan: durations, PDDL 2.1 point by point, unified-planning
         base.py          the Planner base (validation around each adapter's _plan), caching
         sandbox.py       planner processes: fork, address-space limit, deadline
