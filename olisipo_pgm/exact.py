@@ -37,6 +37,7 @@ Examples
 
 from __future__ import annotations
 
+import heapq
 from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass
 
@@ -96,7 +97,7 @@ def _ve_scopes(dbn) -> tuple[list[list[str]], list[str]]:
     return scopes, query
 
 
-def ve_largest_factor(dbn) -> int:
+def ve_largest_factor(dbn, limit: int | None = None) -> int:
     """Estimate the cost of exact inference: the variables of the largest factor variable elimination builds.
 
     The factor of eliminating a variable spans it and its neighbours in the
@@ -107,6 +108,10 @@ def ve_largest_factor(dbn) -> int:
     Parameters
     ----------
     dbn : PlanDBN
+
+    limit : int, optional
+        Stop as soon as a factor spans more than ``limit`` variables: the answer is then that
+        factor's size, a lower bound above the limit (what a guard needs, in a second).
 
     Returns
     -------
@@ -127,11 +132,20 @@ def ve_largest_factor(dbn) -> int:
     True
     """
     scopes, query = _ve_scopes(dbn)
-    return _min_fill(scopes, query)[1]
+    return _min_fill(scopes, query, limit)[1]
 
 
-def _min_fill(scopes: Iterable[Sequence[str]], keep: Iterable[str]) -> tuple[list[str], int]:
-    """The greedy min-fill order of :func:`_min_fill_order`, and the variables of its largest factor."""
+def _min_fill(scopes: Iterable[Sequence[str]], keep: Iterable[str],
+              limit: int | None = None) -> tuple[list[str], int]:
+    """The greedy min-fill order of :func:`_min_fill_order`, and the variables of its largest factor.
+
+    Each step eliminates the variable with the fewest missing edges among its neighbours (then the
+    fewest neighbours, then the first name).  The keys live in a heap and only those of the
+    variables an elimination touches are computed again (its neighbours, and the common neighbours
+    of each edge it adds), so a network of 26,000 nodes takes seconds, not hours; the order is the
+    one recomputing every key at every step gives.  With ``limit`` the walk stops as soon as a
+    factor spans more than ``limit`` variables (the order is then a prefix).
+    """
     adj: dict[str, set[str]] = {}
     for scope in scopes:
         for v in scope:
@@ -142,28 +156,50 @@ def _min_fill(scopes: Iterable[Sequence[str]], keep: Iterable[str]) -> tuple[lis
                     adj[v].add(w)
                     adj[w].add(v)
     keep = set(keep)
-    todo = [v for v in adj if v not in keep]
+    remaining = {v for v in adj if v not in keep}
     order: list[str] = []
-    remaining = set(todo)
 
     def fill(v):
         nb = list(adj[v])
         return sum(1 for i, a in enumerate(nb) for b in nb[i + 1:] if b not in adj[a])
 
-    largest = len(keep)   # the factor left over the kept variables
+    key = {v: (fill(v), len(adj[v]), v) for v in remaining}
+    heap = list(key.values())
+    heapq.heapify(heap)
+    largest = len(keep)
     while remaining:
-        best = min(remaining, key=lambda v: (fill(v), len(adj[v]), v))
+        k = heapq.heappop(heap)
+        best = k[2]
+        if best not in remaining or key[best] != k:
+            continue   # a stale entry: the node's key changed after it was pushed
         nb = list(adj[best])
         largest = max(largest, len(nb) + 1)
+        new_edges = []
         for i, a in enumerate(nb):
             for b in nb[i + 1:]:
-                adj[a].add(b)
-                adj[b].add(a)
+                if b not in adj[a]:
+                    adj[a].add(b)
+                    adj[b].add(a)
+                    new_edges.append((a, b))
         for a in nb:
             adj[a].discard(best)
         del adj[best]
         remaining.discard(best)
         order.append(best)
+        if limit is not None and largest > limit:
+            return order, largest
+        # whose key can have changed: best's neighbours (their neighbourhood), and every common neighbour of
+        # a new edge's ends (one fewer missing edge among its neighbours)
+        touched = set(nb)
+        for a, b in new_edges:
+            small, large = (adj[a], adj[b]) if len(adj[a]) <= len(adj[b]) else (adj[b], adj[a])
+            touched.update(w for w in small if w in large)
+        for u in touched:
+            if u in remaining:
+                ku = (fill(u), len(adj[u]), u)
+                if ku != key[u]:
+                    key[u] = ku
+                    heapq.heappush(heap, ku)
     return order, largest
 
 

@@ -270,3 +270,54 @@ def test_the_cost_estimate_is_the_largest_factor_elimination_builds(case):
     scopes, query = _ve_scopes(dbn)
     assert ve_largest_factor(dbn) == _largest_factor_by_products(scopes, _min_fill_order(scopes, query), query)
     assert ve_largest_factor(dbn) >= max(len(s) for s in scopes)
+
+
+def _plain_min_fill(scopes, keep):
+    """Greedy min-fill written plainly (every key recomputed at every step): the reference of exact._min_fill."""
+    adj = {}
+    for scope in scopes:
+        for v in scope:
+            adj.setdefault(v, set())
+        for i, v in enumerate(scope):
+            for w in scope[i + 1:]:
+                if v != w:
+                    adj[v].add(w)
+                    adj[w].add(v)
+    keep = set(keep)
+    remaining = {v for v in adj if v not in keep}
+    order, largest = [], len(keep)
+
+    def fill(v):
+        nb = list(adj[v])
+        return sum(1 for i, a in enumerate(nb) for b in nb[i + 1:] if b not in adj[a])
+
+    while remaining:
+        best = min(remaining, key=lambda v: (fill(v), len(adj[v]), v))
+        nb = list(adj[best])
+        largest = max(largest, len(nb) + 1)
+        for i, a in enumerate(nb):
+            for b in nb[i + 1:]:
+                adj[a].add(b)
+                adj[b].add(a)
+        for a in nb:
+            adj[a].discard(best)
+        del adj[best]
+        remaining.discard(best)
+        order.append(best)
+    return order, largest
+
+
+@settings(max_examples=150, deadline=None)
+@given(st.data())
+def test_the_heap_min_fill_gives_the_plain_greedy_order_and_stops_at_a_limit(data):
+    from olisipo_pgm.exact import _min_fill
+
+    names = [f"v{i}" for i in range(data.draw(st.integers(2, 30)))]
+    scopes = data.draw(st.lists(st.lists(st.sampled_from(names), min_size=1, max_size=5), min_size=1, max_size=60))
+    keep = data.draw(st.lists(st.sampled_from(names), max_size=2))
+    order, width = _min_fill(scopes, keep)
+    assert (order, width) == _plain_min_fill(scopes, keep)
+    limit = data.draw(st.integers(1, 8))
+    prefix, seen = _min_fill(scopes, keep, limit)
+    assert prefix == order[:len(prefix)]
+    assert (seen > limit) if width > limit else (prefix, seen) == (order, width)

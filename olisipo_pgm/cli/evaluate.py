@@ -199,7 +199,7 @@ def run(args: argparse.Namespace) -> int:
         from ..dbn import import_pgmpy
         from ..exact import evaluate_dbn, ve_largest_factor
 
-        width = ve_largest_factor(pruned)
+        width = ve_largest_factor(pruned, args.exact_limit)   # stops once above the limit
         if width > args.exact_limit:
             out["exact_skipped"] = {"largest_factor": width, "exact_limit": args.exact_limit,
                                     "method": exact_name}
