@@ -149,12 +149,16 @@ def test_exact_limit_skips_exact_inference_in_one_line_after_the_fast_line(capsy
     assert main(["evaluate", "sf3/p1", "--order", *M1, "--exact-limit", "1"]) == 0
     lines = capsys.readouterr().out.splitlines()
     assert lines[-2].startswith("fast   P(A) = ")
-    assert lines[-1].startswith("exact  skipped: its largest factor would span ")
+    assert lines[-1].startswith("exact  skipped: its largest factor would span at least ")
     assert lines[-1].endswith("above --exact-limit 1")
     assert main(["evaluate", "sf3/p1", "--order", *M1, "--exact-limit", "1", "--json"]) == 0
     out = _json(capsys)
     assert "exact" not in out and out["exact_skipped"]["exact_limit"] == 1
-    width = out["exact_skipped"]["largest_factor"]
-    assert width > 1
-    assert main(["evaluate", "sf3/p1", "--order", *M1, "--exact-limit", str(width), "--json"]) == 0
-    assert _json(capsys)["exact"]["largest_factor"] == width
+    bound = out["exact_skipped"]["largest_factor"]    # the first factor above the limit: a lower bound
+    assert bound > 1 and out["exact_skipped"]["largest_factor_is_lower_bound"]
+    assert main(["evaluate", "sf3/p1", "--order", *M1, "--json"]) == 0
+    width = _json(capsys)["exact"]["largest_factor"]
+    assert width >= bound
+    for limit in (width - 1, width):   # skipped just below the largest factor, run at it
+        assert main(["evaluate", "sf3/p1", "--order", *M1, "--exact-limit", str(limit), "--json"]) == 0
+        assert ("exact" in _json(capsys)) == (limit == width)

@@ -180,8 +180,8 @@ def run(args: argparse.Namespace) -> int:
                          f" value of its {goal_family - 1} goal facts and itself), above --exact-limit"
                          f" {args.exact_limit}: no network to draw or export")
     if exact_name is not None and goal_family > args.exact_limit:
-        out["exact_skipped"] = {"largest_factor": goal_family, "exact_limit": args.exact_limit,
-                                "method": exact_name}
+        out["exact_skipped"] = {"largest_factor": goal_family, "largest_factor_is_lower_bound": True,
+                                "exact_limit": args.exact_limit, "method": exact_name}
         exact_name = None
     if exact_name is not None or args.draw or args.export:
         from ..dbn import build_pruned_dbn
@@ -200,9 +200,9 @@ def run(args: argparse.Namespace) -> int:
         from ..exact import evaluate_dbn, ve_largest_factor
 
         width = ve_largest_factor(pruned, args.exact_limit)   # stops once above the limit
-        if width > args.exact_limit:
-            out["exact_skipped"] = {"largest_factor": width, "exact_limit": args.exact_limit,
-                                    "method": exact_name}
+        if width > args.exact_limit:   # a lower bound: the estimate stops at the first factor above the limit
+            out["exact_skipped"] = {"largest_factor": width, "largest_factor_is_lower_bound": True,
+                                    "exact_limit": args.exact_limit, "method": exact_name}
         else:
             if exact_name == "ve":
                 import_pgmpy()   # not part of the time reported
@@ -215,7 +215,7 @@ def run(args: argparse.Namespace) -> int:
         _print_line("exact", out)
     elif not args.json and "exact_skipped" in out:
         width = out["exact_skipped"]["largest_factor"]
-        print(f"exact  skipped: its largest factor would span {width} variables (2^{width} entries),"
+        print(f"exact  skipped: its largest factor would span at least {width} variables (2^{width} entries),"
               f" above --exact-limit {args.exact_limit}")
     if args.draw:
         from ..drawing import draw_dbn
