@@ -132,6 +132,15 @@ def run(names: list[str], trials: int, seed: int, workers: int, out: Path) -> tu
     return rows, {"info": info, "outcomes": outcomes}
 
 
+def _trials_phrase(part: dict) -> str:
+    """``2000 trials each``, or, where a row has fewer (a run stopped early), which rows."""
+    counts = sorted({r["trials"] for r in part["rows"]})
+    if len(counts) <= 1:
+        return f"{part['trials']} trials each"
+    short = [f"{r['problem']} {r['trials']}" for r in part["rows"] if r["trials"] < counts[-1]]
+    return f"{counts[-1]} trials each, fewer on {', '.join(short)}"
+
+
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--trials", type=int, default=2000)
@@ -196,7 +205,7 @@ def main(argv: list[str] | None = None) -> int:
             continue
         s = summary[label]
         lines += [f"## {'the 18 paper configurations' if label == 'paper' else 'the bundled IPC problems'}"
-                  f" ({s['trials']} trials each, seed {s['seed']})", ""]
+                  f" ({_trials_phrase(s)}, seed {s['seed']})", ""]
         lines += _table(s["rows"] + [s["pooled"]])
         info = s["run"]
         if "from" in info:
