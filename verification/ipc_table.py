@@ -37,7 +37,7 @@ from olisipo_pgm.statistics import improvement_interval, mcnemar_p, wilson_inter
 
 BASELINE = "esterel"
 DEFAULT_NAMES = ["ipc/satellite/p01", "ipc/zenotravel/p01", "ipc/driverlog/p01", "ipc/rovers/p01",
-                 "ipc/depots/p01"]
+                 "ipc/depots/p01", "ipc/matchcellar/p01"]
 
 
 def folder_of(out: Path, name: str) -> Path:
