@@ -253,6 +253,7 @@ FEAT = """(define (domain feat)
     ("(exists (?z - obj) (p ?z))", "(q)", "quantified conditions (exists)"),
     ("(imply (q) (p ?x))", "(q)", "implications (imply) on a fact actions change (q)"),
     ("(forall (?z - obj) (imply (q) (p ?z)))", "(q)", "implications (imply) on a fact actions change (q)"),
+    ("(imply (r) (imply (q) (p ?x)))", "(q)", "implications (imply) on a fact actions change (q)"),   # nested
     ("(imply (or (r) (p ?x)) (p ?y))", "(q)", "disjunctive conditions (or)"),
     ("(or (p ?x) (r))", "(q)", "disjunctive conditions (or)"),
     ("(> (fuel) 1)", "(q)", "numeric conditions"),
@@ -493,6 +494,19 @@ def test_an_either_over_types_with_different_parents_types_a_predicate(tmp_path)
     assert sorted(prob.actions) == ["(drop h c a1 d)"]
     final = prob.run(list(prob.actions["(drop h c a1 d)"].happenings()))
     assert final.valid and prob.goal_holds(final.state)
+    # one union typing two parameters at once filters both
+    two = STORAGE.replace("(on ?c - crate ?s - storearea))",
+                          "(on ?c - crate ?s - storearea) (near ?x ?y - (either storearea crate)))")
+    d, p = _write(tmp_path, two, STORAGE_PROBLEM)
+    near = sorted(f for f in load_problem(d, p).facts if f.startswith("(near "))
+    assert near == ["(near a1 a1)", "(near a1 c)", "(near c a1)", "(near c c)"]     # t1, a transit area: neither
+    # the common ancestor must not let an action name an atom the union forbids (t1 is a transit area)
+    wrong = STORAGE.replace("(:durative-action drop", "(:durative-action put :parameters (?x ?y - surface ?p - place)"
+                            " :duration (= ?duration 1) :condition (at start (in ?x ?p)) :effect (at end (in ?y ?p)))"
+                            "\n(:durative-action drop")
+    d, p = _write(tmp_path, wrong, STORAGE_PROBLEM)
+    with pytest.raises(PDDLError, match=r"uses \(in t1 d\), whose object is outside the type \(either crate"):
+        load_problem(d, p)
     # as an action parameter's type it would widen the action: still refused, at its place
     dom = STORAGE.replace(":parameters (?h - hoist ?c - crate", ":parameters (?h - hoist ?c - (either storearea crate)")
     d, p = _write(tmp_path, dom, STORAGE_PROBLEM)

@@ -234,3 +234,10 @@ def test_an_experiment_on_files_uses_the_planner_the_fallback_found(cache, capsy
     assert "asking lpg" in err and "lpg did" in err
     settings = json.loads((out / "summary.json").read_text())["settings"]
     assert set(settings["planners"].values()) == {"lpg"} and "lpg did" in settings["planner_choice"]["because"]
+
+
+def test_a_kept_choice_of_a_planner_no_longer_installed_is_chosen_again(af3, cache):
+    from olisipo_pgm.planning.plan_cache import cached_default_planner, remember_default_planner
+
+    remember_default_planner(af3, "no-such-planner", "kept after a fallback")
+    assert cached_default_planner(af3) == ("tamer", None)

@@ -971,6 +971,22 @@ def test_a_planner_process_dies_with_the_process_that_forked_it():
         pytest.fail("the planner process outlived its parent")
 
 
+def test_the_ground_encoding_from_a_perturbed_state_has_the_actions_that_state_reaches():
+    # grounding keeps what :init reaches; a replan from a state the world perturbed may need more
+    from olisipo_pgm.data import bundled
+    from olisipo_pgm.planning.ground_encoding import ground_up_problem
+
+    problem = load_problem(*bundled("ipc/depots/p01").pddl_paths())
+    _, names = ground_up_problem(problem)
+    assert sorted(names.values()) == sorted(problem.actions)
+    extra = next(f for f in sorted(problem.facts) if f not in problem.reachable_facts and f.startswith("(at hoist0"))
+    upp, wider = ground_up_problem(problem, problem.init | {extra})
+    assert set(names.values()) < set(wider.values())
+    assert all(problem.actions[n].name == n for n in wider.values())     # each one ground on demand
+    true = {str(k) for k, v in upp.initial_values.items() if v.bool_constant_value()}
+    assert len(true) == len(problem.init) + 1
+
+
 def test_a_redeclared_object_type_is_named_as_what_makes_the_hierarchy(tmp_path):
     # turnandopen (IPC 2011) writes (:types room object robot): flat to a reader, a hierarchy to unified-planning
     from olisipo_pgm.planning.up_engine import _engine_limit

@@ -675,6 +675,7 @@ def plan_from_args(args: argparse.Namespace, spec: ProblemSpec, problem, state=N
                                                    first_plan_or_none, fallback_notice(planner))
         if plan is not None:
             print(f"olisipo: planner {other.name}: {because} (name one with --planner)", file=sys.stderr)
+            planner.close()   # the default's child process, if it has one: the other one plans from here
             other.chosen_because, other.chosen_by_default, planner = because, True, other
     return plan, planner
 

@@ -205,9 +205,15 @@ class _Grounder:
         """Refuse an implication whose condition can change: only a static one is decided when grounding."""
         self.init_atoms = frozenset(init)
         self.changing = changing = frozenset(t[0] for sc in schemas for t in (*sc.start_effects, *sc.end_effects))
+        def implications(tpls):   # every implication, nested ones in consequents too
+            for t in tpls:
+                if t[0] == "=>":
+                    yield t
+                    yield from implications(t[2])
+
         for sc in schemas:
-            for t in (*sc.start_conditions, *sc.overall_conditions, *sc.end_conditions):
-                if t[0] == "=>" and any(a[0] in changing for a in t[1]):
+            for t in implications((*sc.start_conditions, *sc.overall_conditions, *sc.end_conditions)):
+                if any(a[0] in changing for a in t[1]):
                     self.within = sc.name
                     bad = next(a[0] for a in t[1] if a[0] in changing)
                     raise self.refuse(f"implications (imply) on a fact actions change ({bad}): only"
@@ -638,6 +644,32 @@ def reachable_combos(schemas: list[_Schema], init) -> tuple[list[set[tuple[str, 
 
 
 
+def _check_unions(unions, facts: set[str], init, goal, actions, domain: str) -> None:
+    """Refuse an atom of a predicate read over ``(either ...)`` whose object is outside the union.
+
+    The union's parameter is declared with the members' nearest common ancestor (so that
+    unified-planning can read it), which also lets an action, ``:init`` or the goal name an atom
+    the original typing forbids. Such an atom would be outside ``facts``: a type error of the files.
+    """
+    preds = {pred for pred, _ in unions}
+
+    def check(fact: str, where: str) -> None:
+        if fact not in facts and fact[1:].split(" ", 1)[0].rstrip(")") in preds:
+            pred = fact[1:].split(" ", 1)[0]
+            members = next(m for (p_, _), m in unions.items() if p_ == pred)
+            raise PDDLError(f"{where} uses {fact}, whose object is outside the type (either"
+                            f" {' '.join(members)}) of {pred}'s parameter", domain)
+
+    for f in sorted(init):
+        check(f, ":init")
+    for lit in goal:
+        check(lit.fact, "the goal")
+    for a in actions.values():
+        for lit in (*a.start_conditions, *a.overall_conditions, *a.end_conditions, *a.start_effects,
+                    *a.end_effects):
+            check(lit.fact, f"action {a.name}")
+
+
 def _type_name(t, names: Mapping[str, str] | None = None) -> str:
     """The user's name of a type (``str`` of a unified-planning user type also prints its father)."""
     low = t.name.lower() if t.is_user_type() else str(t).lower()
@@ -769,6 +801,8 @@ def ground(up_problem, domain: str, problem: str, names: Mapping[str, str] | Non
     if false_goal:
         raise PDDLError("the goal is statically false", problem, *_goal_place(problem))
 
+    if unions:
+        _check_unions(unions, set(facts), init, goal, actions, domain)
     schemas = {a.name.lower(): tuple(_type_name(prm.type, names) for prm in a.parameters)
                for a in upp.actions}
     objects = {o.name.lower(): _type_name(o.type, names) for o in upp.all_objects}

@@ -317,9 +317,12 @@ def _declared_types(dsecs) -> tuple[SList | None, dict[str, str], list[str]]:
     return types_sec, parents, order
 
 
-def _predicate_places(dsecs) -> dict[int, tuple[str, int]]:
-    """``id(either node) -> (predicate, position)`` for the ``either`` types of predicate parameters."""
-    out: dict[int, tuple[str, int]] = {}
+def _predicate_places(dsecs) -> dict[int, list[tuple[str, int]]]:
+    """``id(either node) -> [(predicate, position), ...]`` for the ``either`` types of predicate parameters.
+
+    One node types every parameter of its group: ``(in ?x ?y - (either a b))`` gives two places.
+    """
+    out: dict[int, list[tuple[str, int]]] = {}
     for sec in dsecs:
         if sec.head != ":predicates":
             continue
@@ -327,7 +330,7 @@ def _predicate_places(dsecs) -> dict[int, tuple[str, int]]:
             if isinstance(decl, SList) and decl.head:
                 for k, (_, typ) in enumerate(_typed_list(decl.items[1:])):
                     if isinstance(typ, SList) and typ.head == "either":
-                        out[id(typ)] = (decl.head, k)
+                        out.setdefault(id(typ), []).append((decl.head, k))
     return out
 
 
@@ -373,7 +376,8 @@ def _rewrite_either(dsecs, psecs, ded: _Edits, ped: _Edits, domain: str, problem
         for node, m, ed, _ in unions:
             if m == members:
                 ed.replace(node.start, node.end, common)
-                widened[places[id(node)]] = tuple(sorted(members))
+                for place in places[id(node)]:
+                    widened[place] = tuple(sorted(members))
     unions = [u for u in unions if u[1] not in apart]
     taken = set(parents) | {"object"}
     synthetic: dict[frozenset[str], str] = {}

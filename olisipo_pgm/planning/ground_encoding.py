@@ -82,7 +82,7 @@ class GroundEncoding:
         return upp
 
 
-def _build(problem: GroundProblem) -> GroundEncoding:
+def _build(problem: GroundProblem, actions=None) -> GroundEncoding:
     from unified_planning.shortcuts import (BoolType, ClosedTimeInterval, DurativeAction, EndTiming, Fluent,
                                             InstantaneousAction, Not, OpenTimeInterval, Problem, StartTiming)
 
@@ -101,7 +101,7 @@ def _build(problem: GroundProblem) -> GroundEncoding:
         return x if lit.positive else Not(x)
 
     names: dict[str, str] = {}
-    for a in problem.actions.values():
+    for a in (problem.actions.values() if actions is None else actions):
         name = f"action{len(names)}"
         names[name] = a.name
         if a.durative:
@@ -136,23 +136,37 @@ def _build(problem: GroundProblem) -> GroundEncoding:
     return GroundEncoding(upp, names, fluents)
 
 
-_KEPT: dict[int, tuple[GroundProblem, GroundEncoding]] = {}
+_KEPT: dict[tuple[int, frozenset[str]], tuple[GroundProblem, GroundEncoding]] = {}
 _LOCK = threading.Lock()
 
 
-def ground_encoding(problem: GroundProblem) -> GroundEncoding:
-    """The :class:`GroundEncoding` of ``problem``, built on the first call and kept (the last four problems)."""
+def ground_encoding(problem: GroundProblem, beyond: frozenset[str] = frozenset()) -> GroundEncoding:
+    """The :class:`GroundEncoding` of ``problem``, built on the first call and kept (the last four).
+
+    ``beyond``: facts outside those grounding reached from ``:init`` (``problem.reachable_facts``)
+    that a state holds; the encoding then has the actions reachable with them too
+    (``problem.actions.widen``), as a replan from a state the world perturbed needs.
+    """
+    key = (id(problem), frozenset(beyond))
     with _LOCK:
-        hit = _KEPT.pop(id(problem), None)
+        hit = _KEPT.pop(key, None)
         if hit is None or hit[0] is not problem:
-            hit = (problem, _build(problem))
-        _KEPT[id(problem)] = hit    # the problem is kept so that its id is not reused
+            actions = problem.actions.widen(beyond) if beyond and hasattr(problem.actions, "widen") else None
+            hit = (problem, _build(problem, actions))
+        _KEPT[key] = hit    # the problem is kept so that its id is not reused
         while len(_KEPT) > 4:
             _KEPT.pop(next(iter(_KEPT)))
         return hit[1]
 
 
 def ground_up_problem(problem: GroundProblem, state: frozenset[str] | None = None):
-    """The ground encoding of ``problem`` from ``state`` (default ``:init``), and the action names' map."""
-    enc = ground_encoding(problem)
-    return enc.problem(problem.init if state is None else frozenset(state)), enc.names
+    """The ground encoding of ``problem`` from ``state`` (default ``:init``), and the action names' map.
+
+    From a state with facts grounding did not reach from ``:init``, the encoding also has the
+    actions those facts make reachable, so it plans what the problem as written would.
+    """
+    state = problem.init if state is None else frozenset(state)
+    reached = problem.reachable_facts
+    beyond = frozenset() if reached is None else frozenset(state - reached)
+    enc = ground_encoding(problem, beyond)
+    return enc.problem(state), enc.names

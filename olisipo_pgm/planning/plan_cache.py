@@ -151,7 +151,11 @@ def cached_default_planner(problem) -> tuple[str, str | None]:
         try:
             data = json.loads(path.read_text(encoding="utf-8"))
             name, because = data["planner"], data["because"]
-            if isinstance(name, str) and (because is None or isinstance(because, str)):
+            from .registry import installed_planners
+
+            # a planner kept after a fallback and uninstalled since is chosen again from the features
+            if isinstance(name, str) and (because is None or isinstance(because, str)) \
+                    and (name == "tamer" or name in installed_planners()):
                 return name, because
         except FileNotFoundError:
             pass
