@@ -667,17 +667,32 @@ def plan_from_args(args: argparse.Namespace, spec: ProblemSpec, problem, state=N
     one that plans it is said on standard error and kept as the problem's default.
     """
     planner = planner_from_args(args, spec, problem)
-    plan = first_plan_or_none(planner, problem, state)
-    if plan is None and state is None and planner.chosen_by_default:
-        from ..planning.plan_cache import fallback_first_plan
-
-        plan, other, because = fallback_first_plan(planner, problem, lambda name: planner_named(args, name),
-                                                   first_plan_or_none, fallback_notice(planner))
-        if plan is not None:
-            print(f"olisipo: planner {other.name}: {because} (name one with --planner)", file=sys.stderr)
-            planner.close()   # the default's child process, if it has one: the other one plans from here
-            other.chosen_because, other.chosen_by_default, planner = because, True, other
+    if state is not None or not planner.chosen_by_default:
+        return first_plan_or_none(planner, problem, state), planner
+    plan, planner, because = first_plan_or_fallback(args, planner, problem)
+    if because is not None:
+        print(f"olisipo: planner {planner.name}: {because} (name one with --planner)", file=sys.stderr)
+        planner.chosen_because, planner.chosen_by_default = because, True
     return plan, planner
+
+
+def first_plan_or_fallback(args: argparse.Namespace, planner, problem):
+    """The default planner's plan from ``:init``, else the first other installed planner's.
+
+    Returns ``(plan or None, planner, because)``: ``because`` is None when ``planner`` planned it
+    (or nothing did); otherwise the planner is the one that planned it, the default's process is
+    closed, and ``because`` says why (:func:`~olisipo_pgm.planning.plan_cache.fallback_first_plan`).
+    """
+    from ..planning.plan_cache import fallback_first_plan
+
+    plan = first_plan_or_none(planner, problem)
+    if plan is not None:
+        return plan, planner, None
+    plan, other, because = fallback_first_plan(planner, problem, lambda name: planner_named(args, name),
+                                               first_plan_or_none, fallback_notice(planner))
+    if plan is not None:
+        planner.close()   # the default's child process, if it has one: the other one plans from here
+    return plan, other, because
 
 
 def fallback_notice(planner):

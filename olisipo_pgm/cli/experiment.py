@@ -140,19 +140,15 @@ def _default_planner(args: argparse.Namespace, domain: str, problem: str) -> str
     ``args.planner_choice`` for the report's settings.
     """
     from ..pddl import load_problem
-    from ..planning.plan_cache import cached_default_planner, fallback_first_plan
-    from .common import fallback_notice, first_plan_or_none, planner_named
+    from ..planning.plan_cache import cached_default_planner
+    from .common import first_plan_or_fallback, planner_named
 
     ground = load_problem(domain, problem)
     name, because = cached_default_planner(ground)   # kept: it needs unified-planning
-    planner = planner_named(args, name)
-    if first_plan_or_none(planner, ground) is None:
-        plan, other, why = fallback_first_plan(planner, ground, lambda n: planner_named(args, n), first_plan_or_none,
-                                               fallback_notice(planner))
-        if plan is not None:
-            name, because = other.name, why
-            other.close()
-    planner.close()   # the trials' workers make their own
+    _, used, why = first_plan_or_fallback(args, planner_named(args, name), ground)
+    if why is not None:
+        name, because = used.name, why
+    used.close()   # the trials' workers make their own
     if because is not None:
         print(f"olisipo: planner {name}: {because} (name one with --planner)", file=sys.stderr)
         args.planner_choice = {"planner": name, "because": because}

@@ -43,6 +43,7 @@ from dataclasses import dataclass
 from fractions import Fraction
 from typing import Any
 
+from ..identity import IdentityCache
 from ..pddl import GroundProblem
 
 __all__ = ["GroundEncoding", "ground_encoding", "ground_up_problem"]
@@ -136,7 +137,7 @@ def _build(problem: GroundProblem, actions=None) -> GroundEncoding:
     return GroundEncoding(upp, names, fluents)
 
 
-_KEPT: dict[tuple[int, frozenset[str]], tuple[GroundProblem, GroundEncoding]] = {}
+_KEPT = IdentityCache(4)
 _LOCK = threading.Lock()
 
 
@@ -147,16 +148,14 @@ def ground_encoding(problem: GroundProblem, beyond: frozenset[str] = frozenset()
     that a state holds; the encoding then has the actions reachable with them too
     (``problem.actions.widen``), as a replan from a state the world perturbed needs.
     """
-    key = (id(problem), frozenset(beyond))
+    beyond = frozenset(beyond)
+
+    def make() -> GroundEncoding:
+        actions = problem.actions.widen(beyond) if beyond and hasattr(problem.actions, "widen") else None
+        return _build(problem, actions)
+
     with _LOCK:
-        hit = _KEPT.pop(key, None)
-        if hit is None or hit[0] is not problem:
-            actions = problem.actions.widen(beyond) if beyond and hasattr(problem.actions, "widen") else None
-            hit = (problem, _build(problem, actions))
-        _KEPT[key] = hit    # the problem is kept so that its id is not reused
-        while len(_KEPT) > 4:
-            _KEPT.pop(next(iter(_KEPT)))
-        return hit[1]
+        return _KEPT.get_or_make((problem,), beyond, make)
 
 
 def ground_up_problem(problem: GroundProblem, state: frozenset[str] | None = None):

@@ -155,7 +155,7 @@ def cached_default_planner(problem) -> tuple[str, str | None]:
 
             # a planner kept after a fallback and uninstalled since is chosen again from the features
             if isinstance(name, str) and (because is None or isinstance(because, str)) \
-                    and (name == "tamer" or name in installed_planners()):
+                    and name in installed_planners():
                 return name, because
         except FileNotFoundError:
             pass
